@@ -1,0 +1,135 @@
+//! What a finished (or checkpointed) run hands back: time series, histograms, profiles,
+//! counters and the steady-state summary.
+//!
+//! Plain data with units in the field docs. Collection lives in [`crate::observe`], the
+//! steady-state analysis in [`crate::steady`]; this module only defines the shapes.
+
+use serde::{Deserialize, Serialize};
+
+/// Flux time series q(t) = (1/L) Σ_i v_x,i (l0²/t0 per unit width, i.e. l0/t0 × grains/l0).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct FluxSeries {
+    /// Sample instants (t0).
+    pub t: Vec<f64>,
+    /// Flux at each instant.
+    pub q: Vec<f64>,
+}
+
+/// Kinetic energy per grain over time, split by component (l0²/t0², mass 1).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct EnergySeries {
+    /// Sample instants (t0).
+    pub t: Vec<f64>,
+    /// (1/N) Σ v_x²/2.
+    pub kx: Vec<f64>,
+    /// (1/N) Σ v_y²/2.
+    pub ky: Vec<f64>,
+}
+
+/// Normalised histogram of horizontal grain velocities over the steady part.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct VelocityPdf {
+    /// Velocity bin edges (l0/t0), `bins + 1` values.
+    pub v_edges: Vec<f64>,
+    /// Height bin edges (l0), `height_bins + 1` values over [0, h].
+    pub height_edges: Vec<f64>,
+    /// Probability density (t0/l0), row-major `height_bins × bins`. Each height row
+    /// integrates to the fraction of in-range grain samples in that height bin, so the
+    /// whole array integrates to 1 over velocity (0 if no sample fell in range).
+    pub density: Vec<f64>,
+    /// Grain samples with v_x below the first edge.
+    pub underflow: u64,
+    /// Grain samples with v_x at or above the last edge.
+    pub overflow: u64,
+    /// Number of samples (instants) that were averaged.
+    pub samples: u64,
+}
+
+/// Height profiles averaged over the steady part.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct HeightProfiles {
+    /// Bin edges (l0), `bins + 1` values over [0, h].
+    pub y_edges: Vec<f64>,
+    /// Number density of grain centres (grains / l0²).
+    pub density: Vec<f64>,
+    /// Mean horizontal velocity of the grains in the bin (l0/t0); NaN where the bin was
+    /// always empty.
+    pub mean_vx: Vec<f64>,
+    /// Flux density Σ v_x / (L Δy) (1/t0); integrates over y to the mean flux q.
+    pub flux: Vec<f64>,
+    /// Number of samples (instants) that were averaged.
+    pub samples: u64,
+}
+
+/// The saturated flux and where the transient ends.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SteadyState {
+    /// Mean flux after the transient.
+    pub q_sat: f64,
+    /// Its standard error, accounting for correlation (batch means).
+    pub q_sat_stderr: f64,
+    /// Time at which the transient ends (t0), measured from t = 0.
+    pub transient_length: f64,
+    /// Index of the first steady sample in the series.
+    pub first_steady_sample: usize,
+    /// Description of the rule, e.g. `MSER-5 truncation; batch means (20 batches)`.
+    pub method: String,
+}
+
+/// Event and work counters: what the engine spent its time on.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Counters {
+    /// Grain–grain collisions executed.
+    pub pair_collisions: u64,
+    /// Of these, collisions made elastic by the TC model.
+    pub tc_elastic: u64,
+    /// Bottom-plate contacts.
+    pub plate_contacts: u64,
+    /// Fluid-surface contacts.
+    pub surface_contacts: u64,
+    /// Cell-list crossings.
+    pub cell_crossings: u64,
+    /// Queue entries found stale (partner changed) and re-predicted.
+    pub stale_events: u64,
+    /// Drag kick instants.
+    pub kicks: u64,
+    /// Grain velocity updates by drag (grains below y0 are not touched).
+    pub grains_kicked: u64,
+    /// Observable samples taken.
+    pub samples: u64,
+    /// Sync points: all grains brought to a common time and the queue rebuilt.
+    pub rebuilds: u64,
+}
+
+impl Counters {
+    /// Events popped from the queue (collisions, contacts, crossings, stale entries).
+    pub fn events(&self) -> u64 {
+        self.pair_collisions
+            + self.plate_contacts
+            + self.surface_contacts
+            + self.cell_crossings
+            + self.stale_events
+    }
+}
+
+/// Everything a run produced. Observables not asked for in the scenario are `None`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunOutput {
+    /// Number of grains.
+    pub n_grains: usize,
+    /// Simulated time reached (t0).
+    pub t_end: f64,
+    /// q(t), if `observe.flux`.
+    pub flux: Option<FluxSeries>,
+    /// Kinetic energy series, if `observe.energy`.
+    pub energy: Option<EnergySeries>,
+    /// Velocity PDF over the steady part (the whole run if no steady state was found).
+    pub pdf: Option<VelocityPdf>,
+    /// Height profiles over the steady part (the whole run if no steady state was found).
+    pub profiles: Option<HeightProfiles>,
+    /// Steady-state summary from q(t); `None` if the flux was not collected or the series is
+    /// too short to analyse.
+    pub steady: Option<SteadyState>,
+    /// Work counters.
+    pub counters: Counters,
+}

@@ -1,0 +1,665 @@
+//! Scenario parameters: every number of the physical model with its default, and validation.
+//!
+//! Owns the serde types a user writes in a scenario or sweep file and the checks that turn a
+//! bad value into a [`ScenarioError`] naming the field and its allowed range. It does not
+//! build the initial state (see [`crate::bed`]) nor interpret the parameters.
+//!
+//! Units: lengths in l0, times in t0, masses in grain masses (every grain has mass 1).
+//! Unknown fields are rejected at deserialisation (`deny_unknown_fields`) so a typo is an
+//! error, not a silently ignored setting.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// A scenario parameter outside its allowed range.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("scenario field `{field}` = {value}: must be {allowed}")]
+pub struct ScenarioError {
+    /// Dotted path of the offending field, e.g. `fluid.u_star`.
+    pub field: &'static str,
+    /// The value found, formatted.
+    pub value: String,
+    /// The allowed range, in words.
+    pub allowed: String,
+}
+
+/// Everything that defines one simulation run. `Scenario::default()` is MODEL.md's
+/// standard scene (L = 32, h = 16, six layers, log profile, quadratic drag).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// The simulation box.
+    #[serde(rename = "box")]
+    pub domain: Domain,
+    /// Grain sizes and the initial state.
+    pub grains: Grains,
+    /// Gravitational acceleration g (l0/t0²), pointing to −y. Zero is allowed (gas tests).
+    pub gravity: f64,
+    /// Collision rule and the TC model.
+    pub collision: Collision,
+    /// The fluid velocity profile.
+    pub fluid: Fluid,
+    /// The drag law and its coupling to the event-driven motion.
+    pub drag: Drag,
+    /// Run length, sampling and seed.
+    pub run: Run,
+    /// Which observables to collect; anything not asked for costs nothing.
+    pub observe: Observe,
+    /// How the steady state is detected in q(t).
+    pub steady: SteadyConfig,
+}
+
+/// The box: periodic in x, plate at y = 0, reflecting fluid surface at y = h.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Domain {
+    /// Box width L (l0), periodic.
+    pub width: f64,
+    /// Fluid depth h (l0): the surface wall's height.
+    pub height: f64,
+}
+
+/// Grain sizes and the initial configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Grains {
+    /// Diameter of the small grains (l0).
+    pub d_small: f64,
+    /// Diameter of the large grains (l0).
+    pub d_large: f64,
+    /// Fraction of grains that are large, in [0, 1]; assigned at random from the seed.
+    pub large_fraction: f64,
+    /// How the initial state is built.
+    pub init: InitialState,
+}
+
+/// Initial configurations.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case", tag = "kind")]
+pub enum InitialState {
+    /// A bed of `layers` layers resting on the plate, built by seeded deposition
+    /// ([`crate::bed`]): N = layers × round(L / mean diameter).
+    Bed {
+        /// Number of layers.
+        layers: u32,
+        /// Each velocity component drawn uniformly in ±`speed` (l0/t0).
+        speed: f64,
+    },
+    /// `n` grains on a triangular lattice spread over the whole box at the packing fraction
+    /// the box implies, with velocity components uniform in ±`speed`: the elastic-gas tests.
+    Lattice {
+        /// Number of grains.
+        n: u32,
+        /// Each velocity component drawn uniformly in ±`speed`, then the mean removed.
+        speed: f64,
+    },
+}
+
+/// The pair collision rule and the TC model (MODEL.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Collision {
+    /// Normal restitution r in [0, 1].
+    pub restitution: f64,
+    /// Tangential restitution β in [−1, 1]; −1 means smooth disks (no tangential change).
+    pub tangential_restitution: f64,
+    /// TC time t_c (t0) > 0: a pair collision is elastic when either grain collided (with a
+    /// grain or a wall) less than t_c ago.
+    pub t_c: f64,
+}
+
+/// The fluid velocity profile u_f(y) = u* f(y).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Fluid {
+    /// Logarithmic or parabolic.
+    pub profile: Profile,
+    /// Shear velocity u* (l0/t0), ≥ 0.
+    pub u_star: f64,
+    /// Height y0 (l0) below which the fluid does nothing, in [0, h).
+    pub y0: f64,
+    /// von Kármán constant κ > 0 (log profile only).
+    pub kappa: f64,
+}
+
+/// Velocity profiles of MODEL.md.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Profile {
+    /// u_f = (u*/κ) ln(y/y0) for y > y0 (turbulent, aeolian).
+    Log,
+    /// u_f = u* (y − y0)(h − (y + y0)/2) for y > y0 (laminar open channel).
+    Parabolic,
+}
+
+impl Profile {
+    /// The name used in files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Profile::Log => "log",
+            Profile::Parabolic => "parabolic",
+        }
+    }
+}
+
+/// Drag law and kick scheme.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Drag {
+    /// Which law; `auto` picks MODEL.md's default for the profile (log → quadratic,
+    /// parabolic → linear).
+    pub law: DragLawChoice,
+    /// Linear-law coefficient γ (1/t0), > 0.
+    pub gamma: f64,
+    /// Quadratic-law coefficient C_D ρ_f/ρ_p, > 0.
+    pub cd_rho: f64,
+    /// Kick interval Δt_d (t0), > 0. Also the interval at which all grains are brought to a
+    /// common time and the event queue is rebuilt (the checkpoint points).
+    pub interval: f64,
+    /// Operator splitting of the kicks; see [`KickScheme`].
+    pub scheme: KickScheme,
+}
+
+/// The drag law as written in a scenario.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DragLawChoice {
+    /// Log profile → quadratic, parabolic → linear.
+    Auto,
+    /// F = γ (u_f − v).
+    Linear,
+    /// F = (3/4)(C_D ρ_f/ρ_p)/d |u_f − v| (u_f − v).
+    Quadratic,
+    /// No drag at all (gas tests); the sync points still happen every `interval`.
+    None,
+}
+
+/// How the drag kicks split with the ballistic flights.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KickScheme {
+    /// Lie splitting: a full kick at the end of each interval; samples see the state before
+    /// the kick. First order in Δt_d.
+    Lie,
+    /// Strang splitting: half kicks either side of every interval (merged into one full kick
+    /// at interior points); samples see the state between the two halves. Second order.
+    Strang,
+}
+
+/// Run length, sampling and seed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Run {
+    /// Simulated duration (t0), > 0.
+    pub t_end: f64,
+    /// Interval between observable samples (t0), > 0.
+    pub sample_interval: f64,
+    /// Seed of the initial state.
+    pub seed: u64,
+}
+
+/// Observables to collect.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Observe {
+    /// Flux time series q(t) = (1/L) Σ v_x. Needed for the steady-state analysis.
+    pub flux: bool,
+    /// Kinetic energy per grain over time, split horizontal / vertical.
+    pub energy: bool,
+    /// Horizontal-velocity PDF over the steady part.
+    pub pdf: Option<PdfConfig>,
+    /// Height profiles of number density, mean v_x and flux density over the steady part.
+    pub profiles: Option<ProfilesConfig>,
+}
+
+/// Bins of the velocity PDF.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PdfConfig {
+    /// Number of velocity bins, ≥ 1.
+    pub bins: u32,
+    /// Lower edge of the first bin (l0/t0).
+    pub v_min: f64,
+    /// Upper edge of the last bin (l0/t0), > v_min. Velocities outside are counted in
+    /// the under/overflow counters, not in the density.
+    pub v_max: f64,
+    /// Number of equal height bins over [0, h] (1 = no height resolution).
+    pub height_bins: u32,
+}
+
+/// Bins of the height profiles.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ProfilesConfig {
+    /// Number of equal height bins over [0, h], ≥ 1.
+    pub bins: u32,
+}
+
+/// Steady-state detection parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SteadyConfig {
+    /// MSER batch size m (samples per batch); MSER-5 is the standard choice.
+    pub mser_batch: u32,
+    /// Number of batches for the batch-means standard error, ≥ 2.
+    pub batches: u32,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Scenario {
+            domain: Domain::default(),
+            grains: Grains::default(),
+            gravity: 12.0,
+            collision: Collision::default(),
+            fluid: Fluid::default(),
+            drag: Drag::default(),
+            run: Run::default(),
+            observe: Observe::default(),
+            steady: SteadyConfig::default(),
+        }
+    }
+}
+
+impl Default for Domain {
+    fn default() -> Self {
+        Domain {
+            width: 32.0,
+            height: 16.0,
+        }
+    }
+}
+
+impl Default for Grains {
+    fn default() -> Self {
+        Grains {
+            d_small: 0.5,
+            d_large: 0.6,
+            large_fraction: 0.2,
+            init: InitialState::Bed {
+                layers: 6,
+                speed: 0.01,
+            },
+        }
+    }
+}
+
+impl Default for Collision {
+    fn default() -> Self {
+        Collision {
+            restitution: 0.4,
+            tangential_restitution: -1.0,
+            t_c: 1e-6,
+        }
+    }
+}
+
+impl Default for Fluid {
+    fn default() -> Self {
+        Fluid {
+            profile: Profile::Log,
+            u_star: 10.0,
+            y0: 0.5,
+            kappa: 0.4,
+        }
+    }
+}
+
+impl Default for Drag {
+    fn default() -> Self {
+        Drag {
+            law: DragLawChoice::Auto,
+            gamma: 1.0,
+            cd_rho: 0.0667,
+            interval: 0.01,
+            scheme: KickScheme::Strang,
+        }
+    }
+}
+
+impl Default for Run {
+    fn default() -> Self {
+        Run {
+            t_end: 100.0,
+            sample_interval: 0.1,
+            seed: 1,
+        }
+    }
+}
+
+impl Default for Observe {
+    fn default() -> Self {
+        Observe {
+            flux: true,
+            energy: true,
+            pdf: Some(PdfConfig::default()),
+            profiles: Some(ProfilesConfig::default()),
+        }
+    }
+}
+
+impl Default for PdfConfig {
+    fn default() -> Self {
+        PdfConfig {
+            bins: 80,
+            v_min: -2.0,
+            v_max: 18.0,
+            height_bins: 1,
+        }
+    }
+}
+
+impl Default for ProfilesConfig {
+    fn default() -> Self {
+        ProfilesConfig { bins: 64 }
+    }
+}
+
+impl Default for SteadyConfig {
+    fn default() -> Self {
+        SteadyConfig {
+            mser_batch: 5,
+            batches: 20,
+        }
+    }
+}
+
+/// The drag law after resolving `auto` against the profile.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DragLaw {
+    /// F = γ (u_f − v).
+    Linear,
+    /// F = (3/4)(C_D ρ_f/ρ_p)/d |u_f − v| (u_f − v).
+    Quadratic,
+    /// No drag.
+    None,
+}
+
+impl Scenario {
+    /// The drag law in force: `auto` resolved by MODEL.md's defaults.
+    pub fn drag_law(&self) -> DragLaw {
+        match (self.drag.law, self.fluid.profile) {
+            (DragLawChoice::Auto, Profile::Log) | (DragLawChoice::Quadratic, _) => {
+                DragLaw::Quadratic
+            }
+            (DragLawChoice::Auto, Profile::Parabolic) | (DragLawChoice::Linear, _) => {
+                DragLaw::Linear
+            }
+            (DragLawChoice::None, _) => DragLaw::None,
+        }
+    }
+
+    /// Mean grain diameter of the mixture (l0).
+    pub fn mean_diameter(&self) -> f64 {
+        let g = &self.grains;
+        g.large_fraction * g.d_large + (1.0 - g.large_fraction) * g.d_small
+    }
+
+    /// Largest grain diameter present (l0).
+    pub fn max_diameter(&self) -> f64 {
+        let g = &self.grains;
+        if g.large_fraction > 0.0 {
+            g.d_large.max(g.d_small)
+        } else {
+            g.d_small
+        }
+    }
+
+    /// Checks every field against its allowed range; the first violation is returned.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let d = &self.domain;
+        positive("box.width", d.width)?;
+        positive("box.height", d.height)?;
+        let g = &self.grains;
+        positive("grains.d_small", g.d_small)?;
+        positive("grains.d_large", g.d_large)?;
+        in_range("grains.large_fraction", g.large_fraction, 0.0, 1.0)?;
+        let dmax = self.max_diameter();
+        if d.width < 3.0 * dmax {
+            return Err(err(
+                "box.width",
+                d.width,
+                format!("at least 3 grain diameters ({})", 3.0 * dmax),
+            ));
+        }
+        if d.height < 3.0 * dmax {
+            return Err(err(
+                "box.height",
+                d.height,
+                format!("at least 3 grain diameters ({})", 3.0 * dmax),
+            ));
+        }
+        self.validate_init()?;
+        non_negative("gravity", self.gravity)?;
+        let c = &self.collision;
+        in_range("collision.restitution", c.restitution, 0.0, 1.0)?;
+        in_range(
+            "collision.tangential_restitution",
+            c.tangential_restitution,
+            -1.0,
+            1.0,
+        )?;
+        positive("collision.t_c", c.t_c)?;
+        let f = &self.fluid;
+        non_negative("fluid.u_star", f.u_star)?;
+        if !(f.y0.is_finite() && f.y0 >= 0.0 && f.y0 < d.height) {
+            return Err(err(
+                "fluid.y0",
+                f.y0,
+                format!("in [0, box.height = {})", d.height),
+            ));
+        }
+        if f.profile == Profile::Log && f.y0 <= 0.0 {
+            return Err(err("fluid.y0", f.y0, "> 0 for the log profile".into()));
+        }
+        positive("fluid.kappa", f.kappa)?;
+        positive("drag.gamma", self.drag.gamma)?;
+        positive("drag.cd_rho", self.drag.cd_rho)?;
+        positive("drag.interval", self.drag.interval)?;
+        positive("run.t_end", self.run.t_end)?;
+        positive("run.sample_interval", self.run.sample_interval)?;
+        self.validate_observe()?;
+        if self.steady.mser_batch < 1 {
+            return Err(err(
+                "steady.mser_batch",
+                self.steady.mser_batch,
+                ">= 1".into(),
+            ));
+        }
+        if self.steady.batches < 2 {
+            return Err(err("steady.batches", self.steady.batches, ">= 2".into()));
+        }
+        Ok(())
+    }
+
+    fn validate_init(&self) -> Result<(), ScenarioError> {
+        match self.grains.init {
+            InitialState::Bed { layers, speed } => {
+                if layers < 1 {
+                    return Err(err("grains.init.layers", layers, ">= 1".into()));
+                }
+                non_negative("grains.init.speed", speed)?;
+                // Deposition packs at most a little looser than random close packing; a bed
+                // needs about layers × d_max of height plus room to move.
+                let need = (layers as f64 + 2.0) * self.max_diameter();
+                if need > self.domain.height {
+                    return Err(err(
+                        "grains.init.layers",
+                        layers,
+                        format!(
+                            "small enough that (layers + 2) × d_max = {need} fits under box.height = {}",
+                            self.domain.height
+                        ),
+                    ));
+                }
+            }
+            InitialState::Lattice { n, speed } => {
+                if n < 1 {
+                    return Err(err("grains.init.n", n, ">= 1".into()));
+                }
+                non_negative("grains.init.speed", speed)?;
+                let dmax = self.max_diameter();
+                let area = self.domain.width * (self.domain.height - dmax);
+                let phi = n as f64 * std::f64::consts::PI * dmax * dmax / 4.0 / area;
+                if phi > 0.85 {
+                    return Err(err(
+                        "grains.init.n",
+                        n,
+                        format!("small enough for a lattice in the box (packing fraction {phi:.3} > 0.85)"),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_observe(&self) -> Result<(), ScenarioError> {
+        if let Some(p) = &self.observe.pdf {
+            if p.bins < 1 {
+                return Err(err("observe.pdf.bins", p.bins, ">= 1".into()));
+            }
+            if p.height_bins < 1 {
+                return Err(err("observe.pdf.height_bins", p.height_bins, ">= 1".into()));
+            }
+            finite("observe.pdf.v_min", p.v_min)?;
+            finite("observe.pdf.v_max", p.v_max)?;
+            if p.v_max <= p.v_min {
+                return Err(err(
+                    "observe.pdf.v_max",
+                    p.v_max,
+                    format!("> observe.pdf.v_min = {}", p.v_min),
+                ));
+            }
+        }
+        if let Some(p) = &self.observe.profiles {
+            if p.bins < 1 {
+                return Err(err("observe.profiles.bins", p.bins, ">= 1".into()));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn err(field: &'static str, value: impl std::fmt::Display, allowed: String) -> ScenarioError {
+    ScenarioError {
+        field,
+        value: value.to_string(),
+        allowed,
+    }
+}
+
+fn finite(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(err(field, v, "finite".into()))
+    }
+}
+
+fn positive(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(err(field, v, "finite and > 0".into()))
+    }
+}
+
+fn non_negative(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(err(field, v, "finite and >= 0".into()))
+    }
+}
+
+fn in_range(field: &'static str, v: f64, lo: f64, hi: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(err(field, v, format!("in [{lo}, {hi}]")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_scenario_is_valid() {
+        Scenario::default().validate().unwrap();
+    }
+
+    #[test]
+    fn default_round_trips_through_json() {
+        let s = Scenario::default();
+        let text = serde_json::to_string(&s).unwrap();
+        let back: Scenario = serde_json::from_str(&text).unwrap();
+        assert_eq!(s, back);
+    }
+
+    #[test]
+    fn unknown_fields_are_rejected() {
+        let e = serde_json::from_str::<Scenario>(r#"{"fluid": {"u_stra": 3}}"#).unwrap_err();
+        assert!(e.to_string().contains("u_stra"), "{e}");
+    }
+
+    fn field_of(mutate: impl FnOnce(&mut Scenario)) -> &'static str {
+        let mut s = Scenario::default();
+        mutate(&mut s);
+        s.validate().unwrap_err().field
+    }
+
+    #[test]
+    fn bad_scenarios_name_the_field() {
+        assert_eq!(field_of(|s| s.domain.width = -1.0), "box.width");
+        assert_eq!(field_of(|s| s.fluid.u_star = f64::NAN), "fluid.u_star");
+        assert_eq!(field_of(|s| s.fluid.u_star = f64::INFINITY), "fluid.u_star");
+        assert_eq!(
+            field_of(|s| s.collision.restitution = 1.5),
+            "collision.restitution"
+        );
+        assert_eq!(
+            field_of(|s| s.collision.restitution = -0.1),
+            "collision.restitution"
+        );
+        assert_eq!(field_of(|s| s.collision.t_c = 0.0), "collision.t_c");
+        assert_eq!(field_of(|s| s.drag.interval = -0.01), "drag.interval");
+        assert_eq!(field_of(|s| s.run.t_end = 0.0), "run.t_end");
+        assert_eq!(
+            field_of(|s| s.grains.init = InitialState::Bed {
+                layers: 40,
+                speed: 0.0
+            }),
+            "grains.init.layers"
+        );
+        assert_eq!(field_of(|s| s.fluid.y0 = 20.0), "fluid.y0");
+        assert_eq!(
+            field_of(|s| s.observe.pdf = Some(PdfConfig {
+                v_max: -5.0,
+                ..PdfConfig::default()
+            })),
+            "observe.pdf.v_max"
+        );
+    }
+
+    #[test]
+    fn error_message_states_the_allowed_range() {
+        let mut s = Scenario::default();
+        s.collision.restitution = 2.0;
+        let msg = s.validate().unwrap_err().to_string();
+        assert!(
+            msg.contains("collision.restitution") && msg.contains("[0, 1]"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn auto_drag_law_follows_the_profile() {
+        let mut s = Scenario::default();
+        assert_eq!(s.drag_law(), DragLaw::Quadratic);
+        s.fluid.profile = Profile::Parabolic;
+        assert_eq!(s.drag_law(), DragLaw::Linear);
+        s.drag.law = DragLawChoice::Quadratic;
+        assert_eq!(s.drag_law(), DragLaw::Quadratic);
+    }
+}
