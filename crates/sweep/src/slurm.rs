@@ -1,17 +1,573 @@
-//! `sweep slurm`: submission of a sweep as a Slurm job array (stub; owned by the Slurm engineer).
+//! `sweep slurm`: a sweep as a Slurm job array plus one aggregation job.
+//!
+//! Boundary: this module writes batch scripts and calls `sbatch` and `squeue`; it never
+//! runs a job itself. Each array task is `sweep run-job DIR --index $SLURM_ARRAY_TASK_ID`,
+//! the same code path (checkpoints, temporary name and rename) as a local run, and the
+//! aggregation job is `sweep aggregate DIR`. So job ids, seeds and files are those of a
+//! local run, and a sweep may be run partly here, partly there.
+//!
+//! Layout written under `DIR/slurm/`: `array.sh`, `aggregate.sh`, `submit.sh` (the sbatch
+//! commands, for submitting by hand), `logs/` (Slurm's output files) and
+//! `submissions.jsonl` (one line per `--submit`: the job ids, to refuse a resume while a
+//! previous submission is still queued).
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{bail, ensure, Context, Result};
 
 /// Arguments of `sweep slurm`.
 #[derive(clap::Args, Debug)]
 pub struct SlurmArgs {
     /// The sweep definition (JSON).
-    pub sweep: std::path::PathBuf,
-    /// Output directory.
+    pub sweep: PathBuf,
+    /// Output directory (the same as for a local run of this sweep).
     #[arg(long)]
-    pub out: std::path::PathBuf,
+    pub out: PathBuf,
+    /// Slurm partition for all jobs (default: the cluster's default partition).
+    #[arg(long)]
+    pub partition: Option<String>,
+    /// Time limit of each array task, `HH:MM:SS` or `D-HH:MM:SS`.
+    #[arg(long)]
+    pub time: Option<String>,
+    /// CPUs per array task.
+    #[arg(long, default_value_t = 1)]
+    pub cpus_per_task: u32,
+    /// At most K array tasks run at once (`--array=...%K`).
+    #[arg(long)]
+    pub max_parallel: Option<u32>,
+    /// Call sbatch and print the job ids (default: print the commands).
+    #[arg(long)]
+    pub submit: bool,
+    /// Submit only the jobs that `sweep status` does not count as done; interrupted jobs
+    /// continue from their checkpoints.
+    #[arg(long)]
+    pub resume: bool,
+    /// Add new jobs of an extended definition to an existing DIR (as `sweep prepare --extend`).
+    #[arg(long)]
+    pub extend: bool,
+    /// The `sweep` binary the jobs run (default: this one). Must be reachable from the
+    /// compute nodes at the same path.
+    #[arg(long)]
+    pub sweep_bin: Option<PathBuf>,
+    /// Extra arguments for every `sweep run-job` (e.g. `--checkpoint-seconds 60`),
+    /// one shell word each.
+    #[arg(long = "run-job-arg", allow_hyphen_values = true)]
+    pub run_job_args: Vec<String>,
 }
 
-/// Prepares and submits the job array.
-pub fn run(args: &SlurmArgs) -> anyhow::Result<()> {
-    let _ = args;
-    anyhow::bail!("sweep slurm is not built yet")
+/// Prepares the sweep, writes the batch scripts and submits or prints them.
+pub fn run(args: &SlurmArgs) -> Result<()> {
+    let plan = Plan::from_args(args)?;
+    let jobs = glue::prepare(&args.sweep, &plan.dir, args.extend)?;
+    let indices = select_indices(&plan, jobs)?;
+    plan.write_scripts(&indices)?;
+    if indices.is_empty() {
+        println!("all {jobs} jobs are done; only the aggregation job is needed");
+    }
+    if args.submit {
+        let sub = plan.submit(&indices)?;
+        println!("{}", sub.describe());
+    } else {
+        print!("{}", plan.submit_commands(&indices));
+    }
+    Ok(())
+}
+
+/// Validated settings of one `sweep slurm` call, with absolute paths.
+#[derive(Debug, Clone)]
+struct Plan {
+    dir: PathBuf,
+    sweep_bin: PathBuf,
+    job_name: String,
+    partition: Option<String>,
+    time: Option<String>,
+    cpus_per_task: u32,
+    max_parallel: Option<u32>,
+    run_job_args: Vec<String>,
+    resume: bool,
+}
+
+impl Plan {
+    fn from_args(args: &SlurmArgs) -> Result<Self> {
+        if let Some(t) = &args.time {
+            ensure!(
+                valid_time(t),
+                "--time {t:?}: expected HH:MM:SS or D-HH:MM:SS"
+            );
+        }
+        ensure!(
+            args.cpus_per_task >= 1,
+            "--cpus-per-task must be at least 1"
+        );
+        ensure!(
+            args.max_parallel != Some(0),
+            "--max-parallel must be at least 1"
+        );
+        if let Some(p) = &args.partition {
+            ensure!(plain_word(p), "--partition {p:?}: not a partition name");
+        }
+        std::fs::create_dir_all(&args.out)
+            .with_context(|| format!("creating {}", args.out.display()))?;
+        let dir = std::fs::canonicalize(&args.out)?;
+        let sweep_bin = match &args.sweep_bin {
+            Some(b) => {
+                std::fs::canonicalize(b).with_context(|| format!("--sweep-bin {}", b.display()))?
+            }
+            None => std::env::current_exe().context("locating the sweep binary")?,
+        };
+        for p in [&dir, &sweep_bin] {
+            ensure!(
+                slurm_safe_path(p),
+                "{}: #SBATCH lines and Slurm's file patterns cannot hold whitespace, quotes or '%'",
+                p.display()
+            );
+        }
+        Ok(Self {
+            job_name: job_name(&dir),
+            dir,
+            sweep_bin,
+            partition: args.partition.clone(),
+            time: args.time.clone(),
+            cpus_per_task: args.cpus_per_task,
+            max_parallel: args.max_parallel,
+            run_job_args: args.run_job_args.clone(),
+            resume: args.resume,
+        })
+    }
+
+    fn slurm_dir(&self) -> PathBuf {
+        self.dir.join("slurm")
+    }
+
+    fn array_script_path(&self) -> PathBuf {
+        self.slurm_dir().join("array.sh")
+    }
+
+    fn aggregate_script_path(&self) -> PathBuf {
+        self.slurm_dir().join("aggregate.sh")
+    }
+
+    /// The `#SBATCH` header shared by both scripts.
+    fn header(&self, name: &str, output: &str, with_limits: bool) -> String {
+        let mut s = String::from("#!/bin/bash\n");
+        let _ = writeln!(s, "#SBATCH --job-name={name}");
+        let _ = writeln!(
+            s,
+            "#SBATCH --output={}/logs/{output}",
+            self.slurm_dir().display()
+        );
+        if let Some(p) = &self.partition {
+            let _ = writeln!(s, "#SBATCH --partition={p}");
+        }
+        if with_limits {
+            let _ = writeln!(s, "#SBATCH --cpus-per-task={}", self.cpus_per_task);
+            if let Some(t) = &self.time {
+                let _ = writeln!(s, "#SBATCH --time={t}");
+            }
+        }
+        s
+    }
+
+    /// `array.sh`: one array task runs one job, by its index in `DIR/sweep.json`.
+    fn array_script(&self) -> String {
+        let mut s = self.header(&self.job_name, "array-%A_%a.out", true);
+        s.push_str(
+            "# Generated by `sweep slurm`; submit with sbatch --array=INDICES (see submit.sh).\n\
+             # exec: Slurm's SIGTERM (scancel, time limit) reaches the job directly.\n\
+             set -euo pipefail\n",
+        );
+        let _ = writeln!(s, "cd {}", shell_quote(&self.dir.display().to_string()));
+        let mut words = vec![self.sweep_bin.display().to_string(), "run-job".into()];
+        words.push(self.dir.display().to_string());
+        words.extend(self.run_job_args.iter().cloned());
+        let words: Vec<String> = words.iter().map(|w| shell_quote(w)).collect();
+        let _ = writeln!(
+            s,
+            "exec {} --index \"$SLURM_ARRAY_TASK_ID\"",
+            words.join(" ")
+        );
+        s
+    }
+
+    /// `aggregate.sh`: runs after the array whatever its tasks' fate (`afterany`).
+    fn aggregate_script(&self) -> String {
+        let mut s = self.header(
+            &format!("{}-aggregate", self.job_name),
+            "aggregate-%j.out",
+            false,
+        );
+        let bin = shell_quote(&self.sweep_bin.display().to_string());
+        let dir = shell_quote(&self.dir.display().to_string());
+        s.push_str("# Generated by `sweep slurm`; depends on the array with afterany.\n");
+        s.push_str("set -euo pipefail\n");
+        let _ = writeln!(s, "cd {dir}");
+        // The status goes to the log first, so an incomplete sweep is visible there.
+        let _ = writeln!(s, "{bin} status {dir} || true");
+        let _ = writeln!(s, "exec {bin} aggregate {dir}");
+        s
+    }
+
+    fn write_scripts(&self, indices: &[usize]) -> Result<()> {
+        std::fs::create_dir_all(self.slurm_dir().join("logs"))?;
+        write_executable(&self.array_script_path(), &self.array_script())?;
+        write_executable(&self.aggregate_script_path(), &self.aggregate_script())?;
+        let submit = format!(
+            "#!/bin/bash\nset -euo pipefail\n{}",
+            self.submit_commands(indices)
+        );
+        write_executable(&self.slurm_dir().join("submit.sh"), &submit)
+    }
+
+    /// The sbatch commands for these indices, as shell text.
+    fn submit_commands(&self, indices: &[usize]) -> String {
+        let agg = shell_quote(&self.aggregate_script_path().display().to_string());
+        if indices.is_empty() {
+            return format!("sbatch --parsable {agg}\n");
+        }
+        let spec = array_spec(indices, self.max_parallel);
+        let arr = shell_quote(&self.array_script_path().display().to_string());
+        format!(
+            "array=$(sbatch --parsable --array={spec} {arr})\n\
+             sbatch --parsable --dependency=afterany:\"${{array%%;*}}\" {agg}\n"
+        )
+    }
+
+    /// Calls sbatch for the array (if any index is left) and the aggregation job.
+    fn submit(&self, indices: &[usize]) -> Result<Submission> {
+        let array_job = if indices.is_empty() {
+            None
+        } else {
+            let spec = format!("--array={}", array_spec(indices, self.max_parallel));
+            Some(sbatch(&[spec.as_str()], &self.array_script_path())?)
+        };
+        let dep = array_job.map(|id| format!("--dependency=afterany:{id}"));
+        let dep_args: Vec<&str> = dep.iter().map(String::as_str).collect();
+        let aggregate_job = sbatch(&dep_args, &self.aggregate_script_path())?;
+        let sub = Submission {
+            array_job,
+            aggregate_job,
+            indices: indices.to_vec(),
+        };
+        sub.record(&self.slurm_dir())?;
+        Ok(sub)
+    }
+}
+
+/// The indices to submit: all jobs, or with `--resume` those not done.
+fn select_indices(plan: &Plan, jobs: usize) -> Result<Vec<usize>> {
+    let not_done = glue::not_done(&plan.dir)?;
+    if !plan.resume {
+        // A plain submission over finished work would silently redo or race it.
+        ensure!(
+            not_done.len() == jobs,
+            "{} already has {} of {jobs} jobs done; use --resume to submit the rest",
+            plan.dir.display(),
+            jobs - not_done.len()
+        );
+        return Ok((0..jobs).collect());
+    }
+    let live = live_jobs(&plan.slurm_dir())?;
+    if !live.is_empty() {
+        bail!(
+            "jobs {live:?} of an earlier submission for {} are still queued or running; \
+             wait for them or scancel them, then resume",
+            plan.dir.display()
+        );
+    }
+    Ok(not_done)
+}
+
+/// One `--submit`: what was submitted, as recorded in `submissions.jsonl`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Submission {
+    array_job: Option<u64>,
+    aggregate_job: u64,
+    indices: Vec<usize>,
+}
+
+impl Submission {
+    fn describe(&self) -> String {
+        match self.array_job {
+            Some(a) => format!(
+                "array job {a}: {} tasks ({})\naggregate job {} (afterany:{a})",
+                self.indices.len(),
+                array_spec(&self.indices, None),
+                self.aggregate_job
+            ),
+            None => format!("aggregate job {}", self.aggregate_job),
+        }
+    }
+
+    fn record(&self, slurm_dir: &Path) -> Result<()> {
+        use std::io::Write as _;
+        let path = slurm_dir.join("submissions.jsonl");
+        let mut f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&path)?;
+        writeln!(f, "{}", serde_json::to_string(self)?)?;
+        Ok(())
+    }
+}
+
+/// Job ids from `submissions.jsonl` that squeue still lists (pending, running, completing).
+fn live_jobs(slurm_dir: &Path) -> Result<Vec<u64>> {
+    let path = slurm_dir.join("submissions.jsonl");
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        return Ok(Vec::new());
+    };
+    let mut ours = Vec::new();
+    for line in text.lines().filter(|l| !l.trim().is_empty()) {
+        let s: Submission =
+            serde_json::from_str(line).with_context(|| format!("{}", path.display()))?;
+        ours.extend(s.array_job);
+        ours.push(s.aggregate_job);
+    }
+    // %F is the array's job id for array tasks and the job id otherwise; listing all jobs
+    // avoids squeue's error for ids it has already forgotten.
+    let out = run_tool(Command::new("squeue").args(["-h", "-o", "%F"]))?;
+    let queued: Vec<u64> = out.lines().filter_map(|l| l.trim().parse().ok()).collect();
+    ours.retain(|id| queued.contains(id));
+    ours.dedup();
+    Ok(ours)
+}
+
+/// Runs `sbatch --parsable ARGS SCRIPT` and returns the job id.
+fn sbatch(args: &[&str], script: &Path) -> Result<u64> {
+    let out = run_tool(
+        Command::new("sbatch")
+            .arg("--parsable")
+            .args(args)
+            .arg(script),
+    )?;
+    parse_parsable(&out).with_context(|| format!("sbatch printed {out:?}"))
+}
+
+/// `--parsable` prints `JOBID` or `JOBID;CLUSTER`.
+fn parse_parsable(out: &str) -> Result<u64> {
+    let id = out.trim().split(';').next().unwrap_or_default();
+    id.parse().context("no job id")
+}
+
+/// Runs a Slurm client tool; a failure carries its stderr.
+fn run_tool(cmd: &mut Command) -> Result<String> {
+    let name = cmd.get_program().to_string_lossy().into_owned();
+    let out = cmd
+        .output()
+        .with_context(|| format!("running {name} (is Slurm's client installed and on PATH?)"))?;
+    ensure!(
+        out.status.success(),
+        "{name} failed ({}): {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr).trim()
+    );
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// Slurm's array syntax for sorted indices: runs collapse to ranges, `%K` caps parallelism.
+fn array_spec(indices: &[usize], max_parallel: Option<u32>) -> String {
+    let mut parts = Vec::new();
+    let mut i = 0;
+    while i < indices.len() {
+        let mut j = i;
+        while j + 1 < indices.len() && indices[j + 1] == indices[j] + 1 {
+            j += 1;
+        }
+        parts.push(if i == j {
+            indices[i].to_string()
+        } else {
+            format!("{}-{}", indices[i], indices[j])
+        });
+        i = j + 1;
+    }
+    let mut spec = parts.join(",");
+    if let Some(k) = max_parallel {
+        let _ = write!(spec, "%{k}");
+    }
+    spec
+}
+
+/// `HH:MM:SS` or `D-HH:MM:SS`, minutes and seconds below 60.
+fn valid_time(t: &str) -> bool {
+    let (days, hms) = match t.split_once('-') {
+        Some((d, rest)) => (Some(d), rest),
+        None => (None, t),
+    };
+    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+    if days.is_some_and(|d| !digits(d)) {
+        return false;
+    }
+    let f: Vec<&str> = hms.split(':').collect();
+    f.len() == 3
+        && f.iter().all(|x| digits(x))
+        && f[1].len() == 2
+        && f[2].len() == 2
+        && f[1] < "60"
+        && f[2] < "60"
+}
+
+fn plain_word(s: &str) -> bool {
+    !s.is_empty()
+        && s.bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b"-_.,".contains(&b))
+}
+
+fn slurm_safe_path(p: &Path) -> bool {
+    p.to_str().is_some_and(|s| {
+        !s.chars()
+            .any(|c| c.is_whitespace() || "%'\"\\$`".contains(c))
+    })
+}
+
+/// `sweep-<last component of DIR>`, restricted to characters every Slurm accepts.
+fn job_name(dir: &Path) -> String {
+    let base = dir.file_name().and_then(|n| n.to_str()).unwrap_or("run");
+    let clean: String = base
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    format!("sweep-{clean}")
+}
+
+/// Single-quotes a word for bash unless it is plainly safe.
+fn shell_quote(w: &str) -> String {
+    let safe = !w.is_empty()
+        && w.bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b"-_./=:,+@%".contains(&b));
+    if safe {
+        w.to_owned()
+    } else {
+        format!("'{}'", w.replace('\'', r"'\''"))
+    }
+}
+
+fn write_executable(path: &Path, text: &str) -> Result<()> {
+    use std::os::unix::fs::PermissionsExt as _;
+    std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
+    std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o755))?;
+    Ok(())
+}
+
+/// The sweep crate's job model, as far as Slurm needs it: the number of jobs, and which
+/// are not done.
+mod glue {
+    use std::path::Path;
+
+    use anyhow::Result;
+
+    /// Writes `DIR/sweep.json` (or checks it against the definition) and returns the
+    /// number of jobs.
+    pub fn prepare(_sweep: &Path, _dir: &Path, _extend: bool) -> Result<usize> {
+        anyhow::bail!("waiting for the sweep crate's prepare")
+    }
+
+    /// Indices of the jobs that are not done, sorted.
+    pub fn not_done(_dir: &Path) -> Result<Vec<usize>> {
+        anyhow::bail!("waiting for the sweep crate's status scan")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn array_spec_collapses_runs_and_appends_the_cap() {
+        assert_eq!(array_spec(&[0, 1, 2, 3], Some(2)), "0-3%2");
+        assert_eq!(array_spec(&[3, 7, 8, 9, 12], None), "3,7-9,12");
+        assert_eq!(array_spec(&[5], Some(1)), "5%1");
+    }
+
+    #[test]
+    fn time_accepts_slurm_hms_and_days_only() {
+        for ok in ["00:10:00", "1:00:00", "2-12:00:00", "100:59:59"] {
+            assert!(valid_time(ok), "{ok}");
+        }
+        for bad in ["10", "10:00", "00:60:00", "1-2", "a:00:00", "00:1:00", ""] {
+            assert!(!valid_time(bad), "{bad}");
+        }
+    }
+
+    #[test]
+    fn parsable_output_may_carry_a_cluster_name() {
+        assert_eq!(parse_parsable("42\n").unwrap(), 42);
+        assert_eq!(parse_parsable("42;big\n").unwrap(), 42);
+        assert!(parse_parsable("Submitted batch job 42").is_err());
+    }
+
+    #[test]
+    fn shell_quote_leaves_plain_words_and_quotes_the_rest() {
+        assert_eq!(shell_quote("/a/b-c.h5"), "/a/b-c.h5");
+        assert_eq!(shell_quote("it's"), r"'it'\''s'");
+        assert_eq!(shell_quote(""), "''");
+    }
+
+    fn plan() -> Plan {
+        Plan {
+            dir: "/scratch/u/run1".into(),
+            sweep_bin: "/opt/bin/sweep".into(),
+            job_name: "sweep-run1".into(),
+            partition: Some("short".into()),
+            time: Some("01:00:00".into()),
+            cpus_per_task: 1,
+            max_parallel: Some(4),
+            run_job_args: vec!["--checkpoint-seconds".into(), "30".into()],
+            resume: false,
+        }
+    }
+
+    #[test]
+    fn array_script_runs_the_task_index_by_absolute_paths() {
+        let s = plan().array_script();
+        assert!(s.starts_with("#!/bin/bash\n"));
+        assert!(s.contains("#SBATCH --output=/scratch/u/run1/slurm/logs/array-%A_%a.out\n"));
+        assert!(s.contains("#SBATCH --partition=short\n"));
+        assert!(s.contains("#SBATCH --time=01:00:00\n"));
+        assert!(s.contains("#SBATCH --cpus-per-task=1\n"));
+        assert!(s.contains(
+            "exec /opt/bin/sweep run-job /scratch/u/run1 --checkpoint-seconds 30 --index \"$SLURM_ARRAY_TASK_ID\"\n"
+        ));
+        assert!(
+            !s.contains("#SBATCH --array"),
+            "indices belong on the command line"
+        );
+    }
+
+    #[test]
+    fn aggregate_script_aggregates_without_task_limits() {
+        let s = plan().aggregate_script();
+        assert!(s.contains("#SBATCH --job-name=sweep-run1-aggregate\n"));
+        assert!(s.contains("exec /opt/bin/sweep aggregate /scratch/u/run1\n"));
+        assert!(!s.contains("--time"));
+    }
+
+    #[test]
+    fn submit_commands_chain_the_aggregation_with_afterany() {
+        let s = plan().submit_commands(&[3, 7, 8]);
+        assert_eq!(
+            s,
+            "array=$(sbatch --parsable --array=3,7-8%4 /scratch/u/run1/slurm/array.sh)\n\
+             sbatch --parsable --dependency=afterany:\"${array%%;*}\" /scratch/u/run1/slurm/aggregate.sh\n"
+        );
+        assert_eq!(
+            plan().submit_commands(&[]),
+            "sbatch --parsable /scratch/u/run1/slurm/aggregate.sh\n"
+        );
+    }
+
+    #[test]
+    fn paths_slurm_cannot_hold_are_refused() {
+        assert!(slurm_safe_path(Path::new("/a/b_c-1.d")));
+        assert!(!slurm_safe_path(Path::new("/a/b c")));
+        assert!(!slurm_safe_path(Path::new("/a/100%")));
+        assert_eq!(job_name(Path::new("/x/my run.1")), "sweep-my_run_1");
+    }
 }
