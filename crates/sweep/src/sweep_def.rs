@@ -1,0 +1,522 @@
+//! Sweep definitions: parsing, validation with field-naming errors, deterministic
+//! expansion into jobs, job ids, engine seeds and the definition's fingerprint.
+//!
+//! Owns the JSON format of `sweeps/*.json` and the identity of a job. It does not run
+//! anything and touches no file but the definition it is asked to read.
+//!
+//! Identity (see docs/sweep.md):
+//! - job id = first 16 hex digits of sha256(canonical scenario without `run.seed` ‖
+//!   `#replica=<seed_index>`), so adding points or seeds never changes existing ids;
+//! - engine seed = first u64 of ChaCha20 seeded with sha256(sweep seed as 8 LE bytes ‖ id);
+//! - params hash = sha256 of the canonical full scenario, engine seed included;
+//! - fingerprint = sha256 of the canonical definition without `checkpoint_seconds` (how
+//!   often to checkpoint does not change any result).
+
+use crate::canonical::{deep_merge, remove_path, set_path, sha256, sha256_hex, to_canonical};
+use rand::{RngCore, SeedableRng};
+use rand_chacha::ChaCha20Rng;
+use sediment_core::{Profile, Scenario};
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
+use std::collections::{BTreeMap, BTreeSet};
+use thiserror::Error;
+
+/// Default wall-clock interval between checkpoints (s).
+pub const DEFAULT_CHECKPOINT_SECONDS: f64 = 180.0;
+
+/// Fields the grid itself sets; a definition may not set them in `base` or `vary`.
+const GRID_FIELDS: [&str; 3] = ["fluid.profile", "fluid.u_star", "run.seed"];
+
+/// A sweep definition as written in `sweeps/*.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepDef {
+    /// Short name: letters, digits, `-` and `_`; the default output is `results/<name>`.
+    pub name: String,
+    /// Free text.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// The sweep seed from which every job's engine seed is derived.
+    pub seed: u64,
+    /// Number of replicas (seed indices 0 .. seeds−1) per grid point.
+    pub seeds: u32,
+    /// Wall seconds between checkpoints of a running job (default 180).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub checkpoint_seconds: Option<f64>,
+    /// Scenario overrides shared by every job (any engine field, nested as in a scenario).
+    #[serde(default)]
+    pub base: Map<String, Value>,
+    /// Per profile (`log`, `parabolic`): its u* list and optional overrides.
+    pub profiles: BTreeMap<String, ProfileGrid>,
+    /// Optional lists over other scenario fields, by dotted path (`"box.width": [16, 32]`).
+    #[serde(default)]
+    pub vary: BTreeMap<String, Vec<Value>>,
+}
+
+/// The grid of one profile.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProfileGrid {
+    /// Shear velocities to run, each finite and ≥ 0, no duplicates.
+    pub u_star: Vec<f64>,
+    /// Scenario overrides for this profile only, applied after the sweep's `base`.
+    #[serde(default)]
+    pub base: Map<String, Value>,
+}
+
+/// One job of an expanded sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Job {
+    /// Position in the expansion (the `--index` of `sweep run-job`).
+    pub index: usize,
+    /// Stable id: 16 hex digits.
+    pub id: String,
+    /// The fluid profile.
+    pub profile: Profile,
+    /// The shear velocity.
+    pub u_star: f64,
+    /// Replica number 0 .. seeds−1.
+    pub seed_index: u32,
+    /// The engine seed (`run.seed` of the scenario).
+    pub engine_seed: u64,
+    /// sha256 of the canonical full scenario.
+    pub params_hash: String,
+    /// The values of the `vary` fields for this job (empty without `vary`).
+    pub vary: BTreeMap<String, Value>,
+    /// The full scenario, defaults included.
+    pub scenario: Scenario,
+}
+
+impl Job {
+    /// Canonical JSON of the full scenario (every parameter, defaults included).
+    pub fn scenario_json(&self) -> String {
+        scenario_canonical(&self.scenario)
+    }
+
+    /// The ensemble this job belongs to: the profile, plus the `vary` values if any
+    /// (`log` or `log;box.width=16`). Used as a group name in summary.h5.
+    pub fn ensemble(&self) -> String {
+        ensemble_label(self.profile, &self.vary)
+    }
+
+    /// Human label: `log u*=2 seed#0`.
+    pub fn label(&self) -> String {
+        let mut s = format!(
+            "{} u*={} seed#{}",
+            self.profile.name(),
+            self.u_star,
+            self.seed_index
+        );
+        for (k, v) in &self.vary {
+            s.push_str(&format!(" {k}={v}"));
+        }
+        s
+    }
+}
+
+/// The ensemble label of a profile and a `vary` combination.
+pub fn ensemble_label(profile: Profile, vary: &BTreeMap<String, Value>) -> String {
+    let mut s = profile.name().to_string();
+    for (k, v) in vary {
+        s.push_str(&format!(";{k}={v}"));
+    }
+    s
+}
+
+/// A definition and its jobs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Expanded {
+    /// The definition as given.
+    pub def: SweepDef,
+    /// sha256 of its canonical form (without `checkpoint_seconds`).
+    pub fingerprint: String,
+    /// Every job, in expansion order.
+    pub jobs: Vec<Job>,
+}
+
+impl Expanded {
+    /// Checkpoint interval of the definition (or the default).
+    pub fn checkpoint_seconds(&self) -> f64 {
+        self.def
+            .checkpoint_seconds
+            .unwrap_or(DEFAULT_CHECKPOINT_SECONDS)
+    }
+}
+
+/// Why a definition was rejected.
+#[derive(Debug, Error)]
+pub enum DefError {
+    /// Not JSON, or not of the definition's shape (serde names the field and position).
+    #[error("sweep definition is not valid: {0}")]
+    Parse(#[from] serde_json::Error),
+    /// A field of the definition has a bad value.
+    #[error("sweep field `{field}`: {reason}")]
+    Field {
+        /// Dotted path inside the definition, e.g. `profiles.log.u_star[2]`.
+        field: String,
+        /// What is wrong.
+        reason: String,
+    },
+}
+
+fn field_err(field: impl Into<String>, reason: impl Into<String>) -> DefError {
+    DefError::Field {
+        field: field.into(),
+        reason: reason.into(),
+    }
+}
+
+/// Parses and expands a definition from JSON text.
+pub fn parse(text: &str) -> Result<Expanded, DefError> {
+    let def: SweepDef = serde_json::from_str(text)?;
+    expand(def)
+}
+
+/// The fingerprint of a definition.
+pub fn fingerprint(def: &SweepDef) -> String {
+    let mut v = serde_json::to_value(def).expect("a definition always serialises");
+    remove_path(&mut v, "checkpoint_seconds");
+    sha256_hex(&to_canonical(&v))
+}
+
+/// Validates a definition and expands it into jobs, deterministically: profiles in name
+/// order, then u* in list order, then the `vary` combinations (keys in name order, values
+/// in list order, last key fastest), then seed index.
+pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
+    check_header(&def)?;
+    let base = scenario_value_with(&def.base, "base")?;
+    let combos = vary_combinations(&def.vary)?;
+    let mut jobs = Vec::new();
+    for (name, grid) in &def.profiles {
+        let profile = parse_profile(name)?;
+        check_u_stars(name, &grid.u_star)?;
+        let mut pbase = base.clone();
+        check_no_grid_fields(&grid.base, &format!("profiles.{name}.base"))?;
+        deep_merge(&mut pbase, &Value::Object(grid.base.clone()));
+        to_scenario(&pbase, &format!("profiles.{name}.base"))?;
+        for &u_star in &grid.u_star {
+            for combo in &combos {
+                for seed_index in 0..def.seeds {
+                    let point = Point {
+                        profile,
+                        u_star,
+                        seed_index,
+                        vary: combo,
+                    };
+                    jobs.push(make_job(&def, &pbase, &point, jobs.len())?);
+                }
+            }
+        }
+    }
+    check_unique(&jobs)?;
+    let fingerprint = fingerprint(&def);
+    Ok(Expanded {
+        def,
+        fingerprint,
+        jobs,
+    })
+}
+
+struct Point<'a> {
+    profile: Profile,
+    u_star: f64,
+    seed_index: u32,
+    vary: &'a BTreeMap<String, Value>,
+}
+
+fn make_job(def: &SweepDef, base: &Value, p: &Point, index: usize) -> Result<Job, DefError> {
+    let mut v = base.clone();
+    for (path, value) in p.vary {
+        set_path(&mut v, path, value.clone()).map_err(|e| field_err(format!("vary.{path}"), e))?;
+    }
+    let profile_json = serde_json::to_value(p.profile).expect("profile serialises");
+    set_path(&mut v, "fluid.profile", profile_json).expect("fluid is an object");
+    set_path(&mut v, "fluid.u_star", p.u_star.into()).expect("fluid is an object");
+    set_path(&mut v, "run.seed", 0.into()).expect("run is an object");
+    let where_ = format!("job {} u*={}", p.profile.name(), p.u_star);
+    let mut scenario = to_scenario(&v, &where_)?;
+    let id = job_id(&scenario, p.seed_index);
+    scenario.run.seed = engine_seed(def.seed, &id);
+    scenario
+        .validate()
+        .map_err(|e| field_err(where_, e.to_string()))?;
+    Ok(Job {
+        index,
+        params_hash: params_hash(&scenario),
+        id,
+        profile: p.profile,
+        u_star: p.u_star,
+        seed_index: p.seed_index,
+        engine_seed: scenario.run.seed,
+        vary: p.vary.clone(),
+        scenario,
+    })
+}
+
+/// The stable id of a job: 16 hex digits of sha256(canonical scenario without `run.seed`
+/// ‖ `#replica=<seed_index>`).
+pub fn job_id(scenario: &Scenario, seed_index: u32) -> String {
+    let mut v = serde_json::to_value(scenario).expect("a scenario always serialises");
+    remove_path(&mut v, "run.seed");
+    let text = format!("{}#replica={seed_index}", to_canonical(&v));
+    sha256_hex(&text)[..16].to_string()
+}
+
+/// The engine seed of a job: first u64 of ChaCha20 seeded with sha256(sweep_seed (8 LE
+/// bytes) ‖ job id).
+pub fn engine_seed(sweep_seed: u64, job_id: &str) -> u64 {
+    let mut bytes = sweep_seed.to_le_bytes().to_vec();
+    bytes.extend_from_slice(job_id.as_bytes());
+    ChaCha20Rng::from_seed(sha256(&bytes)).next_u64()
+}
+
+/// sha256 of the canonical full scenario, engine seed included.
+pub fn params_hash(scenario: &Scenario) -> String {
+    sha256_hex(&scenario_canonical(scenario))
+}
+
+/// Canonical JSON of a scenario.
+pub fn scenario_canonical(scenario: &Scenario) -> String {
+    to_canonical(&serde_json::to_value(scenario).expect("a scenario always serialises"))
+}
+
+fn check_header(def: &SweepDef) -> Result<(), DefError> {
+    let ok_char = |c: char| c.is_ascii_alphanumeric() || c == '-' || c == '_';
+    if def.name.is_empty() || !def.name.chars().all(ok_char) {
+        return Err(field_err(
+            "name",
+            format!(
+                "{:?} must be non-empty letters, digits, `-` or `_`",
+                def.name
+            ),
+        ));
+    }
+    if def.seeds < 1 {
+        return Err(field_err("seeds", "must be >= 1"));
+    }
+    if let Some(s) = def.checkpoint_seconds {
+        if !(s.is_finite() && s >= 0.0) {
+            return Err(field_err(
+                "checkpoint_seconds",
+                format!("{s}: must be finite and >= 0"),
+            ));
+        }
+    }
+    if def.profiles.is_empty() {
+        return Err(field_err(
+            "profiles",
+            "the grid is empty: give at least one profile",
+        ));
+    }
+    check_no_grid_fields(&def.base, "base")
+}
+
+fn check_no_grid_fields(overrides: &Map<String, Value>, where_: &str) -> Result<(), DefError> {
+    let v = Value::Object(overrides.clone());
+    for f in GRID_FIELDS {
+        if crate::canonical::get_path(&v, f).is_some() {
+            return Err(field_err(
+                format!("{where_}.{f}"),
+                "is set by the grid (profiles / u_star / seeds); remove it",
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn parse_profile(name: &str) -> Result<Profile, DefError> {
+    serde_json::from_value(Value::String(name.to_string())).map_err(|_| {
+        field_err(
+            format!("profiles.{name}"),
+            "unknown profile; allowed: `log`, `parabolic`",
+        )
+    })
+}
+
+fn check_u_stars(name: &str, list: &[f64]) -> Result<(), DefError> {
+    if list.is_empty() {
+        return Err(field_err(
+            format!("profiles.{name}.u_star"),
+            "the grid is empty: give at least one u*",
+        ));
+    }
+    let mut seen = BTreeSet::new();
+    for (i, &u) in list.iter().enumerate() {
+        if !(u.is_finite() && u >= 0.0) {
+            return Err(field_err(
+                format!("profiles.{name}.u_star[{i}]"),
+                format!("{u}: must be finite and >= 0"),
+            ));
+        }
+        if !seen.insert(u.to_bits()) {
+            return Err(field_err(
+                format!("profiles.{name}.u_star[{i}]"),
+                format!("{u} appears twice"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Default scenario with `overrides` merged, checked by deserialising.
+fn scenario_value_with(overrides: &Map<String, Value>, where_: &str) -> Result<Value, DefError> {
+    let mut v = serde_json::to_value(Scenario::default()).expect("default serialises");
+    deep_merge(&mut v, &Value::Object(overrides.clone()));
+    to_scenario(&v, where_)?;
+    Ok(v)
+}
+
+fn to_scenario(v: &Value, where_: &str) -> Result<Scenario, DefError> {
+    serde_json::from_value(v.clone()).map_err(|e| field_err(where_, e.to_string()))
+}
+
+fn vary_combinations(
+    vary: &BTreeMap<String, Vec<Value>>,
+) -> Result<Vec<BTreeMap<String, Value>>, DefError> {
+    let mut combos = vec![BTreeMap::new()];
+    for (path, values) in vary {
+        let field = format!("vary.{path}");
+        if GRID_FIELDS.contains(&path.as_str()) {
+            return Err(field_err(
+                field,
+                "is set by the grid (profiles / u_star / seeds)",
+            ));
+        }
+        if values.is_empty() {
+            return Err(field_err(
+                field,
+                "the list is empty: give at least one value",
+            ));
+        }
+        let distinct: BTreeSet<String> = values.iter().map(to_canonical).collect();
+        if distinct.len() != values.len() {
+            return Err(field_err(field, "a value appears twice"));
+        }
+        combos = combos
+            .into_iter()
+            .flat_map(|c| {
+                values.iter().map(move |v| {
+                    let mut c = c.clone();
+                    c.insert(path.clone(), v.clone());
+                    c
+                })
+            })
+            .collect();
+    }
+    Ok(combos)
+}
+
+fn check_unique(jobs: &[Job]) -> Result<(), DefError> {
+    let mut seen = BTreeMap::new();
+    for j in jobs {
+        if let Some(other) = seen.insert(j.id.clone(), j.label()) {
+            return Err(field_err(
+                "profiles",
+                format!(
+                    "jobs `{other}` and `{}` have identical parameters",
+                    j.label()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DEF: &str = r#"{"name": "t", "seed": 7, "seeds": 2,
+        "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}},
+        "profiles": {"log": {"u_star": [2, 4]}, "parabolic": {"u_star": [0.5]}}}"#;
+
+    #[test]
+    fn expansion_order_is_profile_then_u_star_then_seed() {
+        let e = parse(DEF).unwrap();
+        let got: Vec<(&str, f64, u32)> = e
+            .jobs
+            .iter()
+            .map(|j| (j.profile.name(), j.u_star, j.seed_index))
+            .collect();
+        assert_eq!(
+            got,
+            [
+                ("log", 2.0, 0),
+                ("log", 2.0, 1),
+                ("log", 4.0, 0),
+                ("log", 4.0, 1),
+                ("parabolic", 0.5, 0),
+                ("parabolic", 0.5, 1)
+            ]
+        );
+        assert!(e.jobs.iter().enumerate().all(|(i, j)| j.index == i));
+    }
+
+    #[test]
+    fn scenario_carries_grid_values_and_base() {
+        let e = parse(DEF).unwrap();
+        let j = &e.jobs[2];
+        assert_eq!(j.scenario.fluid.u_star, 4.0);
+        assert_eq!(j.scenario.domain.width, 6.0);
+        assert_eq!(j.scenario.run.seed, j.engine_seed);
+        assert_eq!(j.params_hash, params_hash(&j.scenario));
+    }
+
+    #[test]
+    fn fingerprint_ignores_checkpoint_interval_only() {
+        let a = parse(DEF).unwrap();
+        let mut def = a.def.clone();
+        def.checkpoint_seconds = Some(1.0);
+        assert_eq!(fingerprint(&def), a.fingerprint);
+        def.seeds = 3;
+        assert_ne!(fingerprint(&def), a.fingerprint);
+    }
+
+    #[test]
+    fn vary_multiplies_the_grid() {
+        let text = DEF.replace(
+            r#""profiles""#,
+            r#""vary": {"collision.restitution": [0.4, 0.6]}, "profiles""#,
+        );
+        let e = parse(&text).unwrap();
+        assert_eq!(e.jobs.len(), 12);
+        assert_eq!(e.jobs[1].scenario.collision.restitution, 0.4);
+        assert_eq!(e.jobs[2].scenario.collision.restitution, 0.6);
+        assert_eq!(e.jobs[2].ensemble(), "log;collision.restitution=0.6");
+    }
+
+    fn err_of(text: &str) -> String {
+        parse(text).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn bad_definitions_name_the_field() {
+        let neg = DEF.replace("[2, 4]", "[2, -4]");
+        assert!(
+            err_of(&neg).contains("profiles.log.u_star[1]"),
+            "{}",
+            err_of(&neg)
+        );
+        let empty = DEF.replace("[2, 4]", "[]");
+        assert!(err_of(&empty).contains("profiles.log.u_star"));
+        let dup = DEF.replace("[2, 4]", "[2, 2]");
+        assert!(err_of(&dup).contains("appears twice"));
+        let unknown = DEF.replace(r#""width": 6"#, r#""widht": 6"#);
+        assert!(err_of(&unknown).contains("widht"), "{}", err_of(&unknown));
+        let profile = DEF.replace(r#""parabolic""#, r#""laminar""#);
+        assert!(err_of(&profile).contains("profiles.laminar"));
+        let top = DEF.replace(r#""seeds""#, r#""seedz""#);
+        assert!(err_of(&top).contains("seedz"));
+        let grid = DEF.replace(r#""width": 6"#, r#""width": 6}, "run": {"seed": 3"#);
+        assert!(err_of(&grid).contains("base.run.seed"), "{}", err_of(&grid));
+        let invalid = DEF.replace(r#""width": 6"#, r#""width": -6"#);
+        assert!(
+            err_of(&invalid).contains("box.width"),
+            "{}",
+            err_of(&invalid)
+        );
+        assert!(err_of("{").contains("not valid"));
+        let none = r#"{"name": "t", "seed": 1, "seeds": 1, "profiles": {}}"#;
+        assert!(err_of(none).contains("empty"));
+    }
+}
