@@ -1,10 +1,37 @@
-//! Command-line types (clap) and dispatch.
+//! Command-line types (clap) and dispatch, in two layers: the raw arguments as parsed,
+//! then validated configurations built from them before anything is written.
+//!
+//! Owns the commands' names, flags, help texts and their translation into calls of the
+//! library modules. Nothing here computes results.
 
-use clap::{Parser, Subcommand};
+use crate::layout::{self, Prepared, SweepDir};
+use crate::runner::{self, RunOptions};
+use crate::single::{self, Overrides, SingleConfig};
+use crate::status;
+use crate::sweep_def::{self, Expanded};
+use crate::{aggregate, figures, progress};
+use anyhow::{bail, Context};
+use clap::{Args, Parser, Subcommand};
+use sediment_core::Profile;
+use std::path::{Path, PathBuf};
 
-/// Batch runner for sediment-core.
+/// The built-in quick sweep (`sweep run` without a file).
+pub const QUICK_SWEEP: &str = include_str!("../../../sweeps/quick.json");
+
+/// Batch runner for sediment-core: u* sweeps of the grain-transport model, with parallel
+/// jobs, HDF5 results, resume after interruption, ensembles and flux-law fits.
 #[derive(Parser, Debug)]
-#[command(name = "sweep", version)]
+#[command(
+    name = "sweep",
+    version,
+    after_help = "Examples:
+  sweep run                                  # built-in quick sweep into results/quick
+  sweep run sweeps/log.json --threads 2      # a full sweep into results/log
+  sweep status results/log                   # where it stands
+  sweep aggregate results/log                # summary.h5 and fits
+  sweep plot results/log                     # figures in results/log/plots
+  sweep single --profile log --u-star 20 --seed 1 --t-end 100 --out run.h5"
+)]
 pub struct Cli {
     /// The command.
     #[command(subcommand)]
@@ -14,16 +41,325 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Subcommand, Debug)]
 pub enum Command {
+    /// Run a sweep (resuming whatever is already in the output directory).
+    Run(RunArgs),
+    /// Run one job of a prepared sweep (what a Slurm array task calls).
+    RunJob(RunJobArgs),
+    /// Write DIR/sweep.json for a definition without running anything.
+    Prepare(PrepareArgs),
+    /// Show done / interrupted / failed / pending per job.
+    Status(StatusArgs),
+    /// Ensemble statistics and flux-law fits into DIR/summary.h5.
+    Aggregate(DirArgs),
+    /// Figures into DIR/plots/.
+    Plot(DirArgs),
+    /// Run one scenario into one job file.
+    Single(SingleArgs),
     /// Engine benchmarks.
     Bench(crate::bench::BenchArgs),
     /// Submit a sweep as a Slurm job array.
     Slurm(crate::slurm::SlurmArgs),
 }
 
-/// Runs the parsed command.
+/// `sweep run`.
+#[derive(Args, Debug)]
+#[command(after_help = "Examples:
+  sweep run                                   # built-in quick sweep into results/quick
+  sweep run sweeps/parabolic.json --threads 2
+  sweep run sweeps/log.json --out /data/log   # rerun the same line to resume
+  sweep run sweeps/log2.json --out /data/log --extend   # add new points only")]
+pub struct RunArgs {
+    /// Sweep definition (JSON); without it, the built-in quick sweep.
+    pub sweep: Option<PathBuf>,
+    /// Output directory [default: results/<name>].
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker threads, one job each [default: all cores].
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Wall seconds between checkpoints [default: the definition's, else 180].
+    #[arg(long)]
+    pub checkpoint_seconds: Option<f64>,
+    /// Accept a changed definition that only adds points; run the new ones.
+    #[arg(long)]
+    pub extend: bool,
+}
+
+/// `sweep run-job`.
+#[derive(Args, Debug)]
+#[command(
+    after_help = "Example:\n  sweep prepare sweeps/log.json --out results/log && sweep run-job results/log --index 3"
+)]
+pub struct RunJobArgs {
+    /// A directory prepared by `sweep prepare` or `sweep run`.
+    pub dir: PathBuf,
+    /// Job number in DIR/sweep.json (0-based).
+    #[arg(long)]
+    pub index: usize,
+    /// Wall seconds between checkpoints [default: the definition's, else 180].
+    #[arg(long)]
+    pub checkpoint_seconds: Option<f64>,
+}
+
+/// `sweep prepare`.
+#[derive(Args, Debug)]
+#[command(after_help = "Example:\n  sweep prepare sweeps/log.json --out results/log")]
+pub struct PrepareArgs {
+    /// Sweep definition (JSON).
+    pub sweep: PathBuf,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Accept a changed definition that only adds points.
+    #[arg(long)]
+    pub extend: bool,
+}
+
+/// `sweep status`.
+#[derive(Args, Debug)]
+#[command(
+    after_help = "Examples:\n  sweep status results/quick\n  sweep status results/quick --json | jq .counts"
+)]
+pub struct StatusArgs {
+    /// A sweep results directory.
+    pub dir: PathBuf,
+    /// One JSON object instead of the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Commands that take only a results directory.
+#[derive(Args, Debug)]
+#[command(after_help = "Example:\n  sweep aggregate results/quick && sweep plot results/quick")]
+pub struct DirArgs {
+    /// A sweep results directory.
+    pub dir: PathBuf,
+}
+
+/// `sweep single`.
+#[derive(Args, Debug)]
+#[command(after_help = "Examples:
+  sweep single --profile log --u-star 20 --seed 1 --t-end 100 --out run.h5
+  sweep single --scenario my.json --set box.width=16 --set drag.scheme=lie --out run.h5")]
+pub struct SingleArgs {
+    /// Scenario file (JSON, any subset of the fields); applied first.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Fluid profile.
+    #[arg(long, value_parser = parse_profile)]
+    pub profile: Option<Profile>,
+    /// Shear velocity u*.
+    #[arg(long)]
+    pub u_star: Option<f64>,
+    /// Engine seed (run.seed).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Simulated duration (run.t_end).
+    #[arg(long)]
+    pub t_end: Option<f64>,
+    /// Set any scenario field: path.to.field=value (value parsed as JSON, else a string).
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    pub sets: Vec<String>,
+    /// Job file to write.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Wall seconds between checkpoints (kept in <out>.ckpt.json).
+    #[arg(long, default_value_t = sweep_def::DEFAULT_CHECKPOINT_SECONDS)]
+    pub checkpoint_seconds: f64,
+}
+
+fn parse_profile(s: &str) -> Result<Profile, String> {
+    serde_json::from_value(serde_json::Value::String(s.to_string()))
+        .map_err(|_| format!("unknown profile {s:?}; allowed: log, parabolic"))
+}
+
+/// Runs the parsed command; returns what to print on stdout.
 pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Run(a) => cmd_run(&a),
+        Command::RunJob(a) => cmd_run_job(&a),
+        Command::Prepare(a) => cmd_prepare(&a),
+        Command::Status(a) => cmd_status(&a),
+        Command::Aggregate(a) => {
+            print!("{}", aggregate::run(&SweepDir::new(&a.dir))?);
+            Ok(())
+        }
+        Command::Plot(a) => cmd_plot(&a),
+        Command::Single(a) => cmd_single(&a),
         Command::Bench(a) => crate::bench::run(&a),
         Command::Slurm(a) => crate::slurm::run(&a),
     }
+}
+
+/// Reads and expands a definition file.
+pub fn read_definition(path: &Path) -> anyhow::Result<Expanded> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    sweep_def::parse(&text).with_context(|| path.display().to_string())
+}
+
+fn check_seconds(s: f64) -> anyhow::Result<f64> {
+    if !(s.is_finite() && s >= 0.0) {
+        bail!("--checkpoint-seconds {s}: must be finite and >= 0");
+    }
+    Ok(s)
+}
+
+fn threads(n: Option<usize>) -> anyhow::Result<usize> {
+    match n {
+        Some(0) => bail!("--threads 0: must be >= 1"),
+        Some(n) => Ok(n),
+        None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
+    }
+}
+
+/// Validated `sweep run`.
+struct RunConfig {
+    expanded: Expanded,
+    dir: SweepDir,
+    opts: RunOptions,
+    extend: bool,
+}
+
+fn run_config(a: &RunArgs) -> anyhow::Result<RunConfig> {
+    let expanded = match &a.sweep {
+        Some(p) => read_definition(p)?,
+        None => sweep_def::parse(QUICK_SWEEP).context("built-in quick sweep")?,
+    };
+    let dir = a
+        .out
+        .clone()
+        .unwrap_or_else(|| Path::new("results").join(&expanded.def.name));
+    let seconds = a
+        .checkpoint_seconds
+        .unwrap_or(expanded.checkpoint_seconds());
+    Ok(RunConfig {
+        opts: RunOptions {
+            threads: threads(a.threads)?,
+            checkpoint_seconds: check_seconds(seconds)?,
+            interactive: progress::interactive(),
+        },
+        dir: SweepDir::new(dir),
+        expanded,
+        extend: a.extend,
+    })
+}
+
+fn prepare(dir: &SweepDir, e: &Expanded, extend: bool) -> anyhow::Result<()> {
+    let what = layout::prepare(dir, e, extend)?;
+    let how = match what {
+        Prepared::Created => "new".to_string(),
+        Prepared::Unchanged => "same definition: resuming".to_string(),
+        Prepared::Extended(n) => format!("extended by {n} jobs"),
+    };
+    println!(
+        "sweep {}: {} jobs in {} ({how}; fingerprint {:.12})",
+        e.def.name,
+        e.jobs.len(),
+        dir.root.display(),
+        e.fingerprint
+    );
+    Ok(())
+}
+
+fn cmd_run(a: &RunArgs) -> anyhow::Result<()> {
+    let cfg = run_config(a)?;
+    prepare(&cfg.dir, &cfg.expanded, cfg.extend)?;
+    let report = runner::run_jobs(&cfg.dir, &cfg.expanded.jobs, &cfg.opts)?;
+    finish_run(&cfg.dir, &report)?;
+    println!(
+        "next: sweep aggregate {d} && sweep plot {d}",
+        d = cfg.dir.root.display()
+    );
+    Ok(())
+}
+
+fn finish_run(dir: &SweepDir, r: &runner::RunReport) -> anyhow::Result<()> {
+    println!(
+        "{} jobs: {} finished now ({} resumed from a checkpoint), {} already done, {} failed; results in {}",
+        r.total,
+        r.finished,
+        r.resumed,
+        r.skipped,
+        r.failed.len(),
+        dir.root.display()
+    );
+    if let Some((label, reason)) = r.failed.first() {
+        bail!(
+            "{} of {} jobs failed (first: {label}: {reason}); `sweep status {}` lists them, `sweep run` again retries them",
+            r.failed.len(),
+            r.total,
+            dir.root.display()
+        );
+    }
+    Ok(())
+}
+
+fn cmd_run_job(a: &RunJobArgs) -> anyhow::Result<()> {
+    let dir = SweepDir::new(&a.dir);
+    let e = layout::load(&dir)?;
+    let Some(job) = e.jobs.get(a.index) else {
+        bail!(
+            "--index {}: the sweep in {} has {} jobs (0..{})",
+            a.index,
+            a.dir.display(),
+            e.jobs.len(),
+            e.jobs.len()
+        );
+    };
+    let opts = RunOptions {
+        threads: 1,
+        checkpoint_seconds: check_seconds(a.checkpoint_seconds.unwrap_or(e.checkpoint_seconds()))?,
+        interactive: progress::interactive(),
+    };
+    let report = runner::run_jobs(&dir, std::slice::from_ref(job), &opts)?;
+    finish_run(&dir, &report)
+}
+
+fn cmd_prepare(a: &PrepareArgs) -> anyhow::Result<()> {
+    let e = read_definition(&a.sweep)?;
+    prepare(&SweepDir::new(&a.out), &e, a.extend)
+}
+
+fn cmd_status(a: &StatusArgs) -> anyhow::Result<()> {
+    let dir = SweepDir::new(&a.dir);
+    let e = layout::load(&dir)?;
+    let statuses = status::scan(&dir, &e.jobs);
+    if a.json {
+        println!("{}", status::to_json(&statuses));
+    } else {
+        println!("sweep {} in {}", e.def.name, a.dir.display());
+        print!("{}", status::to_table(&statuses));
+    }
+    Ok(())
+}
+
+fn cmd_plot(a: &DirArgs) -> anyhow::Result<()> {
+    let dir = SweepDir::new(&a.dir);
+    let stems = figures::run(&dir)?;
+    println!(
+        "wrote {} figures (.svg and .png) in {}",
+        stems.len(),
+        dir.plots().display()
+    );
+    Ok(())
+}
+
+fn cmd_single(a: &SingleArgs) -> anyhow::Result<()> {
+    let overrides = Overrides {
+        file: a.scenario.clone(),
+        profile: a.profile,
+        u_star: a.u_star,
+        seed: a.seed,
+        t_end: a.t_end,
+        sets: a.sets.clone(),
+    };
+    let cfg = SingleConfig {
+        scenario: single::build_scenario(&overrides)?,
+        out: a.out.clone(),
+        checkpoint_seconds: check_seconds(a.checkpoint_seconds)?,
+        interactive: progress::interactive(),
+    };
+    print!("{}", single::run(&cfg)?);
+    Ok(())
 }

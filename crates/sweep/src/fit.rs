@@ -1,4 +1,34 @@
-//! Weighted least-squares fits of the flux laws of MODEL.md (stub; owned by the fit/plot engineer).
+//! Weighted least-squares fits of the flux laws of MODEL.md ("Flux laws to fit").
+//!
+//! Owns: the five laws (their formulas, parameters and evaluation), the choice of the
+//! points and weights that enter a fit, the Levenberg–Marquardt solve, and the parameter
+//! uncertainties and goodness of fit. Does not own: how the ensemble means and standard
+//! errors are computed from the runs, where results are stored, or how they are plotted.
+//!
+//! Conventions (also in `docs/fits-and-plots.md`):
+//! - every finite point enters the fit; a law with a threshold is zero for u* ≤ u_t, so
+//!   the ~zero fluxes below threshold constrain u_t instead of being thrown away;
+//! - each σ is floored at [`SIGMA_FLOOR_REL`] × max|q|, so a point whose seeds all gave
+//!   exactly zero (σ = 0) cannot take an infinite weight;
+//! - standard errors are the square roots of the diagonal of (JᵀWJ)⁻¹ at the optimum,
+//!   *not* rescaled by χ²_red: they are the errors the quoted σ imply, and χ²_red says
+//!   whether those σ (and the law) are believable.
+
+use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
+use nalgebra::storage::Owned;
+use nalgebra::{DMatrix, DVector, Dyn};
+
+/// σ below this fraction of the largest |q| is raised to it (see the module doc).
+pub const SIGMA_FLOOR_REL: f64 = 1e-4;
+
+/// Singular values of the column-scaled Jacobian below this fraction of the largest mean
+/// a parameter combination the data do not determine.
+const RANK_TOL: f64 = 1e-10;
+
+/// Solver budget, in evaluations per parameter-plus-one (the crate's default is 100);
+/// the strongly correlated cubic parameters can need more than that near a degenerate
+/// optimum, and a few thousand evaluations of a few dozen points cost nothing.
+const PATIENCE: usize = 1000;
 
 /// The flux laws of MODEL.md.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -36,20 +66,89 @@ impl Law {
         }
     }
 
-    /// The law as a formula.
+    /// The law as a formula; (u* − u_t) stands for max(u* − u_t, 0).
     pub fn formula(self) -> &'static str {
-        todo!()
+        match self {
+            Law::Quadratic => "q = a (u* - u_t)^2",
+            Law::QuadraticShifted => "q = a (u* - u_t) (u* + b)",
+            Law::Cubic => "q = a (u* - u_t) (u*^2 + b u* + c)",
+            Law::Bagnold => "q = a u*^3",
+            Law::Power => "q = a (u* - u_t)^n",
+        }
     }
 
     /// Names of the parameters, in the order of `FitResult::values`.
     pub fn param_names(self) -> &'static [&'static str] {
-        todo!()
+        match self {
+            Law::Quadratic => &["a", "u_t"],
+            Law::QuadraticShifted => &["a", "u_t", "b"],
+            Law::Cubic => &["a", "u_t", "b", "c"],
+            Law::Bagnold => &["a"],
+            Law::Power => &["a", "u_t", "n"],
+        }
     }
 
-    /// q at `u_star` for the given parameters.
+    /// q at `u_star` for the given parameters (in `param_names` order). Laws with a
+    /// threshold are 0 for u* ≤ u_t: no transport below threshold, and no fractional
+    /// power of a negative number in the free-exponent law.
+    ///
+    /// # Panics
+    /// If `params` is shorter than `param_names()`.
     pub fn eval(self, params: &[f64], u_star: f64) -> f64 {
-        let _ = (params, u_star);
-        todo!()
+        let p = params;
+        if self == Law::Bagnold {
+            return p[0] * u_star.powi(3);
+        }
+        let x = u_star - p[1];
+        if x <= 0.0 {
+            return 0.0;
+        }
+        match self {
+            Law::Quadratic => p[0] * x * x,
+            Law::QuadraticShifted => p[0] * x * (u_star + p[2]),
+            Law::Cubic => p[0] * x * (u_star * u_star + p[2] * u_star + p[3]),
+            Law::Power => p[0] * x.powf(p[2]),
+            Law::Bagnold => unreachable!("handled above"),
+        }
+    }
+
+    /// ∂q/∂p_k at `u_star`, written into `out` (one entry per parameter).
+    fn gradient(self, p: &[f64], u: f64, out: &mut [f64]) {
+        if self == Law::Bagnold {
+            out[0] = u.powi(3);
+            return;
+        }
+        let x = u - p[1];
+        if x <= 0.0 {
+            // The law is identically 0 there, whatever the parameters.
+            out.iter_mut().for_each(|g| *g = 0.0);
+            return;
+        }
+        match self {
+            Law::Quadratic => {
+                out[0] = x * x;
+                out[1] = -2.0 * p[0] * x;
+            }
+            Law::QuadraticShifted => {
+                out[0] = x * (u + p[2]);
+                out[1] = -p[0] * (u + p[2]);
+                out[2] = p[0] * x;
+            }
+            Law::Cubic => {
+                let poly = u * u + p[2] * u + p[3];
+                out[0] = x * poly;
+                out[1] = -p[0] * poly;
+                out[2] = p[0] * x * u;
+                out[3] = p[0] * x;
+            }
+            Law::Power => {
+                let xn = x.powf(p[2]);
+                out[0] = xn;
+                out[1] = -p[0] * p[2] * xn / x;
+                out[2] = p[0] * xn * x.ln();
+            }
+            Law::Bagnold => unreachable!("handled above"),
+        }
     }
 }
 
@@ -58,13 +157,13 @@ impl Law {
 pub struct FitResult {
     /// The law.
     pub law: Law,
-    /// Fitted parameter values.
+    /// Fitted parameter values, in `law.param_names()` order.
     pub values: Vec<f64>,
-    /// Their standard errors.
+    /// Their standard errors, from the unscaled covariance (JᵀWJ)⁻¹.
     pub stderr: Vec<f64>,
-    /// Reduced χ².
+    /// Reduced χ²: Σ((q − law)/σ)² / dof, with the floored σ.
     pub chi2_red: f64,
-    /// Degrees of freedom.
+    /// Degrees of freedom: points used minus parameters.
     pub dof: usize,
     /// Smallest u* used.
     pub u_star_min: f64,
@@ -77,17 +176,749 @@ pub struct FitResult {
 /// Why a fit failed.
 #[derive(Debug, thiserror::Error)]
 pub enum FitError {
-    /// Not enough points for the law's parameters.
+    /// Not enough usable points for the law's parameters (dof ≥ 1 is required).
     #[error("{0}")]
     TooFewPoints(String),
-    /// The solver did not converge.
+    /// The solver did not converge, or the optimum leaves parameters undetermined.
     #[error("{0}")]
     NoConvergence(String),
 }
 
-/// Weighted least squares over the points the law can describe (the fit engineer chooses and
-/// documents the selection); sigma are standard errors.
+/// Weighted least squares; sigma are the standard errors of q.
+///
+/// Points with a non-finite u*, q or σ, or a negative σ, are left out; every other point
+/// enters, with σ floored at [`SIGMA_FLOOR_REL`] × max|q| (see the module doc).
+///
+/// # Panics
+/// If the three slices differ in length (a caller's bug, not a property of the data).
 pub fn fit(law: Law, u_star: &[f64], q: &[f64], sigma: &[f64]) -> Result<FitResult, FitError> {
-    let _ = (law, u_star, q, sigma);
-    Err(FitError::NoConvergence("fitting is not built yet".into()))
+    assert!(
+        u_star.len() == q.len() && q.len() == sigma.len(),
+        "fit: u_star, q and sigma have lengths {}, {}, {}",
+        u_star.len(),
+        q.len(),
+        sigma.len()
+    );
+    let data = Data::select(u_star, q, sigma);
+    let n_params = law.param_names().len();
+    if data.len() <= n_params {
+        return Err(FitError::TooFewPoints(format!(
+            "{} law has {n_params} parameters but only {} usable points (need at least {})",
+            law.name(),
+            data.len(),
+            n_params + 1
+        )));
+    }
+    let mut best: Option<(f64, Problem)> = None;
+    let mut last_failure = None;
+    for start in starting_values(law, &data) {
+        match solve(law, &data, start) {
+            Ok((chi2, problem)) if best.as_ref().is_none_or(|b| chi2 < b.0) => {
+                best = Some((chi2, problem))
+            }
+            Ok(_) => {}
+            Err(e) => last_failure = Some(e),
+        }
+    }
+    match best {
+        Some((_, mut problem)) => {
+            // The solver may cross to an equivalent curve that names another root u_t.
+            let p = problem.params.as_slice();
+            if let Some(canonical) = with_largest_root_as_threshold(law, p, &data) {
+                problem.params = DVector::from_vec(canonical);
+            }
+            summarise(law, &data, &problem)
+        }
+        None => Err(last_failure.unwrap_or_else(|| {
+            FitError::NoConvergence(format!("{} law: no starting point", law.name()))
+        })),
+    }
+}
+
+/// One Levenberg–Marquardt run from `start`: (χ², the solved problem).
+fn solve(law: Law, data: &Data, start: Vec<f64>) -> Result<(f64, Problem<'_>), FitError> {
+    let (problem, report) = LevenbergMarquardt::new()
+        .with_patience(PATIENCE)
+        .minimize(Problem::new(law, data, start));
+    if !report.termination.was_successful() {
+        return Err(FitError::NoConvergence(format!(
+            "{} law: Levenberg-Marquardt stopped without converging ({:?}) after {} evaluations",
+            law.name(),
+            report.termination,
+            report.number_of_evaluations
+        )));
+    }
+    Ok((problem.weighted_residuals().norm_squared(), problem))
+}
+
+/// The points that enter a fit, with floored σ.
+struct Data {
+    u: Vec<f64>,
+    q: Vec<f64>,
+    sigma: Vec<f64>,
+}
+
+impl Data {
+    fn select(u_star: &[f64], q: &[f64], sigma: &[f64]) -> Data {
+        let usable: Vec<(f64, f64, f64)> = (0..u_star.len())
+            .map(|i| (u_star[i], q[i], sigma[i]))
+            .filter(|(u, q, s)| u.is_finite() && q.is_finite() && s.is_finite() && *s >= 0.0)
+            .collect();
+        let q_max = usable.iter().fold(0.0_f64, |m, p| m.max(p.1.abs()));
+        // MIN_POSITIVE keeps the weights finite even if every flux is exactly zero.
+        let floor = (SIGMA_FLOOR_REL * q_max).max(f64::MIN_POSITIVE);
+        Data {
+            u: usable.iter().map(|p| p.0).collect(),
+            q: usable.iter().map(|p| p.1).collect(),
+            sigma: usable.iter().map(|p| p.2.max(floor)).collect(),
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.u.len()
+    }
+
+    /// The u* range of the points, as (min, max).
+    fn u_range(&self) -> (f64, f64) {
+        let min = self.u.iter().copied().fold(f64::INFINITY, f64::min);
+        let max = self.u.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (min, max)
+    }
+}
+
+/// Starting points by variable projection: for fixed u_t (and n) every law is linear in
+/// its remaining coefficients, e.g. the cubic is x (A u*² + B u* + C) with
+/// x = max(u* − u_t, 0), so those are solved exactly. The profile χ²(u_t), minimised over
+/// n, is scanned on a grid and each of its local minima is a start; so is each real root
+/// of the law's polynomial fitted without a threshold, where the profile of the cubic has
+/// sharp minima a grid misses. Cheap (a few thousand tiny solves) and it keeps the
+/// strongly correlated cubic out of the wrong basin.
+fn starting_values(law: Law, data: &Data) -> Vec<Vec<f64>> {
+    let profile: Vec<(f64, Vec<f64>)> = threshold_grid(law, data)
+        .into_iter()
+        .filter_map(|u_t| best_at_threshold(law, data, u_t))
+        .collect();
+    let mut starts: Vec<Vec<f64>> = local_minima(&profile);
+    starts.extend(
+        polynomial_roots(law, data)
+            .into_iter()
+            .filter_map(|u_t| best_at_threshold(law, data, u_t))
+            .map(|(_, p)| p),
+    );
+    if starts.is_empty() {
+        // Only data with no usable information leave nothing; the solver then says so.
+        starts.push(neutral_params(law, data));
+    }
+    starts
+}
+
+/// The least-χ² parameters with the threshold fixed at `u_t` (and n on its grid).
+fn best_at_threshold(law: Law, data: &Data, u_t: f64) -> Option<(f64, Vec<f64>)> {
+    exponent_grid(law)
+        .into_iter()
+        .filter_map(|n| {
+            let (coeffs, chi2) = linear_solve(law, data, u_t, n)?;
+            let params = law_params(law, &coeffs, u_t, n);
+            starts_at_threshold(law, &params).then_some((chi2, params))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+}
+
+/// The parameters at the local minima of a profile (ends included), at most a few.
+fn local_minima(profile: &[(f64, Vec<f64>)]) -> Vec<Vec<f64>> {
+    const MAX_STARTS: usize = 4;
+    let chi2 = |i: usize| profile[i].0;
+    let mut minima: Vec<usize> = (0..profile.len())
+        .filter(|&i| {
+            (i == 0 || chi2(i) <= chi2(i - 1)) && (i + 1 == profile.len() || chi2(i) <= chi2(i + 1))
+        })
+        .collect();
+    minima.sort_by(|&a, &b| chi2(a).total_cmp(&chi2(b)));
+    minima.truncate(MAX_STARTS);
+    minima.into_iter().map(|i| profile[i].1.clone()).collect()
+}
+
+/// Real roots of the weighted least-squares polynomial of the law's degree (cubic or
+/// quadratic), a candidate u_t each; none for the other laws.
+fn polynomial_roots(law: Law, data: &Data) -> Vec<f64> {
+    let degree = match law {
+        Law::Cubic => 3,
+        Law::QuadraticShifted => 2,
+        _ => return Vec::new(),
+    };
+    let mut design = DMatrix::zeros(data.len(), degree + 1);
+    for i in 0..data.len() {
+        for j in 0..=degree {
+            design[(i, j)] = data.u[i].powi((degree - j) as i32) / data.sigma[i];
+        }
+    }
+    let rhs = DVector::from_fn(data.len(), |i, _| data.q[i] / data.sigma[i]);
+    let Ok(c) = design.svd(true, true).solve(&rhs, RANK_TOL) else {
+        return Vec::new();
+    };
+    // Companion matrix of the monic polynomial u^d + (c1/c0) u^(d-1) + ...
+    let mut companion = DMatrix::zeros(degree, degree);
+    for j in 0..degree {
+        companion[(0, j)] = -c[j + 1] / c[0];
+    }
+    for i in 1..degree {
+        companion[(i, i - 1)] = 1.0;
+    }
+    if !companion.iter().all(|v| v.is_finite()) {
+        return Vec::new();
+    }
+    companion
+        .complex_eigenvalues()
+        .iter()
+        .filter(|z| z.im.abs() <= 1e-9 * z.re.abs().max(1.0))
+        .map(|z| z.re)
+        .collect()
+}
+
+/// Real roots of the factor that multiplies (u* − u_t): −b, or those of u*² + b u* + c.
+fn factor_roots(law: Law, p: &[f64]) -> Vec<f64> {
+    match law {
+        Law::QuadraticShifted => vec![-p[2]],
+        Law::Cubic => {
+            let disc = p[2] * p[2] - 4.0 * p[3];
+            if disc < 0.0 {
+                return Vec::new();
+            }
+            let root = disc.sqrt();
+            vec![(-p[2] - root) / 2.0, (-p[2] + root) / 2.0]
+        }
+        Law::Quadratic | Law::Bagnold | Law::Power => Vec::new(),
+    }
+}
+
+/// Whether u_t is the largest real root of the law's polynomial, i.e. where the flux
+/// starts. Above all its roots a(u* − u_t)(u* + b) is the same curve whether u_t or −b is
+/// called the threshold; this convention picks the physical one.
+fn starts_at_threshold(law: Law, p: &[f64]) -> bool {
+    factor_roots(law, p).iter().all(|&r| r <= p[1])
+}
+
+/// The same curve on the data with u_t renamed to the largest root, when that is exact:
+/// no data point lies between the old u_t and that root (where the clamp at u_t differs).
+fn with_largest_root_as_threshold(law: Law, p: &[f64], data: &Data) -> Option<Vec<f64>> {
+    let roots = factor_roots(law, p);
+    let top = *roots.last()?;
+    let u_t = p[1];
+    if top <= u_t || data.u.iter().any(|&u| u > u_t && u < top) {
+        return None;
+    }
+    Some(match law {
+        Law::QuadraticShifted => vec![p[0], top, -u_t],
+        // (u − u_t)(u − r_low) = u² − (u_t + r_low) u + u_t r_low
+        Law::Cubic => vec![p[0], top, -(u_t + roots[0]), u_t * roots[0]],
+        _ => unreachable!("only laws with factor roots get here"),
+    })
+}
+
+/// Candidate thresholds, from a span below the data up to just under the largest u* (a
+/// threshold above every point would leave no point with flux).
+fn threshold_grid(law: Law, data: &Data) -> Vec<f64> {
+    if law == Law::Bagnold {
+        return vec![0.0]; // unused
+    }
+    const STEPS: usize = 128;
+    let (lo, hi) = data.u_range();
+    let span = (hi - lo).max(f64::EPSILON);
+    let (first, last) = (lo - span, hi - 0.05 * span);
+    (0..=STEPS)
+        .map(|i| first + (last - first) * i as f64 / STEPS as f64)
+        .collect()
+}
+
+/// Candidate exponents for the free-exponent law (a dummy single value for the others).
+fn exponent_grid(law: Law) -> Vec<f64> {
+    match law {
+        Law::Power => (2..=20).map(|i| 0.25 * i as f64).collect(), // 0.5 ..= 5
+        _ => vec![0.0],
+    }
+}
+
+/// The law's linear coefficients at u*, for fixed u_t and n.
+fn linear_basis(law: Law, u: f64, u_t: f64, n: f64) -> Vec<f64> {
+    let x = (u - u_t).max(0.0);
+    match law {
+        Law::Quadratic => vec![x * x],
+        Law::QuadraticShifted => vec![x * u, x],
+        Law::Cubic => vec![x * u * u, x * u, x],
+        Law::Bagnold => vec![u.powi(3)],
+        Law::Power => vec![if x > 0.0 { x.powf(n) } else { 0.0 }],
+    }
+}
+
+/// Weighted linear least squares of q on the law's linear basis: (coefficients, χ²).
+fn linear_solve(law: Law, data: &Data, u_t: f64, n: f64) -> Option<(Vec<f64>, f64)> {
+    let k = linear_basis(law, 0.0, 0.0, 1.0).len();
+    let mut design = DMatrix::zeros(data.len(), k);
+    for i in 0..data.len() {
+        for (j, f) in linear_basis(law, data.u[i], u_t, n).into_iter().enumerate() {
+            design[(i, j)] = f / data.sigma[i];
+        }
+    }
+    let rhs = DVector::from_fn(data.len(), |i, _| data.q[i] / data.sigma[i]);
+    let coeffs = design.clone().svd(true, true).solve(&rhs, RANK_TOL).ok()?;
+    let chi2 = (design * &coeffs - rhs).norm_squared();
+    (chi2.is_finite() && coeffs[0] != 0.0).then(|| (coeffs.iter().copied().collect(), chi2))
+}
+
+/// Law parameters from the linear coefficients: a = A, b = B/A, c = C/A.
+fn law_params(law: Law, coeffs: &[f64], u_t: f64, n: f64) -> Vec<f64> {
+    let a = coeffs[0];
+    match law {
+        Law::Quadratic => vec![a, u_t],
+        Law::QuadraticShifted => vec![a, u_t, coeffs[1] / a],
+        Law::Cubic => vec![a, u_t, coeffs[1] / a, coeffs[2] / a],
+        Law::Bagnold => vec![a],
+        Law::Power => vec![a, u_t, n],
+    }
+}
+
+/// A harmless start for degenerate data (all fluxes zero, say).
+fn neutral_params(law: Law, data: &Data) -> Vec<f64> {
+    let u_t = data.u_range().0;
+    match law {
+        Law::Quadratic => vec![1.0, u_t],
+        Law::QuadraticShifted => vec![1.0, u_t, 0.0],
+        Law::Cubic => vec![1.0, u_t, 0.0, 0.0],
+        Law::Bagnold => vec![1.0],
+        Law::Power => vec![1.0, u_t, 2.0],
+    }
+}
+
+/// The weighted residuals r_i = (law(u_i) − q_i)/σ_i as a least-squares problem.
+struct Problem<'a> {
+    law: Law,
+    data: &'a Data,
+    params: DVector<f64>,
+}
+
+impl<'a> Problem<'a> {
+    fn new(law: Law, data: &'a Data, start: Vec<f64>) -> Self {
+        Problem {
+            law,
+            data,
+            params: DVector::from_vec(start),
+        }
+    }
+
+    fn weighted_residuals(&self) -> DVector<f64> {
+        let p = self.params.as_slice();
+        DVector::from_fn(self.data.len(), |i, _| {
+            (self.law.eval(p, self.data.u[i]) - self.data.q[i]) / self.data.sigma[i]
+        })
+    }
+
+    fn weighted_jacobian(&self) -> DMatrix<f64> {
+        let p = self.params.as_slice();
+        let mut jac = DMatrix::zeros(self.data.len(), p.len());
+        let mut grad = vec![0.0; p.len()];
+        for i in 0..self.data.len() {
+            self.law.gradient(p, self.data.u[i], &mut grad);
+            for (k, g) in grad.iter().enumerate() {
+                jac[(i, k)] = g / self.data.sigma[i];
+            }
+        }
+        jac
+    }
+}
+
+impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
+    type ResidualStorage = Owned<f64, Dyn>;
+    type JacobianStorage = Owned<f64, Dyn, Dyn>;
+    type ParameterStorage = Owned<f64, Dyn>;
+
+    fn set_params(&mut self, x: &DVector<f64>) {
+        self.params.copy_from(x);
+    }
+
+    fn params(&self) -> DVector<f64> {
+        self.params.clone()
+    }
+
+    fn residuals(&self) -> Option<DVector<f64>> {
+        // A trial step into overflow gives an infinite residual, which the solver rejects
+        // and retries with a shorter step; NaN would poison its norms instead.
+        Some(
+            self.weighted_residuals()
+                .map(|r| if r.is_nan() { f64::INFINITY } else { r }),
+        )
+    }
+
+    fn jacobian(&self) -> Option<DMatrix<f64>> {
+        let jac = self.weighted_jacobian();
+        jac.iter().all(|v| v.is_finite()).then_some(jac)
+    }
+}
+
+/// Values, unscaled standard errors and χ²_red at the optimum the solver reached.
+fn summarise(law: Law, data: &Data, problem: &Problem) -> Result<FitResult, FitError> {
+    let values: Vec<f64> = problem.params.iter().copied().collect();
+    let residuals = problem.weighted_residuals();
+    let chi2 = residuals.norm_squared();
+    if !(chi2.is_finite() && values.iter().all(|v| v.is_finite())) {
+        return Err(FitError::NoConvergence(format!(
+            "{} law: the optimum is not finite (parameters {values:?}, chi2 {chi2})",
+            law.name()
+        )));
+    }
+    let stderr = standard_errors(law, &problem.weighted_jacobian())?;
+    let dof = data.len() - values.len();
+    let (u_star_min, u_star_max) = data.u_range();
+    Ok(FitResult {
+        law,
+        values,
+        stderr,
+        chi2_red: chi2 / dof as f64,
+        dof,
+        u_star_min,
+        u_star_max,
+        n_points: data.len(),
+    })
+}
+
+/// sqrt(diag((JᵀJ)⁻¹)) for the weighted Jacobian J, via the SVD of J with its columns
+/// scaled to unit norm: forming JᵀJ would square the condition number, and without the
+/// scaling parameters of very different sizes (a ~ 1e-3, n ~ 2) would look degenerate.
+fn standard_errors(law: Law, jac: &DMatrix<f64>) -> Result<Vec<f64>, FitError> {
+    let scale: Vec<f64> = jac.column_iter().map(|c| c.norm()).collect();
+    let undetermined = || {
+        FitError::NoConvergence(format!(
+            "{} law: the data do not determine all of {:?} at the optimum (singular JᵀWJ)",
+            law.name(),
+            law.param_names()
+        ))
+    };
+    if scale.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
+        return Err(undetermined());
+    }
+    let mut scaled = jac.clone();
+    for (k, mut col) in scaled.column_iter_mut().enumerate() {
+        col /= scale[k];
+    }
+    let svd = scaled.svd(false, true);
+    let s = &svd.singular_values;
+    let s_max = s.max();
+    if s.iter().any(|&v| v <= RANK_TOL * s_max) {
+        return Err(undetermined());
+    }
+    let v_t = svd.v_t.as_ref().expect("SVD was asked for V^T");
+    // (JᵀJ)⁻¹ = D⁻¹ V S⁻² Vᵀ D⁻¹, and only its diagonal is needed.
+    let stderr = (0..scale.len())
+        .map(|k| {
+            let var: f64 = (0..s.len()).map(|j| (v_t[(j, k)] / s[j]).powi(2)).sum();
+            var.sqrt() / scale[k]
+        })
+        .collect();
+    Ok(stderr)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// A standard normal deviate (Box–Muller), so the tests need no distribution crate.
+    fn normal(rng: &mut ChaCha8Rng) -> f64 {
+        let u1: f64 = 1.0 - rng.random::<f64>(); // in (0, 1], so ln is finite
+        let u2: f64 = rng.random();
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+
+    /// Synthetic ensemble means of `law` at `n` u* in [lo, hi], with Gaussian noise of
+    /// σ = 3 % of the true flux plus an absolute 2e-3 (above the σ floor, so the weights
+    /// are exactly the ones the noise was drawn with), and those σ returned.
+    fn synthetic(law: Law, truth: &[f64], lo: f64, hi: f64, n: usize, seed: u64) -> [Vec<f64>; 3] {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let u: Vec<f64> = (0..n)
+            .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+            .collect();
+        let sigma: Vec<f64> = u
+            .iter()
+            .map(|&u| 0.03 * law.eval(truth, u).abs() + 2e-3)
+            .collect();
+        let q = u
+            .iter()
+            .zip(&sigma)
+            .map(|(&u, &s)| law.eval(truth, u) + s * normal(&mut rng))
+            .collect();
+        [u, q, sigma]
+    }
+
+    fn assert_recovers(fit: &FitResult, truth: &[f64]) {
+        for (k, name) in fit.law.param_names().iter().enumerate() {
+            let pull = (fit.values[k] - truth[k]) / fit.stderr[k];
+            assert!(
+                pull.abs() < 3.0,
+                "{} {name}: fitted {} ± {}, true {} ({pull:.1} σ)",
+                fit.law.name(),
+                fit.values[k],
+                fit.stderr[k],
+                truth[k]
+            );
+        }
+    }
+
+    /// χ²_red of correctly weighted Gaussian noise has standard deviation sqrt(2/dof).
+    fn assert_chi2_red_near_one(fit: &FitResult) {
+        let tol = 3.0 * (2.0 / fit.dof as f64).sqrt();
+        assert!(
+            (fit.chi2_red - 1.0).abs() < tol,
+            "{}: chi2_red {} with dof {} (tolerance {tol})",
+            fit.law.name(),
+            fit.chi2_red,
+            fit.dof
+        );
+    }
+
+    fn truth(law: Law) -> Vec<f64> {
+        match law {
+            Law::Quadratic => vec![2.0, 0.3],
+            Law::QuadraticShifted => vec![1.5, 0.3, 0.4],
+            Law::Cubic => vec![0.8, 0.3, 0.5, 0.2],
+            Law::Bagnold => vec![1.2],
+            Law::Power => vec![2.0, 0.3, 1.5],
+        }
+    }
+
+    /// u* from 0.1 to 1.5 puts 7 of the 50 points below u_t = 0.3, as in a real sweep.
+    const U_LO: f64 = 0.1;
+    const U_HI: f64 = 1.5;
+
+    #[test]
+    fn each_law_recovers_its_parameters_within_three_standard_errors() {
+        for (seed, law) in Law::ALL.into_iter().enumerate() {
+            let truth = truth(law);
+            let [u, q, s] = synthetic(law, &truth, U_LO, U_HI, 50, seed as u64);
+            let fit = fit(law, &u, &q, &s).unwrap_or_else(|e| panic!("{}: {e}", law.name()));
+            assert_recovers(&fit, &truth);
+            assert_chi2_red_near_one(&fit);
+            assert_eq!((fit.n_points, fit.dof), (50, 50 - truth.len()));
+            assert_eq!((fit.u_star_min, fit.u_star_max), (U_LO, U_HI));
+        }
+    }
+
+    /// The unscaled standard errors are right when σ is: over many noise draws about
+    /// 68.3 % of the fitted values lie within one standard error of the truth. Tolerance:
+    /// 3 binomial standard deviations counting one trial per draw (the parameters of one
+    /// fit are correlated, so that is the conservative count).
+    #[test]
+    fn standard_errors_cover_the_truth_68_percent_of_the_time() {
+        const DRAWS: usize = 100;
+        for law in Law::ALL {
+            let truth = truth(law);
+            let (mut within, mut total) = (0, 0);
+            for seed in 0..DRAWS as u64 {
+                let [u, q, s] = synthetic(law, &truth, U_LO, U_HI, 50, 1000 + seed);
+                let fit = fit(law, &u, &q, &s).unwrap_or_else(|e| panic!("{}: {e}", law.name()));
+                for k in 0..truth.len() {
+                    total += 1;
+                    within += usize::from((fit.values[k] - truth[k]).abs() < fit.stderr[k]);
+                }
+            }
+            let fraction = within as f64 / total as f64;
+            let tol = 3.0 * (0.683 * 0.317 / DRAWS as f64).sqrt();
+            assert!(
+                (fraction - 0.683).abs() < tol,
+                "{}: {fraction} within 1σ",
+                law.name()
+            );
+        }
+    }
+
+    #[test]
+    fn shifted_quadratic_names_the_larger_root_the_threshold() {
+        // With every point above both roots (0.3 and −b = −0.4) the curve alone cannot tell
+        // which root is u_t; the convention says the larger, where the flux starts.
+        let law = Law::QuadraticShifted;
+        for seed in 0..10 {
+            let [u, q, s] = synthetic(law, &truth(law), 0.35, U_HI, 40, 50 + seed);
+            let fit = fit(law, &u, &q, &s).unwrap();
+            assert!(
+                fit.values[1] >= -fit.values[2],
+                "u_t {} < -b {}",
+                fit.values[1],
+                -fit.values[2]
+            );
+            assert!(
+                (fit.values[1] - 0.3).abs() < 4.0 * fit.stderr[1],
+                "u_t {:?}",
+                fit.values
+            );
+        }
+    }
+
+    #[test]
+    fn all_zero_flux_is_an_error_not_a_fit() {
+        let u = [0.1, 0.2, 0.3, 0.4, 0.5];
+        for law in Law::ALL {
+            let r = fit(law, &u, &[0.0; 5], &[0.0; 5]);
+            assert!(
+                matches!(r, Err(FitError::NoConvergence(_))),
+                "{}: {r:?}",
+                law.name()
+            );
+        }
+    }
+
+    #[test]
+    fn chi2_red_is_near_one_across_seeds_and_grows_when_sigma_is_understated() {
+        let law = Law::Quadratic;
+        let mut mean = 0.0;
+        for seed in 0..20 {
+            let [u, q, s] = synthetic(law, &truth(law), U_LO, U_HI, 30, 100 + seed);
+            let good = fit(law, &u, &q, &s).unwrap();
+            assert_chi2_red_near_one(&good);
+            mean += good.chi2_red / 20.0;
+            let halved: Vec<f64> = s.iter().map(|s| s / 2.0).collect();
+            let bad = fit(law, &u, &q, &halved).unwrap();
+            let ratio = bad.chi2_red / good.chi2_red;
+            assert!(
+                (ratio - 4.0).abs() < 1e-3,
+                "σ/2 must give 4x chi2_red, got {ratio}"
+            );
+        }
+        // The mean of 20 fits with dof 28 has standard deviation sqrt(2/28/20) ≈ 0.06.
+        assert!((mean - 1.0).abs() < 0.2, "mean chi2_red {mean}");
+    }
+
+    #[test]
+    fn stderr_is_not_rescaled_by_chi2_red() {
+        let law = Law::Quadratic;
+        let [u, q, s] = synthetic(law, &truth(law), U_LO, U_HI, 30, 7);
+        let base = fit(law, &u, &q, &s).unwrap();
+        // Doubling the scatter about the law but not σ quadruples χ² and leaves the
+        // (unscaled) standard errors almost unchanged.
+        let q2: Vec<f64> = u
+            .iter()
+            .zip(&q)
+            .map(|(&u, &q)| 2.0 * q - law.eval(&base.values, u))
+            .collect();
+        let noisy = fit(law, &u, &q2, &s).unwrap();
+        assert!(noisy.chi2_red > 3.0 * base.chi2_red);
+        for k in 0..2 {
+            let ratio = noisy.stderr[k] / base.stderr[k];
+            assert!((ratio - 1.0).abs() < 0.1, "stderr ratio {ratio}");
+        }
+    }
+
+    #[test]
+    fn free_exponent_recovers_two_on_quadratic_data() {
+        let [u, q, s] = synthetic(Law::Quadratic, &truth(Law::Quadratic), U_LO, U_HI, 40, 11);
+        let fit = fit(Law::Power, &u, &q, &s).unwrap();
+        assert_recovers(&fit, &[2.0, 0.3, 2.0]);
+        assert!(
+            fit.stderr[2] < 0.2,
+            "n should be well determined: ± {}",
+            fit.stderr[2]
+        );
+    }
+
+    #[test]
+    fn too_few_points_is_an_error_for_every_law() {
+        for law in Law::ALL {
+            let n = law.param_names().len(); // dof would be 0
+            let [u, q, s] = synthetic(law, &truth(law), 0.5, 1.5, n.max(2), 3);
+            let result = fit(law, &u[..n], &q[..n], &s[..n]);
+            assert!(
+                matches!(result, Err(FitError::TooFewPoints(_))),
+                "{}: {result:?}",
+                law.name()
+            );
+        }
+    }
+
+    #[test]
+    fn non_finite_points_are_left_out_and_can_leave_too_few() {
+        let nan = f64::NAN;
+        let r = fit(
+            Law::Quadratic,
+            &[0.5, 0.7, 0.9],
+            &[0.1, nan, 0.7],
+            &[0.01, 0.01, 0.01],
+        );
+        assert!(matches!(r, Err(FitError::TooFewPoints(_))), "{r:?}");
+    }
+
+    #[test]
+    fn zero_flux_points_below_threshold_do_not_break_the_fit() {
+        for law in [
+            Law::Quadratic,
+            Law::QuadraticShifted,
+            Law::Cubic,
+            Law::Power,
+        ] {
+            let truth = truth(law);
+            let [mut u, mut q, mut s] = synthetic(law, &truth, 0.35, 1.5, 30, 21);
+            // Below u_t = 0.3: exact zeros with σ = 0 (every seed gave no flux) and tiny
+            // negative means with tiny σ, as the flux estimator produces there.
+            for (i, &us) in [0.05, 0.1, 0.15, 0.2, 0.25, 0.28].iter().enumerate() {
+                u.push(us);
+                q.push(if i % 2 == 0 { 0.0 } else { -1e-9 });
+                s.push(if i % 2 == 0 { 0.0 } else { 1e-9 });
+            }
+            let fit = fit(law, &u, &q, &s).unwrap_or_else(|e| panic!("{}: {e}", law.name()));
+            assert_recovers(&fit, &truth);
+            assert!(
+                fit.chi2_red < 2.0,
+                "{}: chi2_red {}",
+                law.name(),
+                fit.chi2_red
+            );
+            assert_eq!(
+                (fit.n_points, fit.u_star_min, fit.u_star_max),
+                (36, 0.05, 1.5)
+            );
+        }
+    }
+
+    #[test]
+    fn eval_is_zero_below_threshold_and_finite_for_a_fractional_exponent() {
+        assert_eq!(Law::Power.eval(&[2.0, 0.3, 1.5], 0.1), 0.0);
+        assert_eq!(Law::Cubic.eval(&[1.0, 0.3, 0.5, 0.2], 0.3), 0.0);
+        assert!((Law::Quadratic.eval(&[2.0, 0.3], 0.8) - 0.5).abs() < 1e-12);
+        assert!((Law::Bagnold.eval(&[2.0], 0.5) - 0.25).abs() < 1e-12);
+    }
+
+    #[test]
+    fn analytic_jacobian_matches_finite_differences() {
+        let p_of = |law| match law {
+            Law::Bagnold => vec![1.2],
+            other => truth(other),
+        };
+        for law in Law::ALL {
+            let p = p_of(law);
+            let mut grad = vec![0.0; p.len()];
+            for u in [0.4, 0.9, 1.4] {
+                law.gradient(&p, u, &mut grad);
+                for k in 0..p.len() {
+                    let h = 1e-6 * p[k].abs().max(1e-3);
+                    let (mut hi, mut lo) = (p.clone(), p.clone());
+                    hi[k] += h;
+                    lo[k] -= h;
+                    let fd = (law.eval(&hi, u) - law.eval(&lo, u)) / (2.0 * h);
+                    assert!(
+                        (fd - grad[k]).abs() < 1e-6 * (1.0 + fd.abs()),
+                        "{} ∂{k}: {fd} vs {}",
+                        law.name(),
+                        grad[k]
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn names_formulas_and_parameter_lists_agree() {
+        let counts = [2, 3, 4, 1, 3];
+        for (law, n) in Law::ALL.into_iter().zip(counts) {
+            assert_eq!(law.param_names().len(), n, "{}", law.name());
+            assert!(law.formula().starts_with("q = a"));
+        }
+        assert_eq!(Law::QuadraticShifted.name(), "quadratic_shifted");
+    }
 }

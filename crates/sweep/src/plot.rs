@@ -1,7 +1,24 @@
-//! SVG and PNG figures (stub; owned by the fit/plot engineer). Each function writes
-//! `<stem>.svg` and `<stem>.png`.
+//! SVG and PNG figures of sweep results: time series, flux laws, velocity PDFs.
+//!
+//! Owns: the layout and styling of the three figure kinds, axis ranges, and writing each
+//! figure as `<stem>.svg` and `<stem>.png` (parent directories created). Does not own: the
+//! numbers drawn (ensembles, fits and histograms are computed elsewhere) or file naming.
+//!
+//! Text in the PNGs is drawn with DejaVu Sans compiled into the binary (the `dejavu`
+//! crate, rasterised by plotters' `ab_glyph` feature), so figures need no system fonts
+//! and no fontconfig: a fresh machine without fonts draws the same labels. The SVGs name
+//! the font family and leave the glyphs to the viewer.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+use anyhow::{bail, Context};
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Pixel size of every figure (the SVG uses the same numbers as its viewport).
+pub const SIZE: (u32, u32) = (960, 640);
 
 /// A named curve.
 pub struct Series<'a> {
@@ -31,11 +48,25 @@ pub fn time_series(
     y_label: &str,
     series: &[Series],
 ) -> anyhow::Result<()> {
-    let _ = (stem, title, x_label, y_label, series);
-    anyhow::bail!("plotting is not built yet")
+    check_series(series)?;
+    let curves: Vec<Curve> = series
+        .iter()
+        .map(|s| Curve::linear(s.label.clone(), s.x, s.y))
+        .collect();
+    let fig = LineFigure {
+        title,
+        x_label,
+        y_label,
+        curves,
+        legend: SeriesLabelPosition::LowerRight,
+        sequential: false,
+    };
+    write_both(stem, &fig)
 }
 
-/// Mean flux against u* with error bars and fitted curves.
+/// Mean flux against u* with error bars and fitted curves; log–log axes when `log_log`,
+/// where points, bars and curve samples that are not positive are left out (a bar whose
+/// lower end is not positive is cut at the bottom of the axis).
 pub fn flux_law(
     stem: &Path,
     title: &str,
@@ -43,17 +74,607 @@ pub fn flux_law(
     curves: &[Series],
     log_log: bool,
 ) -> anyhow::Result<()> {
-    let _ = (stem, title, points, curves, log_log);
-    anyhow::bail!("plotting is not built yet")
+    if points.x.len() != points.y.len() || points.y.len() != points.err.len() {
+        bail!(
+            "flux_law: points have {} x, {} y and {} err",
+            points.x.len(),
+            points.y.len(),
+            points.err.len()
+        );
+    }
+    check_series(curves)?;
+    let fig = FluxFigure {
+        title,
+        bars: error_bars(points, log_log),
+        curves: curves
+            .iter()
+            .map(|c| Curve::new(c.label.clone(), c.x, c.y, log_log))
+            .collect(),
+        log_log,
+    };
+    write_both(stem, &fig)
 }
 
-/// Velocity PDFs, one curve per label, over shared bin edges.
+/// Velocity PDFs, one curve per label, density against the centres of the shared bins.
 pub fn pdfs(
     stem: &Path,
     title: &str,
     edges: &[f64],
     pdfs: &[(String, Vec<f64>)],
 ) -> anyhow::Result<()> {
-    let _ = (stem, title, edges, pdfs);
-    anyhow::bail!("plotting is not built yet")
+    if edges.len() < 2 {
+        bail!("pdfs: need at least two bin edges, got {}", edges.len());
+    }
+    let centres: Vec<f64> = edges.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+    let mut curves = Vec::with_capacity(pdfs.len());
+    for (label, density) in pdfs {
+        if density.len() != centres.len() {
+            bail!(
+                "pdfs: {label} has {} densities for {} bins",
+                density.len(),
+                centres.len()
+            );
+        }
+        curves.push(Curve::linear(label.clone(), &centres, density));
+    }
+    let fig = LineFigure {
+        title,
+        x_label: "v_x",
+        y_label: "probability density",
+        curves,
+        legend: SeriesLabelPosition::UpperRight,
+        sequential: true,
+    };
+    write_both(stem, &fig)
+}
+
+/// Renders `fig` twice, to `<stem>.svg` and `<stem>.png`.
+fn write_both(stem: &Path, fig: &impl Figure) -> anyhow::Result<()> {
+    register_font();
+    if let Some(dir) = stem.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    let svg = with_extension(stem, "svg");
+    render(&svg, SVGBackend::new(&svg, SIZE).into_drawing_area(), fig)?;
+    let png = with_extension(stem, "png");
+    render(
+        &png,
+        BitMapBackend::new(&png, SIZE).into_drawing_area(),
+        fig,
+    )
+}
+
+fn render<DB: DrawingBackend>(
+    path: &Path,
+    root: DrawingArea<DB, Shift>,
+    fig: &impl Figure,
+) -> anyhow::Result<()> {
+    // plotters' errors borrow nothing but are not all Send + Sync; keep their text.
+    fig.draw_on(&root)
+        .and_then(|()| root.present())
+        .map_err(|e| anyhow::anyhow!("drawing {}: {e}", path.display()))
+}
+
+/// A figure drawable on any plotters backend (here: SVG and bitmap).
+trait Figure {
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB>;
+}
+
+type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// `<stem>.<ext>`, appending rather than replacing so a stem like `q_u0.5` keeps its dot.
+fn with_extension(stem: &Path, ext: &str) -> PathBuf {
+    let mut name = stem.as_os_str().to_owned();
+    name.push(".");
+    name.push(ext);
+    PathBuf::from(name)
+}
+
+/// plotters looks fonts up by family name; registering DejaVu Sans as "sans-serif" makes
+/// every label use the embedded font.
+fn register_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        if plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular())
+            .is_err()
+        {
+            // The bytes are a known-good TTF compiled in; failing here is a build defect.
+            panic!("the embedded DejaVu Sans font did not parse");
+        }
+    });
+}
+
+/// A curve reduced to the points that can be drawn (finite, and positive on log axes).
+struct Curve {
+    label: String,
+    points: Vec<(f64, f64)>,
+}
+
+impl Curve {
+    fn new(label: String, x: &[f64], y: &[f64], log_log: bool) -> Curve {
+        let points = x
+            .iter()
+            .zip(y)
+            .map(|(&x, &y)| (x, y))
+            .filter(|&(x, y)| drawable(x, log_log) && drawable(y, log_log))
+            .collect();
+        Curve { label, points }
+    }
+
+    fn linear(label: String, x: &[f64], y: &[f64]) -> Curve {
+        Curve::new(label, x, y, false)
+    }
+}
+
+fn drawable(v: f64, log: bool) -> bool {
+    v.is_finite() && (!log || v > 0.0)
+}
+
+fn check_series(series: &[Series]) -> anyhow::Result<()> {
+    for s in series {
+        if s.x.len() != s.y.len() {
+            bail!("series {}: {} x but {} y", s.label, s.x.len(), s.y.len());
+        }
+    }
+    Ok(())
+}
+
+/// One error bar: (x, low, mean, high); `low` is None when it is cut by a log axis.
+type Bar = (f64, Option<f64>, f64, f64);
+
+fn error_bars(points: &ErrorPoints, log_log: bool) -> Vec<Bar> {
+    (0..points.x.len())
+        .filter_map(|i| {
+            let (x, y, e) = (points.x[i], points.y[i], points.err[i].abs());
+            let e = if e.is_finite() { e } else { 0.0 };
+            let low = Some(y - e).filter(|&l| drawable(l, log_log));
+            (drawable(x, log_log) && drawable(y, log_log)).then_some((x, low, y, y + e))
+        })
+        .collect()
+}
+
+/// Decades a log axis spans at most below its largest value. Below-threshold fluxes are
+/// noise around zero; a 1e-9 one would otherwise squeeze every real flux into the top
+/// strip of the figure. What lies lower is left out, as non-positive values are.
+const LOG_DECADES: f64 = 4.0;
+
+/// The smallest and largest of `values`, widened so that the range is never empty and
+/// data do not sit on the frame: by 5 % on linear axes, by a factor on log axes (whose
+/// span is also capped at [`LOG_DECADES`]).
+fn padded_range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+        (l.min(v), h.max(v))
+    });
+    if !(lo.is_finite() && hi.is_finite()) {
+        return if log { (0.1, 10.0) } else { (0.0, 1.0) };
+    }
+    if log {
+        let lo = lo.max(hi * 10f64.powf(-LOG_DECADES));
+        let (lo, hi) = if hi / lo < 1.01 {
+            (lo / 2.0, hi * 2.0)
+        } else {
+            (lo, hi)
+        };
+        return (lo / 1.2, hi * 1.2);
+    }
+    let span = if hi > lo { hi - lo } else { lo.abs().max(1.0) };
+    (lo - 0.05 * span, hi + 0.05 * span)
+}
+
+fn colour(i: usize) -> RGBColor {
+    // Palette99 mixes too-light yellows into the first ten; a fixed, print-safe list.
+    const COLOURS: [RGBColor; 8] = [
+        RGBColor(31, 119, 180),
+        RGBColor(214, 39, 40),
+        RGBColor(44, 160, 44),
+        RGBColor(148, 103, 189),
+        RGBColor(255, 127, 14),
+        RGBColor(140, 86, 75),
+        RGBColor(227, 119, 194),
+        RGBColor(23, 190, 207),
+    ];
+    COLOURS[i % COLOURS.len()]
+}
+
+/// The i-th of n colours along viridis, stopping short of its last, too pale, yellows.
+fn sequential_colour(i: usize, n: usize) -> RGBColor {
+    let f = if n > 1 {
+        i as f32 / (n - 1) as f32
+    } else {
+        0.0
+    };
+    ViridisRGB.get_color(0.85 * f)
+}
+
+/// Line curves on linear axes: time series and PDFs.
+struct LineFigure<'a> {
+    title: &'a str,
+    x_label: &'a str,
+    y_label: &'a str,
+    curves: Vec<Curve>,
+    /// Where the legend covers least: a saturating flux leaves the lower right empty,
+    /// a PDF its upper corners.
+    legend: SeriesLabelPosition,
+    /// Distinct colours for unrelated curves; a sequential map for curves ordered by a
+    /// parameter (the PDFs, by u*), so the trend reads off the colour.
+    sequential: bool,
+}
+
+impl Figure for LineFigure<'_> {
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        root.fill(&WHITE)?;
+        let all = || self.curves.iter().flat_map(|c| c.points.iter());
+        let x = padded_range(all().map(|p| p.0), false);
+        let y = padded_range(all().map(|p| p.1), false);
+        let mut chart = chart_builder(root, self.title).build_cartesian_2d(x.0..x.1, y.0..y.1)?;
+        configure_mesh(&mut chart, self.x_label, self.y_label)?;
+        for (i, c) in self.curves.iter().enumerate() {
+            let colour = if self.sequential {
+                sequential_colour(i, self.curves.len())
+            } else {
+                colour(i)
+            };
+            let style = colour.stroke_width(2);
+            chart
+                .draw_series(LineSeries::new(c.points.iter().copied(), style))?
+                .label(c.label.as_str())
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], style));
+        }
+        draw_legend(&mut chart, !self.curves.is_empty(), self.legend.clone())
+    }
+}
+
+/// Mean flux with error bars and fitted curves, on linear or log–log axes.
+struct FluxFigure<'a> {
+    title: &'a str,
+    bars: Vec<Bar>,
+    curves: Vec<Curve>,
+    log_log: bool,
+}
+
+impl Figure for FluxFigure<'_> {
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        root.fill(&WHITE)?;
+        let xs = self.bars.iter().map(|b| b.0).chain(
+            self.curves
+                .iter()
+                .flat_map(|c| c.points.iter().map(|p| p.0)),
+        );
+        let ys = self.bars.iter().flat_map(|b| [b.1.unwrap_or(b.2), b.3]);
+        let ys = ys.chain(
+            self.curves
+                .iter()
+                .flat_map(|c| c.points.iter().map(|p| p.1)),
+        );
+        let (x, y) = (
+            padded_range(xs, self.log_log),
+            padded_range(ys, self.log_log),
+        );
+        if self.log_log {
+            self.draw_in(root, (x.0..x.1).log_scale(), (y.0..y.1).log_scale(), y)
+        } else {
+            self.draw_in(root, x.0..x.1, y.0..y.1, y)
+        }
+    }
+}
+
+impl FluxFigure<'_> {
+    /// The body shared by both axis kinds. `y_range` is the y axis's extent: points below it
+    /// are left out (only a capped log axis has any), bars are cut at its bottom, and curves
+    /// are kept inside it (plotters does not clip lines to the plotting area).
+    fn draw_in<DB, X, Y>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        x: X,
+        y: Y,
+        y_range: (f64, f64),
+    ) -> DrawResult<DB>
+    where
+        DB: DrawingBackend,
+        X: AsRangedCoord<Value = f64>,
+        Y: AsRangedCoord<Value = f64>,
+        X::CoordDescType: ValueFormatter<f64>,
+        Y::CoordDescType: ValueFormatter<f64>,
+    {
+        let (y_floor, y_top) = y_range;
+        let mut chart = chart_builder(root, self.title).build_cartesian_2d(x, y)?;
+        configure_mesh(&mut chart, "u*", "mean saturated flux q")?;
+        let black = BLACK.stroke_width(1);
+        let bars = self.bars.iter().filter(|b| b.2 >= y_floor);
+        chart
+            .draw_series(bars.map(|&(x, lo, mean, hi)| {
+                let lo = lo.map_or(y_floor, |l| l.max(y_floor));
+                ErrorBar::new_vertical(x, lo, mean, hi, black.filled(), 6)
+            }))?
+            .label("ensemble mean ± standard error")
+            .legend(|(x, y)| Circle::new((x + 10, y), 3, BLACK.filled()));
+        for (i, c) in self.curves.iter().enumerate() {
+            let style = colour(i).stroke_width(2);
+            let inside = c
+                .points
+                .iter()
+                .copied()
+                .filter(|p| p.1 >= y_floor && p.1 <= y_top);
+            chart
+                .draw_series(LineSeries::new(inside, style))?
+                .label(c.label.as_str())
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], style));
+        }
+        draw_legend(&mut chart, true, SeriesLabelPosition::UpperLeft)
+    }
+}
+
+fn chart_builder<'a, 'b, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+) -> ChartBuilder<'a, 'b, DB> {
+    let mut builder = ChartBuilder::on(root);
+    builder
+        .caption(title, ("sans-serif", 26))
+        .margin(16)
+        .x_label_area_size(50)
+        .y_label_area_size(80);
+    builder
+}
+
+fn draw_legend<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    any: bool,
+    at: SeriesLabelPosition,
+) -> DrawResult<DB>
+where
+    DB: DrawingBackend + 'a,
+    CT: CoordTranslate,
+{
+    if !any {
+        return Ok(());
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 16))
+        .position(at)
+        .draw()
+}
+
+/// Grid, tick labels and axis names, with tidy numbers on either axis kind.
+fn configure_mesh<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    x_desc: &str,
+    y_desc: &str,
+) -> DrawResult<DB>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(&tick_label)
+        .y_label_formatter(&tick_label)
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 18))
+        .draw()
+}
+
+/// A tick value with at most four significant digits and no float noise
+/// (0.30000000000000004 → "0.3"), in scientific notation when very small or large.
+fn tick_label(v: &f64) -> String {
+    let v = *v;
+    let magnitude = v.abs();
+    if magnitude == 0.0 {
+        return "0".into();
+    }
+    if !(1e-3..1e5).contains(&magnitude) {
+        return format!("{v:.1e}");
+    }
+    let decimals = (3 - magnitude.log10().floor() as i32).max(0) as usize;
+    let text = format!("{v:.decimals$}");
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fresh directory under the system temp dir, unique per test.
+    fn scratch_dir(test: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("sweep-plot-{}-{test}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    /// Checks both files of a figure: the SVG is non-empty and has the title, the PNG
+    /// decodes at `SIZE` and has dark pixels in the caption band (the title's glyphs,
+    /// which only appear if the embedded font was found and rasterised).
+    fn assert_figure(stem: &Path, title: &str) {
+        let svg = std::fs::read_to_string(with_extension(stem, "svg")).expect("SVG written");
+        assert!(
+            svg.starts_with("<svg") && svg.contains(title),
+            "SVG lacks the title {title:?}"
+        );
+        let png = image::open(with_extension(stem, "png"))
+            .expect("PNG decodes")
+            .to_luma8();
+        assert_eq!(png.dimensions(), SIZE);
+        let dark_in_caption = (0..SIZE.0)
+            .flat_map(|x| (0..40).map(move |y| (x, y)))
+            .filter(|&(x, y)| png.get_pixel(x, y).0[0] < 128)
+            .count();
+        assert!(
+            dark_in_caption > 100,
+            "title not rasterised: {dark_in_caption} dark pixels"
+        );
+    }
+
+    #[test]
+    fn time_series_writes_svg_and_png_with_title_into_new_directories() {
+        let dir = scratch_dir("ts");
+        let stem = dir.join("nested/deeper/flux_u0.50");
+        let t: Vec<f64> = (0..200).map(|i| i as f64 * 0.1).collect();
+        let q: Vec<f64> = t.iter().map(|t| 1.0 - (-t / 3.0).exp()).collect();
+        let q2: Vec<f64> = q.iter().map(|q| 0.8 * q).collect();
+        let series = [
+            Series {
+                label: "seed 1".into(),
+                x: &t,
+                y: &q,
+            },
+            Series {
+                label: "seed 2".into(),
+                x: &t,
+                y: &q2,
+            },
+        ];
+        time_series(&stem, "Flux against time", "t", "q", &series).unwrap();
+        assert_figure(&stem, "Flux against time");
+        // The dot in the stem is kept: the files are flux_u0.50.svg/.png, not flux_u0.svg.
+        assert!(dir.join("nested/deeper/flux_u0.50.svg").is_file());
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    fn flux_data() -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+        let u: Vec<f64> = (0..12).map(|i| 0.1 + 0.1 * i as f64).collect();
+        // Zero and slightly negative means below threshold, as the estimator gives them.
+        let q: Vec<f64> = u
+            .iter()
+            .map(|&u| {
+                if u > 0.3 {
+                    2.0 * (u - 0.3f64).powi(2)
+                } else {
+                    -1e-6
+                }
+            })
+            .collect();
+        let err: Vec<f64> = q.iter().map(|q| 0.1 * q.abs() + 1e-3).collect();
+        let uc: Vec<f64> = (0..100).map(|i| 0.1 + 0.011 * i as f64).collect();
+        let qc: Vec<f64> = uc
+            .iter()
+            .map(|&u| 2.0 * (u - 0.3f64).max(0.0).powi(2))
+            .collect();
+        (u, q, err, uc, qc)
+    }
+
+    #[test]
+    fn flux_law_draws_linear_and_log_log_with_non_positive_values() {
+        let dir = scratch_dir("flux");
+        let (u, q, err, uc, qc) = flux_data();
+        let points = ErrorPoints {
+            x: &u,
+            y: &q,
+            err: &err,
+        };
+        let curves = [Series {
+            label: "quadratic: q = a (u* - u_t)^2".into(),
+            x: &uc,
+            y: &qc,
+        }];
+        for log_log in [false, true] {
+            let stem = dir.join(format!("flux_law_log{log_log}"));
+            let title = format!("Flux law (log-log {log_log})");
+            flux_law(&stem, &title, &points, &curves, log_log).unwrap();
+            assert_figure(&stem, &title);
+        }
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn flux_law_on_log_axes_survives_data_with_nothing_positive() {
+        let dir = scratch_dir("flux_empty");
+        let zeros = [0.0, -1.0, 0.0];
+        let points = ErrorPoints {
+            x: &[0.1, 0.2, 0.3],
+            y: &zeros,
+            err: &[0.0, 0.0, f64::NAN],
+        };
+        let stem = dir.join("nothing_positive");
+        flux_law(&stem, "Nothing to draw", &points, &[], true).unwrap();
+        assert_figure(&stem, "Nothing to draw");
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn pdfs_writes_one_curve_per_label_over_bin_centres() {
+        let dir = scratch_dir("pdfs");
+        let edges: Vec<f64> = (0..=40).map(|i| -2.0 + 0.25 * i as f64).collect();
+        let gauss = |m: f64, s: f64| -> Vec<f64> {
+            edges
+                .windows(2)
+                .map(|w| (-(0.5 * (w[0] + w[1]) - m).powi(2) / (2.0 * s * s)).exp())
+                .collect()
+        };
+        let pdfs_in = vec![
+            ("u* = 0.4".to_string(), gauss(0.2, 0.3)),
+            ("u* = 0.8".to_string(), gauss(2.0, 1.5)),
+        ];
+        let stem = dir.join("pdfs");
+        pdfs(&stem, "Velocity PDFs", &edges, &pdfs_in).unwrap();
+        assert_figure(&stem, "Velocity PDFs");
+        let svg = std::fs::read_to_string(with_extension(&stem, "svg")).unwrap();
+        assert!(
+            svg.contains("u* = 0.4") && svg.contains("u* = 0.8"),
+            "legend labels missing"
+        );
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn mismatched_lengths_are_errors_not_panics() {
+        let dir = scratch_dir("bad");
+        let e = pdfs(
+            &dir.join("p"),
+            "t",
+            &[0.0, 1.0, 2.0],
+            &[("x".into(), vec![1.0])],
+        );
+        assert!(e.is_err());
+        let bad = [Series {
+            label: "s".into(),
+            x: &[1.0, 2.0],
+            y: &[1.0],
+        }];
+        assert!(time_series(&dir.join("t"), "t", "x", "y", &bad).is_err());
+        let points = ErrorPoints {
+            x: &[1.0],
+            y: &[1.0, 2.0],
+            err: &[0.1],
+        };
+        assert!(flux_law(&dir.join("f"), "t", &points, &[], false).is_err());
+        let _ = std::fs::remove_dir_all(dir);
+    }
+
+    #[test]
+    fn tick_labels_are_tidy() {
+        assert_eq!(tick_label(&(0.1 + 0.2)), "0.3");
+        assert_eq!(tick_label(&2.0), "2");
+        assert_eq!(tick_label(&-0.25), "-0.25");
+        assert_eq!(tick_label(&1234.56), "1235");
+        assert_eq!(tick_label(&1e-5), "1.0e-5");
+        assert_eq!(tick_label(&0.0), "0");
+    }
+
+    #[test]
+    fn log_range_spans_at_most_the_capped_decades() {
+        let (lo, hi) = padded_range([1e-12, 3.0].into_iter(), true);
+        assert!(
+            hi > 3.0 && (hi / lo).log10() < LOG_DECADES + 0.2,
+            "({lo}, {hi})"
+        );
+    }
+
+    #[test]
+    fn padded_range_is_never_empty() {
+        assert_eq!(padded_range([2.0, 2.0].into_iter(), false), (1.9, 2.1));
+        let (lo, hi) = padded_range(std::iter::empty(), true);
+        assert!(lo > 0.0 && hi > lo);
+        let (lo, hi) = padded_range([1e-3, 1e-3].into_iter(), true);
+        assert!(lo > 0.0 && lo < 1e-3 && hi > 1e-3);
+    }
 }

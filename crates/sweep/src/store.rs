@@ -273,11 +273,7 @@ fn write_pdf(file: &File, out: &RunOutput) -> hdf5::Result<()> {
     let pdf = out.pdf.clone().unwrap_or_default();
     let g = group(file, "pdf")?;
     let bins = pdf.v_edges.len().saturating_sub(1);
-    let rows = if bins == 0 {
-        0
-    } else {
-        pdf.density.len() / bins
-    };
+    let rows = pdf.density.len().checked_div(bins).unwrap_or(0);
     ds_f64(&g, "edges", &pdf.v_edges)?;
     ds_f64(&g, "height_edges", &pdf.height_edges)?;
     ds_f64_2d(&g, "density", rows, bins, &pdf.density)?;

@@ -1,0 +1,314 @@
+//! `sweep aggregate`: ensemble statistics over seeds per profile and u*, the flux-law fits
+//! weighted by the standard errors, the printed table and `DIR/summary.h5`.
+//!
+//! Owns the statistics (mean, standard error of the mean, transient mean, mean PDF) and
+//! which points go to the fitter. The least-squares fitting itself is [`crate::fit`]; the
+//! file format is [`crate::store`].
+//!
+//! Standard error per u*: with n ≥ 2 seeds, the sample standard deviation of the seeds'
+//! saturated fluxes over √n (it includes the seed-to-seed spread, which the per-run batch
+//! means error does not); with one seed, that run's batch-means standard error. Jobs with
+//! no steady state (q_sat NaN) are left out of the means and counted in `n_seeds` only if
+//! they contributed.
+
+use crate::fit::{self, FitResult, Law};
+use crate::layout::{self, SweepDir};
+use crate::status::{self, JobState};
+use crate::store::{self, EnsembleTable, FitRecord, JobRecord, Summary, SummaryJobs};
+use crate::sweep_def::Job;
+use anyhow::{bail, Context};
+use std::collections::BTreeMap;
+
+/// A fit attempt for one ensemble and law.
+#[derive(Debug, Clone)]
+pub struct FitAttempt {
+    /// Ensemble label.
+    pub ensemble: String,
+    /// The law.
+    pub law: Law,
+    /// The result, or why there is none.
+    pub result: Result<FitResult, String>,
+}
+
+/// Everything aggregation computed.
+#[derive(Debug, Clone)]
+pub struct Aggregate {
+    /// What goes into summary.h5.
+    pub summary: Summary,
+    /// Every fit attempted.
+    pub fits: Vec<FitAttempt>,
+    /// The finished jobs and their records, in expansion order.
+    pub records: Vec<(Job, JobRecord)>,
+    /// Jobs of the sweep not done (left out).
+    pub missing: usize,
+}
+
+/// Reads every finished job of `dir` and computes ensembles and fits.
+pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
+    let expanded = layout::load(dir)?;
+    let statuses = status::scan(dir, &expanded.jobs);
+    let mut records = Vec::new();
+    for (j, s) in expanded.jobs.iter().zip(&statuses) {
+        if s.state == JobState::Done {
+            let r = store::read_job(&dir.job_h5(&j.id))?;
+            records.push((j.clone(), r));
+        }
+    }
+    if records.is_empty() {
+        bail!(
+            "{}: no finished jobs to aggregate (see `sweep status {}`)",
+            dir.root.display(),
+            dir.root.display()
+        );
+    }
+    let ensembles = ensembles(&records)?;
+    let fits = fit_all(&ensembles);
+    let summary = Summary {
+        sweep_name: expanded.def.name.clone(),
+        fingerprint: expanded.fingerprint.clone(),
+        jobs_total: expanded.jobs.len() as u64,
+        jobs: job_columns(&records),
+        ensembles,
+        fits: fits.iter().filter_map(fit_record).collect(),
+    };
+    Ok(Aggregate {
+        summary,
+        fits,
+        missing: expanded.jobs.len() - records.len(),
+        records,
+    })
+}
+
+/// Computes, writes `DIR/summary.h5` and returns the printed table.
+pub fn run(dir: &SweepDir) -> anyhow::Result<String> {
+    let agg = compute(dir)?;
+    store::write_summary(&dir.summary(), &agg.summary).context("writing summary.h5")?;
+    let mut text = table(&agg);
+    text.push_str(&format!("wrote {}\n", dir.summary().display()));
+    Ok(text)
+}
+
+fn job_columns(records: &[(Job, JobRecord)]) -> SummaryJobs {
+    let mut c = SummaryJobs::default();
+    for (j, r) in records {
+        c.job_id.push(j.id.clone());
+        c.profile.push(j.profile.name().to_string());
+        c.ensemble.push(j.ensemble());
+        c.u_star.push(j.u_star);
+        c.seed.push(j.engine_seed);
+        c.seed_index.push(u64::from(j.seed_index));
+        c.q_sat.push(r.q_sat);
+        c.q_sat_stderr.push(r.q_sat_stderr);
+        c.transient_length.push(r.transient_length);
+        c.wall_seconds.push(r.meta.wall_seconds);
+    }
+    c
+}
+
+/// Groups records by ensemble, then by u* (ascending).
+pub fn grouped(records: &[(Job, JobRecord)]) -> BTreeMap<String, Vec<(f64, Vec<&JobRecord>)>> {
+    let mut by: BTreeMap<String, Vec<(f64, Vec<&JobRecord>)>> = BTreeMap::new();
+    for (j, r) in records {
+        let points = by.entry(j.ensemble()).or_default();
+        match points
+            .iter_mut()
+            .find(|(u, _)| u.to_bits() == j.u_star.to_bits())
+        {
+            Some((_, rs)) => rs.push(r),
+            None => points.push((j.u_star, vec![r])),
+        }
+    }
+    for points in by.values_mut() {
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (_, rs) in points.iter_mut() {
+            rs.sort_by_key(|r| r.meta.seed_index);
+        }
+    }
+    by
+}
+
+fn ensembles(records: &[(Job, JobRecord)]) -> anyhow::Result<Vec<EnsembleTable>> {
+    grouped(records)
+        .into_iter()
+        .map(|(label, points)| ensemble(label, &points))
+        .collect()
+}
+
+fn ensemble(label: String, points: &[(f64, Vec<&JobRecord>)]) -> anyhow::Result<EnsembleTable> {
+    let edges = points[0].1[0].pdf_edges.clone();
+    let mut t = EnsembleTable {
+        label,
+        u_star: Vec::new(),
+        q_mean: Vec::new(),
+        q_sem: Vec::new(),
+        n_seeds: Vec::new(),
+        transient_mean: Vec::new(),
+        pdf: Vec::new(),
+        pdf_edges: edges,
+    };
+    for (u, rs) in points {
+        if rs.iter().any(|r| r.pdf_edges != t.pdf_edges) {
+            bail!(
+                "ensemble {}: jobs have different PDF bins; cannot average",
+                t.label
+            );
+        }
+        let (mean, sem, n) = mean_sem(rs);
+        t.u_star.push(*u);
+        t.q_mean.push(mean);
+        t.q_sem.push(sem);
+        t.n_seeds.push(n as u64);
+        t.transient_mean
+            .push(mean_of(rs.iter().map(|r| r.transient_length)));
+        t.pdf
+            .extend(mean_pdf(rs, t.pdf_edges.len().saturating_sub(1)));
+    }
+    Ok(t)
+}
+
+/// Mean, standard error and count of the finite saturated fluxes.
+fn mean_sem(rs: &[&JobRecord]) -> (f64, f64, usize) {
+    let qs: Vec<&JobRecord> = rs.iter().copied().filter(|r| r.q_sat.is_finite()).collect();
+    let n = qs.len();
+    if n == 0 {
+        return (f64::NAN, f64::NAN, 0);
+    }
+    let mean = qs.iter().map(|r| r.q_sat).sum::<f64>() / n as f64;
+    if n == 1 {
+        return (mean, qs[0].q_sat_stderr, 1);
+    }
+    let var = qs.iter().map(|r| (r.q_sat - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+    (mean, (var / n as f64).sqrt(), n)
+}
+
+fn mean_of(xs: impl Iterator<Item = f64>) -> f64 {
+    let v: Vec<f64> = xs.filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        f64::NAN
+    } else {
+        v.iter().sum::<f64>() / v.len() as f64
+    }
+}
+
+fn mean_pdf(rs: &[&JobRecord], bins: usize) -> Vec<f64> {
+    let mut out = vec![0.0; bins];
+    for r in rs {
+        for (o, x) in out.iter_mut().zip(&r.pdf) {
+            *o += x / rs.len() as f64;
+        }
+    }
+    out
+}
+
+fn fit_all(ensembles: &[EnsembleTable]) -> Vec<FitAttempt> {
+    let mut out = Vec::new();
+    for e in ensembles {
+        let keep: Vec<usize> = (0..e.u_star.len())
+            .filter(|&i| e.q_mean[i].is_finite() && e.q_sem[i].is_finite())
+            .collect();
+        let u: Vec<f64> = keep.iter().map(|&i| e.u_star[i]).collect();
+        let q: Vec<f64> = keep.iter().map(|&i| e.q_mean[i]).collect();
+        let s: Vec<f64> = keep.iter().map(|&i| e.q_sem[i]).collect();
+        for law in Law::ALL {
+            let result = fit_guarded(law, &u, &q, &s);
+            out.push(FitAttempt {
+                ensemble: e.label.clone(),
+                law,
+                result,
+            });
+        }
+    }
+    out
+}
+
+/// A fitter that panics must not cost the user the whole summary.
+fn fit_guarded(law: Law, u: &[f64], q: &[f64], s: &[f64]) -> Result<FitResult, String> {
+    std::panic::catch_unwind(|| fit::fit(law, u, q, s))
+        .map_err(|_| "the fitter panicked".to_string())?
+        .map_err(|e| e.to_string())
+}
+
+fn fit_record(a: &FitAttempt) -> Option<FitRecord> {
+    let f = a.result.as_ref().ok()?;
+    Some(FitRecord {
+        ensemble: a.ensemble.clone(),
+        law: a.law.name().to_string(),
+        formula: a.law.formula().to_string(),
+        params: a.law.param_names().iter().map(|s| s.to_string()).collect(),
+        values: f.values.clone(),
+        stderr: f.stderr.clone(),
+        chi2_red: f.chi2_red,
+        dof: f.dof as u64,
+        n_points: f.n_points as u64,
+        u_star_min: f.u_star_min,
+        u_star_max: f.u_star_max,
+    })
+}
+
+/// The printed table: per ensemble and u*, then the fits.
+pub fn table(agg: &Aggregate) -> String {
+    let mut out = String::new();
+    if agg.missing > 0 {
+        out.push_str(&format!(
+            "note: {} of {} jobs are not done and are left out\n",
+            agg.missing, agg.summary.jobs_total
+        ));
+    }
+    for e in &agg.summary.ensembles {
+        out.push_str(&format!("\n{}\n", e.label));
+        out.push_str(&format!(
+            "{:>8}  {:>12}  {:>10}  {:>5}  {:>10}  {:>10}\n",
+            "u*", "q_mean", "q_sem", "seeds", "transient", "pdf peak v"
+        ));
+        let bins = e.pdf_edges.len().saturating_sub(1);
+        for i in 0..e.u_star.len() {
+            let peak = pdf_peak(&e.pdf_edges, &e.pdf[i * bins..(i + 1) * bins]);
+            out.push_str(&format!(
+                "{:>8}  {:>12.5e}  {:>10.3e}  {:>5}  {:>10.2}  {:>10.2}\n",
+                e.u_star[i], e.q_mean[i], e.q_sem[i], e.n_seeds[i], e.transient_mean[i], peak
+            ));
+        }
+        out.push_str("fits (weighted by q_sem):\n");
+        for a in agg.fits.iter().filter(|a| a.ensemble == e.label) {
+            out.push_str(&fit_line(a));
+        }
+    }
+    out
+}
+
+fn pdf_peak(edges: &[f64], pdf: &[f64]) -> f64 {
+    let best = pdf
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map(|(i, _)| i);
+    match best {
+        Some(i) if pdf[i] > 0.0 => 0.5 * (edges[i] + edges[i + 1]),
+        _ => f64::NAN,
+    }
+}
+
+fn fit_line(a: &FitAttempt) -> String {
+    let name = a.law.name();
+    match &a.result {
+        Ok(f) => {
+            let params: Vec<String> = a
+                .law
+                .param_names()
+                .iter()
+                .zip(f.values.iter().zip(&f.stderr))
+                .map(|(p, (v, s))| format!("{p} = {v:.4} ± {s:.2e}"))
+                .collect();
+            format!(
+                "  {name:18} {}: {}; chi2_red = {:.3}; u* in [{}, {}] ({} points)\n",
+                a.law.formula(),
+                params.join(", "),
+                f.chi2_red,
+                f.u_star_min,
+                f.u_star_max,
+                f.n_points
+            )
+        }
+        Err(e) => format!("  {name:18} not fitted: {e}\n"),
+    }
+}

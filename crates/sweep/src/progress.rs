@@ -1,0 +1,216 @@
+//! Progress display: indicatif bars on a terminal (an overall bar with jobs done/total,
+//! ETA and events/s, and one line per running job with its simulated time), plain log
+//! lines otherwise.
+//!
+//! Owns everything printed while jobs run. It is fed by the runner (job started,
+//! finished, failed) and by the jobs' tick callbacks; it never decides anything.
+
+use crate::job::Tick;
+use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::collections::BTreeMap;
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+/// Interval between heartbeat lines in plain mode.
+const HEARTBEAT: Duration = Duration::from_secs(30);
+
+/// Shared progress state of a sweep run.
+pub struct Progress {
+    mode: Mode,
+    started: Instant,
+    total: u64,
+    done: AtomicU64,
+    events: AtomicU64,
+    running: Mutex<BTreeMap<usize, Running>>,
+    last_heartbeat: Mutex<Instant>,
+}
+
+enum Mode {
+    Bars {
+        multi: MultiProgress,
+        overall: ProgressBar,
+    },
+    Plain,
+}
+
+struct Running {
+    label: String,
+    tick: Option<Tick>,
+    base_events: Option<u64>,
+    bar: Option<ProgressBar>,
+}
+
+/// Whether stdout is a terminal (bars) or not (plain lines).
+pub fn interactive() -> bool {
+    std::io::stdout().is_terminal()
+}
+
+impl Progress {
+    /// Progress for `total` jobs to run now.
+    pub fn new(total: usize, interactive: bool) -> Self {
+        let mode = if interactive {
+            let multi = MultiProgress::with_draw_target(ProgressDrawTarget::stdout());
+            let overall = multi.add(ProgressBar::new(total as u64));
+            overall.set_style(
+                ProgressStyle::with_template(
+                    "{elapsed_precise} [{bar:30.cyan/blue}] {pos}/{len} jobs  ETA {eta}  {msg}",
+                )
+                .expect("template is valid")
+                .progress_chars("=> "),
+            );
+            overall.enable_steady_tick(Duration::from_millis(500));
+            Mode::Bars { multi, overall }
+        } else {
+            Mode::Plain
+        };
+        Progress {
+            mode,
+            started: Instant::now(),
+            total: total as u64,
+            done: AtomicU64::new(0),
+            events: AtomicU64::new(0),
+            running: Mutex::new(BTreeMap::new()),
+            last_heartbeat: Mutex::new(Instant::now()),
+        }
+    }
+
+    /// Prints a line above the bars (or plainly).
+    pub fn println(&self, line: &str) {
+        match &self.mode {
+            Mode::Bars { multi, .. } => {
+                let _ = multi.println(line);
+            }
+            Mode::Plain => println!("{line}"),
+        }
+    }
+
+    /// A job has started.
+    pub fn job_started(&self, index: usize, label: &str) {
+        let bar = match &self.mode {
+            Mode::Bars { multi, .. } => {
+                let bar = multi.add(ProgressBar::new(1000));
+                bar.set_style(
+                    ProgressStyle::with_template("  {prefix:32} [{bar:20}] {msg}")
+                        .expect("template is valid")
+                        .progress_chars("=> "),
+                );
+                bar.set_prefix(label.to_string());
+                Some(bar)
+            }
+            Mode::Plain => {
+                println!(
+                    "[{}/{}] start {label}",
+                    self.done.load(Ordering::Relaxed),
+                    self.total
+                );
+                None
+            }
+        };
+        let running = Running {
+            label: label.to_string(),
+            tick: None,
+            base_events: None,
+            bar,
+        };
+        self.running
+            .lock()
+            .expect("progress lock")
+            .insert(index, running);
+    }
+
+    /// A running job reports where it stands.
+    pub fn job_tick(&self, index: usize, tick: Tick) {
+        let mut running = self.running.lock().expect("progress lock");
+        if let Some(r) = running.get_mut(&index) {
+            // Events of earlier sessions (a resumed job) do not count towards events/s.
+            let base = *r.base_events.get_or_insert(tick.events);
+            let before = r.tick.map_or(base, |t| t.events.max(base));
+            self.events
+                .fetch_add(tick.events.saturating_sub(before), Ordering::Relaxed);
+            r.tick = Some(tick);
+            if let Some(bar) = &r.bar {
+                bar.set_position((tick.sim_time / tick.t_end * 1000.0) as u64);
+                bar.set_message(format!("t = {:.1} / {}", tick.sim_time, tick.t_end));
+            }
+        }
+        drop(running);
+        self.refresh();
+    }
+
+    fn rate(&self) -> f64 {
+        self.events.load(Ordering::Relaxed) as f64 / self.started.elapsed().as_secs_f64().max(1e-9)
+    }
+
+    fn refresh(&self) {
+        match &self.mode {
+            Mode::Bars { overall, .. } => {
+                overall.set_message(format!("{:.3e} events/s", self.rate()))
+            }
+            Mode::Plain => self.heartbeat(),
+        }
+    }
+
+    fn heartbeat(&self) {
+        let mut last = self.last_heartbeat.lock().expect("progress lock");
+        if last.elapsed() < HEARTBEAT {
+            return;
+        }
+        *last = Instant::now();
+        let running = self.running.lock().expect("progress lock");
+        let jobs: Vec<String> = running
+            .values()
+            .map(|r| match r.tick {
+                Some(t) => format!("{} t={:.1}/{}", r.label, t.sim_time, t.t_end),
+                None => r.label.clone(),
+            })
+            .collect();
+        println!(
+            "[{}/{}] {:.0} s elapsed, {:.3e} events/s; running: {}",
+            self.done.load(Ordering::Relaxed),
+            self.total,
+            self.started.elapsed().as_secs_f64(),
+            self.rate(),
+            jobs.join("; ")
+        );
+    }
+
+    fn remove(&self, index: usize) {
+        if let Some(r) = self.running.lock().expect("progress lock").remove(&index) {
+            if let Some(bar) = r.bar {
+                bar.finish_and_clear();
+            }
+        }
+    }
+
+    /// A job's file is written.
+    pub fn job_done(&self, index: usize, label: &str, wall_seconds: f64, events: u64) {
+        self.remove(index);
+        let n = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Mode::Bars { overall, .. } = &self.mode {
+            overall.inc(1);
+        }
+        self.println(&format!(
+            "[{n}/{}] done  {label} ({wall_seconds:.1} s, {events} events)",
+            self.total
+        ));
+    }
+
+    /// A job failed.
+    pub fn job_failed(&self, index: usize, label: &str, reason: &str) {
+        self.remove(index);
+        let n = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Mode::Bars { overall, .. } = &self.mode {
+            overall.inc(1);
+        }
+        self.println(&format!("[{n}/{}] FAILED {label}: {reason}", self.total));
+    }
+
+    /// Removes the bars.
+    pub fn finish(&self) {
+        if let Mode::Bars { overall, .. } = &self.mode {
+            overall.finish_and_clear();
+        }
+    }
+}

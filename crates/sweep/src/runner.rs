@@ -1,0 +1,233 @@
+//! Running a set of jobs: triage of what is already there (skip validated job files, move
+//! invalid ones aside, retry failures, resume checkpoints), a rayon pool with one job per
+//! worker, and a single writer thread that receives finished runs over a channel and is
+//! the only thread writing job files (HDF5 serialises all calls anyway).
+//!
+//! Owns the order of those steps and the failure record (`<id>.failed.json`). It does
+//! not parse definitions or draw progress itself.
+
+use crate::atomic;
+use crate::job::{self, JobRun, JobSpec};
+use crate::layout::SweepDir;
+use crate::progress::Progress;
+use crate::status::{self, JobState};
+use crate::store::{self, JobMeta};
+use crate::sweep_def::Job;
+use rayon::prelude::*;
+use std::panic::{self, AssertUnwindSafe};
+use std::path::PathBuf;
+use std::sync::mpsc;
+
+/// Commit of the sources this binary was built from (or `unknown`).
+pub const GIT_COMMIT: &str = env!("SWEEP_GIT_COMMIT");
+
+/// How to run.
+#[derive(Debug, Clone, Copy)]
+pub struct RunOptions {
+    /// Worker threads (one job each).
+    pub threads: usize,
+    /// Wall seconds between checkpoints.
+    pub checkpoint_seconds: f64,
+    /// Bars on a terminal, plain lines otherwise.
+    pub interactive: bool,
+}
+
+/// What a run did.
+#[derive(Debug, Clone, Default)]
+pub struct RunReport {
+    /// Jobs considered.
+    pub total: usize,
+    /// Already done (validated) and skipped.
+    pub skipped: usize,
+    /// Finished now.
+    pub finished: usize,
+    /// Of those run now, how many continued from a checkpoint.
+    pub resumed: usize,
+    /// Failed now: label and reason.
+    pub failed: Vec<(String, String)>,
+    /// Invalid job files moved aside, to be rerun.
+    pub moved_aside: Vec<PathBuf>,
+}
+
+enum Message {
+    Finished(usize, Box<JobRun>),
+    Failed(usize, String),
+}
+
+/// Runs every job of `jobs` that is not done yet.
+pub fn run_jobs(dir: &SweepDir, jobs: &[Job], opts: &RunOptions) -> anyhow::Result<RunReport> {
+    let mut report = RunReport {
+        total: jobs.len(),
+        ..RunReport::default()
+    };
+    let todo = triage(dir, jobs, &mut report)?;
+    let progress = Progress::new(todo.len(), opts.interactive);
+    for p in &report.moved_aside {
+        progress.println(&format!(
+            "invalid job file moved aside to {}; rerunning it",
+            p.display()
+        ));
+    }
+    if report.skipped > 0 {
+        progress.println(&format!(
+            "{} of {} jobs already done",
+            report.skipped, report.total
+        ));
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.threads)
+        .build()?;
+    let (tx, rx) = mpsc::channel::<Message>();
+    std::thread::scope(|scope| {
+        let writer = scope.spawn(|| write_results(dir, &todo, rx, &progress));
+        pool.install(|| {
+            todo.par_iter()
+                .enumerate()
+                .with_max_len(1)
+                .for_each_with(tx, |tx, (k, j)| {
+                    let msg = run_one(dir, j, k, opts, &progress);
+                    let _ = tx.send(msg);
+                });
+        });
+        let (finished, resumed, failed) = writer.join().expect("writer thread panicked");
+        report.finished = finished;
+        report.resumed = resumed;
+        report.failed = failed;
+    });
+    progress.finish();
+    Ok(report)
+}
+
+/// Decides what to run; removes leftovers of killed processes.
+fn triage<'a>(
+    dir: &SweepDir,
+    jobs: &'a [Job],
+    report: &mut RunReport,
+) -> anyhow::Result<Vec<&'a Job>> {
+    std::fs::create_dir_all(dir.jobs_dir())?;
+    atomic::cleanup_temps(&dir.jobs_dir())?;
+    let mut todo = Vec::new();
+    for j in jobs {
+        let st = status::job_status(dir, j);
+        let h5 = dir.job_h5(&j.id);
+        match st.state {
+            JobState::Done => {
+                report.skipped += 1;
+                remove_if_exists(&dir.job_ckpt(&j.id))?;
+                remove_if_exists(&dir.job_failed(&j.id))?;
+                continue;
+            }
+            JobState::Failed if h5.exists() => {
+                report.moved_aside.push(atomic::move_aside(&h5, "invalid")?);
+            }
+            _ => {}
+        }
+        todo.push(j);
+    }
+    Ok(todo)
+}
+
+fn remove_if_exists(p: &std::path::Path) -> std::io::Result<()> {
+    match std::fs::remove_file(p) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e),
+        _ => Ok(()),
+    }
+}
+
+fn run_one(dir: &SweepDir, j: &Job, k: usize, opts: &RunOptions, progress: &Progress) -> Message {
+    let label = j.label();
+    progress.job_started(k, &label);
+    let spec = JobSpec {
+        id: &j.id,
+        params_hash: &j.params_hash,
+        scenario: &j.scenario,
+        ckpt_path: dir.job_ckpt(&j.id),
+        checkpoint_seconds: opts.checkpoint_seconds,
+    };
+    // An engine panic is a failed job, not a lost sweep.
+    let result = panic::catch_unwind(AssertUnwindSafe(|| {
+        job::run(&spec, &mut |t| progress.job_tick(k, t))
+    }));
+    match result {
+        Ok(Ok(run)) => Message::Finished(k, Box::new(run)),
+        Ok(Err(e)) => Message::Failed(k, e.to_string()),
+        Err(p) => Message::Failed(k, format!("engine panicked: {}", panic_text(&p))),
+    }
+}
+
+fn panic_text(p: &Box<dyn std::any::Any + Send>) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "(no message)".into())
+}
+
+/// The writer thread: the only writer of job files.
+fn write_results(
+    dir: &SweepDir,
+    todo: &[&Job],
+    rx: mpsc::Receiver<Message>,
+    progress: &Progress,
+) -> (usize, usize, Vec<(String, String)>) {
+    let (mut finished, mut resumed, mut failed) = (0, 0, Vec::new());
+    for msg in rx {
+        let (k, outcome) = match msg {
+            Message::Finished(k, run) => (k, write_job_file(dir, todo[k], &run).map(|()| run)),
+            Message::Failed(k, reason) => (k, Err(reason)),
+        };
+        let j = todo[k];
+        match outcome {
+            Ok(run) => {
+                finished += 1;
+                resumed += usize::from(run.resumed_from > 0.0);
+                progress.job_done(k, &j.label(), run.wall_seconds, run.events);
+            }
+            Err(reason) => {
+                if let Err(e) = record_failure(dir, j, &reason) {
+                    progress.println(&format!("cannot record failure of {}: {e}", j.label()));
+                }
+                progress.job_failed(k, &j.label(), &reason);
+                failed.push((j.label(), reason));
+            }
+        }
+    }
+    (finished, resumed, failed)
+}
+
+/// The root attributes of a job file.
+pub fn job_meta(j: &Job, run: &JobRun) -> JobMeta {
+    JobMeta {
+        job_id: j.id.clone(),
+        profile: j.profile.name().to_string(),
+        u_star: j.u_star,
+        seed: j.engine_seed,
+        seed_index: j.seed_index,
+        scenario_json: j.scenario_json(),
+        params_hash: j.params_hash.clone(),
+        engine_version: sediment_core::ENGINE_VERSION.to_string(),
+        git_commit: GIT_COMMIT.to_string(),
+        wall_seconds: run.wall_seconds,
+        events: run.events,
+        n_grains: run.output.n_grains as u64,
+        ensemble: j.ensemble(),
+    }
+}
+
+fn write_job_file(dir: &SweepDir, j: &Job, run: &JobRun) -> Result<(), String> {
+    store::write_job(&dir.job_h5(&j.id), &job_meta(j, run), &run.output)
+        .map_err(|e| format!("cannot write job file: {e}"))?;
+    // The job file is safely in place; the checkpoint and any old failure are obsolete.
+    let _ = remove_if_exists(&dir.job_ckpt(&j.id));
+    let _ = remove_if_exists(&dir.job_failed(&j.id));
+    Ok(())
+}
+
+fn record_failure(dir: &SweepDir, j: &Job, reason: &str) -> std::io::Result<()> {
+    let record = serde_json::json!({
+        "job_id": j.id,
+        "label": j.label(),
+        "params_hash": j.params_hash,
+        "reason": reason,
+    });
+    atomic::write_bytes(&dir.job_failed(&j.id), record.to_string().as_bytes())
+}

@@ -1,0 +1,143 @@
+//! `sweep single`: one scenario, run to its end, written in the job-file layout.
+//!
+//! Owns building a scenario from the command line (`--scenario` file, the named flags,
+//! then every `--set path=value` in order, values parsed as JSON with a fallback to a
+//! string). Running and writing reuse [`crate::job`] and [`crate::store`]; the checkpoint
+//! lives beside the output (`<out>.ckpt.json`), so an interrupted `single` resumes too.
+
+use crate::canonical::{deep_merge, set_path};
+use crate::job::{self, JobSpec};
+use crate::progress::Progress;
+use crate::runner;
+use crate::store;
+use crate::sweep_def::{self, Job};
+use anyhow::{bail, Context};
+use sediment_core::{Profile, Scenario};
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// Validated inputs of `sweep single`.
+#[derive(Debug, Clone)]
+pub struct SingleConfig {
+    /// The scenario to run.
+    pub scenario: Scenario,
+    /// The job file to write.
+    pub out: PathBuf,
+    /// Wall seconds between checkpoints.
+    pub checkpoint_seconds: f64,
+    /// Progress bars.
+    pub interactive: bool,
+}
+
+/// Scenario overrides from the command line.
+#[derive(Debug, Clone, Default)]
+pub struct Overrides {
+    /// `--scenario FILE` contents.
+    pub file: Option<PathBuf>,
+    /// `--profile`.
+    pub profile: Option<Profile>,
+    /// `--u-star`.
+    pub u_star: Option<f64>,
+    /// `--seed`.
+    pub seed: Option<u64>,
+    /// `--t-end`.
+    pub t_end: Option<f64>,
+    /// `--set path=value`, in order.
+    pub sets: Vec<String>,
+}
+
+/// Builds and validates the scenario.
+pub fn build_scenario(o: &Overrides) -> anyhow::Result<Scenario> {
+    let mut v = serde_json::to_value(Scenario::default()).expect("default serialises");
+    if let Some(path) = &o.file {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        let patch: Value = serde_json::from_str(&text)
+            .with_context(|| format!("{} is not JSON", path.display()))?;
+        deep_merge(&mut v, &patch);
+    }
+    let named = [
+        ("fluid.profile", o.profile.map(|p| Value::from(p.name()))),
+        ("fluid.u_star", o.u_star.map(Value::from)),
+        ("run.seed", o.seed.map(Value::from)),
+        ("run.t_end", o.t_end.map(Value::from)),
+    ];
+    for (path, value) in named {
+        if let Some(value) = value {
+            set_path(&mut v, path, value).map_err(anyhow::Error::msg)?;
+        }
+    }
+    for s in &o.sets {
+        let (path, text) = s
+            .split_once('=')
+            .with_context(|| format!("--set {s:?}: expected path.to.field=value"))?;
+        let value = serde_json::from_str(text).unwrap_or_else(|_| Value::String(text.to_string()));
+        set_path(&mut v, path, value).map_err(|e| anyhow::anyhow!("--set {s:?}: {e}"))?;
+    }
+    let scenario: Scenario = serde_json::from_value(v).context("scenario")?;
+    scenario.validate()?;
+    Ok(scenario)
+}
+
+/// The checkpoint path of a `single` output.
+pub fn ckpt_path(out: &Path) -> PathBuf {
+    let mut name = out.file_name().unwrap_or_default().to_os_string();
+    name.push(".ckpt.json");
+    out.with_file_name(name)
+}
+
+/// Runs the scenario and writes the job file.
+pub fn run(cfg: &SingleConfig) -> anyhow::Result<String> {
+    let s = &cfg.scenario;
+    let id = sweep_def::job_id(s, 0);
+    let job = Job {
+        index: 0,
+        params_hash: sweep_def::params_hash(s),
+        id,
+        profile: s.fluid.profile,
+        u_star: s.fluid.u_star,
+        seed_index: 0,
+        engine_seed: s.run.seed,
+        vary: BTreeMap::new(),
+        scenario: s.clone(),
+    };
+    if let Some(parent) = cfg.out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent)
+            .with_context(|| format!("cannot create {}", parent.display()))?;
+    }
+    if cfg.out.is_dir() {
+        bail!(
+            "{} is a directory; --out names the job file to write",
+            cfg.out.display()
+        );
+    }
+    let spec = JobSpec {
+        id: &job.id,
+        params_hash: &job.params_hash,
+        scenario: s,
+        ckpt_path: ckpt_path(&cfg.out),
+        checkpoint_seconds: cfg.checkpoint_seconds,
+    };
+    let progress = Progress::new(1, cfg.interactive);
+    progress.job_started(0, &job.label());
+    let run = job::run(&spec, &mut |t| progress.job_tick(0, t))?;
+    store::write_job(&cfg.out, &runner::job_meta(&job, &run), &run.output)?;
+    let _ = std::fs::remove_file(&spec.ckpt_path);
+    progress.job_done(0, &job.label(), run.wall_seconds, run.events);
+    progress.finish();
+    let q = run
+        .output
+        .steady
+        .as_ref()
+        .map_or("no steady state".to_string(), |st| {
+            format!("q_sat = {:.5e} ± {:.2e}", st.q_sat, st.q_sat_stderr)
+        });
+    Ok(format!(
+        "{}: {} grains, t_end = {}, {q}; wrote {}\n",
+        job.label(),
+        run.output.n_grains,
+        run.output.t_end,
+        cfg.out.display()
+    ))
+}

@@ -1,0 +1,178 @@
+//! The state of every job in a results directory, from the files alone: done (a job file
+//! that validates), interrupted (a checkpoint; the job is running or was stopped), failed
+//! (a `.failed.json`, or a job file that does not validate), pending (nothing yet).
+//!
+//! Owns the scan and its two renderings (table, JSON). It does not change any file.
+
+use crate::layout::SweepDir;
+use crate::store;
+use crate::sweep_def::Job;
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// The state of one job.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JobState {
+    /// Its job file exists and validates.
+    Done,
+    /// A checkpoint exists: running now, or interrupted (resumable).
+    Interrupted,
+    /// It failed, or its job file is invalid; `sweep run` retries it.
+    Failed,
+    /// Not started.
+    Pending,
+}
+
+impl JobState {
+    /// Name as printed.
+    pub fn name(self) -> &'static str {
+        match self {
+            JobState::Done => "done",
+            JobState::Interrupted => "interrupted",
+            JobState::Failed => "failed",
+            JobState::Pending => "pending",
+        }
+    }
+}
+
+/// One line of `sweep status`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct JobStatus {
+    /// Index in the expansion.
+    pub index: usize,
+    /// Job id.
+    pub id: String,
+    /// Profile name.
+    pub profile: String,
+    /// Shear velocity.
+    pub u_star: f64,
+    /// Replica index.
+    pub seed_index: u32,
+    /// The state.
+    pub state: JobState,
+    /// Why it failed, or where an interrupted job stands.
+    pub reason: Option<String>,
+}
+
+/// Header of a checkpoint file that status reads (the checkpoint itself is skipped).
+#[derive(serde::Deserialize)]
+struct CheckpointHead {
+    sim_time: f64,
+    t_end: f64,
+    #[serde(default)]
+    params_hash: String,
+}
+
+#[derive(serde::Deserialize)]
+struct FailedFile {
+    reason: String,
+}
+
+/// Scans the files of every job.
+pub fn scan(dir: &SweepDir, jobs: &[Job]) -> Vec<JobStatus> {
+    jobs.iter().map(|j| job_status(dir, j)).collect()
+}
+
+/// The state of one job.
+pub fn job_status(dir: &SweepDir, job: &Job) -> JobStatus {
+    let (state, reason) = state_of(dir, job);
+    JobStatus {
+        index: job.index,
+        id: job.id.clone(),
+        profile: job.profile.name().to_string(),
+        u_star: job.u_star,
+        seed_index: job.seed_index,
+        state,
+        reason,
+    }
+}
+
+fn state_of(dir: &SweepDir, job: &Job) -> (JobState, Option<String>) {
+    let h5 = dir.job_h5(&job.id);
+    if h5.exists() {
+        return match store::validate_job(&h5, &job.params_hash) {
+            Ok(()) => (JobState::Done, None),
+            Err(e) => (
+                JobState::Failed,
+                Some(format!(
+                    "invalid job file ({e}); `sweep run` moves it aside and reruns it"
+                )),
+            ),
+        };
+    }
+    if let Ok(text) = std::fs::read_to_string(dir.job_failed(&job.id)) {
+        let reason = serde_json::from_str::<FailedFile>(&text)
+            .map(|f| f.reason)
+            .unwrap_or_else(|e| format!("unreadable failure record: {e}"));
+        return (JobState::Failed, Some(reason));
+    }
+    let ckpt = dir.job_ckpt(&job.id);
+    if let Ok(text) = std::fs::read_to_string(&ckpt) {
+        return (
+            JobState::Interrupted,
+            Some(checkpoint_reason(&ckpt, &text, job)),
+        );
+    }
+    (JobState::Pending, None)
+}
+
+fn checkpoint_reason(path: &std::path::Path, text: &str, job: &Job) -> String {
+    let age = std::fs::metadata(path)
+        .and_then(|m| m.modified())
+        .ok()
+        .and_then(|t| t.elapsed().ok())
+        .map(|d| format!(", written {:.0} s ago", d.as_secs_f64()))
+        .unwrap_or_default();
+    match serde_json::from_str::<CheckpointHead>(text) {
+        Ok(h) if h.params_hash == job.params_hash => {
+            format!("checkpoint at t = {:.2} of {}{age}", h.sim_time, h.t_end)
+        }
+        Ok(_) => "checkpoint of other parameters (stale); it will be discarded".into(),
+        Err(_) => "checkpoint unreadable; the job will restart from t = 0".into(),
+    }
+}
+
+/// Counts per state (`done`, `interrupted`, `failed`, `pending`, `total`).
+pub fn counts(statuses: &[JobStatus]) -> BTreeMap<&'static str, usize> {
+    let mut c: BTreeMap<&'static str, usize> = ["done", "interrupted", "failed", "pending"]
+        .into_iter()
+        .map(|k| (k, 0))
+        .collect();
+    for s in statuses {
+        *c.entry(s.state.name()).or_default() += 1;
+    }
+    c.insert("total", statuses.len());
+    c
+}
+
+/// The `--json` rendering: `{"jobs": [...], "counts": {...}}`.
+pub fn to_json(statuses: &[JobStatus]) -> String {
+    serde_json::json!({"jobs": statuses, "counts": counts(statuses)}).to_string()
+}
+
+/// The table rendering.
+pub fn to_table(statuses: &[JobStatus]) -> String {
+    let mut out = format!(
+        "{:>5}  {:16}  {:9}  {:>8}  {:>4}  {:11}  reason\n",
+        "index", "id", "profile", "u*", "seed", "state"
+    );
+    for s in statuses {
+        out.push_str(&format!(
+            "{:>5}  {:16}  {:9}  {:>8}  {:>4}  {:11}  {}\n",
+            s.index,
+            s.id,
+            s.profile,
+            s.u_star,
+            s.seed_index,
+            s.state.name(),
+            s.reason.as_deref().unwrap_or("")
+        ));
+    }
+    let c = counts(statuses);
+    out.push_str(&format!(
+        "{} jobs: {} done, {} interrupted or running, {} failed, {} pending\n",
+        c["total"], c["done"], c["interrupted"], c["failed"], c["pending"]
+    ));
+    out
+}
