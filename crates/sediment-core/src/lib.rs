@@ -2,6 +2,16 @@
 //!
 //! (The physicist's page on the scheme is being written; see `simulation` for the loop.)
 
+pub mod bed;
+pub mod cells;
+pub mod collision;
+pub mod drag;
+pub mod event_queue;
+pub mod flight;
+pub mod fluid;
+pub mod grain;
+pub mod inspect;
+pub mod observe;
 pub mod output;
 pub mod scenario;
 pub mod simulation;

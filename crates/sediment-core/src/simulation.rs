@@ -1,7 +1,27 @@
-//! The event loop (interface stub; body in progress).
+//! The event loop: predicts, schedules and executes events, and runs the sync points where
+//! drag kicks and the queue rebuild happen.
+//!
+//! Owns the [`Simulation`] type. Its state ([`State`]: grains, TC clocks, RNG, schedule
+//! indices, observers, counters) is kept apart from the loop's scratch (event queue, cell
+//! list, per-grain event counters), so a checkpoint is the state alone and the scratch is
+//! rebuilt. The loop between two sync points is pure event-driven dynamics: peek, stream the
+//! grains involved to now, execute, bump their counters, re-predict them (offering each new
+//! pair time to the partner). Stale entries are re-predicted when they reach the top.
 
+use crate::bed::initial_grains;
+use crate::cells::CellList;
+use crate::collision::{collide, Restitution};
+use crate::drag::Drag;
+use crate::event_queue::{Event, EventKind, EventQueue, Face};
+use crate::flight::{fall_time, pair_contact_time, rise_time, stream};
+use crate::fluid::FluidProfile;
+use crate::grain::{GrainId, GrainSet};
+use crate::observe::Observers;
 use crate::output::{Counters, RunOutput};
-use crate::scenario::{Scenario, ScenarioError};
+use crate::scenario::{KickScheme, Scenario, ScenarioError};
+use crate::steady;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -25,52 +45,671 @@ pub enum SimError {
     },
 }
 
-/// The whole resumable state at a sync point.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct Checkpoint {}
+/// Everything that defines the future of a run at a sync point.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub(crate) struct State {
+    pub(crate) scenario: Scenario,
+    pub(crate) grains: GrainSet,
+    pub(crate) rng: ChaCha8Rng,
+    /// Sync points passed since t = 0; the current time is `syncs × Δt_d` (or t_end).
+    pub(crate) syncs: u64,
+    pub(crate) t_now: f64,
+    /// Index of the next sample; its instant is `index × sample_interval`.
+    pub(crate) next_sample: u64,
+    pub(crate) observers: Observers,
+    pub(crate) counters: Counters,
+    pub(crate) finished: bool,
+}
+
+/// Parameters of the loop resolved once from the scenario.
+#[derive(Debug, Clone, Copy)]
+struct Params {
+    width: f64,
+    height: f64,
+    gravity: f64,
+    restitution: Restitution,
+    t_c: f64,
+    fluid: FluidProfile,
+    drag: Drag,
+    dt_drag: f64,
+    scheme: KickScheme,
+    t_end: f64,
+    dt_sample: f64,
+}
+
+impl Params {
+    fn new(s: &Scenario) -> Self {
+        Params {
+            width: s.domain.width,
+            height: s.domain.height,
+            gravity: s.gravity,
+            restitution: Restitution {
+                normal: s.collision.restitution,
+                tangential: s.collision.tangential_restitution,
+            },
+            t_c: s.collision.t_c,
+            fluid: FluidProfile::from_scenario(s),
+            drag: Drag::new(s.drag_law(), s.drag.gamma, s.drag.cd_rho),
+            dt_drag: s.drag.interval,
+            scheme: s.drag.scheme,
+            t_end: s.run.t_end,
+            dt_sample: s.run.sample_interval,
+        }
+    }
+
+    /// Instant of sync point number `k`, snapped to t_end at the end.
+    fn sync_time(&self, k: u64) -> f64 {
+        let t = k as f64 * self.dt_drag;
+        if t >= self.t_end - 1e-9 * self.dt_drag {
+            self.t_end
+        } else {
+            t
+        }
+    }
+
+    fn sample_time(&self, k: u64) -> f64 {
+        k as f64 * self.dt_sample
+    }
+
+    /// True if instant `ts` coincides with sync instant `t_sync` (up to round-off).
+    fn at_sync(&self, ts: f64, t_sync: f64) -> bool {
+        (ts - t_sync).abs() <= 1e-9 * self.dt_drag
+    }
+}
+
+/// Rebuildable scratch of the event loop: never serialised.
+#[derive(Debug, Clone)]
+struct Scratch {
+    queue: EventQueue,
+    cells: CellList,
+    /// Per-grain event counters: bumped whenever a grain's velocity changes.
+    count: Vec<u32>,
+}
+
+/// The whole resumable state at a sync point. Restoring it with [`Simulation::restore`]
+/// continues bit-identically to a run that never stopped.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct Checkpoint {
+    /// Layout version of this struct; restore refuses others.
+    pub format: u32,
+    /// Engine version that wrote it.
+    pub engine_version: String,
+    pub(crate) state: State,
+}
+
+const CHECKPOINT_FORMAT: u32 = 1;
 
 /// A running simulation.
-pub struct Simulation {}
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    state: State,
+    params: Params,
+    scratch: Scratch,
+}
 
 impl Simulation {
-    /// Validates the scenario and builds the initial state.
-    pub fn new(_scenario: &Scenario) -> Result<Self, SimError> {
-        todo!()
+    /// Validates the scenario, builds the initial state and takes the t = 0 sample.
+    pub fn new(scenario: &Scenario) -> Result<Self, SimError> {
+        scenario.validate()?;
+        let mut rng = ChaCha8Rng::seed_from_u64(scenario.run.seed);
+        let grains = initial_grains(scenario, &mut rng);
+        let state = State {
+            scenario: scenario.clone(),
+            grains,
+            rng,
+            syncs: 0,
+            t_now: 0.0,
+            next_sample: 0,
+            observers: Observers::new(scenario),
+            counters: Counters::default(),
+            finished: false,
+        };
+        let mut sim = Simulation::from_state(state);
+        sim.start();
+        Ok(sim)
     }
+
+    fn from_state(state: State) -> Self {
+        let params = Params::new(&state.scenario);
+        let n = state.grains.len();
+        let cells = CellList::new(
+            params.width,
+            params.height,
+            state.scenario.max_diameter(),
+            n,
+        );
+        let mut sim = Simulation {
+            state,
+            params,
+            scratch: Scratch {
+                queue: EventQueue::new(n),
+                cells,
+                count: vec![0; n],
+            },
+        };
+        sim.rebuild();
+        sim
+    }
+
+    /// t = 0: sample the initial state; Strang's opening half kick.
+    fn start(&mut self) {
+        self.take_samples_at_sync(0.0);
+        if self.params.scheme == KickScheme::Strang {
+            self.kick(0.5 * self.params.dt_drag);
+            self.state.counters.kicks += 1;
+        }
+        self.rebuild();
+    }
+
     /// The scenario being run.
     pub fn scenario(&self) -> &Scenario {
-        todo!()
+        &self.state.scenario
     }
+
     /// Number of grains N.
     pub fn n_grains(&self) -> usize {
-        todo!()
+        self.state.grains.len()
     }
+
+    /// The grains; between calls to [`Self::step`] every grain's clock equals [`Self::time`].
+    pub fn grains(&self) -> &GrainSet {
+        &self.state.grains
+    }
+
     /// Current simulated time (t0): always a sync point between calls.
     pub fn time(&self) -> f64 {
-        todo!()
+        self.state.t_now
     }
+
     /// True once `run.t_end` is reached.
     pub fn is_finished(&self) -> bool {
-        todo!()
+        self.state.finished
     }
-    /// Advances to the next sync point (one drag interval, or to t_end).
-    pub fn step(&mut self) -> Result<(), SimError> {
-        todo!()
-    }
+
     /// Counters so far.
     pub fn counters(&self) -> &Counters {
-        todo!()
+        &self.state.counters
     }
+
+    /// Advances to the next sync point (one drag interval, or to t_end).
+    pub fn step(&mut self) -> Result<(), SimError> {
+        if self.state.finished {
+            return Ok(());
+        }
+        let t_sync = self.params.sync_time(self.state.syncs + 1);
+        self.run_events_until(t_sync)?;
+        self.sync(t_sync)
+    }
+
+    /// Runs [`Self::step`] until the end of the run.
+    pub fn run_to_end(&mut self) -> Result<(), SimError> {
+        while !self.state.finished {
+            self.step()?;
+        }
+        Ok(())
+    }
+
     /// Captures the whole state; restoring it continues bit-identically.
     pub fn checkpoint(&self) -> Checkpoint {
-        todo!()
+        Checkpoint {
+            format: CHECKPOINT_FORMAT,
+            engine_version: crate::ENGINE_VERSION.to_string(),
+            state: self.state.clone(),
+        }
     }
+
     /// Rebuilds a simulation from a checkpoint.
-    pub fn restore(_cp: Checkpoint) -> Result<Self, SimError> {
-        todo!()
+    pub fn restore(cp: Checkpoint) -> Result<Self, SimError> {
+        if cp.format != CHECKPOINT_FORMAT {
+            return Err(SimError::Checkpoint(format!(
+                "format {} (this engine reads {CHECKPOINT_FORMAT})",
+                cp.format
+            )));
+        }
+        cp.state.scenario.validate()?;
+        let n = cp.state.grains.len();
+        if cp.state.grains.grains.iter().any(|g| g.t != cp.state.t_now) {
+            return Err(SimError::Checkpoint(
+                "grain clocks differ from the sync time".into(),
+            ));
+        }
+        if n == 0 {
+            return Err(SimError::Checkpoint("no grains".into()));
+        }
+        Ok(Simulation::from_state(cp.state))
     }
+
     /// Ends the run: steady-state analysis and the observables.
     pub fn finish(self) -> RunOutput {
-        todo!()
+        let s = &self.state.scenario;
+        let steady = self
+            .state
+            .observers
+            .flux()
+            .and_then(|f| steady::analyze(&f.q, s.run.sample_interval, &s.steady));
+        let first = steady.as_ref().map_or(0, |st| st.first_steady_sample);
+        let (flux, energy, pdf, profiles) = self.state.observers.finish(first);
+        RunOutput {
+            n_grains: self.state.grains.len(),
+            t_end: self.state.t_now,
+            flux,
+            energy,
+            pdf,
+            profiles,
+            steady,
+            counters: self.state.counters,
+        }
+    }
+
+    /// Executes the bookkeeping events (stale entries, cell crossings) at the top of the
+    /// queue and returns the first physical event without executing it. Ignores sync points
+    /// and samples: for tests only.
+    pub fn next_physical_event(&mut self) -> Option<(f64, crate::inspect::PhysicalEvent)> {
+        use crate::inspect::PhysicalEvent as P;
+        loop {
+            let (i, ev) = self.scratch.queue.peek();
+            let physical = match ev.kind {
+                EventKind::None => return None,
+                EventKind::DiskDisk {
+                    partner,
+                    partner_count,
+                } if self.scratch.count[partner as usize] == partner_count => {
+                    let j = partner as usize;
+                    Some(P::Pair(i.min(j), i.max(j)))
+                }
+                EventKind::DiskPlate => Some(P::Plate(i)),
+                EventKind::DiskSurface => Some(P::Surface(i)),
+                _ => None,
+            };
+            if let Some(p) = physical {
+                return Some((ev.t, p));
+            }
+            self.state.t_now = ev.t;
+            self.execute(i, ev);
+        }
+    }
+
+    /// Executes the event at the top of the queue, whatever it is, ignoring sync points and
+    /// samples (tests only). Returns its time.
+    pub fn execute_next_event(&mut self) -> f64 {
+        let (i, ev) = self.scratch.queue.peek();
+        self.state.t_now = ev.t;
+        self.execute(i, ev);
+        ev.t
+    }
+
+    // ----- the loop between sync points -----
+
+    fn run_events_until(&mut self, t_sync: f64) -> Result<(), SimError> {
+        loop {
+            let (i, ev) = self.scratch.queue.peek();
+            let ts = self.params.sample_time(self.state.next_sample);
+            if ts <= ev.t && ts < t_sync && !self.params.at_sync(ts, t_sync) {
+                self.state.observers.sample(ts, &self.state.grains);
+                self.state.counters.samples += 1;
+                self.state.next_sample += 1;
+                continue;
+            }
+            if ev.t >= t_sync {
+                return Ok(());
+            }
+            if ev.t < self.state.t_now {
+                return Err(SimError::Numerical {
+                    t: self.state.t_now,
+                    what: format!("event for grain {i} scheduled in the past at {}", ev.t),
+                });
+            }
+            self.state.t_now = ev.t;
+            self.execute(i, ev);
+        }
+    }
+
+    fn execute(&mut self, i: GrainId, ev: Event) {
+        match ev.kind {
+            EventKind::DiskDisk {
+                partner,
+                partner_count,
+            } => {
+                let j = partner as usize;
+                if self.scratch.count[j] == partner_count {
+                    self.pair_collision(i, j);
+                } else {
+                    self.state.counters.stale_events += 1;
+                    self.predict(i, false);
+                }
+            }
+            EventKind::DiskPlate => {
+                let g = self.touch(i);
+                g.vx = -g.vx;
+                g.vy = -g.vy;
+                self.state.counters.plate_contacts += 1;
+                self.after_change(i);
+            }
+            EventKind::DiskSurface => {
+                let g = self.touch(i);
+                g.vy = -g.vy;
+                self.state.counters.surface_contacts += 1;
+                self.after_change(i);
+            }
+            EventKind::CellCrossing(face) => {
+                self.cross(i, face);
+                self.state.counters.cell_crossings += 1;
+                self.predict(i, true);
+            }
+            EventKind::None => unreachable!("an empty entry has infinite time"),
+        }
+    }
+
+    /// Streams grain `i` to now and stamps its TC clock: it is about to change velocity.
+    fn touch(&mut self, i: GrainId) -> &mut crate::grain::Grain {
+        let now = self.state.t_now;
+        let g = &mut self.state.grains.grains[i];
+        stream(g, now, self.params.gravity);
+        g.t_last_collision = now;
+        g
+    }
+
+    fn after_change(&mut self, i: GrainId) {
+        self.scratch.count[i] = self.scratch.count[i].wrapping_add(1);
+        self.predict(i, true);
+    }
+
+    fn pair_collision(&mut self, i: GrainId, j: GrainId) {
+        let now = self.state.t_now;
+        let (p, l) = (self.params, self.params.width);
+        let grains = &mut self.state.grains.grains;
+        stream(&mut grains[i], now, p.gravity);
+        stream(&mut grains[j], now, p.gravity);
+        let (gi, gj) = (grains[i], grains[j]);
+        let dx = min_image(gj.x - gi.x, l);
+        let dy = gj.y - gi.y;
+        let approaching = dx * (gj.vx - gi.vx) + dy * (gj.vy - gi.vy) < 0.0;
+        if approaching {
+            let tc = now - gi.t_last_collision < p.t_c || now - gj.t_last_collision < p.t_c;
+            let e = if tc {
+                Restitution::ELASTIC
+            } else {
+                p.restitution
+            };
+            let (mut vi, mut vj) = ([gi.vx, gi.vy], [gj.vx, gj.vy]);
+            collide(&mut vi, &mut vj, dx, dy, e);
+            [grains[i].vx, grains[i].vy] = vi;
+            [grains[j].vx, grains[j].vy] = vj;
+            self.state.counters.tc_elastic += tc as u64;
+        }
+        grains[i].t_last_collision = now;
+        grains[j].t_last_collision = now;
+        self.state.counters.pair_collisions += 1;
+        self.scratch.count[i] = self.scratch.count[i].wrapping_add(1);
+        self.scratch.count[j] = self.scratch.count[j].wrapping_add(1);
+        self.predict(i, true);
+        self.predict(j, true);
+    }
+
+    fn cross(&mut self, i: GrainId, face: Face) {
+        let cells = &mut self.scratch.cells;
+        let (mut col, mut row) = cells.col_row(i);
+        let g = &mut self.state.grains.grains[i];
+        match face {
+            Face::Right if col + 1 == cells.ncx => {
+                col = 0;
+                g.x -= self.params.width;
+            }
+            Face::Right => col += 1,
+            Face::Left if col == 0 => {
+                col = cells.ncx - 1;
+                g.x += self.params.width;
+            }
+            Face::Left => col -= 1,
+            Face::Up => row += 1,
+            Face::Down => row -= 1,
+        }
+        cells.move_to(i, col, row);
+    }
+
+    // ----- prediction -----
+
+    /// Predicts grain `i`'s next event afresh at the current time. With `offer`, each pair
+    /// time is also given to the partner if it beats the partner's own entry.
+    fn predict(&mut self, i: GrainId, offer: bool) {
+        let now = self.state.t_now;
+        let p = self.params;
+        let gi = {
+            let g = &mut self.state.grains.grains[i];
+            stream(g, now, p.gravity);
+            *g
+        };
+        let mut best = self.single_event(i);
+        let grains = &self.state.grains.grains;
+        let Scratch {
+            queue,
+            cells,
+            count,
+        } = &mut self.scratch;
+        let count_i = count[i];
+        cells.for_each_neighbour(i, |j| {
+            let gj = &grains[j];
+            let dt = now - gj.t;
+            let dx = min_image(gj.x + gj.vx * dt - gi.x, p.width);
+            let dy = gj.y + (gj.vy - 0.5 * p.gravity * dt) * dt - gi.y;
+            let dvy = gj.vy - p.gravity * dt - gi.vy;
+            let Some(tau) = pair_contact_time(dx, dy, gj.vx - gi.vx, dvy, gi.radius + gj.radius)
+            else {
+                return;
+            };
+            let t = now + tau;
+            if t < best.t {
+                best = pair_event(t, j, count[j]);
+            }
+            if offer && t < queue.get(j).t {
+                queue.set(j, pair_event(t, i, count_i));
+            }
+        });
+        self.scratch.queue.set(i, best);
+    }
+
+    /// Earliest of grain `i`'s cell crossing and wall contacts (grain streamed to now).
+    fn single_event(&self, i: GrainId) -> Event {
+        let now = self.state.t_now;
+        let p = &self.params;
+        let g = &self.state.grains.grains[i];
+        let cells = &self.scratch.cells;
+        let (col, row) = cells.col_row(i);
+        let mut best = Event::NONE;
+        let mut offer = |tau: Option<f64>, kind: EventKind| {
+            if let Some(tau) = tau {
+                if now + tau < best.t {
+                    best = Event { t: now + tau, kind };
+                }
+            }
+        };
+        if g.vx > 0.0 {
+            let edge = (col + 1) as f64 * cells.cw;
+            offer(
+                Some(((edge - g.x) / g.vx).max(0.0)),
+                EventKind::CellCrossing(Face::Right),
+            );
+        } else if g.vx < 0.0 {
+            let edge = col as f64 * cells.cw;
+            offer(
+                Some(((g.x - edge) / -g.vx).max(0.0)),
+                EventKind::CellCrossing(Face::Left),
+            );
+        }
+        if row + 1 < cells.ncy {
+            let level = (row + 1) as f64 * cells.ch;
+            offer(
+                rise_time(g.y, g.vy, p.gravity, level),
+                EventKind::CellCrossing(Face::Up),
+            );
+        } else {
+            let level = p.height - g.radius;
+            offer(
+                rise_time(g.y, g.vy, p.gravity, level),
+                EventKind::DiskSurface,
+            );
+        }
+        if row > 0 {
+            let level = row as f64 * cells.ch;
+            offer(
+                fall_time(g.y, g.vy, p.gravity, level),
+                EventKind::CellCrossing(Face::Down),
+            );
+        } else {
+            offer(
+                fall_time(g.y, g.vy, p.gravity, g.radius),
+                EventKind::DiskPlate,
+            );
+        }
+        best
+    }
+
+    // ----- sync points -----
+
+    /// Brings every grain to `t_sync`, takes the samples due there, kicks, and rebuilds the
+    /// cells and the queue (unless the run is over).
+    fn sync(&mut self, t_sync: f64) -> Result<(), SimError> {
+        let p = self.params;
+        self.state.t_now = t_sync;
+        for g in &mut self.state.grains.grains {
+            stream(g, t_sync, p.gravity);
+            g.x = g.x.rem_euclid(p.width);
+            if g.x >= p.width {
+                g.x = 0.0;
+            }
+        }
+        self.check_state()?;
+        let dt = p.dt_drag;
+        match p.scheme {
+            KickScheme::Lie => {
+                self.take_samples_at_sync(t_sync);
+                self.kick(dt);
+            }
+            KickScheme::Strang if self.sample_due_at(t_sync) => {
+                self.kick(0.5 * dt);
+                self.take_samples_at_sync(t_sync);
+                self.kick(0.5 * dt);
+            }
+            KickScheme::Strang => self.kick(dt),
+        }
+        self.state.counters.kicks += 1;
+        self.state.syncs += 1;
+        if t_sync >= p.t_end {
+            self.state.finished = true;
+            return Ok(());
+        }
+        self.rebuild();
+        self.state.counters.rebuilds += 1;
+        Ok(())
+    }
+
+    fn sample_due_at(&self, t_sync: f64) -> bool {
+        let ts = self.params.sample_time(self.state.next_sample);
+        self.params.at_sync(ts, t_sync) || ts < t_sync
+    }
+
+    fn take_samples_at_sync(&mut self, t_sync: f64) {
+        while self.sample_due_at(t_sync)
+            && self.params.sample_time(self.state.next_sample)
+                <= self.params.t_end + 1e-9 * self.params.dt_drag
+        {
+            self.state.observers.sample(t_sync, &self.state.grains);
+            self.state.counters.samples += 1;
+            self.state.next_sample += 1;
+        }
+    }
+
+    /// Drag over `dt` on every grain the fluid acts on (all grains at a common time).
+    fn kick(&mut self, dt: f64) {
+        let p = self.params;
+        if p.drag == Drag::None {
+            return;
+        }
+        let mut kicked = 0;
+        for g in &mut self.state.grains.grains {
+            if p.fluid.acts_at(g.y) {
+                let u = p.fluid.velocity(g.y);
+                p.drag.kick(&mut g.vx, &mut g.vy, u, 2.0 * g.radius, dt);
+                kicked += 1;
+            }
+        }
+        self.state.counters.grains_kicked += kicked;
+    }
+
+    /// Cells from positions, counters reset, every grain predicted afresh.
+    fn rebuild(&mut self) {
+        self.scratch.cells.rebuild(&self.state.grains);
+        self.scratch.count.fill(0);
+        for i in 0..self.state.grains.len() {
+            self.scratch.queue.set_deferred(i, Event::NONE);
+        }
+        for i in 0..self.state.grains.len() {
+            let e = self.predict_value(i);
+            self.scratch.queue.set_deferred(i, e);
+        }
+        self.scratch.queue.rebuild_tree();
+    }
+
+    /// Grain `i`'s next event without touching the queue (all grains at `t_now`).
+    fn predict_value(&self, i: GrainId) -> Event {
+        let now = self.state.t_now;
+        let p = self.params;
+        let grains = &self.state.grains.grains;
+        let gi = grains[i];
+        let mut best = self.single_event(i);
+        self.scratch.cells.for_each_neighbour(i, |j| {
+            let gj = &grains[j];
+            let dx = min_image(gj.x - gi.x, p.width);
+            let tau = pair_contact_time(
+                dx,
+                gj.y - gi.y,
+                gj.vx - gi.vx,
+                gj.vy - gi.vy,
+                gi.radius + gj.radius,
+            );
+            if let Some(tau) = tau {
+                if now + tau < best.t {
+                    best = pair_event(now + tau, j, 0);
+                }
+            }
+        });
+        best
+    }
+
+    fn check_state(&self) -> Result<(), SimError> {
+        let p = &self.params;
+        for (i, g) in self.state.grains.grains.iter().enumerate() {
+            let finite = g.x.is_finite() && g.y.is_finite() && g.vx.is_finite() && g.vy.is_finite();
+            let tol = 1e-9 * g.radius;
+            if !finite || g.y < g.radius - tol || g.y > p.height - g.radius + tol {
+                return Err(SimError::Numerical {
+                    t: self.state.t_now,
+                    what: format!("grain {i} left the box or is not finite: {g:?}"),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+fn pair_event(t: f64, partner: GrainId, partner_count: u32) -> Event {
+    Event {
+        t,
+        kind: EventKind::DiskDisk {
+            partner: partner as u32,
+            partner_count,
+        },
+    }
+}
+
+/// Nearest periodic image of a horizontal separation.
+#[inline]
+pub(crate) fn min_image(dx: f64, l: f64) -> f64 {
+    if dx > 0.5 * l {
+        dx - l
+    } else if dx < -0.5 * l {
+        dx + l
+    } else {
+        dx
     }
 }

@@ -1,0 +1,173 @@
+//! The scheduler: each grain's next event in a tournament tree keyed by time.
+//!
+//! Owns one entry per grain (its earliest predicted event) and a complete binary tree of
+//! winners, so peeking is O(1) and changing one grain's entry is O(log N). Lazy
+//! invalidation lives in the entries: a pair entry records its partner's event counter, and
+//! is stale when that counter has moved on. Ties in time go to the lower grain id, so the
+//! order is deterministic. It does not predict events (see [`crate::simulation`]).
+
+use crate::grain::GrainId;
+
+/// What a grain's next event is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EventKind {
+    /// No event predicted.
+    None,
+    /// Collision with `partner`, valid while the partner's counter equals `partner_count`.
+    DiskDisk {
+        /// The other grain.
+        partner: u32,
+        /// The partner's event counter when the event was predicted.
+        partner_count: u32,
+    },
+    /// Contact with the bottom plate.
+    DiskPlate,
+    /// Contact with the fluid surface.
+    DiskSurface,
+    /// Leaving the current cell through the given face.
+    CellCrossing(Face),
+}
+
+/// A face of a cell.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Face {
+    /// x increases.
+    Right,
+    /// x decreases.
+    Left,
+    /// y increases.
+    Up,
+    /// y decreases.
+    Down,
+}
+
+/// A predicted event: its absolute time (t0) and kind.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Event {
+    /// When it happens.
+    pub t: f64,
+    /// What happens.
+    pub kind: EventKind,
+}
+
+impl Event {
+    /// The "nothing predicted" entry.
+    pub const NONE: Event = Event {
+        t: f64::INFINITY,
+        kind: EventKind::None,
+    };
+}
+
+/// One entry per grain and the tree of minima over them.
+#[derive(Debug, Clone)]
+pub struct EventQueue {
+    events: Vec<Event>,
+    /// `tree[k]` holds the grain with the earliest event below node k; leaves start at `size`.
+    tree: Vec<u32>,
+    size: usize,
+}
+
+impl EventQueue {
+    /// Queue for `n` grains, all with no event.
+    pub fn new(n: usize) -> Self {
+        let size = n.max(1).next_power_of_two();
+        let mut tree = vec![0u32; 2 * size];
+        for (k, slot) in tree[size..].iter_mut().enumerate() {
+            *slot = k.min(n.saturating_sub(1)) as u32;
+        }
+        let mut q = EventQueue {
+            events: vec![Event::NONE; n],
+            tree,
+            size,
+        };
+        q.rebuild_tree();
+        q
+    }
+
+    /// The entry of grain `i`.
+    #[inline]
+    pub fn get(&self, i: GrainId) -> Event {
+        self.events[i]
+    }
+
+    /// Sets grain `i`'s entry without updating the tree (call `rebuild_tree` after a batch).
+    #[inline]
+    pub fn set_deferred(&mut self, i: GrainId, e: Event) {
+        self.events[i] = e;
+    }
+
+    /// Sets grain `i`'s entry and restores the tree.
+    #[inline]
+    pub fn set(&mut self, i: GrainId, e: Event) {
+        self.events[i] = e;
+        let mut k = (self.size + i) / 2;
+        while k >= 1 {
+            let old = self.tree[k];
+            let w = self.winner(self.tree[2 * k], self.tree[2 * k + 1]);
+            self.tree[k] = w;
+            // Same winner, and not the grain whose time changed: nothing above moves.
+            if w == old && old != i as u32 {
+                break;
+            }
+            k /= 2;
+        }
+    }
+
+    /// Recomputes every internal node, O(N).
+    pub fn rebuild_tree(&mut self) {
+        for k in (1..self.size).rev() {
+            self.tree[k] = self.winner(self.tree[2 * k], self.tree[2 * k + 1]);
+        }
+    }
+
+    /// The grain with the earliest event and that event.
+    #[inline]
+    pub fn peek(&self) -> (GrainId, Event) {
+        let i = self.tree[1] as usize;
+        (i, self.events[i])
+    }
+
+    #[inline]
+    fn winner(&self, a: u32, b: u32) -> u32 {
+        let (ea, eb) = (self.events[a as usize].t, self.events[b as usize].t);
+        if eb < ea || (eb == ea && b < a) {
+            b
+        } else {
+            a
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(t: f64) -> Event {
+        Event {
+            t,
+            kind: EventKind::DiskPlate,
+        }
+    }
+
+    #[test]
+    fn peek_always_returns_the_minimum() {
+        let n = 37;
+        let mut q = EventQueue::new(n);
+        let mut times = vec![f64::INFINITY; n];
+        let mut state = 12345u64;
+        for _ in 0..2000 {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let i = (state >> 33) as usize % n;
+            let t = ((state >> 11) % 1000) as f64;
+            times[i] = t;
+            q.set(i, at(t));
+            let (best, e) = q.peek();
+            let min = times.iter().cloned().fold(f64::INFINITY, f64::min);
+            assert_eq!(e.t, min);
+            let first = times.iter().position(|&x| x == min).unwrap();
+            assert_eq!(best, first, "ties go to the lowest id");
+        }
+    }
+}

@@ -1,0 +1,151 @@
+//! Free flight under gravity and the contact-time roots that follow from it.
+//!
+//! Owns the exact parabolic streaming of a grain and the quadratic roots for pair contacts
+//! (relative motion is a straight line because both grains feel the same gravity) and for
+//! reaching a horizontal level (plate, surface, cell rows). It does not decide which roots
+//! become events.
+//!
+//! Round-off robustness follows the "stable algorithm" of Bannerman et al. (Comp. Part. Mech.
+//! 2014): a root is never negative; a pair or a level found already overlapped while still
+//! approaching has its contact *now* (τ = 0); one overlapped but receding has none.
+
+use crate::grain::Grain;
+
+/// Moves a grain along its exact parabola to time `t` (≥ its own time).
+#[inline]
+pub fn stream(g: &mut Grain, t: f64, gravity: f64) {
+    let dt = t - g.t;
+    if dt != 0.0 {
+        g.x += g.vx * dt;
+        g.y += (g.vy - 0.5 * gravity * dt) * dt;
+        g.vy -= gravity * dt;
+        g.t = t;
+    }
+}
+
+/// Height and vertical velocity of a grain at time `t`, without changing it.
+#[inline]
+pub fn vertical_at(g: &Grain, t: f64, gravity: f64) -> (f64, f64) {
+    let dt = t - g.t;
+    (g.y + (g.vy - 0.5 * gravity * dt) * dt, g.vy - gravity * dt)
+}
+
+/// Time until two disks at separation (dx, dy), relative velocity (dvx, dvy) = v2 − v1 and
+/// contact distance `sigma` touch, or `None` if they never do. Overlapped and approaching
+/// gives `Some(0.0)`; receding (or tangent) gives `None`.
+#[inline]
+pub fn pair_contact_time(dx: f64, dy: f64, dvx: f64, dvy: f64, sigma: f64) -> Option<f64> {
+    let b = dx * dvx + dy * dvy;
+    if b >= 0.0 {
+        return None;
+    }
+    let c = dx * dx + dy * dy - sigma * sigma;
+    if c <= 0.0 {
+        return Some(0.0);
+    }
+    let vv = dvx * dvx + dvy * dvy;
+    let disc = b * b - vv * c;
+    if disc < 0.0 {
+        return None;
+    }
+    // c / (−b + √disc) is the smaller root without the cancellation of (−b − √disc)/vv.
+    Some(c / (disc.sqrt() - b))
+}
+
+/// Time until a grain at height `y` moving up at `vy` under `gravity` rises to `level`
+/// (≥ y up to round-off), or `None` if it turns back first.
+#[inline]
+pub fn rise_time(y: f64, vy: f64, gravity: f64, level: f64) -> Option<f64> {
+    if vy <= 0.0 {
+        return None;
+    }
+    let c = level - y;
+    if c <= 0.0 {
+        return Some(0.0);
+    }
+    let disc = vy * vy - 2.0 * gravity * c;
+    if disc < 0.0 {
+        return None;
+    }
+    Some(2.0 * c / (vy + disc.sqrt()))
+}
+
+/// Time until a grain at height `y` with vertical velocity `vy` falls to `level`
+/// (≤ y up to round-off), or `None` if it never does (no gravity and not moving down).
+#[inline]
+pub fn fall_time(y: f64, vy: f64, gravity: f64, level: f64) -> Option<f64> {
+    let c = y - level;
+    if vy < 0.0 {
+        if c <= 0.0 {
+            return Some(0.0);
+        }
+        let s = (vy * vy + 2.0 * gravity * c).sqrt();
+        return Some(2.0 * c / (s - vy));
+    }
+    if gravity <= 0.0 {
+        return None;
+    }
+    // Moving up (or at rest): it comes down through `level` after the apex.
+    let s = (vy * vy + 2.0 * gravity * c).max(0.0).sqrt();
+    Some(((vy + s) / gravity).max(0.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stream_follows_the_parabola() {
+        let mut g = Grain {
+            x: 1.0,
+            y: 2.0,
+            vx: 0.5,
+            vy: 3.0,
+            t: 1.0,
+            radius: 0.25,
+            t_last_collision: 0.0,
+        };
+        stream(&mut g, 1.5, 12.0);
+        assert!((g.x - 1.25).abs() < 1e-15);
+        assert!((g.y - (2.0 + 3.0 * 0.5 - 6.0 * 0.25)).abs() < 1e-14);
+        assert!((g.vy - (3.0 - 6.0)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn head_on_pair_meets_at_the_gap_over_the_closing_speed() {
+        let t = pair_contact_time(2.0, 0.0, -1.0, 0.0, 1.0).unwrap();
+        assert!((t - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn receding_or_missing_pairs_never_meet() {
+        assert_eq!(pair_contact_time(2.0, 0.0, 1.0, 0.0, 1.0), None);
+        assert_eq!(pair_contact_time(2.0, 5.0, -1.0, 0.0, 1.0), None);
+        // Overlapped but receding: ignored.
+        assert_eq!(pair_contact_time(0.9, 0.0, 0.1, 0.0, 1.0), None);
+    }
+
+    #[test]
+    fn overlapped_approaching_pair_collides_now() {
+        assert_eq!(pair_contact_time(0.999, 0.0, -0.1, 0.0, 1.0), Some(0.0));
+    }
+
+    #[test]
+    fn fall_and_rise_times_solve_the_parabola() {
+        let g = 12.0;
+        let t = fall_time(2.0, 1.0, g, 0.5).unwrap();
+        let y = 2.0 + 1.0 * t - 0.5 * g * t * t;
+        assert!((y - 0.5).abs() < 1e-12);
+        let t = rise_time(0.5, 5.0, g, 1.0).unwrap();
+        let y = 0.5 + 5.0 * t - 0.5 * g * t * t;
+        assert!((y - 1.0).abs() < 1e-12);
+        assert_eq!(rise_time(0.5, 1.0, g, 2.0), None);
+    }
+
+    #[test]
+    fn roots_are_never_negative() {
+        assert_eq!(fall_time(0.4999999, -1.0, 12.0, 0.5), Some(0.0));
+        assert_eq!(rise_time(1.0000001, 1.0, 12.0, 1.0), Some(0.0));
+        assert!(fall_time(0.4999999, 1.0, 12.0, 0.5).unwrap() > 0.0);
+    }
+}

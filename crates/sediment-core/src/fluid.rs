@@ -1,0 +1,82 @@
+//! The fluid's horizontal velocity profile u_f(y).
+//!
+//! Owns MODEL.md's two profiles. Below y0 the fluid does nothing (u_f = 0 and no drag).
+//! It does not compute forces (see [`crate::drag`]).
+
+use crate::scenario::{Profile, Scenario};
+
+/// A profile with its parameters resolved.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FluidProfile {
+    /// Which profile.
+    pub profile: Profile,
+    /// Shear velocity u* (l0/t0).
+    pub u_star: f64,
+    /// Height (l0) below which the fluid does nothing.
+    pub y0: f64,
+    /// von Kármán constant.
+    pub kappa: f64,
+    /// Surface height h (l0).
+    pub h: f64,
+}
+
+impl FluidProfile {
+    /// The profile a scenario describes.
+    pub fn from_scenario(s: &Scenario) -> Self {
+        FluidProfile {
+            profile: s.fluid.profile,
+            u_star: s.fluid.u_star,
+            y0: s.fluid.y0,
+            kappa: s.fluid.kappa,
+            h: s.domain.height,
+        }
+    }
+
+    /// True where the fluid acts on a grain centred at height `y`.
+    #[inline]
+    pub fn acts_at(&self, y: f64) -> bool {
+        y > self.y0
+    }
+
+    /// u_f(y) (l0/t0); only meaningful where [`Self::acts_at`].
+    #[inline]
+    pub fn velocity(&self, y: f64) -> f64 {
+        match self.profile {
+            Profile::Log => self.u_star / self.kappa * (y / self.y0).ln(),
+            Profile::Parabolic => self.u_star * (y - self.y0) * (self.h - 0.5 * (y + self.y0)),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log_profile_is_zero_at_y0_and_logarithmic_above() {
+        let f = FluidProfile {
+            profile: Profile::Log,
+            u_star: 2.0,
+            y0: 0.5,
+            kappa: 0.4,
+            h: 16.0,
+        };
+        assert_eq!(f.velocity(0.5), 0.0);
+        assert!((f.velocity(0.5 * std::f64::consts::E) - 5.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn parabolic_profile_has_zero_slope_at_the_surface() {
+        let f = FluidProfile {
+            profile: Profile::Parabolic,
+            u_star: 1.5,
+            y0: 0.5,
+            kappa: 0.4,
+            h: 16.0,
+        };
+        assert_eq!(f.velocity(0.5), 0.0);
+        let eps = 1e-6;
+        let slope = (f.velocity(16.0) - f.velocity(16.0 - eps)) / eps;
+        assert!(slope.abs() < 1e-4, "{slope}");
+    }
+}

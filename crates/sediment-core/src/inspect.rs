@@ -1,0 +1,99 @@
+//! Read-only diagnostics of a running simulation, for tests, stress runs and benchmarks.
+//!
+//! Owns the checks that are too costly for the event loop itself: the largest overlap, the
+//! total energy, and the engine's next *physical* event (so it can be compared with a brute
+//! force search over every pair and wall). It does not change the dynamics, except that
+//! [`Simulation::next_physical_event`] executes the bookkeeping events (stale entries, cell
+//! crossings) that stand before it, exactly as the loop would.
+
+use crate::flight::vertical_at;
+use crate::simulation::{min_image, Simulation};
+
+/// A physical event: a collision or a wall contact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PhysicalEvent {
+    /// Grains `a < b` collide.
+    Pair(usize, usize),
+    /// Grain touches the plate.
+    Plate(usize),
+    /// Grain touches the surface.
+    Surface(usize),
+}
+
+impl Simulation {
+    /// Largest overlap of any pair at the current time, as a fraction of the pair's contact
+    /// distance (0 if none overlap). O(N²): for tests.
+    pub fn max_overlap(&self) -> f64 {
+        let t = self.time();
+        let g = &self.grains().grains;
+        let (l, gravity) = (self.scenario().domain.width, self.scenario().gravity);
+        let mut worst: f64 = 0.0;
+        for i in 0..g.len() {
+            let (yi, _) = vertical_at(&g[i], t, gravity);
+            let xi = g[i].x + g[i].vx * (t - g[i].t);
+            for j in i + 1..g.len() {
+                let (yj, _) = vertical_at(&g[j], t, gravity);
+                let xj = g[j].x + g[j].vx * (t - g[j].t);
+                let dx = min_image((xj - xi).rem_euclid(l), l);
+                let sigma = g[i].radius + g[j].radius;
+                let d = (dx * dx + (yj - yi) * (yj - yi)).sqrt();
+                worst = worst.max((sigma - d) / sigma);
+            }
+        }
+        worst
+    }
+
+    /// Total kinetic energy Σ v²/2 plus potential energy Σ g y at the current time.
+    pub fn total_energy(&self) -> f64 {
+        let t = self.time();
+        let gravity = self.scenario().gravity;
+        self.grains()
+            .grains
+            .iter()
+            .map(|g| {
+                let (y, vy) = vertical_at(g, t, gravity);
+                0.5 * (g.vx * g.vx + vy * vy) + gravity * y
+            })
+            .sum()
+    }
+
+    /// The brute-force next physical event from the current state: every pair (nearest
+    /// image) and every wall, O(N²).
+    pub fn brute_force_next_event(&self) -> Option<(f64, PhysicalEvent)> {
+        let t = self.time();
+        let s = self.scenario();
+        let (l, h, gravity) = (s.domain.width, s.domain.height, s.gravity);
+        let g = &self.grains().grains;
+        let state: Vec<(f64, f64, f64, f64, f64)> = g
+            .iter()
+            .map(|gr| {
+                let (y, vy) = vertical_at(gr, t, gravity);
+                (gr.x + gr.vx * (t - gr.t), y, gr.vx, vy, gr.radius)
+            })
+            .collect();
+        let mut best: Option<(f64, PhysicalEvent)> = None;
+        let mut consider = |tau: Option<f64>, e: PhysicalEvent| {
+            if let Some(tau) = tau {
+                if best.is_none_or(|(bt, _)| t + tau < bt) {
+                    best = Some((t + tau, e));
+                }
+            }
+        };
+        for (i, &(x, y, vx, vy, r)) in state.iter().enumerate() {
+            consider(
+                crate::flight::fall_time(y, vy, gravity, r),
+                PhysicalEvent::Plate(i),
+            );
+            consider(
+                crate::flight::rise_time(y, vy, gravity, h - r),
+                PhysicalEvent::Surface(i),
+            );
+            for (j, &(xj, yj, vxj, vyj, rj)) in state.iter().enumerate().skip(i + 1) {
+                let dx = min_image((xj - x).rem_euclid(l), l);
+                let tau = crate::flight::pair_contact_time(dx, yj - y, vxj - vx, vyj - vy, r + rj);
+                consider(tau, PhysicalEvent::Pair(i, j));
+            }
+        }
+        best
+    }
+}

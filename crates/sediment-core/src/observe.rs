@@ -1,0 +1,348 @@
+//! Observers: what is measured at each sample instant, and only if the scenario asks.
+//!
+//! Owns the accumulation of q(t), the energy series, the velocity histogram and the height
+//! profiles. Histograms and profiles are accumulated per block of `m` samples (m = the MSER
+//! batch size), so that once the steady-state analysis has chosen its truncation point (a
+//! multiple of m) the steady part is summed exactly, without storing every sample. An
+//! observable that was not asked for is `None` and its loop never runs. Samples read the
+//! grains at the sample instant without advancing them. It does not decide when samples
+//! happen (see [`crate::simulation`]).
+
+use crate::flight::vertical_at;
+use crate::grain::GrainSet;
+use crate::output::{EnergySeries, FluxSeries, HeightProfiles, VelocityPdf};
+use crate::scenario::{PdfConfig, Scenario};
+use serde::{Deserialize, Serialize};
+
+/// Geometry a sample needs.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+struct Frame {
+    width: f64,
+    height: f64,
+    gravity: f64,
+}
+
+/// Velocity histogram, one block of counts per `block` samples.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+struct PdfAccumulator {
+    cfg: PdfConfig,
+    /// Row-major blocks × height_bins × bins.
+    counts: Vec<u32>,
+    under: Vec<u64>,
+    over: Vec<u64>,
+}
+
+/// Height profiles, one block per `block` samples.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+struct ProfileAccumulator {
+    bins: usize,
+    /// Row-major blocks × bins.
+    count: Vec<u32>,
+    sum_vx: Vec<f64>,
+}
+
+/// All observers of a run. Serialisable: it is part of a checkpoint.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct Observers {
+    frame: Frame,
+    block: usize,
+    samples: usize,
+    dt_sample: f64,
+    flux: Option<FluxSeries>,
+    energy: Option<EnergySeries>,
+    pdf: Option<PdfAccumulator>,
+    profiles: Option<ProfileAccumulator>,
+}
+
+impl Observers {
+    /// Observers the scenario asks for.
+    pub fn new(s: &Scenario) -> Self {
+        let o = &s.observe;
+        Observers {
+            frame: Frame {
+                width: s.domain.width,
+                height: s.domain.height,
+                gravity: s.gravity,
+            },
+            block: s.steady.mser_batch.max(1) as usize,
+            samples: 0,
+            dt_sample: s.run.sample_interval,
+            flux: o.flux.then(FluxSeries::default),
+            energy: o.energy.then(EnergySeries::default),
+            pdf: o.pdf.clone().map(|cfg| PdfAccumulator {
+                cfg,
+                counts: Vec::new(),
+                under: Vec::new(),
+                over: Vec::new(),
+            }),
+            profiles: o.profiles.as_ref().map(|p| ProfileAccumulator {
+                bins: p.bins as usize,
+                count: Vec::new(),
+                sum_vx: Vec::new(),
+            }),
+        }
+    }
+
+    /// Number of samples taken.
+    pub fn samples(&self) -> usize {
+        self.samples
+    }
+
+    /// The flux series so far, if collected.
+    pub fn flux(&self) -> Option<&FluxSeries> {
+        self.flux.as_ref()
+    }
+
+    /// Records every requested observable at instant `t`.
+    pub fn sample(&mut self, t: f64, grains: &GrainSet) {
+        let f = self.frame;
+        let new_block = self.samples % self.block == 0;
+        if let Some(flux) = &mut self.flux {
+            flux.t.push(t);
+            flux.q.push(grains.momentum_x() / f.width);
+        }
+        if let Some(e) = &mut self.energy {
+            let n = grains.len().max(1) as f64;
+            let (mut kx, mut ky) = (0.0, 0.0);
+            for g in &grains.grains {
+                let (_, vy) = vertical_at(g, t, f.gravity);
+                kx += 0.5 * g.vx * g.vx;
+                ky += 0.5 * vy * vy;
+            }
+            e.t.push(t);
+            e.kx.push(kx / n);
+            e.ky.push(ky / n);
+        }
+        if let Some(p) = &mut self.pdf {
+            p.sample(t, grains, f, new_block);
+        }
+        if let Some(p) = &mut self.profiles {
+            p.sample(t, grains, f, new_block);
+        }
+        self.samples += 1;
+    }
+
+    /// Final observables, averaging histograms and profiles from sample `first` on (rounded
+    /// down to a block boundary; 0 = the whole run).
+    pub fn finish(
+        &self,
+        first: usize,
+    ) -> (
+        Option<FluxSeries>,
+        Option<EnergySeries>,
+        Option<VelocityPdf>,
+        Option<HeightProfiles>,
+    ) {
+        let first_block = first / self.block;
+        let f = self.frame;
+        let samples_from = |blocks: usize| -> u64 {
+            (self.samples.saturating_sub(first_block * self.block)).min(blocks * self.block) as u64
+        };
+        let pdf = self.pdf.as_ref().map(|p| {
+            let blocks = p.under.len();
+            p.finish(first_block, f, samples_from(blocks))
+        });
+        let profiles = self.profiles.as_ref().map(|p| {
+            let blocks = p.count.len() / p.bins.max(1);
+            p.finish(first_block, f, samples_from(blocks))
+        });
+        (self.flux.clone(), self.energy.clone(), pdf, profiles)
+    }
+}
+
+fn bin_of(v: f64, lo: f64, hi: f64, n: usize) -> Option<usize> {
+    if !(v >= lo && v < hi) {
+        return None;
+    }
+    Some((((v - lo) / (hi - lo) * n as f64) as usize).min(n - 1))
+}
+
+fn edges(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..=n)
+        .map(|k| lo + (hi - lo) * k as f64 / n as f64)
+        .collect()
+}
+
+impl PdfAccumulator {
+    fn row(&self) -> usize {
+        (self.cfg.bins * self.cfg.height_bins) as usize
+    }
+
+    fn sample(&mut self, t: f64, grains: &GrainSet, f: Frame, new_block: bool) {
+        let (nb, nh) = (self.cfg.bins as usize, self.cfg.height_bins as usize);
+        if new_block {
+            self.counts.extend(std::iter::repeat_n(0, self.row()));
+            self.under.push(0);
+            self.over.push(0);
+        }
+        let base = self.counts.len() - self.row();
+        let last = self.under.len() - 1;
+        for g in &grains.grains {
+            let hb = if nh == 1 {
+                0
+            } else {
+                let (y, _) = vertical_at(g, t, f.gravity);
+                bin_of(y, 0.0, f.height, nh).unwrap_or(if y < 0.0 { 0 } else { nh - 1 })
+            };
+            match bin_of(g.vx, self.cfg.v_min, self.cfg.v_max, nb) {
+                Some(b) => self.counts[base + hb * nb + b] += 1,
+                None if g.vx < self.cfg.v_min => self.under[last] += 1,
+                None => self.over[last] += 1,
+            }
+        }
+    }
+
+    fn finish(&self, first_block: usize, f: Frame, samples: u64) -> VelocityPdf {
+        let row = self.row();
+        let mut total = vec![0u64; row];
+        for block in self.counts.chunks_exact(row).skip(first_block) {
+            for (t, &c) in total.iter_mut().zip(block) {
+                *t += c as u64;
+            }
+        }
+        let n_in: u64 = total.iter().sum();
+        let dv = (self.cfg.v_max - self.cfg.v_min) / self.cfg.bins as f64;
+        let norm = if n_in > 0 {
+            1.0 / (n_in as f64 * dv)
+        } else {
+            0.0
+        };
+        VelocityPdf {
+            v_edges: edges(self.cfg.v_min, self.cfg.v_max, self.cfg.bins as usize),
+            height_edges: edges(0.0, f.height, self.cfg.height_bins as usize),
+            density: total.iter().map(|&c| c as f64 * norm).collect(),
+            underflow: self.under.iter().skip(first_block).sum(),
+            overflow: self.over.iter().skip(first_block).sum(),
+            samples,
+        }
+    }
+}
+
+impl ProfileAccumulator {
+    fn sample(&mut self, t: f64, grains: &GrainSet, f: Frame, new_block: bool) {
+        if new_block {
+            self.count.extend(std::iter::repeat_n(0, self.bins));
+            self.sum_vx.extend(std::iter::repeat_n(0.0, self.bins));
+        }
+        let base = self.count.len() - self.bins;
+        for g in &grains.grains {
+            let (y, _) = vertical_at(g, t, f.gravity);
+            let b = bin_of(y, 0.0, f.height, self.bins).unwrap_or(if y < 0.0 {
+                0
+            } else {
+                self.bins - 1
+            });
+            self.count[base + b] += 1;
+            self.sum_vx[base + b] += g.vx;
+        }
+    }
+
+    fn finish(&self, first_block: usize, f: Frame, samples: u64) -> HeightProfiles {
+        let n = self.bins;
+        let (mut count, mut sum) = (vec![0u64; n], vec![0.0; n]);
+        for (c, s) in self
+            .count
+            .chunks_exact(n)
+            .zip(self.sum_vx.chunks_exact(n))
+            .skip(first_block)
+        {
+            for b in 0..n {
+                count[b] += c[b] as u64;
+                sum[b] += s[b];
+            }
+        }
+        let dy = f.height / n as f64;
+        let area = f.width * dy * samples.max(1) as f64;
+        HeightProfiles {
+            y_edges: edges(0.0, f.height, n),
+            density: count.iter().map(|&c| c as f64 / area).collect(),
+            mean_vx: count
+                .iter()
+                .zip(&sum)
+                .map(|(&c, &s)| if c > 0 { s / c as f64 } else { f64::NAN })
+                .collect(),
+            flux: sum.iter().map(|&s| s / area).collect(),
+            samples,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grain::{Grain, T_NEVER};
+
+    fn still_grains(vx: &[f64]) -> GrainSet {
+        GrainSet {
+            grains: vx
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| Grain {
+                    x: k as f64,
+                    y: 1.0 + k as f64,
+                    vx: v,
+                    vy: 0.0,
+                    t: 0.0,
+                    radius: 0.25,
+                    t_last_collision: T_NEVER,
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn flux_is_total_horizontal_momentum_over_width() {
+        let s = Scenario::default();
+        let mut o = Observers::new(&s);
+        o.sample(0.0, &still_grains(&[1.0, 2.0, 5.0]));
+        assert!((o.flux().unwrap().q[0] - 8.0 / 32.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn pdf_integrates_to_one_and_profiles_integrate_to_the_flux() {
+        let s = Scenario::default();
+        let mut o = Observers::new(&s);
+        let grains = still_grains(&[0.5, 1.5, 2.5, 3.5]);
+        for k in 0..10 {
+            o.sample(0.1 * k as f64, &grains);
+        }
+        let (_, _, pdf, prof) = o.finish(0);
+        let pdf = pdf.unwrap();
+        let dv = pdf.v_edges[1] - pdf.v_edges[0];
+        let integral: f64 = pdf.density.iter().sum::<f64>() * dv;
+        assert!((integral - 1.0).abs() < 1e-12);
+        let prof = prof.unwrap();
+        let dy = prof.y_edges[1] - prof.y_edges[0];
+        let q: f64 = prof.flux.iter().sum::<f64>() * dy;
+        assert!((q - 8.0 / 32.0).abs() < 1e-12);
+        assert_eq!(prof.samples, 10);
+    }
+
+    #[test]
+    fn unrequested_observables_are_absent() {
+        let mut s = Scenario::default();
+        s.observe.pdf = None;
+        s.observe.profiles = None;
+        s.observe.energy = false;
+        let mut o = Observers::new(&s);
+        o.sample(0.0, &still_grains(&[1.0]));
+        let (flux, energy, pdf, prof) = o.finish(0);
+        assert!(flux.is_some() && energy.is_none() && pdf.is_none() && prof.is_none());
+    }
+
+    #[test]
+    fn steady_part_excludes_early_blocks() {
+        let s = Scenario::default();
+        let mut o = Observers::new(&s);
+        for k in 0..10 {
+            let v = if k < 5 { -1.5 } else { 2.5 };
+            o.sample(0.1 * k as f64, &still_grains(&[v]));
+        }
+        let (_, _, pdf, _) = o.finish(5);
+        let pdf = pdf.unwrap();
+        let dv = pdf.v_edges[1] - pdf.v_edges[0];
+        let b = ((2.5 - pdf.v_edges[0]) / dv) as usize;
+        assert!((pdf.density[b] * dv - 1.0).abs() < 1e-12);
+        assert_eq!(pdf.samples, 5);
+    }
+}
