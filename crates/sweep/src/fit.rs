@@ -715,9 +715,9 @@ mod tests {
             for seed in 0..DRAWS as u64 {
                 let [u, q, s] = synthetic(law, &truth, U_LO, U_HI, 50, 1000 + seed);
                 let fit = fit(law, &u, &q, &s).unwrap_or_else(|e| panic!("{}: {e}", law.name()));
-                for k in 0..truth.len() {
+                for (k, t) in truth.iter().enumerate() {
                     total += 1;
-                    within += usize::from((fit.values[k] - truth[k]).abs() < fit.stderr[k]);
+                    within += usize::from((fit.values[k] - t).abs() < fit.stderr[k]);
                 }
             }
             let fraction = within as f64 / total as f64;
