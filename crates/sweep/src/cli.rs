@@ -78,7 +78,7 @@ pub struct RunArgs {
     #[arg(long)]
     pub threads: Option<usize>,
     /// Wall seconds between checkpoints [default: the definition's, else 180].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub checkpoint_seconds: Option<f64>,
     /// Accept a changed definition that only adds points; run the new ones.
     #[arg(long)]
@@ -97,7 +97,7 @@ pub struct RunJobArgs {
     #[arg(long)]
     pub index: usize,
     /// Wall seconds between checkpoints [default: the definition's, else 180].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub checkpoint_seconds: Option<f64>,
 }
 
@@ -149,13 +149,13 @@ pub struct SingleArgs {
     #[arg(long, value_parser = parse_profile)]
     pub profile: Option<Profile>,
     /// Shear velocity u*.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub u_star: Option<f64>,
     /// Engine seed (run.seed).
     #[arg(long)]
     pub seed: Option<u64>,
     /// Simulated duration (run.t_end).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub t_end: Option<f64>,
     /// Set any scenario field: path.to.field=value (value parsed as JSON, else a string).
     #[arg(long = "set", value_name = "PATH=VALUE")]

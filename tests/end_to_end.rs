@@ -1,0 +1,264 @@
+//! End to end on a tiny sweep: run, status, aggregate, plot; summary.h5 holds the
+//! documented layout; and the whole aggregate path recovers a known flux law from
+//! synthetic job files within the fit's stated uncertainty.
+
+#[path = "support.rs"]
+mod support;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use sediment_core::{Counters, FluxSeries, RunOutput, SteadyState, VelocityPdf};
+use support::*;
+use sweep::job::JobRun;
+use sweep::layout::{self, SweepDir};
+
+fn read_f64s(file: &hdf5::File, name: &str) -> Vec<f64> {
+    file.dataset(name).unwrap().read_raw::<f64>().unwrap()
+}
+
+fn shape(file: &hdf5::File, name: &str) -> Vec<usize> {
+    file.dataset(name).unwrap().shape()
+}
+
+#[test]
+fn tiny_sweep_runs_end_to_end() {
+    let d = scratch("e2e");
+    let def = write(
+        &d,
+        "tiny.json",
+        &tiny_def("tiny", 2.0, &[2.0, 6.0], &[0.5, 1.0], 2),
+    );
+    let out = d.join("out");
+    let text = ok(sweep()
+        .arg("run")
+        .arg(&def)
+        .arg("--out")
+        .arg(&out)
+        .args(["--threads", "2"]));
+    assert!(text.contains("8 jobs: 8 finished now"), "{text}");
+
+    let status: serde_json::Value =
+        serde_json::from_str(&ok(sweep().arg("status").arg(&out).arg("--json"))).unwrap();
+    assert_eq!(status["counts"]["done"], 8, "{status}");
+    assert_eq!(status["jobs"].as_array().unwrap().len(), 8);
+    assert!(status["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|j| j["state"] == "done" && j["reason"].is_null()));
+    let table = ok(sweep().arg("status").arg(&out));
+    assert!(table.contains("8 jobs: 8 done"), "{table}");
+
+    let printed = ok(sweep().arg("aggregate").arg(&out));
+    assert!(
+        printed.contains("log") && printed.contains("parabolic") && printed.contains("q_mean"),
+        "{printed}"
+    );
+    check_summary_layout(&out.join("summary.h5"));
+    for f in job_files(&out) {
+        check_job_layout(&f);
+    }
+
+    ok(sweep().arg("plot").arg(&out));
+    let plots = files(&out.join("plots"));
+    for stem in [
+        "flux_law_log_loglog",
+        "flux_law_parabolic_linear",
+        "pdf_log",
+        "flux_t_log_u2",
+    ] {
+        for ext in ["svg", "png"] {
+            let name = format!("{stem}.{ext}");
+            assert!(plots.contains(&name), "missing {name} in {plots:?}");
+        }
+    }
+}
+
+fn check_job_layout(path: &std::path::Path) {
+    let f = hdf5::File::open(path).unwrap();
+    for a in sweep::store::JOB_ATTRS {
+        assert!(
+            f.attr(a).is_ok(),
+            "{}: attribute {a} missing",
+            path.display()
+        );
+    }
+    for ds in sweep::store::JOB_DATASETS {
+        assert!(
+            f.dataset(ds).is_ok(),
+            "{}: dataset {ds} missing",
+            path.display()
+        );
+    }
+    let steady = f.group("steady").unwrap();
+    for a in sweep::store::STEADY_ATTRS {
+        assert!(steady.attr(a).is_ok(), "steady/{a} missing");
+    }
+    let t = read_f64s(&f, "flux/t");
+    assert_eq!(t.len(), read_f64s(&f, "flux/q").len());
+    assert!(!t.is_empty(), "flux series is empty");
+    let bins = read_f64s(&f, "pdf/edges").len() - 1;
+    assert_eq!(shape(&f, "pdf/density"), [1, bins]);
+    let scenario: serde_json::Value = serde_json::from_str(
+        f.attr("scenario_json")
+            .unwrap()
+            .read_scalar::<hdf5::types::VarLenUnicode>()
+            .unwrap()
+            .as_str(),
+    )
+    .unwrap();
+    assert_eq!(
+        scenario["box"]["width"], 6.0,
+        "scenario_json holds every parameter"
+    );
+    assert!(
+        scenario["collision"]["t_c"].is_number(),
+        "defaults are included"
+    );
+}
+
+fn check_summary_layout(path: &std::path::Path) {
+    let f = hdf5::File::open(path).unwrap();
+    let n = 8;
+    for ds in [
+        "u_star",
+        "q_sat",
+        "q_sat_stderr",
+        "transient_length",
+        "wall_seconds",
+    ] {
+        assert_eq!(read_f64s(&f, &format!("jobs/{ds}")).len(), n, "jobs/{ds}");
+    }
+    for ds in ["job_id", "profile", "seed"] {
+        assert_eq!(shape(&f, &format!("jobs/{ds}")), [n], "jobs/{ds}");
+    }
+    for (profile, us) in [("log", vec![2.0, 6.0]), ("parabolic", vec![0.5, 1.0])] {
+        let g = format!("ensemble/{profile}");
+        assert_eq!(read_f64s(&f, &format!("{g}/u_star")), us);
+        for ds in ["q_mean", "q_sem", "transient_mean"] {
+            assert_eq!(read_f64s(&f, &format!("{g}/{ds}")).len(), 2, "{g}/{ds}");
+        }
+        let seeds = f
+            .dataset(&format!("{g}/n_seeds"))
+            .unwrap()
+            .read_raw::<u64>()
+            .unwrap();
+        assert!(seeds.iter().all(|&s| s <= 2));
+        let bins = read_f64s(&f, &format!("{g}/pdf_edges")).len() - 1;
+        assert_eq!(shape(&f, &format!("{g}/pdf")), [2, bins]);
+    }
+    assert!(f.group("fits").is_ok());
+}
+
+/// Synthetic job files with q_sat = a (u* − u_t)² and Gaussian scatter over seeds, then
+/// `sweep aggregate`: the quadratic fit must recover a and u_t within 3 stated σ.
+#[test]
+fn aggregate_recovers_a_known_law_from_synthetic_jobs() {
+    let (a, u_t) = (0.02, 1.5);
+    let d = scratch("synthetic");
+    let us: Vec<f64> = (1..=12).map(|i| 1.0 + 2.0 * i as f64).collect();
+    let def = write(&d, "syn.json", &tiny_def("syn", 1.0, &us, &[], 6));
+    let out = d.join("out");
+    ok(sweep().arg("prepare").arg(&def).arg("--out").arg(&out));
+    let dir = SweepDir::new(&out);
+    let e = layout::load(&dir).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for j in &e.jobs {
+        let truth = a * (j.u_star - u_t).powi(2);
+        let sigma = 0.05 * truth;
+        let q = truth + sigma * gaussian(&mut rng);
+        let run = JobRun {
+            output: synthetic_output(q, sigma),
+            wall_seconds: 0.0,
+            events: 0,
+            resumed_from: 0.0,
+        };
+        sweep::store::write_job(
+            &dir.job_h5(&j.id),
+            &sweep::runner::job_meta(j, &run),
+            &run.output,
+        )
+        .unwrap();
+    }
+    let printed = ok(sweep().arg("aggregate").arg(&out));
+    let f = hdf5::File::open(out.join("summary.h5")).unwrap();
+    let g = f
+        .group("fits/log/quadratic")
+        .unwrap_or_else(|_| panic!("no quadratic fit:\n{printed}"));
+    let values = g.attr("values").unwrap().read_raw::<f64>().unwrap();
+    let stderr = g.attr("stderr").unwrap().read_raw::<f64>().unwrap();
+    for (k, truth) in [a, u_t].into_iter().enumerate() {
+        assert!(
+            (values[k] - truth).abs() <= 3.0 * stderr[k] && stderr[k] > 0.0,
+            "parameter {k}: {} ± {} vs true {truth}\n{printed}",
+            values[k],
+            stderr[k]
+        );
+    }
+    let chi2 = g.attr("chi2_red").unwrap().read_scalar::<f64>().unwrap();
+    assert!(chi2.is_finite() && chi2 < 5.0, "chi2_red = {chi2}");
+}
+
+fn gaussian(rng: &mut impl Rng) -> f64 {
+    let (u1, u2): (f64, f64) = (rng.random::<f64>().max(1e-300), rng.random());
+    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+}
+
+fn synthetic_output(q: f64, sigma: f64) -> RunOutput {
+    RunOutput {
+        n_grains: 1,
+        t_end: 1.0,
+        flux: Some(FluxSeries {
+            t: vec![0.0, 1.0],
+            q: vec![q, q],
+        }),
+        energy: None,
+        pdf: Some(VelocityPdf {
+            v_edges: (0..=20).map(|i| -2.0 + i as f64).collect(),
+            height_edges: vec![0.0, 8.0],
+            density: vec![0.05; 20],
+            underflow: 0,
+            overflow: 0,
+            samples: 1,
+        }),
+        profiles: None,
+        steady: Some(SteadyState {
+            q_sat: q,
+            q_sat_stderr: sigma,
+            transient_length: 0.0,
+            first_steady_sample: 0,
+            method: "synthetic".into(),
+        }),
+        counters: Counters::default(),
+    }
+}
+
+#[test]
+fn single_writes_the_job_file_layout() {
+    let d = scratch("single");
+    let out = d.join("sub").join("run.h5");
+    let text = ok(sweep()
+        .args([
+            "single",
+            "--profile",
+            "log",
+            "--u-star",
+            "3",
+            "--seed",
+            "1",
+            "--t-end",
+            "0.5",
+        ])
+        .args([
+            "--set",
+            "box.width=6",
+            "--set",
+            "grains.init.layers=2",
+            "--set",
+            "box.height=8",
+        ])
+        .arg("--out")
+        .arg(&out));
+    assert!(text.contains("wrote"), "{text}");
+    check_job_layout(&out);
+    assert_eq!(files(&d), ["sub/run.h5"], "no checkpoint or temporary left");
+}

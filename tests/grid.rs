@@ -1,0 +1,135 @@
+//! Grid expansion: job ids are stable when points are added, and engine seeds are derived
+//! from the sweep seed and the id exactly as docs/sweep.md specifies.
+
+use rand::{RngCore, SeedableRng};
+use rand_chacha::ChaCha20Rng;
+use sha2::{Digest, Sha256};
+use std::collections::BTreeMap;
+use sweep::sweep_def::{self, Job};
+
+fn def(log_u: &str, parabolic_u: &str, seeds: u32, vary: &str) -> String {
+    format!(
+        r#"{{"name": "g", "seed": 99, "seeds": {seeds}, {vary}
+            "base": {{"box": {{"width": 8}}, "run": {{"t_end": 5}}}},
+            "profiles": {{"log": {{"u_star": {log_u}}}, "parabolic": {{"u_star": {parabolic_u}}}}}}}"#
+    )
+}
+
+fn ids(text: &str) -> BTreeMap<String, (String, f64, u32, u64, String)> {
+    sweep_def::parse(text)
+        .unwrap()
+        .jobs
+        .into_iter()
+        .map(|j: Job| {
+            let key = j.label();
+            (
+                key,
+                (j.id, j.u_star, j.seed_index, j.engine_seed, j.params_hash),
+            )
+        })
+        .collect()
+}
+
+fn assert_subset(small: &str, big: &str) {
+    let a = ids(small);
+    let b = ids(big);
+    assert!(b.len() > a.len());
+    for (label, v) in &a {
+        assert_eq!(
+            b.get(label),
+            Some(v),
+            "job {label} changed when points were added"
+        );
+    }
+}
+
+#[test]
+fn ids_are_stable_when_u_star_points_are_added() {
+    assert_subset(
+        &def("[2, 4]", "[0.5]", 2, ""),
+        &def("[1, 2, 3, 4, 30]", "[0.5, 0.05]", 2, ""),
+    );
+}
+
+#[test]
+fn ids_are_stable_when_seeds_are_added() {
+    assert_subset(
+        &def("[2, 4]", "[0.5]", 2, ""),
+        &def("[2, 4]", "[0.5]", 5, ""),
+    );
+}
+
+#[test]
+fn ids_are_stable_when_a_vary_value_is_added() {
+    assert_subset(
+        &def(
+            "[2]",
+            "[0.5]",
+            1,
+            r#""vary": {"collision.restitution": [0.4]},"#,
+        ),
+        &def(
+            "[2]",
+            "[0.5]",
+            1,
+            r#""vary": {"collision.restitution": [0.4, 0.8]},"#,
+        ),
+    );
+}
+
+#[test]
+fn expansion_is_deterministic() {
+    let text = def("[2, 4]", "[0.5]", 3, "");
+    assert_eq!(
+        sweep_def::parse(&text).unwrap(),
+        sweep_def::parse(&text).unwrap()
+    );
+}
+
+#[test]
+fn ids_are_distinct_and_sixteen_hex_digits() {
+    let e = sweep_def::parse(&def("[2, 4]", "[0.5]", 3, "")).unwrap();
+    let mut seen = std::collections::BTreeSet::new();
+    for j in &e.jobs {
+        assert_eq!(j.id.len(), 16);
+        assert!(j.id.chars().all(|c| c.is_ascii_hexdigit()));
+        assert!(seen.insert(j.id.clone()));
+    }
+}
+
+#[test]
+fn engine_seed_is_first_chacha_word_of_sha256_of_sweep_seed_and_id() {
+    let e = sweep_def::parse(&def("[2, 4]", "[0.5]", 2, "")).unwrap();
+    let mut seeds = std::collections::BTreeSet::new();
+    for j in &e.jobs {
+        let mut h = Sha256::new();
+        h.update(99u64.to_le_bytes());
+        h.update(j.id.as_bytes());
+        let expect = ChaCha20Rng::from_seed(h.finalize().into()).next_u64();
+        assert_eq!(j.engine_seed, expect);
+        assert_eq!(j.scenario.run.seed, expect);
+        seeds.insert(expect);
+    }
+    assert_eq!(seeds.len(), e.jobs.len(), "replicas get distinct seeds");
+}
+
+#[test]
+fn changing_the_sweep_seed_changes_engine_seeds_but_not_ids() {
+    let a = sweep_def::parse(&def("[2]", "[0.5]", 2, "")).unwrap();
+    let b =
+        sweep_def::parse(&def("[2]", "[0.5]", 2, "").replace(r#""seed": 99"#, r#""seed": 100"#))
+            .unwrap();
+    for (x, y) in a.jobs.iter().zip(&b.jobs) {
+        assert_eq!(x.id, y.id);
+        assert_ne!(x.engine_seed, y.engine_seed);
+        assert_ne!(x.params_hash, y.params_hash);
+    }
+    assert_ne!(a.fingerprint, b.fingerprint);
+}
+
+#[test]
+fn id_ignores_how_a_number_is_written() {
+    let a = sweep_def::parse(&def("[2]", "[0.5]", 1, "")).unwrap();
+    let b = sweep_def::parse(&def("[2.0]", "[0.50]", 1, "")).unwrap();
+    assert_eq!(a.jobs, b.jobs);
+}

@@ -1,0 +1,195 @@
+//! Resume: a sweep killed with SIGKILL mid-job (a real child process) and then resumed
+//! gives a summary identical to an uninterrupted run; a truncated job file is detected and
+//! rerun; a changed definition is refused unless it only extends and `--extend` is given.
+//!
+//! "Identical" here means: every dataset and every attribute holds the same values, bit for
+//! bit (floats compared by their bit patterns), except `wall_seconds`; see
+//! `sweep::store::dump`. Whole-file bytes are not compared (HDF5 may lay out free space
+//! differently).
+
+#[path = "support.rs"]
+mod support;
+use std::path::Path;
+use std::time::{Duration, Instant};
+use support::*;
+
+/// Simulated time of the job that is killed: long enough for several checkpoints.
+const KILL_T_END: f64 = 20.0;
+
+fn dump(p: &Path) -> Vec<String> {
+    sweep::store::dump(p, &["wall_seconds"]).unwrap()
+}
+
+fn checkpoint_time(path: &Path) -> Option<f64> {
+    let text = std::fs::read_to_string(path).ok()?;
+    serde_json::from_str::<serde_json::Value>(&text).ok()?["sim_time"].as_f64()
+}
+
+#[test]
+fn sigkill_mid_job_then_resume_matches_an_uninterrupted_run() {
+    let d = scratch("kill");
+    let def = write(
+        &d,
+        "kill.json",
+        &tiny_def("kill", KILL_T_END, &[4.0], &[], 1),
+    );
+    let reference = d.join("reference");
+    ok(sweep()
+        .arg("run")
+        .arg(&def)
+        .arg("--out")
+        .arg(&reference)
+        .args(["--threads", "1"]));
+    ok(sweep().arg("aggregate").arg(&reference));
+
+    let out = d.join("killed");
+    let mut child = sweep()
+        .arg("run")
+        .arg(&def)
+        .arg("--out")
+        .arg(&out)
+        .args(["--threads", "1", "--checkpoint-seconds", "0.2"])
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let id = sweep::layout::load(&sweep::layout::SweepDir::new(&reference))
+        .unwrap()
+        .jobs[0]
+        .id
+        .clone();
+    let ckpt = out.join("jobs").join(format!("{id}.ckpt.json"));
+    let h5 = out.join("jobs").join(format!("{id}.h5"));
+    let start = Instant::now();
+    let t_killed = loop {
+        assert!(
+            !h5.exists(),
+            "the job finished before a checkpoint was seen: make KILL_T_END longer"
+        );
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "no checkpoint appeared"
+        );
+        match checkpoint_time(&ckpt) {
+            Some(t) if t > 0.0 => break t,
+            _ => std::thread::sleep(Duration::from_millis(20)),
+        }
+    };
+    child.kill().unwrap(); // SIGKILL on Unix
+    child.wait().unwrap();
+    assert!(
+        !h5.exists(),
+        "the job finished before the kill landed: make KILL_T_END longer"
+    );
+    assert!(t_killed < KILL_T_END);
+
+    let status: serde_json::Value =
+        serde_json::from_str(&ok(sweep().arg("status").arg(&out).arg("--json"))).unwrap();
+    assert_eq!(status["jobs"][0]["state"], "interrupted", "{status}");
+
+    let text = ok(sweep()
+        .arg("run")
+        .arg(&def)
+        .arg("--out")
+        .arg(&out)
+        .args(["--threads", "1"]));
+    assert!(text.contains("(1 resumed from a checkpoint)"), "{text}");
+    ok(sweep().arg("aggregate").arg(&out));
+    assert_eq!(
+        dump(&out.join("summary.h5")),
+        dump(&reference.join("summary.h5"))
+    );
+    assert_eq!(
+        dump(&h5),
+        dump(&reference.join("jobs").join(format!("{id}.h5")))
+    );
+    assert!(
+        !ckpt.exists(),
+        "checkpoint removed once the job file is in place"
+    );
+}
+
+#[test]
+fn truncated_job_file_is_detected_and_rerun() {
+    let d = scratch("truncated");
+    let def = write(&d, "t.json", &tiny_def("t", 1.0, &[2.0, 4.0], &[], 1));
+    let out = d.join("out");
+    ok(sweep().arg("run").arg(&def).arg("--out").arg(&out));
+    let victim = job_files(&out)[0].clone();
+    let before = dump(&victim);
+    let bytes = std::fs::read(&victim).unwrap();
+    std::fs::write(&victim, &bytes[..bytes.len() / 3]).unwrap();
+
+    let status: serde_json::Value =
+        serde_json::from_str(&ok(sweep().arg("status").arg(&out).arg("--json"))).unwrap();
+    assert_eq!(status["counts"]["done"], 1, "{status}");
+    assert_eq!(status["counts"]["failed"], 1, "{status}");
+    let failed = status["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|j| j["state"] == "failed")
+        .unwrap();
+    assert!(
+        failed["reason"]
+            .as_str()
+            .unwrap()
+            .contains("invalid job file"),
+        "{failed}"
+    );
+
+    let text = ok(sweep().arg("run").arg(&def).arg("--out").arg(&out));
+    assert!(
+        text.contains("moved aside")
+            && text.contains("1 finished now")
+            && text.contains("1 already done"),
+        "{text}"
+    );
+    assert_eq!(dump(&victim), before, "the rerun reproduces the lost file");
+    let aside = victim.with_file_name(format!(
+        "{}.invalid-1",
+        victim.file_name().unwrap().to_string_lossy()
+    ));
+    assert!(aside.exists(), "the corrupt file is kept aside");
+}
+
+#[test]
+fn changed_definition_is_refused_unless_extending() {
+    let d = scratch("changed");
+    let def = write(&d, "a.json", &tiny_def("c", 1.0, &[2.0, 4.0], &[], 1));
+    let out = d.join("out");
+    ok(sweep().arg("prepare").arg(&def).arg("--out").arg(&out));
+    let stored = std::fs::read(out.join("sweep.json")).unwrap();
+
+    let more = write(&d, "b.json", &tiny_def("c", 1.0, &[2.0, 4.0, 8.0], &[], 1));
+    let msg = fails(sweep().arg("run").arg(&more).arg("--out").arg(&out));
+    assert!(
+        msg.contains("different sweep definition") && msg.contains("--extend"),
+        "{msg}"
+    );
+    let other = write(&d, "c.json", &tiny_def("c", 1.5, &[2.0, 4.0], &[], 1));
+    let msg = fails(
+        sweep()
+            .arg("run")
+            .arg(&other)
+            .arg("--out")
+            .arg(&out)
+            .arg("--extend"),
+    );
+    assert!(msg.contains("cannot change or drop"), "{msg}");
+    assert_eq!(
+        std::fs::read(out.join("sweep.json")).unwrap(),
+        stored,
+        "sweep.json untouched"
+    );
+    assert!(job_files(&out).is_empty(), "nothing ran");
+
+    let text = ok(sweep()
+        .arg("prepare")
+        .arg(&more)
+        .arg("--out")
+        .arg(&out)
+        .arg("--extend"));
+    assert!(text.contains("extended by 1 jobs"), "{text}");
+    let e = sweep::layout::load(&sweep::layout::SweepDir::new(&out)).unwrap();
+    assert_eq!(e.jobs.len(), 3);
+}

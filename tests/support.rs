@@ -1,0 +1,112 @@
+//! Shared helpers of the command-line tests (included with `#[path]`, not a test itself).
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The `sweep` binary under test.
+pub fn sweep() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_sweep"))
+}
+
+/// A fresh, empty directory for one test.
+pub fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir()
+        .join("sweep-cli-tests")
+        .join(format!("{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A tiny sweep: box width 6, two layers, short runs: seconds per job.
+pub fn tiny_def(name: &str, t_end: f64, log_u: &[f64], parabolic_u: &[f64], seeds: u32) -> String {
+    let mut profiles = Vec::new();
+    if !log_u.is_empty() {
+        profiles.push(format!(r#""log": {{"u_star": {log_u:?}}}"#));
+    }
+    if !parabolic_u.is_empty() {
+        profiles.push(format!(r#""parabolic": {{"u_star": {parabolic_u:?}}}"#));
+    }
+    format!(
+        r#"{{"name": "{name}", "seed": 42, "seeds": {seeds},
+  "base": {{"box": {{"width": 6, "height": 8}},
+           "grains": {{"init": {{"kind": "bed", "layers": 2, "speed": 0.01}}}},
+           "run": {{"t_end": {t_end}}},
+           "observe": {{"pdf": {{"bins": 20, "v_min": -2, "v_max": 18, "height_bins": 1}}, "profiles": {{"bins": 8}}}},
+           "steady": {{"mser_batch": 2, "batches": 4}}}},
+  "profiles": {{{}}}}}"#,
+        profiles.join(", ")
+    )
+}
+
+/// Writes `text` to `dir/file` and returns the path.
+pub fn write(dir: &Path, file: &str, text: &str) -> PathBuf {
+    let p = dir.join(file);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// Runs the command and returns its output, printing it on failure for diagnosis.
+pub fn run(cmd: &mut Command) -> Output {
+    cmd.output().expect("sweep binary runs")
+}
+
+/// Runs the command and asserts success.
+pub fn ok(cmd: &mut Command) -> String {
+    let out = run(cmd);
+    assert!(
+        out.status.success(),
+        "command failed: {cmd:?}\nstdout:\n{}\nstderr:\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Runs the command, asserts failure with a one-line `error: ...` reason, returns it.
+pub fn fails(cmd: &mut Command) -> String {
+    let out = run(cmd);
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(
+        !out.status.success(),
+        "command succeeded: {cmd:?}\n{stderr}"
+    );
+    let lines: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(
+        lines.len(),
+        1,
+        "expected one line of reason, got:\n{stderr}"
+    );
+    assert!(lines[0].starts_with("error: "), "{stderr}");
+    lines[0].to_string()
+}
+
+/// Files under `dir`, recursively, relative, sorted.
+pub fn files(dir: &Path) -> Vec<String> {
+    fn walk(base: &Path, d: &Path, out: &mut Vec<String>) {
+        if let Ok(rd) = std::fs::read_dir(d) {
+            for e in rd.flatten() {
+                let p = e.path();
+                if p.is_dir() {
+                    walk(base, &p, out);
+                } else {
+                    out.push(p.strip_prefix(base).unwrap().display().to_string());
+                }
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(dir, dir, &mut out);
+    out.sort();
+    out
+}
+
+/// The job files of a results directory.
+pub fn job_files(dir: &Path) -> Vec<PathBuf> {
+    files(&dir.join("jobs"))
+        .into_iter()
+        .filter(|f| f.ends_with(".h5"))
+        .map(|f| dir.join("jobs").join(f))
+        .collect()
+}
