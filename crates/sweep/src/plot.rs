@@ -540,7 +540,8 @@ mod tests {
         std::fs::remove_dir_all(dir).unwrap();
     }
 
-    fn flux_data() -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+    /// [u*, q, err] of the points, then [u*, q] of a curve through them.
+    fn flux_data() -> [Vec<f64>; 5] {
         let u: Vec<f64> = (0..12).map(|i| 0.1 + 0.1 * i as f64).collect();
         // Zero and slightly negative means below threshold, as the estimator gives them.
         let q: Vec<f64> = u
@@ -559,13 +560,13 @@ mod tests {
             .iter()
             .map(|&u| 2.0 * (u - 0.3f64).max(0.0).powi(2))
             .collect();
-        (u, q, err, uc, qc)
+        [u, q, err, uc, qc]
     }
 
     #[test]
     fn flux_law_draws_linear_and_log_log_with_non_positive_values() {
         let dir = scratch_dir("flux");
-        let (u, q, err, uc, qc) = flux_data();
+        let [u, q, err, uc, qc] = flux_data();
         let points = ErrorPoints {
             x: &u,
             y: &q,
