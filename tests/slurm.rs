@@ -11,18 +11,97 @@
 //! install`, run by `.ci/run`); if it is not, or the cluster does not come up, the tests fail
 //! with the reason, they are never skipped.
 
+use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use std::sync::OnceLock;
 use std::time::{Duration, Instant};
+
+use sweep::layout::{self, SweepDir};
+use sweep::status::{self, JobState};
 
 /// How long any one wait on Slurm may take before the test fails with the cluster's logs.
 const WAIT: Duration = Duration::from_secs(300);
+
+/// Four jobs of a few seconds each: a narrow box, two layers, a short run. The checkpoint
+/// interval is long here; the cancellation case passes a short one to `sweep slurm`.
+const SWEEP: &str = r#"{"name": "slurmtest", "seed": 11, "seeds": 2,
+    "checkpoint_seconds": 600,
+    "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}},
+             "run": {"t_end": 1}},
+    "profiles": {"log": {"u_star": [2, 4]}}}"#;
+
+/// Datasets left out of the comparison: wall time differs between any two runs.
+const NOT_COMPARED: [&str; 1] = ["wall_seconds"];
 
 fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../..")
         .canonicalize()
         .unwrap()
+}
+
+fn sweep_bin() -> PathBuf {
+    PathBuf::from(env!("CARGO_BIN_EXE_sweep"))
+}
+
+/// Runs the sweep binary locally (no Slurm) and returns its stdout; fails the test if it fails.
+fn sweep(args: &[&OsStr]) -> String {
+    let out = Command::new(sweep_bin()).args(args).output().unwrap();
+    check(out, &format!("sweep {:?}", args))
+}
+
+/// What of a `summary.h5` must agree between runs: every group, attribute and dataset,
+/// floats bit for bit, except [`NOT_COMPARED`].
+fn comparable(summary: &Path) -> Vec<String> {
+    assert!(summary.exists(), "no {}", summary.display());
+    sweep::store::dump(summary, &NOT_COMPARED).expect("reading summary.h5")
+}
+
+/// The summary of [`SWEEP`] run entirely locally (`sweep run`, then `sweep aggregate`),
+/// computed once for all tests.
+fn local_summary() -> &'static [String] {
+    static LOCAL: OnceLock<Vec<String>> = OnceLock::new();
+    LOCAL.get_or_init(|| {
+        let scratch = Scratch::new("local");
+        let def = write_definition(&scratch.0);
+        let dir = scratch.0.join("local");
+        sweep(&[
+            "run".as_ref(),
+            def.as_os_str(),
+            "--out".as_ref(),
+            dir.as_os_str(),
+        ]);
+        sweep(&["aggregate".as_ref(), dir.as_os_str()]);
+        let dump = comparable(&dir.join("summary.h5"));
+        assert!(
+            dump.iter().any(|l| l.starts_with("/jobs/q_sat ")),
+            "{dump:#?}"
+        );
+        dump
+    })
+}
+
+fn write_definition(dir: &Path) -> PathBuf {
+    let p = dir.join("slurmtest.json");
+    std::fs::write(&p, SWEEP).unwrap();
+    p
+}
+
+/// The state of every job of the sweep in `dir`, from its files.
+fn job_states(dir: &Path) -> Vec<JobState> {
+    let sd = SweepDir::new(dir);
+    let e = layout::load(&sd).expect("loading sweep.json");
+    status::scan(&sd, &e.jobs)
+        .into_iter()
+        .map(|s| s.state)
+        .collect()
+}
+
+/// The last line of `DIR/slurm/submissions.jsonl`.
+fn last_submission(dir: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(dir.join("slurm/submissions.jsonl")).unwrap();
+    serde_json::from_str(text.lines().last().unwrap()).unwrap()
 }
 
 /// A fresh directory under the system temp dir, removed on drop unless the test failed
@@ -82,7 +161,7 @@ impl Cluster {
     }
 
     /// A command with this cluster's `SLURM_CONF`.
-    fn cmd(&self, program: impl AsRef<std::ffi::OsStr>) -> Command {
+    fn cmd(&self, program: impl AsRef<OsStr>) -> Command {
         let mut c = Command::new(program);
         c.env("SLURM_CONF", &self.conf);
         c
@@ -133,7 +212,32 @@ impl Cluster {
             }
             std::thread::sleep(Duration::from_millis(250));
         }
-        eprintln!("{what}: {:.1} s", t0.elapsed().as_secs_f64());
+        eprintln!("waited {:.1} s for {what}", t0.elapsed().as_secs_f64());
+    }
+
+    /// `sweep slurm` with this cluster's configuration.
+    fn sweep_slurm(&self, def: &Path, dir: &Path, extra: &[&str]) -> Output {
+        let mut c = self.cmd(sweep_bin());
+        c.arg("slurm").arg(def).arg("--out").arg(dir).args(extra);
+        c.output().unwrap()
+    }
+
+    /// Submits with `sweep slurm … --submit`, returns (array job, aggregate job, indices).
+    fn submit(&self, def: &Path, dir: &Path, extra: &[&str]) -> (Option<u64>, u64, Vec<u64>) {
+        let out = check(
+            self.sweep_slurm(def, dir, &[&["--submit"], extra].concat()),
+            "sweep slurm --submit",
+        );
+        let sub = last_submission(dir);
+        let agg = sub["aggregate_job"].as_u64().unwrap();
+        assert!(out.contains(&format!("aggregate job {agg}")), "{out}");
+        let indices = sub["indices"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|i| i.as_u64().unwrap())
+            .collect();
+        (sub["array_job"].as_u64(), agg, indices)
     }
 
     /// Waits until the job has ended, and returns its final state.
@@ -219,4 +323,105 @@ fn cluster_runs_a_job_array_and_an_afterany_job() {
     assert_eq!(states, ["COMPLETED", "COMPLETED", "FAILED"]);
     let task2 = std::fs::read_to_string(scratch.0.join("task-2.out")).unwrap();
     assert_eq!(task2.trim(), "task 2");
+}
+
+#[test]
+fn slurm_array_aggregates_into_the_local_summary() {
+    let scratch = Scratch::new("array");
+    let cluster = Cluster::start(&scratch.0.join("cluster"));
+    let def = write_definition(&scratch.0);
+    let dir = scratch.0.join("onslurm");
+    // Without --submit nothing reaches Slurm: the commands are printed.
+    let dry = check(
+        cluster.sweep_slurm(&def, &dir, &["--max-parallel", "2"]),
+        "sweep slurm",
+    );
+    assert!(dry.contains("--array=0-3%2"), "{dry}");
+    assert!(!dir.join("slurm/submissions.jsonl").exists());
+
+    let (array, agg, indices) = cluster.submit(&def, &dir, &["--max-parallel", "2"]);
+    assert_eq!(indices, [0, 1, 2, 3]);
+    let array = array.expect("an array job");
+    assert_eq!(cluster.wait_for_job(agg), "COMPLETED", "{}", cluster.logs());
+    assert_eq!(cluster.job_states(&array.to_string()), ["COMPLETED"; 4]);
+    assert_eq!(job_states(&dir), [JobState::Done; 4]);
+    assert_eq!(comparable(&dir.join("summary.h5")), local_summary());
+}
+
+#[test]
+fn half_local_half_slurm_aggregates_into_the_local_summary() {
+    let scratch = Scratch::new("mixed");
+    let cluster = Cluster::start(&scratch.0.join("cluster"));
+    let def = write_definition(&scratch.0);
+    let dir = scratch.0.join("mixed");
+    sweep(&[
+        "prepare".as_ref(),
+        def.as_os_str(),
+        "--out".as_ref(),
+        dir.as_os_str(),
+    ]);
+    for i in ["1", "2"] {
+        sweep(&[
+            "run-job".as_ref(),
+            dir.as_os_str(),
+            "--index".as_ref(),
+            i.as_ref(),
+        ]);
+    }
+    // Submitting everything again would redo finished work: refused without --resume.
+    let refused = cluster.sweep_slurm(&def, &dir, &["--submit"]);
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--resume"));
+
+    let (_, agg, indices) = cluster.submit(&def, &dir, &["--resume"]);
+    assert_eq!(indices, [0, 3]);
+    assert_eq!(cluster.wait_for_job(agg), "COMPLETED", "{}", cluster.logs());
+    assert_eq!(comparable(&dir.join("summary.h5")), local_summary());
+}
+
+#[test]
+fn cancelled_task_resumes_from_its_checkpoint_into_the_local_summary() {
+    let scratch = Scratch::new("cancel");
+    let cluster = Cluster::start(&scratch.0.join("cluster"));
+    let def = write_definition(&scratch.0);
+    let dir = scratch.0.join("cancel");
+    // One task at a time, checkpoints every 0.2 s: task 0 is caught running with one.
+    let opts = ["--max-parallel", "1", "--checkpoint-seconds", "0.2"];
+    let (array, agg, _) = cluster.submit(&def, &dir, &opts);
+    let array = array.expect("an array job");
+    let task0 = format!("{array}_0");
+    cluster.wait_until("task 0 running with a checkpoint", || {
+        cluster.job_states(&task0) == ["RUNNING"] && job_states(&dir)[0] == JobState::Interrupted
+    });
+    // While the first submission is queued, a resume would run jobs twice: refused.
+    let early = cluster.sweep_slurm(&def, &dir, &["--resume", "--submit"]);
+    assert!(!early.status.success());
+    assert!(String::from_utf8_lossy(&early.stderr).contains("still queued or running"));
+
+    check(
+        cluster.cmd("scancel").arg(&task0).output().unwrap(),
+        "scancel",
+    );
+    cluster.wait_for_job(agg);
+    assert_eq!(cluster.job_states(&task0), ["CANCELLED"]);
+    let states = job_states(&dir);
+    assert_eq!(
+        states[0],
+        JobState::Interrupted,
+        "the checkpoint must survive scancel"
+    );
+    assert_eq!(&states[1..], [JobState::Done; 3]);
+
+    let (array2, agg2, indices) = cluster.submit(&def, &dir, &["--resume", "--max-parallel", "1"]);
+    assert_eq!(indices, [0]);
+    assert_eq!(
+        cluster.wait_for_job(agg2),
+        "COMPLETED",
+        "{}",
+        cluster.logs()
+    );
+    let log = dir.join(format!("slurm/logs/array-{}_0.out", array2.unwrap()));
+    let log = std::fs::read_to_string(&log).unwrap();
+    assert!(log.contains("(1 resumed from a checkpoint)"), "{log}");
+    assert_eq!(comparable(&dir.join("summary.h5")), local_summary());
 }

@@ -51,17 +51,17 @@ pub struct SlurmArgs {
     /// compute nodes at the same path.
     #[arg(long)]
     pub sweep_bin: Option<PathBuf>,
-    /// Extra arguments for every `sweep run-job` (e.g. `--checkpoint-seconds 60`),
-    /// one shell word each.
-    #[arg(long = "run-job-arg", allow_hyphen_values = true)]
-    pub run_job_args: Vec<String>,
+    /// Wall seconds between checkpoints of each task [default: the definition's, else 180].
+    #[arg(long)]
+    pub checkpoint_seconds: Option<f64>,
 }
 
 /// Prepares the sweep, writes the batch scripts and submits or prints them.
 pub fn run(args: &SlurmArgs) -> Result<()> {
     let plan = Plan::from_args(args)?;
-    let jobs = glue::prepare(&args.sweep, &plan.dir, args.extend)?;
-    let indices = select_indices(&plan, jobs)?;
+    let expanded = glue::prepare(&args.sweep, &plan.dir, args.extend)?;
+    let jobs = expanded.jobs.len();
+    let indices = select_indices(&plan, jobs, glue::not_done(&plan.dir, &expanded))?;
     plan.write_scripts(&indices)?;
     if indices.is_empty() {
         println!("all {jobs} jobs are done; only the aggregation job is needed");
@@ -85,7 +85,7 @@ struct Plan {
     time: Option<String>,
     cpus_per_task: u32,
     max_parallel: Option<u32>,
-    run_job_args: Vec<String>,
+    checkpoint_seconds: Option<f64>,
     resume: bool,
 }
 
@@ -132,7 +132,7 @@ impl Plan {
             time: args.time.clone(),
             cpus_per_task: args.cpus_per_task,
             max_parallel: args.max_parallel,
-            run_job_args: args.run_job_args.clone(),
+            checkpoint_seconds: args.checkpoint_seconds,
             resume: args.resume,
         })
     }
@@ -181,7 +181,9 @@ impl Plan {
         let _ = writeln!(s, "cd {}", shell_quote(&self.dir.display().to_string()));
         let mut words = vec![self.sweep_bin.display().to_string(), "run-job".into()];
         words.push(self.dir.display().to_string());
-        words.extend(self.run_job_args.iter().cloned());
+        if let Some(c) = self.checkpoint_seconds {
+            words.extend(["--checkpoint-seconds".to_string(), c.to_string()]);
+        }
         let words: Vec<String> = words.iter().map(|w| shell_quote(w)).collect();
         let _ = writeln!(
             s,
@@ -236,17 +238,19 @@ impl Plan {
 
     /// Calls sbatch for the array (if any index is left) and the aggregation job.
     fn submit(&self, indices: &[usize]) -> Result<Submission> {
+        let array = array_spec(indices, self.max_parallel);
         let array_job = if indices.is_empty() {
             None
         } else {
-            let spec = format!("--array={}", array_spec(indices, self.max_parallel));
-            Some(sbatch(&[spec.as_str()], &self.array_script_path())?)
+            let flag = format!("--array={array}");
+            Some(sbatch(&[flag.as_str()], &self.array_script_path())?)
         };
         let dep = array_job.map(|id| format!("--dependency=afterany:{id}"));
         let dep_args: Vec<&str> = dep.iter().map(String::as_str).collect();
         let aggregate_job = sbatch(&dep_args, &self.aggregate_script_path())?;
         let sub = Submission {
             array_job,
+            array,
             aggregate_job,
             indices: indices.to_vec(),
         };
@@ -256,8 +260,7 @@ impl Plan {
 }
 
 /// The indices to submit: all jobs, or with `--resume` those not done.
-fn select_indices(plan: &Plan, jobs: usize) -> Result<Vec<usize>> {
-    let not_done = glue::not_done(&plan.dir)?;
+fn select_indices(plan: &Plan, jobs: usize, not_done: Vec<usize>) -> Result<Vec<usize>> {
     if !plan.resume {
         // A plain submission over finished work would silently redo or race it.
         ensure!(
@@ -283,6 +286,8 @@ fn select_indices(plan: &Plan, jobs: usize) -> Result<Vec<usize>> {
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Submission {
     array_job: Option<u64>,
+    /// The `--array` value, `%K` included.
+    array: String,
     aggregate_job: u64,
     indices: Vec<usize>,
 }
@@ -291,9 +296,9 @@ impl Submission {
     fn describe(&self) -> String {
         match self.array_job {
             Some(a) => format!(
-                "array job {a}: {} tasks ({})\naggregate job {} (afterany:{a})",
+                "array job {a}: {} tasks (--array={})\naggregate job {} (afterany:{a})",
                 self.indices.len(),
-                array_spec(&self.indices, None),
+                self.array,
                 self.aggregate_job
             ),
             None => format!("aggregate job {}", self.aggregate_job),
@@ -456,22 +461,43 @@ fn write_executable(path: &Path, text: &str) -> Result<()> {
     Ok(())
 }
 
-/// The sweep crate's job model, as far as Slurm needs it: the number of jobs, and which
-/// are not done.
+/// The sweep crate's job model, as far as Slurm needs it: writing `DIR/sweep.json`, and
+/// which jobs are not done. Everything here is the local runner's own code.
 mod glue {
     use std::path::Path;
 
     use anyhow::Result;
 
-    /// Writes `DIR/sweep.json` (or checks it against the definition) and returns the
-    /// number of jobs.
-    pub fn prepare(_sweep: &Path, _dir: &Path, _extend: bool) -> Result<usize> {
-        anyhow::bail!("waiting for the sweep crate's prepare")
+    use crate::layout::{self, Prepared, SweepDir};
+    use crate::status::{self, JobState};
+    use crate::sweep_def::Expanded;
+
+    /// Writes `DIR/sweep.json` (refusing another definition, as `sweep prepare`) and
+    /// returns the expanded sweep.
+    pub fn prepare(sweep: &Path, dir: &Path, extend: bool) -> Result<Expanded> {
+        let e = crate::cli::read_definition(sweep)?;
+        let how = match layout::prepare(&SweepDir::new(dir), &e, extend)? {
+            Prepared::Created => "new".to_string(),
+            Prepared::Unchanged => "same definition as before".to_string(),
+            Prepared::Extended(n) => format!("extended by {n} jobs"),
+        };
+        println!(
+            "sweep {}: {} jobs in {} ({how}; fingerprint {:.12})",
+            e.def.name,
+            e.jobs.len(),
+            dir.display(),
+            e.fingerprint
+        );
+        Ok(e)
     }
 
-    /// Indices of the jobs that are not done, sorted.
-    pub fn not_done(_dir: &Path) -> Result<Vec<usize>> {
-        anyhow::bail!("waiting for the sweep crate's status scan")
+    /// Indices of the jobs that `sweep status` does not count as done, in order.
+    pub fn not_done(dir: &Path, e: &Expanded) -> Vec<usize> {
+        status::scan(&SweepDir::new(dir), &e.jobs)
+            .into_iter()
+            .filter(|s| s.state != JobState::Done)
+            .map(|s| s.index)
+            .collect()
     }
 }
 
@@ -519,7 +545,7 @@ mod tests {
             time: Some("01:00:00".into()),
             cpus_per_task: 1,
             max_parallel: Some(4),
-            run_job_args: vec!["--checkpoint-seconds".into(), "30".into()],
+            checkpoint_seconds: Some(30.0),
             resume: false,
         }
     }
