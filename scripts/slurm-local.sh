@@ -17,6 +17,9 @@
 #   SLURM_LOCAL_TIMEOUT  seconds to wait for the node to become idle (default 60)
 set -euo pipefail
 
+# The daemons live in /usr/sbin, which a non-login root shell may lack on its PATH.
+export PATH="$PATH:/usr/sbin:/sbin"
+
 readonly PACKAGES=(munge slurmctld slurmd slurm-client)
 readonly BINARIES=(munged slurmctld slurmd sbatch squeue sinfo scontrol scancel)
 

@@ -377,6 +377,13 @@ fn half_local_half_slurm_aggregates_into_the_local_summary() {
     assert_eq!(indices, [0, 3]);
     assert_eq!(cluster.wait_for_job(agg), "COMPLETED", "{}", cluster.logs());
     assert_eq!(comparable(&dir.join("summary.h5")), local_summary());
+    // Nothing left to run: a resume would only aggregate again.
+    let again = check(
+        cluster.sweep_slurm(&def, &dir, &["--resume"]),
+        "sweep slurm --resume",
+    );
+    assert!(again.contains("all 4 jobs are done"), "{again}");
+    assert!(!again.contains("--array"), "{again}");
 }
 
 #[test]

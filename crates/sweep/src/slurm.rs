@@ -61,10 +61,13 @@ pub fn run(args: &SlurmArgs) -> Result<()> {
     let plan = Plan::from_args(args)?;
     let expanded = glue::prepare(&args.sweep, &plan.dir, args.extend)?;
     let jobs = expanded.jobs.len();
-    let indices = select_indices(&plan, jobs, glue::not_done(&plan.dir, &expanded))?;
+    let (not_done, states) = glue::not_done(&plan.dir, &expanded);
+    let indices = select_indices(&plan, jobs, not_done)?;
     plan.write_scripts(&indices)?;
     if indices.is_empty() {
         println!("all {jobs} jobs are done; only the aggregation job is needed");
+    } else {
+        println!("{} of {jobs} jobs to run ({states})", indices.len());
     }
     if args.submit {
         let sub = plan.submit(&indices)?;
@@ -491,13 +494,19 @@ mod glue {
         Ok(e)
     }
 
-    /// Indices of the jobs that `sweep status` does not count as done, in order.
-    pub fn not_done(dir: &Path, e: &Expanded) -> Vec<usize> {
-        status::scan(&SweepDir::new(dir), &e.jobs)
+    /// Indices of the jobs that `sweep status` does not count as done, in order, and
+    /// their states in words (`1 interrupted, 2 pending`).
+    pub fn not_done(dir: &Path, e: &Expanded) -> (Vec<usize>, String) {
+        let todo: Vec<_> = status::scan(&SweepDir::new(dir), &e.jobs)
             .into_iter()
             .filter(|s| s.state != JobState::Done)
-            .map(|s| s.index)
-            .collect()
+            .collect();
+        let words: Vec<String> = status::counts(&todo)
+            .into_iter()
+            .filter(|&(k, n)| n > 0 && k != "total")
+            .map(|(k, n)| format!("{n} {k}"))
+            .collect();
+        (todo.iter().map(|s| s.index).collect(), words.join(", "))
     }
 }
 
