@@ -152,6 +152,67 @@ impl Law {
     }
 }
 
+/// The coordinates the solver moves in. For the polynomial laws these are the
+/// coefficients of x (A u*² + B u* + C) with x = max(u* − u_t, 0), i.e. a = A, b = B/A,
+/// c = C/A: the model is linear in them, so the solver can pass through A = 0 to a
+/// negative a, which in (a, b, c) would need b and c to go through infinity. The other
+/// laws are solved in their own parameters.
+impl Law {
+    fn has_coefficients(self) -> bool {
+        matches!(self, Law::QuadraticShifted | Law::Cubic)
+    }
+
+    /// Law parameters from solver coordinates (b and c are infinite when A = 0).
+    fn params_from_coeffs(self, c: &[f64]) -> Vec<f64> {
+        if !self.has_coefficients() {
+            return c.to_vec();
+        }
+        let mut p = c.to_vec();
+        p[2..].iter_mut().for_each(|v| *v /= c[0]);
+        p
+    }
+
+    /// q at `u` from solver coordinates.
+    fn eval_coeffs(self, c: &[f64], u: f64) -> f64 {
+        if !self.has_coefficients() {
+            return self.eval(c, u);
+        }
+        let x = u - c[1];
+        if x <= 0.0 {
+            return 0.0;
+        }
+        x * self.coefficient_factor(c, u)
+    }
+
+    /// ∂q/∂c_k at `u`, written into `out`.
+    fn gradient_coeffs(self, c: &[f64], u: f64, out: &mut [f64]) {
+        if !self.has_coefficients() {
+            return self.gradient(c, u, out);
+        }
+        let x = u - c[1];
+        if x <= 0.0 {
+            out.iter_mut().for_each(|g| *g = 0.0);
+            return;
+        }
+        // q = x (A u^k + B u^(k-1) + ...): ∂q/∂u_t = −factor, ∂q/∂coefficient = x u^power.
+        let degree = c.len() - 2; // 1 for the shifted quadratic, 2 for the cubic
+        out[0] = x * u.powi(degree as i32);
+        out[1] = -self.coefficient_factor(c, u);
+        for (k, g) in out[2..].iter_mut().enumerate() {
+            *g = x * u.powi((degree - 1 - k) as i32);
+        }
+    }
+
+    /// A u + B, or A u² + B u + C.
+    fn coefficient_factor(self, c: &[f64], u: f64) -> f64 {
+        match self {
+            Law::QuadraticShifted => c[0] * u + c[2],
+            Law::Cubic => (c[0] * u + c[2]) * u + c[3],
+            _ => unreachable!("only the polynomial laws have coefficients"),
+        }
+    }
+}
+
 /// A fitted law.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FitResult {
@@ -209,34 +270,40 @@ pub fn fit(law: Law, u_star: &[f64], q: &[f64], sigma: &[f64]) -> Result<FitResu
             n_params + 1
         )));
     }
-    let mut best: Option<(f64, Problem)> = None;
+    if data.q.iter().all(|&q| q == 0.0) {
+        // Nothing to scale a law to; the solver would return a ≈ 0 and noise for the rest.
+        return Err(FitError::TooFewPoints(format!(
+            "{} law: none of the {} usable points has a non-zero flux",
+            law.name(),
+            data.len()
+        )));
+    }
+    let mut best: Option<(f64, Vec<f64>)> = None;
     let mut last_failure = None;
     for start in starting_values(law, &data) {
         match solve(law, &data, start) {
-            Ok((chi2, problem)) if best.as_ref().is_none_or(|b| chi2 < b.0) => {
-                best = Some((chi2, problem))
+            Ok((chi2, coeffs)) if best.as_ref().is_none_or(|b| chi2 < b.0) => {
+                best = Some((chi2, coeffs))
             }
             Ok(_) => {}
             Err(e) => last_failure = Some(e),
         }
     }
-    match best {
-        Some((_, mut problem)) => {
-            // The solver may cross to an equivalent curve that names another root u_t.
-            let p = problem.params.as_slice();
-            if let Some(canonical) = with_largest_root_as_threshold(law, p, &data) {
-                problem.params = DVector::from_vec(canonical);
-            }
-            summarise(law, &data, &problem)
-        }
-        None => Err(last_failure.unwrap_or_else(|| {
+    let Some((_, coeffs)) = best else {
+        return Err(last_failure.unwrap_or_else(|| {
             FitError::NoConvergence(format!("{} law: no starting point", law.name()))
-        })),
+        }));
+    };
+    let mut values = law.params_from_coeffs(&coeffs);
+    // The solver may cross to an equivalent curve that names another root u_t.
+    if let Some(canonical) = with_largest_root_as_threshold(law, &values, &data) {
+        values = canonical;
     }
+    summarise(law, &data, values)
 }
 
-/// One Levenberg–Marquardt run from `start`: (χ², the solved problem).
-fn solve(law: Law, data: &Data, start: Vec<f64>) -> Result<(f64, Problem<'_>), FitError> {
+/// One Levenberg–Marquardt run from `start` (solver coordinates): (χ², the optimum).
+fn solve(law: Law, data: &Data, start: Vec<f64>) -> Result<(f64, Vec<f64>), FitError> {
     let (problem, report) = LevenbergMarquardt::new()
         .with_patience(PATIENCE)
         .minimize(Problem::new(law, data, start));
@@ -248,7 +315,8 @@ fn solve(law: Law, data: &Data, start: Vec<f64>) -> Result<(f64, Problem<'_>), F
             report.number_of_evaluations
         )));
     }
-    Ok((problem.weighted_residuals().norm_squared(), problem))
+    let chi2 = problem.weighted_residuals().norm_squared();
+    Ok((chi2, problem.params.iter().copied().collect()))
 }
 
 /// The points that enter a fit, with floored σ.
@@ -265,8 +333,13 @@ impl Data {
             .filter(|(u, q, s)| u.is_finite() && q.is_finite() && s.is_finite() && *s >= 0.0)
             .collect();
         let q_max = usable.iter().fold(0.0_f64, |m, p| m.max(p.1.abs()));
-        // MIN_POSITIVE keeps the weights finite even if every flux is exactly zero.
-        let floor = (SIGMA_FLOOR_REL * q_max).max(f64::MIN_POSITIVE);
+        // With every flux exactly zero there is no scale (and no law to find); any
+        // positive floor keeps the weights finite so the fit can fail cleanly.
+        let floor = if q_max > 0.0 {
+            SIGMA_FLOOR_REL * q_max
+        } else {
+            1.0
+        };
         Data {
             u: usable.iter().map(|p| p.0).collect(),
             q: usable.iter().map(|p| p.1).collect(),
@@ -318,8 +391,8 @@ fn best_at_threshold(law: Law, data: &Data, u_t: f64) -> Option<(f64, Vec<f64>)>
         .into_iter()
         .filter_map(|n| {
             let (coeffs, chi2) = linear_solve(law, data, u_t, n)?;
-            let params = law_params(law, &coeffs, u_t, n);
-            starts_at_threshold(law, &params).then_some((chi2, params))
+            let start = solver_start(law, &coeffs, u_t, n);
+            starts_at_threshold(law, &law.params_from_coeffs(&start)).then_some((chi2, start))
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))
 }
@@ -353,7 +426,7 @@ fn polynomial_roots(law: Law, data: &Data) -> Vec<f64> {
         }
     }
     let rhs = DVector::from_fn(data.len(), |i, _| data.q[i] / data.sigma[i]);
-    let Ok(c) = design.svd(true, true).solve(&rhs, RANK_TOL) else {
+    let Some(c) = least_squares(design, &rhs) else {
         return Vec::new();
     };
     // Companion matrix of the monic polynomial u^d + (c1/c0) u^(d-1) + ...
@@ -460,24 +533,30 @@ fn linear_solve(law: Law, data: &Data, u_t: f64, n: f64) -> Option<(Vec<f64>, f6
         }
     }
     let rhs = DVector::from_fn(data.len(), |i, _| data.q[i] / data.sigma[i]);
-    let coeffs = design.clone().svd(true, true).solve(&rhs, RANK_TOL).ok()?;
+    let coeffs = least_squares(design.clone(), &rhs)?;
     let chi2 = (design * &coeffs - rhs).norm_squared();
     (chi2.is_finite() && coeffs[0] != 0.0).then(|| (coeffs.iter().copied().collect(), chi2))
 }
 
-/// Law parameters from the linear coefficients: a = A, b = B/A, c = C/A.
-fn law_params(law: Law, coeffs: &[f64], u_t: f64, n: f64) -> Vec<f64> {
-    let a = coeffs[0];
+/// The minimum-norm least-squares solution of `design · x = rhs`, if the inputs are
+/// finite (nalgebra's SVD panics on NaN singular values, e.g. from 1/σ overflowing).
+fn least_squares(design: DMatrix<f64>, rhs: &DVector<f64>) -> Option<DVector<f64>> {
+    let finite = design.iter().chain(rhs.iter()).all(|v| v.is_finite());
+    finite.then(|| design.svd(true, true).solve(rhs, RANK_TOL).ok())?
+}
+
+/// Solver coordinates from the linear coefficients at fixed u_t and n.
+fn solver_start(law: Law, coeffs: &[f64], u_t: f64, n: f64) -> Vec<f64> {
     match law {
-        Law::Quadratic => vec![a, u_t],
-        Law::QuadraticShifted => vec![a, u_t, coeffs[1] / a],
-        Law::Cubic => vec![a, u_t, coeffs[1] / a, coeffs[2] / a],
-        Law::Bagnold => vec![a],
-        Law::Power => vec![a, u_t, n],
+        Law::Quadratic => vec![coeffs[0], u_t],
+        Law::QuadraticShifted => vec![coeffs[0], u_t, coeffs[1]],
+        Law::Cubic => vec![coeffs[0], u_t, coeffs[1], coeffs[2]],
+        Law::Bagnold => vec![coeffs[0]],
+        Law::Power => vec![coeffs[0], u_t, n],
     }
 }
 
-/// A harmless start for degenerate data (all fluxes zero, say).
+/// A harmless start (in solver coordinates) for degenerate data, e.g. all fluxes zero.
 fn neutral_params(law: Law, data: &Data) -> Vec<f64> {
     let u_t = data.u_range().0;
     match law {
@@ -489,7 +568,8 @@ fn neutral_params(law: Law, data: &Data) -> Vec<f64> {
     }
 }
 
-/// The weighted residuals r_i = (law(u_i) − q_i)/σ_i as a least-squares problem.
+/// The weighted residuals r_i = (law(u_i) − q_i)/σ_i as a least-squares problem in the
+/// solver coordinates.
 struct Problem<'a> {
     law: Law,
     data: &'a Data,
@@ -506,24 +586,38 @@ impl<'a> Problem<'a> {
     }
 
     fn weighted_residuals(&self) -> DVector<f64> {
-        let p = self.params.as_slice();
-        DVector::from_fn(self.data.len(), |i, _| {
-            (self.law.eval(p, self.data.u[i]) - self.data.q[i]) / self.data.sigma[i]
-        })
+        let c = self.params.as_slice();
+        weighted_residuals(self.data, |u| self.law.eval_coeffs(c, u))
     }
 
     fn weighted_jacobian(&self) -> DMatrix<f64> {
-        let p = self.params.as_slice();
-        let mut jac = DMatrix::zeros(self.data.len(), p.len());
-        let mut grad = vec![0.0; p.len()];
-        for i in 0..self.data.len() {
-            self.law.gradient(p, self.data.u[i], &mut grad);
-            for (k, g) in grad.iter().enumerate() {
-                jac[(i, k)] = g / self.data.sigma[i];
-            }
-        }
-        jac
+        let c = self.params.as_slice();
+        weighted_jacobian(self.data, c.len(), |u, g| self.law.gradient_coeffs(c, u, g))
     }
+}
+
+/// (model(u_i) − q_i)/σ_i.
+fn weighted_residuals(data: &Data, model: impl Fn(f64) -> f64) -> DVector<f64> {
+    DVector::from_fn(data.len(), |i, _| {
+        (model(data.u[i]) - data.q[i]) / data.sigma[i]
+    })
+}
+
+/// ∂model(u_i)/∂p_k / σ_i, with `gradient(u, out)` filling the k entries of one row.
+fn weighted_jacobian(
+    data: &Data,
+    n_params: usize,
+    gradient: impl Fn(f64, &mut [f64]),
+) -> DMatrix<f64> {
+    let mut jac = DMatrix::zeros(data.len(), n_params);
+    let mut grad = vec![0.0; n_params];
+    for i in 0..data.len() {
+        gradient(data.u[i], &mut grad);
+        for (k, g) in grad.iter().enumerate() {
+            jac[(i, k)] = g / data.sigma[i];
+        }
+    }
+    jac
 }
 
 impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
@@ -554,18 +648,26 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     }
 }
 
-/// Values, unscaled standard errors and χ²_red at the optimum the solver reached.
-fn summarise(law: Law, data: &Data, problem: &Problem) -> Result<FitResult, FitError> {
-    let values: Vec<f64> = problem.params.iter().copied().collect();
-    let residuals = problem.weighted_residuals();
-    let chi2 = residuals.norm_squared();
-    if !(chi2.is_finite() && values.iter().all(|v| v.is_finite())) {
+/// Unscaled standard errors and χ²_red at the optimum, in the law's own parameters
+/// (the covariance of (a, b, c) is that of the coefficients carried through b = B/A,
+/// c = C/A to first order, which is what the Jacobian in (a, b, c) gives directly).
+fn summarise(law: Law, data: &Data, values: Vec<f64>) -> Result<FitResult, FitError> {
+    if !values.iter().all(|v| v.is_finite()) {
         return Err(FitError::NoConvergence(format!(
-            "{} law: the optimum is not finite (parameters {values:?}, chi2 {chi2})",
+            "{} law: the optimum is at a = 0 or not finite ({values:?}); the data prefer \
+             a law of lower degree",
             law.name()
         )));
     }
-    let stderr = standard_errors(law, &problem.weighted_jacobian())?;
+    let chi2 = weighted_residuals(data, |u| law.eval(&values, u)).norm_squared();
+    if !chi2.is_finite() {
+        return Err(FitError::NoConvergence(format!(
+            "{} law: chi2 is not finite at the optimum {values:?}",
+            law.name()
+        )));
+    }
+    let jac = weighted_jacobian(data, values.len(), |u, g| law.gradient(&values, u, g));
+    let stderr = standard_errors(law, &jac)?;
     let dof = data.len() - values.len();
     let (u_star_min, u_star_max) = data.u_range();
     Ok(FitResult {
@@ -598,6 +700,9 @@ fn standard_errors(law: Law, jac: &DMatrix<f64>) -> Result<Vec<f64>, FitError> {
     let mut scaled = jac.clone();
     for (k, mut col) in scaled.column_iter_mut().enumerate() {
         col /= scale[k];
+    }
+    if !scaled.iter().all(|v| v.is_finite()) {
+        return Err(undetermined());
     }
     let svd = scaled.svd(false, true);
     let s = &svd.singular_values;
@@ -758,7 +863,7 @@ mod tests {
         for law in Law::ALL {
             let r = fit(law, &u, &[0.0; 5], &[0.0; 5]);
             assert!(
-                matches!(r, Err(FitError::NoConvergence(_))),
+                matches!(r, Err(FitError::TooFewPoints(_))),
                 "{}: {r:?}",
                 law.name()
             );
@@ -884,31 +989,66 @@ mod tests {
         assert!((Law::Bagnold.eval(&[2.0], 0.5) - 0.25).abs() < 1e-12);
     }
 
-    #[test]
-    fn analytic_jacobian_matches_finite_differences() {
-        let p_of = |law| match law {
-            Law::Bagnold => vec![1.2],
-            other => truth(other),
-        };
-        for law in Law::ALL {
-            let p = p_of(law);
-            let mut grad = vec![0.0; p.len()];
-            for u in [0.4, 0.9, 1.4] {
-                law.gradient(&p, u, &mut grad);
-                for k in 0..p.len() {
-                    let h = 1e-6 * p[k].abs().max(1e-3);
-                    let (mut hi, mut lo) = (p.clone(), p.clone());
-                    hi[k] += h;
-                    lo[k] -= h;
-                    let fd = (law.eval(&hi, u) - law.eval(&lo, u)) / (2.0 * h);
-                    assert!(
-                        (fd - grad[k]).abs() < 1e-6 * (1.0 + fd.abs()),
-                        "{} ∂{k}: {fd} vs {}",
-                        law.name(),
-                        grad[k]
-                    );
-                }
+    /// Central differences of `eval` against `gradient` at a few u* above threshold.
+    fn assert_gradient_matches(
+        name: &str,
+        p: &[f64],
+        eval: impl Fn(&[f64], f64) -> f64,
+        gradient: impl Fn(&[f64], f64, &mut [f64]),
+    ) {
+        let mut grad = vec![0.0; p.len()];
+        for u in [0.4, 0.9, 1.4] {
+            gradient(p, u, &mut grad);
+            for k in 0..p.len() {
+                let h = 1e-6 * p[k].abs().max(1e-3);
+                let (mut hi, mut lo) = (p.to_vec(), p.to_vec());
+                hi[k] += h;
+                lo[k] -= h;
+                let fd = (eval(&hi, u) - eval(&lo, u)) / (2.0 * h);
+                let ok = (fd - grad[k]).abs() < 1e-6 * (1.0 + fd.abs());
+                assert!(ok, "{name} ∂{k} at u* = {u}: {fd} vs {}", grad[k]);
             }
+        }
+    }
+
+    #[test]
+    fn analytic_jacobians_match_finite_differences() {
+        for law in Law::ALL {
+            let p = truth(law);
+            assert_gradient_matches(
+                law.name(),
+                &p,
+                |p, u| law.eval(p, u),
+                |p, u, g| law.gradient(p, u, g),
+            );
+            // Solver coordinates: for the polynomial laws A = a, B = a b, C = a c.
+            let mut c = p.clone();
+            if law.has_coefficients() {
+                c[2..].iter_mut().for_each(|v| *v *= p[0]);
+            }
+            for (x, y) in law.params_from_coeffs(&c).iter().zip(&p) {
+                assert!((x - y).abs() < 1e-12, "{}: params_from_coeffs", law.name());
+            }
+            let name = format!("{} (solver coordinates)", law.name());
+            assert_gradient_matches(
+                &name,
+                &c,
+                |c, u| law.eval_coeffs(c, u),
+                |c, u, g| law.gradient_coeffs(c, u, g),
+            );
+        }
+    }
+
+    #[test]
+    fn cubic_converges_where_the_data_want_a_through_zero() {
+        // Flux rising as (u* − u_t)^1.7 pulls the cubic towards a ≤ 0 with large b, c;
+        // in (a, b, c) the solver cannot pass a = 0 and ran out of patience on all 20
+        // of these draws; in the coefficients x (A u*² + B u* + C) it does not.
+        let truth = [2.0, 0.3, 1.7];
+        for seed in 0..20 {
+            let [u, q, s] = synthetic(Law::Power, &truth, U_LO, U_HI, 50, 300 + seed);
+            let r = fit(Law::Cubic, &u, &q, &s);
+            assert!(r.is_ok(), "seed {seed}: {r:?}");
         }
     }
 
