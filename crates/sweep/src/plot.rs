@@ -10,9 +10,9 @@
 //! the font family and leave the glyphs to the viewer.
 
 use std::path::{Path, PathBuf};
-use std::sync::Once;
+use std::sync::OnceLock;
 
-use anyhow::{bail, Context};
+use anyhow::{bail, ensure, Context};
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -130,7 +130,7 @@ pub fn pdfs(
 
 /// Renders `fig` twice, to `<stem>.svg` and `<stem>.png`.
 fn write_both(stem: &Path, fig: &impl Figure) -> anyhow::Result<()> {
-    register_font();
+    register_font()?;
     if let Some(dir) = stem.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
@@ -149,7 +149,7 @@ fn render<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     fig: &impl Figure,
 ) -> anyhow::Result<()> {
-    // plotters' errors borrow nothing but are not all Send + Sync; keep their text.
+    // Each backend has its own error type; its text and the path are what a user needs.
     fig.draw_on(&root)
         .and_then(|()| root.present())
         .map_err(|e| anyhow::anyhow!("drawing {}: {e}", path.display()))
@@ -171,17 +171,16 @@ fn with_extension(stem: &Path, ext: &str) -> PathBuf {
 }
 
 /// plotters looks fonts up by family name; registering DejaVu Sans as "sans-serif" makes
-/// every label use the embedded font.
-fn register_font() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        if plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular())
-            .is_err()
-        {
-            // The bytes are a known-good TTF compiled in; failing here is a build defect.
-            panic!("the embedded DejaVu Sans font did not parse");
-        }
+/// every label use the embedded font. Done once per process.
+fn register_font() -> anyhow::Result<()> {
+    static REGISTERED: OnceLock<bool> = OnceLock::new();
+    let ok = *REGISTERED.get_or_init(|| {
+        let bytes = dejavu::sans::regular();
+        plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).is_ok()
     });
+    // The bytes are a TTF compiled into the binary, so this would be a packaging defect.
+    ensure!(ok, "the embedded DejaVu Sans font did not parse");
+    Ok(())
 }
 
 /// A curve reduced to the points that can be drawn (finite, and positive on log axes).
