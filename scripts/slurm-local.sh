@@ -186,6 +186,9 @@ cmd_start() {
         die "missing $(missing_binaries | tr '\n' ' '); run: scripts/slurm-local.sh install"
     mkdir -p "$dir"
     dir=$(cd "$dir" && pwd)
+    # Unix socket paths hold at most 107 bytes; slurmd puts step sockets such as
+    # spool/sweepnode_123456.4294967291 and munged its socket under DIR.
+    ((${#dir} <= 70)) || die "DIR is ${#dir} characters long; use one of at most 70 (socket paths)"
     if [[ -s $dir/run/slurmctld.pid ]] && kill -0 "$(cat "$dir/run/slurmctld.pid")" 2>/dev/null; then
         die "a cluster is already running in $dir (stop it first)"
     fi

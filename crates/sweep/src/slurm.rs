@@ -51,8 +51,16 @@ pub struct SlurmArgs {
     /// compute nodes at the same path.
     #[arg(long)]
     pub sweep_bin: Option<PathBuf>,
+    /// Any other sbatch option for both scripts, as one word (repeatable), e.g.
+    /// `--sbatch-option=--account=phys --sbatch-option=--mem=2G`.
+    #[arg(
+        long = "sbatch-option",
+        value_name = "OPTION",
+        allow_hyphen_values = true
+    )]
+    pub sbatch_options: Vec<String>,
     /// Wall seconds between checkpoints of each task [default: the definition's, else 180].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub checkpoint_seconds: Option<f64>,
 }
 
@@ -89,6 +97,7 @@ struct Plan {
     cpus_per_task: u32,
     max_parallel: Option<u32>,
     checkpoint_seconds: Option<f64>,
+    sbatch_options: Vec<String>,
     resume: bool,
 }
 
@@ -108,6 +117,20 @@ impl Plan {
             args.max_parallel != Some(0),
             "--max-parallel must be at least 1"
         );
+        for o in &args.sbatch_options {
+            ensure!(
+                o.starts_with("--")
+                    && !o.contains(char::is_whitespace)
+                    && !o.starts_with("--array"),
+                "--sbatch-option {o:?}: expected one word such as --account=NAME (not --array)"
+            );
+        }
+        if let Some(c) = args.checkpoint_seconds {
+            ensure!(
+                c.is_finite() && c >= 0.0,
+                "--checkpoint-seconds {c}: must be finite and >= 0"
+            );
+        }
         if let Some(p) = &args.partition {
             ensure!(plain_word(p), "--partition {p:?}: not a partition name");
         }
@@ -136,6 +159,7 @@ impl Plan {
             cpus_per_task: args.cpus_per_task,
             max_parallel: args.max_parallel,
             checkpoint_seconds: args.checkpoint_seconds,
+            sbatch_options: args.sbatch_options.clone(),
             resume: args.resume,
         })
     }
@@ -163,6 +187,9 @@ impl Plan {
         );
         if let Some(p) = &self.partition {
             let _ = writeln!(s, "#SBATCH --partition={p}");
+        }
+        for o in &self.sbatch_options {
+            let _ = writeln!(s, "#SBATCH {o}");
         }
         if with_limits {
             let _ = writeln!(s, "#SBATCH --cpus-per-task={}", self.cpus_per_task);
@@ -555,6 +582,7 @@ mod tests {
             cpus_per_task: 1,
             max_parallel: Some(4),
             checkpoint_seconds: Some(30.0),
+            sbatch_options: vec!["--account=phys".into()],
             resume: false,
         }
     }
@@ -567,6 +595,7 @@ mod tests {
         assert!(s.contains("#SBATCH --partition=short\n"));
         assert!(s.contains("#SBATCH --time=01:00:00\n"));
         assert!(s.contains("#SBATCH --cpus-per-task=1\n"));
+        assert!(s.contains("#SBATCH --account=phys\n"));
         assert!(s.contains(
             "exec /opt/bin/sweep run-job /scratch/u/run1 --checkpoint-seconds 30 --index \"$SLURM_ARRAY_TASK_ID\"\n"
         ));
@@ -604,5 +633,41 @@ mod tests {
         assert!(!slurm_safe_path(Path::new("/a/b c")));
         assert!(!slurm_safe_path(Path::new("/a/100%")));
         assert_eq!(job_name(Path::new("/x/my run.1")), "sweep-my_run_1");
+    }
+
+    #[derive(clap::Parser)]
+    struct Wrap {
+        #[command(flatten)]
+        args: SlurmArgs,
+    }
+
+    fn never_created() -> PathBuf {
+        std::env::temp_dir().join(format!("sweep-slurm-never-{}", std::process::id()))
+    }
+
+    fn parse(extra: &[&str]) -> SlurmArgs {
+        use clap::Parser as _;
+        let out = never_created().display().to_string();
+        let base = ["sweep-slurm", "def.json", "--out", out.as_str()];
+        Wrap::try_parse_from(base.iter().chain(extra))
+            .expect("clap accepts the syntax")
+            .args
+    }
+
+    #[test]
+    fn bad_options_are_refused_before_anything_is_written() {
+        for (extra, needle) in [
+            (&["--time", "90"][..], "--time"),
+            (&["--max-parallel", "0"], "--max-parallel"),
+            (&["--cpus-per-task", "0"], "--cpus-per-task"),
+            (&["--checkpoint-seconds", "-1"], "--checkpoint-seconds"),
+            (&["--partition", "a b"], "--partition"),
+            (&["--sbatch-option", "--mem 2G"], "--sbatch-option"),
+            (&["--sbatch-option=--array=0-3"], "--sbatch-option"),
+        ] {
+            let msg = Plan::from_args(&parse(extra)).unwrap_err().to_string();
+            assert!(msg.contains(needle), "{extra:?}: {msg}");
+        }
+        assert!(!never_created().exists());
     }
 }
