@@ -13,8 +13,9 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 use support::*;
 
-/// Simulated time of the job that is killed: long enough for several checkpoints.
-const KILL_T_END: f64 = 20.0;
+/// Simulated time of the job that is killed (with MODEL.md's t_c = 1e-6 a resting bed
+/// costs millions of events per t0): long enough for several checkpoints.
+const KILL_T_END: f64 = 3.0;
 
 fn dump(p: &Path) -> Vec<String> {
     sweep::store::dump(p, &["wall_seconds"]).unwrap()
@@ -31,7 +32,7 @@ fn sigkill_mid_job_then_resume_matches_an_uninterrupted_run() {
     let def = write(
         &d,
         "kill.json",
-        &tiny_def("kill", KILL_T_END, &[4.0], &[], 1),
+        &tiny_def("kill", KILL_T_END, &[4.0], &[], 1).replace(TC_DEFAULT.0, TC_DEFAULT.1),
     );
     let reference = d.join("reference");
     ok(sweep()

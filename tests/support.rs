@@ -4,6 +4,9 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// How tests turn the tiny sweep's t_c back to MODEL.md's default (slow resting beds).
+pub const TC_DEFAULT: (&str, &str) = ("\"t_c\": 1e-4", "\"t_c\": 1e-6");
+
 /// The `sweep` binary under test.
 pub fn sweep() -> Command {
     Command::new(env!("CARGO_BIN_EXE_sweep"))
@@ -19,7 +22,9 @@ pub fn scratch(name: &str) -> PathBuf {
     d
 }
 
-/// A tiny sweep: box width 6, two layers, short runs: seconds per job.
+/// A tiny sweep: box width 6, two layers, short runs: well under a second per job.
+/// t_c = 1e-4 (not MODEL.md's 1e-6) keeps the TC model's event count of a resting bed
+/// small; tests that need a job lasting seconds put 1e-6 back (see [`TC_DEFAULT`]).
 pub fn tiny_def(name: &str, t_end: f64, log_u: &[f64], parabolic_u: &[f64], seeds: u32) -> String {
     let mut profiles = Vec::new();
     if !log_u.is_empty() {
@@ -33,6 +38,7 @@ pub fn tiny_def(name: &str, t_end: f64, log_u: &[f64], parabolic_u: &[f64], seed
   "base": {{"box": {{"width": 6, "height": 8}},
            "grains": {{"init": {{"kind": "bed", "layers": 2, "speed": 0.01}}}},
            "run": {{"t_end": {t_end}}},
+           "collision": {{"t_c": 1e-4}},
            "observe": {{"pdf": {{"bins": 20, "v_min": -2, "v_max": 18, "height_bins": 1}}, "profiles": {{"bins": 8}}}},
            "steady": {{"mser_batch": 2, "batches": 4}}}},
   "profiles": {{{}}}}}"#,
