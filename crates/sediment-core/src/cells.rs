@@ -5,6 +5,7 @@
 //! 3 × 3 neighbourhood walk. Cells are at least one largest diameter wide, so any pair in
 //! contact is in neighbouring cells. It does not predict crossings (see [`crate::simulation`]).
 
+use crate::event_queue::Face;
 use crate::grain::{GrainId, GrainSet};
 
 const NIL: u32 = u32::MAX;
@@ -91,17 +92,49 @@ impl CellList {
 
     /// Calls `f` for every grain other than `i` in the 3 × 3 block around `i`'s cell.
     #[inline]
-    pub fn for_each_neighbour(&self, i: GrainId, mut f: impl FnMut(GrainId)) {
+    pub fn for_each_neighbour(&self, i: GrainId, f: impl FnMut(GrainId)) {
         let (col, row) = self.col_row(i);
-        let cols = [
-            if col == 0 { self.ncx - 1 } else { col - 1 },
-            col,
-            if col + 1 == self.ncx { 0 } else { col + 1 },
-        ];
-        let r0 = row.saturating_sub(1);
-        let r1 = (row + 1).min(self.ncy - 1);
+        self.for_each_in_block(i, col, row, 1, 1, f);
+    }
+
+    /// After grain `i` crossed `face` into its current cell, calls `f` for the grains in
+    /// the strip of three cells that just became neighbours (the others were seen before).
+    #[inline]
+    pub fn for_each_new_neighbour(&self, i: GrainId, face: Face, f: impl FnMut(GrainId)) {
+        let (col, row) = self.col_row(i);
+        match face {
+            Face::Right => self.for_each_in_block(i, self.wrap(col as isize + 1), row, 0, 1, f),
+            Face::Left => self.for_each_in_block(i, self.wrap(col as isize - 1), row, 0, 1, f),
+            Face::Up if row + 1 < self.ncy => self.for_each_in_block(i, col, row + 1, 1, 0, f),
+            Face::Down if row > 0 => self.for_each_in_block(i, col, row - 1, 1, 0, f),
+            Face::Up | Face::Down => {}
+        }
+    }
+
+    #[inline]
+    fn wrap(&self, c: isize) -> usize {
+        c.rem_euclid(self.ncx as isize) as usize
+    }
+
+    /// Grains other than `i` in columns col ± `dc` (periodic) and rows row ± `dr` (clamped).
+    #[inline]
+    fn for_each_in_block(
+        &self,
+        i: GrainId,
+        col: usize,
+        row: usize,
+        dc: usize,
+        dr: usize,
+        mut f: impl FnMut(GrainId),
+    ) {
+        let r0 = row.saturating_sub(dr);
+        let r1 = (row + dr).min(self.ncy - 1);
+        // Columns col, then col ∓ 1 when dc = 1 (periodic), without a division per cell.
+        let left = if col == 0 { self.ncx - 1 } else { col - 1 };
+        let right = if col + 1 == self.ncx { 0 } else { col + 1 };
+        let cols = [col, left, right];
         for r in r0..=r1 {
-            for &c in &cols {
+            for &c in &cols[..2 * dc + 1] {
                 let mut j = self.head[r * self.ncx + c];
                 while j != NIL {
                     if j as usize != i {

@@ -59,11 +59,16 @@ impl Event {
 }
 
 /// One entry per grain and the tree of minima over them.
+///
+/// Internal nodes store the winning time next to the winning id, so walking up compares
+/// two adjacent slots instead of chasing ids into the entries (measured: the indirect form
+/// cost most of the queue's time in the elastic-gas benchmark).
 #[derive(Debug, Clone)]
 pub struct EventQueue {
     events: Vec<Event>,
-    /// `tree[k]` holds the grain with the earliest event below node k; leaves start at `size`.
-    tree: Vec<u32>,
+    /// `node_t[k]`, `node_i[k]`: earliest time below node k and its grain; leaves at `size..`.
+    node_t: Vec<f64>,
+    node_i: Vec<u32>,
     size: usize,
 }
 
@@ -71,13 +76,12 @@ impl EventQueue {
     /// Queue for `n` grains, all with no event.
     pub fn new(n: usize) -> Self {
         let size = n.max(1).next_power_of_two();
-        let mut tree = vec![0u32; 2 * size];
-        for (k, slot) in tree[size..].iter_mut().enumerate() {
-            *slot = k.min(n.saturating_sub(1)) as u32;
-        }
         let mut q = EventQueue {
             events: vec![Event::NONE; n],
-            tree,
+            node_t: vec![f64::INFINITY; 2 * size],
+            node_i: (0..2 * size)
+                .map(|k| k.saturating_sub(size).min(n.saturating_sub(1)) as u32)
+                .collect(),
             size,
         };
         q.rebuild_tree();
@@ -94,21 +98,23 @@ impl EventQueue {
     #[inline]
     pub fn set_deferred(&mut self, i: GrainId, e: Event) {
         self.events[i] = e;
+        self.node_t[self.size + i] = e.t;
+        self.node_i[self.size + i] = i as u32;
     }
 
     /// Sets grain `i`'s entry and restores the tree.
     #[inline]
     pub fn set(&mut self, i: GrainId, e: Event) {
-        self.events[i] = e;
+        self.set_deferred(i, e);
         let mut k = (self.size + i) / 2;
         while k >= 1 {
-            let old = self.tree[k];
-            let w = self.winner(self.tree[2 * k], self.tree[2 * k + 1]);
-            self.tree[k] = w;
-            // Same winner, and not the grain whose time changed: nothing above moves.
-            if w == old && old != i as u32 {
+            let (t, w) = self.winner(2 * k);
+            if t == self.node_t[k] && w == self.node_i[k] && w != i as u32 {
+                // Same winner, same time, not the grain that changed: nothing above moves.
                 break;
             }
+            self.node_t[k] = t;
+            self.node_i[k] = w;
             k /= 2;
         }
     }
@@ -116,24 +122,26 @@ impl EventQueue {
     /// Recomputes every internal node, O(N).
     pub fn rebuild_tree(&mut self) {
         for k in (1..self.size).rev() {
-            self.tree[k] = self.winner(self.tree[2 * k], self.tree[2 * k + 1]);
+            (self.node_t[k], self.node_i[k]) = self.winner(2 * k);
         }
     }
 
     /// The grain with the earliest event and that event.
     #[inline]
     pub fn peek(&self) -> (GrainId, Event) {
-        let i = self.tree[1] as usize;
+        let i = self.node_i[1] as usize;
         (i, self.events[i])
     }
 
+    /// Winner of the sibling slots `left` and `left + 1`; ties go to the lower id.
     #[inline]
-    fn winner(&self, a: u32, b: u32) -> u32 {
-        let (ea, eb) = (self.events[a as usize].t, self.events[b as usize].t);
-        if eb < ea || (eb == ea && b < a) {
-            b
+    fn winner(&self, left: usize) -> (f64, u32) {
+        let (ta, tb) = (self.node_t[left], self.node_t[left + 1]);
+        let (ia, ib) = (self.node_i[left], self.node_i[left + 1]);
+        if tb < ta || (tb == ta && ib < ia) {
+            (tb, ib)
         } else {
-            a
+            (ta, ia)
         }
     }
 }

@@ -13,6 +13,7 @@ pub mod grain;
 pub mod inspect;
 pub mod observe;
 pub mod output;
+pub mod perf;
 pub mod scenario;
 pub mod simulation;
 pub mod steady;

@@ -120,10 +120,21 @@ impl Params {
 /// Rebuildable scratch of the event loop: never serialised.
 #[derive(Debug, Clone)]
 struct Scratch {
-    queue: EventQueue,
     cells: CellList,
+    sched: Schedule,
+    /// Reused buffer for the grains a crossing brings into reach.
+    new_neighbours: Vec<u32>,
+}
+
+/// The queue and the per-grain bookkeeping that invalidates its entries.
+#[derive(Debug, Clone)]
+struct Schedule {
+    queue: EventQueue,
     /// Per-grain event counters: bumped whenever a grain's velocity changes.
     count: Vec<u32>,
+    /// Per-grain earliest non-crossing event (pair or wall). The queue holds the earlier of
+    /// this and the next cell crossing, so a crossing only has to look at the new cells.
+    other: Vec<Event>,
 }
 
 /// The whole resumable state at a sync point. Restoring it with [`Simulation::restore`]
@@ -182,9 +193,13 @@ impl Simulation {
             state,
             params,
             scratch: Scratch {
-                queue: EventQueue::new(n),
                 cells,
-                count: vec![0; n],
+                sched: Schedule {
+                    queue: EventQueue::new(n),
+                    count: vec![0; n],
+                    other: vec![Event::NONE; n],
+                },
+                new_neighbours: Vec::new(),
             },
         };
         sim.rebuild();
@@ -307,13 +322,13 @@ impl Simulation {
     pub fn next_physical_event(&mut self) -> Option<(f64, crate::inspect::PhysicalEvent)> {
         use crate::inspect::PhysicalEvent as P;
         loop {
-            let (i, ev) = self.scratch.queue.peek();
+            let (i, ev) = self.scratch.sched.queue.peek();
             let physical = match ev.kind {
                 EventKind::None => return None,
                 EventKind::DiskDisk {
                     partner,
                     partner_count,
-                } if self.scratch.count[partner as usize] == partner_count => {
+                } if self.scratch.sched.count[partner as usize] == partner_count => {
                     let j = partner as usize;
                     Some(P::Pair(i.min(j), i.max(j)))
                 }
@@ -332,7 +347,7 @@ impl Simulation {
     /// Executes the event at the top of the queue, whatever it is, ignoring sync points and
     /// samples (tests only). Returns its time.
     pub fn execute_next_event(&mut self) -> f64 {
-        let (i, ev) = self.scratch.queue.peek();
+        let (i, ev) = self.scratch.sched.queue.peek();
         self.state.t_now = ev.t;
         self.execute(i, ev);
         ev.t
@@ -342,7 +357,7 @@ impl Simulation {
 
     fn run_events_until(&mut self, t_sync: f64) -> Result<(), SimError> {
         loop {
-            let (i, ev) = self.scratch.queue.peek();
+            let (i, ev) = self.scratch.sched.queue.peek();
             let ts = self.params.sample_time(self.state.next_sample);
             if ts <= ev.t && ts < t_sync && !self.params.at_sync(ts, t_sync) {
                 self.state.observers.sample(ts, &self.state.grains);
@@ -371,7 +386,7 @@ impl Simulation {
                 partner_count,
             } => {
                 let j = partner as usize;
-                if self.scratch.count[j] == partner_count {
+                if self.scratch.sched.count[j] == partner_count {
                     self.pair_collision(i, j);
                 } else {
                     self.state.counters.stale_events += 1;
@@ -394,7 +409,7 @@ impl Simulation {
             EventKind::CellCrossing(face) => {
                 self.cross(i, face);
                 self.state.counters.cell_crossings += 1;
-                self.predict(i, true);
+                self.predict_after_crossing(i, face);
             }
             EventKind::None => unreachable!("an empty entry has infinite time"),
         }
@@ -410,7 +425,7 @@ impl Simulation {
     }
 
     fn after_change(&mut self, i: GrainId) {
-        self.scratch.count[i] = self.scratch.count[i].wrapping_add(1);
+        self.scratch.sched.count[i] = self.scratch.sched.count[i].wrapping_add(1);
         self.predict(i, true);
     }
 
@@ -440,9 +455,9 @@ impl Simulation {
         grains[i].t_last_collision = now;
         grains[j].t_last_collision = now;
         self.state.counters.pair_collisions += 1;
-        self.scratch.count[i] = self.scratch.count[i].wrapping_add(1);
-        self.scratch.count[j] = self.scratch.count[j].wrapping_add(1);
-        self.predict(i, true);
+        self.scratch.sched.count[i] = self.scratch.sched.count[i].wrapping_add(1);
+        self.scratch.sched.count[j] = self.scratch.sched.count[j].wrapping_add(1);
+        self.predict_skipping(i, true, Some(j));
         self.predict(j, true);
     }
 
@@ -472,94 +487,132 @@ impl Simulation {
     /// Predicts grain `i`'s next event afresh at the current time. With `offer`, each pair
     /// time is also given to the partner if it beats the partner's own entry.
     fn predict(&mut self, i: GrainId, offer: bool) {
-        let now = self.state.t_now;
-        let p = self.params;
-        let gi = {
-            let g = &mut self.state.grains.grains[i];
-            stream(g, now, p.gravity);
-            *g
-        };
-        let mut best = self.single_event(i);
-        let grains = &self.state.grains.grains;
-        let Scratch {
-            queue,
-            cells,
-            count,
-        } = &mut self.scratch;
-        let count_i = count[i];
-        cells.for_each_neighbour(i, |j| {
-            let gj = &grains[j];
-            let dt = now - gj.t;
-            let dx = min_image(gj.x + gj.vx * dt - gi.x, p.width);
-            let dy = gj.y + (gj.vy - 0.5 * p.gravity * dt) * dt - gi.y;
-            let dvy = gj.vy - p.gravity * dt - gi.vy;
-            let Some(tau) = pair_contact_time(dx, dy, gj.vx - gi.vx, dvy, gi.radius + gj.radius)
-            else {
-                return;
-            };
-            let t = now + tau;
-            if t < best.t {
-                best = pair_event(t, j, count[j]);
-            }
-            if offer && t < queue.get(j).t {
-                queue.set(j, pair_event(t, i, count_i));
-            }
-        });
-        self.scratch.queue.set(i, best);
+        self.predict_skipping(i, offer, None);
     }
 
-    /// Earliest of grain `i`'s cell crossing and wall contacts (grain streamed to now).
-    fn single_event(&self, i: GrainId) -> Event {
+    /// [`Self::predict`], without offering to `skip` (a partner about to be re-predicted).
+    fn predict_skipping(&mut self, i: GrainId, offer: bool, skip: Option<GrainId>) {
+        let now = self.state.t_now;
+        stream(&mut self.state.grains.grains[i], now, self.params.gravity);
+        let crossing = self.crossing_event(i);
+        let mut best = self.wall_event(i);
+        let gi = self.state.grains.grains[i];
+        let skip = skip.unwrap_or(usize::MAX);
+        self.scratch.cells.for_each_neighbour(i, |j| {
+            pair_candidate(
+                &self.params,
+                &self.state.grains,
+                &mut self.scratch.sched,
+                now,
+                &gi,
+                i,
+                j,
+                offer && j != skip,
+                &mut best,
+            )
+        });
+        self.scratch.sched.other[i] = best;
+        self.scratch.sched.queue.set(i, earlier(best, crossing));
+    }
+
+    /// After a crossing only the strip of cells that just came into reach holds new pair
+    /// candidates; the earlier candidates are kept in `other` (still valid: the grain's
+    /// trajectory did not change, and stale partners are caught when they reach the top).
+    fn predict_after_crossing(&mut self, i: GrainId, face: Face) {
+        let now = self.state.t_now;
+        stream(&mut self.state.grains.grains[i], now, self.params.gravity);
+        let crossing = self.crossing_event(i);
+        let mut best = earlier(self.scratch.sched.other[i], self.wall_event(i));
+        let gi = self.state.grains.grains[i];
+        let mut list = std::mem::take(&mut self.scratch.new_neighbours);
+        list.clear();
+        self.scratch
+            .cells
+            .for_each_new_neighbour(i, face, |j| list.push(j as u32));
+        for &j in &list {
+            pair_candidate(
+                &self.params,
+                &self.state.grains,
+                &mut self.scratch.sched,
+                now,
+                &gi,
+                i,
+                j as usize,
+                true,
+                &mut best,
+            );
+        }
+        self.scratch.new_neighbours = list;
+        self.scratch.sched.other[i] = best;
+        self.scratch.sched.queue.set(i, earlier(best, crossing));
+    }
+
+    /// Grain `i`'s next cell crossing (grain streamed to now).
+    fn crossing_event(&self, i: GrainId) -> Event {
         let now = self.state.t_now;
         let p = &self.params;
         let g = &self.state.grains.grains[i];
         let cells = &self.scratch.cells;
         let (col, row) = cells.col_row(i);
         let mut best = Event::NONE;
-        let mut offer = |tau: Option<f64>, kind: EventKind| {
+        let mut consider = |tau: Option<f64>, face: Face| {
             if let Some(tau) = tau {
                 if now + tau < best.t {
-                    best = Event { t: now + tau, kind };
+                    best = Event {
+                        t: now + tau,
+                        kind: EventKind::CellCrossing(face),
+                    };
                 }
             }
         };
         if g.vx > 0.0 {
             let edge = (col + 1) as f64 * cells.cw;
-            offer(
-                Some(((edge - g.x) / g.vx).max(0.0)),
-                EventKind::CellCrossing(Face::Right),
-            );
+            consider(Some(((edge - g.x) / g.vx).max(0.0)), Face::Right);
         } else if g.vx < 0.0 {
             let edge = col as f64 * cells.cw;
-            offer(
-                Some(((g.x - edge) / -g.vx).max(0.0)),
-                EventKind::CellCrossing(Face::Left),
-            );
+            consider(Some(((g.x - edge) / -g.vx).max(0.0)), Face::Left);
         }
         if row + 1 < cells.ncy {
-            let level = (row + 1) as f64 * cells.ch;
-            offer(
-                rise_time(g.y, g.vy, p.gravity, level),
-                EventKind::CellCrossing(Face::Up),
-            );
-        } else {
-            let level = p.height - g.radius;
-            offer(
-                rise_time(g.y, g.vy, p.gravity, level),
-                EventKind::DiskSurface,
+            consider(
+                rise_time(g.y, g.vy, p.gravity, (row + 1) as f64 * cells.ch),
+                Face::Up,
             );
         }
         if row > 0 {
-            let level = row as f64 * cells.ch;
-            offer(
-                fall_time(g.y, g.vy, p.gravity, level),
-                EventKind::CellCrossing(Face::Down),
+            consider(
+                fall_time(g.y, g.vy, p.gravity, row as f64 * cells.ch),
+                Face::Down,
             );
-        } else {
-            offer(
-                fall_time(g.y, g.vy, p.gravity, g.radius),
-                EventKind::DiskPlate,
-            );
+        }
+        best
+    }
+
+    /// Grain `i`'s next wall contact, looked for only in the boundary rows: a grain cannot
+    /// reach a wall without first crossing into them, which re-predicts it.
+    fn wall_event(&self, i: GrainId) -> Event {
+        let now = self.state.t_now;
+        let p = &self.params;
+        let g = &self.state.grains.grains[i];
+        let (_, row) = self.scratch.cells.col_row(i);
+        let mut best = Event::NONE;
+        if row + 1 == self.scratch.cells.ncy {
+            if let Some(tau) = rise_time(g.y, g.vy, p.gravity, p.height - g.radius) {
+                best = Event {
+                    t: now + tau,
+                    kind: EventKind::DiskSurface,
+                };
+            }
+        }
+        if row == 0 {
+            if let Some(tau) = fall_time(g.y, g.vy, p.gravity, g.radius) {
+                best = earlier(
+                    best,
+                    Event {
+                        t: now + tau,
+                        kind: EventKind::DiskPlate,
+                    },
+                );
+            }
         }
         best
     }
@@ -639,15 +692,17 @@ impl Simulation {
     /// Cells from positions, counters reset, every grain predicted afresh.
     fn rebuild(&mut self) {
         self.scratch.cells.rebuild(&self.state.grains);
-        self.scratch.count.fill(0);
+        self.scratch.sched.count.fill(0);
         for i in 0..self.state.grains.len() {
-            self.scratch.queue.set_deferred(i, Event::NONE);
+            self.scratch.sched.queue.set_deferred(i, Event::NONE);
         }
         for i in 0..self.state.grains.len() {
-            let e = self.predict_value(i);
-            self.scratch.queue.set_deferred(i, e);
+            let other = self.predict_value(i);
+            self.scratch.sched.other[i] = other;
+            let e = earlier(other, self.crossing_event(i));
+            self.scratch.sched.queue.set_deferred(i, e);
         }
-        self.scratch.queue.rebuild_tree();
+        self.scratch.sched.queue.rebuild_tree();
     }
 
     /// Grain `i`'s next event without touching the queue (all grains at `t_now`).
@@ -656,7 +711,7 @@ impl Simulation {
         let p = self.params;
         let grains = &self.state.grains.grains;
         let gi = grains[i];
-        let mut best = self.single_event(i);
+        let mut best = self.wall_event(i);
         self.scratch.cells.for_each_neighbour(i, |j| {
             let gj = &grains[j];
             let dx = min_image(gj.x - gi.x, p.width);
@@ -689,6 +744,52 @@ impl Simulation {
             }
         }
         Ok(())
+    }
+}
+
+/// The earlier of two events (the first on a tie).
+#[inline]
+fn earlier(a: Event, b: Event) -> Event {
+    if b.t < a.t {
+        b
+    } else {
+        a
+    }
+}
+
+/// Pair time of `i` (at now, state `gi`) with neighbour `j`: kept in `best` if earlier, and
+/// with `offer` given to `j` if it beats `j`'s queue entry.
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn pair_candidate(
+    p: &Params,
+    grains: &GrainSet,
+    scratch: &mut Schedule,
+    now: f64,
+    gi: &crate::grain::Grain,
+    i: GrainId,
+    j: GrainId,
+    offer: bool,
+    best: &mut Event,
+) {
+    let gj = &grains.grains[j];
+    let dt = now - gj.t;
+    let dx = min_image(gj.x + gj.vx * dt - gi.x, p.width);
+    let dy = gj.y + (gj.vy - 0.5 * p.gravity * dt) * dt - gi.y;
+    let dvy = gj.vy - p.gravity * dt - gi.vy;
+    let Some(tau) = pair_contact_time(dx, dy, gj.vx - gi.vx, dvy, gi.radius + gj.radius) else {
+        return;
+    };
+    let t = now + tau;
+    if t < best.t {
+        *best = pair_event(t, j, scratch.count[j]);
+    }
+    if offer && t < scratch.queue.get(j).t {
+        let e = pair_event(t, i, scratch.count[i]);
+        if t < scratch.other[j].t {
+            scratch.other[j] = e;
+        }
+        scratch.queue.set(j, e);
     }
 }
 

@@ -1,0 +1,168 @@
+//! Measurements of the engine's speed: the elastic-gas collision rate, the cost of the
+//! standard scene, and how that cost grows with N.
+//!
+//! Owns the benchmark scenes and the timing loops that `cargo bench` and `sweep bench`
+//! share, returning plain figures. It reads the wall clock but prints nothing and writes no
+//! file; assertions on speed belong nowhere (machines are shared and noisy).
+
+use crate::scenario::{DragLawChoice, InitialState, Scenario};
+use crate::{Profile, SimError, Simulation};
+use serde::Serialize;
+use std::time::Instant;
+
+/// An elastic gas of `n` equal unit disks at packing fraction `phi` in a square box (centres
+/// accessible over width × (height − d)): no gravity, no drag, r = 1. Sync points every
+/// `dt` t0.
+pub fn elastic_gas_scenario(n: u32, phi: f64, dt: f64) -> Scenario {
+    let mut s = Scenario::default();
+    let d = 1.0;
+    let side = (n as f64 * std::f64::consts::PI * d * d / 4.0 / phi).sqrt();
+    s.domain.width = side;
+    s.domain.height = side + d;
+    s.grains.d_small = d;
+    s.grains.d_large = d;
+    s.grains.large_fraction = 0.0;
+    s.grains.init = InitialState::Lattice { n, speed: 1.0 };
+    s.gravity = 0.0;
+    s.collision.restitution = 1.0;
+    s.drag.law = DragLawChoice::None;
+    s.drag.interval = dt;
+    s.run.t_end = 1e12;
+    s.run.sample_interval = dt;
+    s.observe.flux = false;
+    s.observe.energy = false;
+    s.observe.pdf = None;
+    s.observe.profiles = None;
+    s
+}
+
+/// Collision rate of the elastic gas.
+#[derive(Debug, Clone, Serialize)]
+pub struct GasRate {
+    /// Number of disks.
+    pub n: u32,
+    /// Packing fraction.
+    pub packing_fraction: f64,
+    /// Collisions timed.
+    pub collisions: u64,
+    /// Wall time of the timed part (s).
+    pub wall_seconds: f64,
+    /// Collisions per wall second (one core).
+    pub collisions_per_second: f64,
+    /// Events (collisions, wall contacts, cell crossings, stale entries) per wall second.
+    pub events_per_second: f64,
+}
+
+/// Times `collisions` collisions of the elastic gas after `n` collisions of melting.
+pub fn elastic_gas_rate(n: u32, phi: f64, collisions: u64) -> Result<GasRate, SimError> {
+    let s = elastic_gas_scenario(n, phi, 100.0);
+    let mut sim = Simulation::new(&s)?;
+    while sim.counters().pair_collisions < n as u64 {
+        sim.step()?;
+    }
+    let (c0, e0) = (sim.counters().pair_collisions, sim.counters().events());
+    let start = Instant::now();
+    while sim.counters().pair_collisions < c0 + collisions {
+        sim.step()?;
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let c = sim.counters().pair_collisions - c0;
+    Ok(GasRate {
+        n,
+        packing_fraction: phi,
+        collisions: c,
+        wall_seconds: wall,
+        collisions_per_second: c as f64 / wall,
+        events_per_second: (sim.counters().events() - e0) as f64 / wall,
+    })
+}
+
+/// The standard scene (MODEL.md defaults, L = 32, six layers) at a profile and u*.
+pub fn standard_scene(profile: Profile, u_star: f64) -> Scenario {
+    let mut s = Scenario::default();
+    s.fluid.profile = profile;
+    s.fluid.u_star = u_star;
+    s.run.t_end = 1e12;
+    s
+}
+
+/// Cost of a scene over a window of simulated time.
+#[derive(Debug, Clone, Serialize)]
+pub struct SceneRate {
+    /// Profile name.
+    pub profile: String,
+    /// Shear velocity.
+    pub u_star: f64,
+    /// Drag law name.
+    pub drag_law: String,
+    /// TC time in force.
+    pub t_c: f64,
+    /// Number of grains.
+    pub n_grains: usize,
+    /// Simulated time before the timed window (t0).
+    pub warmup: f64,
+    /// Simulated time timed (t0).
+    pub sim_time: f64,
+    /// Wall time of the window (s).
+    pub wall_seconds: f64,
+    /// Simulated t0 per wall second.
+    pub sim_time_per_wall_second: f64,
+    /// Events per simulated t0.
+    pub events_per_sim_time: f64,
+}
+
+/// Runs `warmup` t0 untimed, then times up to `window` t0 or `wall_budget` seconds,
+/// whichever ends first.
+pub fn scene_rate(
+    s: &Scenario,
+    warmup: f64,
+    window: f64,
+    wall_budget: f64,
+) -> Result<SceneRate, SimError> {
+    let mut sim = Simulation::new(s)?;
+    while sim.time() < warmup {
+        sim.step()?;
+    }
+    let (t0, e0) = (sim.time(), sim.counters().events());
+    let start = Instant::now();
+    while sim.time() < t0 + window && start.elapsed().as_secs_f64() < wall_budget {
+        sim.step()?;
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let dt = sim.time() - t0;
+    Ok(SceneRate {
+        profile: s.fluid.profile.name().to_string(),
+        u_star: s.fluid.u_star,
+        drag_law: format!("{:?}", s.drag_law()).to_lowercase(),
+        t_c: s.collision.t_c,
+        n_grains: sim.n_grains(),
+        warmup: t0,
+        sim_time: dt,
+        wall_seconds: wall,
+        sim_time_per_wall_second: dt / wall,
+        events_per_sim_time: (sim.counters().events() - e0) as f64 / dt,
+    })
+}
+
+/// Least-squares slope of ln y against ln x: the exponent of a power law.
+pub fn power_law_exponent(x: &[f64], y: &[f64]) -> f64 {
+    let lx: Vec<f64> = x.iter().map(|v| v.ln()).collect();
+    let ly: Vec<f64> = y.iter().map(|v| v.ln()).collect();
+    let n = lx.len() as f64;
+    let (mx, my) = (lx.iter().sum::<f64>() / n, ly.iter().sum::<f64>() / n);
+    let num: f64 = lx.iter().zip(&ly).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let den: f64 = lx.iter().map(|a| (a - mx) * (a - mx)).sum();
+    num / den
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn power_law_exponent_recovers_the_power() {
+        let x = [1.0, 2.0, 4.0, 8.0];
+        let y: Vec<f64> = x.iter().map(|v: &f64| 3.0 * v.powf(1.3)).collect();
+        assert!((power_law_exponent(&x, &y) - 1.3).abs() < 1e-12);
+    }
+}
