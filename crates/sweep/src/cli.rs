@@ -5,11 +5,12 @@
 //! library modules. Nothing here computes results.
 
 use crate::layout::{self, Prepared, SweepDir};
+use crate::progress::{self, emit, emit_line};
 use crate::runner::{self, RunOptions};
 use crate::single::{self, Overrides, SingleConfig};
 use crate::status;
 use crate::sweep_def::{self, Expanded};
-use crate::{aggregate, figures, progress};
+use crate::{aggregate, figures};
 use anyhow::{bail, Context};
 use clap::{Args, Parser, Subcommand};
 use sediment_core::Profile;
@@ -181,7 +182,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Prepare(a) => cmd_prepare(&a),
         Command::Status(a) => cmd_status(&a),
         Command::Aggregate(a) => {
-            print!("{}", aggregate::run(&SweepDir::new(&a.dir))?);
+            emit(&aggregate::run(&SweepDir::new(&a.dir))?);
             Ok(())
         }
         Command::Plot(a) => cmd_plot(&a),
@@ -252,13 +253,13 @@ fn prepare(dir: &SweepDir, e: &Expanded, extend: bool) -> anyhow::Result<()> {
         Prepared::Unchanged => "same definition: resuming".to_string(),
         Prepared::Extended(n) => format!("extended by {n} jobs"),
     };
-    println!(
+    emit_line(&format!(
         "sweep {}: {} jobs in {} ({how}; fingerprint {:.12})",
         e.def.name,
         e.jobs.len(),
         dir.root.display(),
         e.fingerprint
-    );
+    ));
     Ok(())
 }
 
@@ -267,15 +268,15 @@ fn cmd_run(a: &RunArgs) -> anyhow::Result<()> {
     prepare(&cfg.dir, &cfg.expanded, cfg.extend)?;
     let report = runner::run_jobs(&cfg.dir, &cfg.expanded.jobs, &cfg.opts)?;
     finish_run(&cfg.dir, &report)?;
-    println!(
+    emit_line(&format!(
         "next: sweep aggregate {d} && sweep plot {d}",
         d = cfg.dir.root.display()
-    );
+    ));
     Ok(())
 }
 
 fn finish_run(dir: &SweepDir, r: &runner::RunReport) -> anyhow::Result<()> {
-    println!(
+    emit_line(&format!(
         "{} jobs: {} finished now ({} resumed from a checkpoint), {} already done, {} failed; results in {}",
         r.total,
         r.finished,
@@ -283,7 +284,7 @@ fn finish_run(dir: &SweepDir, r: &runner::RunReport) -> anyhow::Result<()> {
         r.skipped,
         r.failed.len(),
         dir.root.display()
-    );
+    ));
     if let Some((label, reason)) = r.failed.first() {
         bail!(
             "{} of {} jobs failed (first: {label}: {reason}); `sweep status {}` lists them, `sweep run` again retries them",
@@ -326,10 +327,10 @@ fn cmd_status(a: &StatusArgs) -> anyhow::Result<()> {
     let e = layout::load(&dir)?;
     let statuses = status::scan(&dir, &e.jobs);
     if a.json {
-        println!("{}", status::to_json(&statuses));
+        emit_line(&status::to_json(&statuses));
     } else {
-        println!("sweep {} in {}", e.def.name, a.dir.display());
-        print!("{}", status::to_table(&statuses));
+        emit_line(&format!("sweep {} in {}", e.def.name, a.dir.display()));
+        emit(&status::to_table(&statuses));
     }
     Ok(())
 }
@@ -337,11 +338,11 @@ fn cmd_status(a: &StatusArgs) -> anyhow::Result<()> {
 fn cmd_plot(a: &DirArgs) -> anyhow::Result<()> {
     let dir = SweepDir::new(&a.dir);
     let stems = figures::run(&dir)?;
-    println!(
+    emit_line(&format!(
         "wrote {} figures (.svg and .png) in {}",
         stems.len(),
         dir.plots().display()
-    );
+    ));
     Ok(())
 }
 
@@ -360,6 +361,6 @@ fn cmd_single(a: &SingleArgs) -> anyhow::Result<()> {
         checkpoint_seconds: check_seconds(a.checkpoint_seconds)?,
         interactive: progress::interactive(),
     };
-    print!("{}", single::run(&cfg)?);
+    emit(&single::run(&cfg)?);
     Ok(())
 }

@@ -42,6 +42,19 @@ struct Running {
     bar: Option<ProgressBar>,
 }
 
+/// Writes `text` to stdout. A closed pipe (`sweep status DIR | head`) is not an error
+/// worth a panic, and nothing useful can be done about any other write error to stdout.
+pub fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let _ = out.write_all(text.as_bytes()).and_then(|()| out.flush());
+}
+
+/// [`emit`] with a newline.
+pub fn emit_line(line: &str) {
+    emit(&format!("{line}\n"));
+}
+
 /// Whether stdout is a terminal (bars) or not (plain lines).
 pub fn interactive() -> bool {
     std::io::stdout().is_terminal()
@@ -82,7 +95,7 @@ impl Progress {
             Mode::Bars { multi, .. } => {
                 let _ = multi.println(line);
             }
-            Mode::Plain => println!("{line}"),
+            Mode::Plain => emit_line(line),
         }
     }
 
@@ -100,11 +113,11 @@ impl Progress {
                 Some(bar)
             }
             Mode::Plain => {
-                println!(
+                emit_line(&format!(
                     "[{}/{}] start {label}",
                     self.done.load(Ordering::Relaxed),
                     self.total
-                );
+                ));
                 None
             }
         };
@@ -166,14 +179,14 @@ impl Progress {
                 None => r.label.clone(),
             })
             .collect();
-        println!(
+        emit_line(&format!(
             "[{}/{}] {:.0} s elapsed, {:.3e} events/s; running: {}",
             self.done.load(Ordering::Relaxed),
             self.total,
             self.started.elapsed().as_secs_f64(),
             self.rate(),
             jobs.join("; ")
-        );
+        ));
     }
 
     fn remove(&self, index: usize) {
