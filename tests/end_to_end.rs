@@ -262,3 +262,72 @@ fn single_writes_the_job_file_layout() {
     check_job_layout(&out);
     assert_eq!(files(&d), ["sub/run.h5"], "no checkpoint or temporary left");
 }
+
+#[test]
+fn run_job_runs_exactly_one_job() {
+    let d = scratch("runjob");
+    let def = write(&d, "r.json", &tiny_def("r", 1.0, &[2.0, 4.0], &[], 2));
+    let out = d.join("out");
+    ok(sweep().arg("prepare").arg(&def).arg("--out").arg(&out));
+    let e = layout::load(&SweepDir::new(&out)).unwrap();
+    let text = ok(sweep().arg("run-job").arg(&out).args(["--index", "2"]));
+    assert!(text.contains("1 finished now"), "{text}");
+    assert_eq!(
+        job_files(&out),
+        [out.join("jobs").join(format!("{}.h5", e.jobs[2].id))]
+    );
+    let status: serde_json::Value =
+        serde_json::from_str(&ok(sweep().arg("status").arg(&out).arg("--json"))).unwrap();
+    assert_eq!(status["counts"]["done"], 1, "{status}");
+    assert_eq!(status["counts"]["pending"], 3, "{status}");
+    assert_eq!(status["jobs"][2]["state"], "done");
+    let again = ok(sweep().arg("run-job").arg(&out).args(["--index", "2"]));
+    assert!(again.contains("1 already done"), "{again}");
+}
+
+/// A job that cannot write its checkpoint fails: a failure record with the reason, a
+/// non-zero exit after the other jobs ran, `status` shows it, and the next run retries it.
+#[test]
+fn failed_job_is_recorded_reported_and_retried() {
+    let d = scratch("failed");
+    let def = write(&d, "f.json", &tiny_def("f", 1.0, &[2.0, 4.0], &[], 1));
+    let out = d.join("out");
+    ok(sweep().arg("prepare").arg(&def).arg("--out").arg(&out));
+    let e = layout::load(&SweepDir::new(&out)).unwrap();
+    let victim = &e.jobs[0].id;
+    let blocker = out.join("jobs").join(format!("{victim}.ckpt.json"));
+    std::fs::create_dir_all(&blocker).unwrap();
+    let msg = fails(
+        sweep()
+            .arg("run")
+            .arg(&def)
+            .arg("--out")
+            .arg(&out)
+            .args(["--checkpoint-seconds", "0"]),
+    );
+    assert!(
+        msg.contains("1 of 2 jobs failed") && msg.contains("checkpoint"),
+        "{msg}"
+    );
+    let status: serde_json::Value =
+        serde_json::from_str(&ok(sweep().arg("status").arg(&out).arg("--json"))).unwrap();
+    assert_eq!(status["jobs"][0]["state"], "failed", "{status}");
+    assert!(
+        status["jobs"][0]["reason"]
+            .as_str()
+            .unwrap()
+            .contains("checkpoint"),
+        "{status}"
+    );
+    assert_eq!(status["jobs"][1]["state"], "done", "{status}");
+    std::fs::remove_dir(&blocker).unwrap();
+    let text = ok(sweep().arg("run").arg(&def).arg("--out").arg(&out));
+    assert!(
+        text.contains("1 finished now") && text.contains("1 already done"),
+        "{text}"
+    );
+    assert!(!out
+        .join("jobs")
+        .join(format!("{victim}.failed.json"))
+        .exists());
+}
