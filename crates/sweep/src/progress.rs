@@ -6,7 +6,9 @@
 //! finished, failed) and by the jobs' tick callbacks; it never decides anything.
 
 use crate::job::Tick;
-use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
+use indicatif::{
+    HumanDuration, MultiProgress, ProgressBar, ProgressDrawTarget, ProgressState, ProgressStyle,
+};
 use std::collections::BTreeMap;
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -55,6 +57,16 @@ pub fn emit_line(line: &str) {
     emit(&format!("{line}\n"));
 }
 
+/// The overall ETA; unknown ("?") until a first job has finished, where indicatif would
+/// show a misleading "0s".
+fn eta(state: &ProgressState, w: &mut dyn std::fmt::Write) {
+    let _ = if state.pos() == 0 {
+        write!(w, "?")
+    } else {
+        write!(w, "{:#}", HumanDuration(state.eta()))
+    };
+}
+
 /// Whether stdout is a terminal (bars) or not (plain lines).
 pub fn interactive() -> bool {
     std::io::stdout().is_terminal()
@@ -71,6 +83,7 @@ impl Progress {
                     "{elapsed_precise} [{bar:30.cyan/blue}] {pos}/{len} jobs  ETA {eta}  {msg}",
                 )
                 .expect("template is valid")
+                .with_key("eta", eta)
                 .progress_chars("=> "),
             );
             overall.enable_steady_tick(Duration::from_millis(500));
