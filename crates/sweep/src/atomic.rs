@@ -60,8 +60,11 @@ pub fn sync_dir(path: &Path) -> io::Result<()> {
     File::open(dir)?.sync_all()
 }
 
-/// Removes temporaries left by a killed process in `dir` (any pid). Returns how many.
-pub fn cleanup_temps(dir: &Path) -> io::Result<usize> {
+/// Removes temporaries left by a killed process in `dir` (any pid) whose final name
+/// satisfies `owned`. Returns how many. Callers pass only the files of the jobs they are
+/// about to run, so a second process working on other jobs of the same directory (a Slurm
+/// array) does not lose a temporary it is still writing.
+pub fn cleanup_temps(dir: &Path, owned: impl Fn(&str) -> bool) -> io::Result<usize> {
     let mut n = 0;
     if !dir.is_dir() {
         return Ok(0);
@@ -69,7 +72,14 @@ pub fn cleanup_temps(dir: &Path) -> io::Result<usize> {
     for entry in fs::read_dir(dir)? {
         let entry = entry?;
         let name = entry.file_name().to_string_lossy().into_owned();
-        if name.starts_with('.') && name.contains(TMP_MARK) {
+        let Some(final_name) = name
+            .strip_prefix('.')
+            .and_then(|rest| rest.rsplit_once(TMP_MARK))
+            .map(|(f, _pid)| f)
+        else {
+            continue;
+        };
+        if owned(final_name) {
             fs::remove_file(entry.path())?;
             n += 1;
         }
@@ -130,12 +140,27 @@ mod tests {
     }
 
     #[test]
-    fn cleanup_removes_only_temporaries() {
+    fn cleanup_removes_only_owned_temporaries() {
         let d = scratch("cleanup");
         fs::write(d.join(".x.h5.tmp-123"), b"").unwrap();
+        fs::write(d.join(".y.h5.tmp-456"), b"").unwrap();
         fs::write(d.join("x.h5"), b"").unwrap();
-        assert_eq!(cleanup_temps(&d).unwrap(), 1);
+        assert_eq!(cleanup_temps(&d, |f| f.starts_with("x.")).unwrap(), 1);
         assert!(d.join("x.h5").exists());
+        assert!(
+            d.join(".y.h5.tmp-456").exists(),
+            "another job's temporary is kept"
+        );
+        assert_eq!(
+            temp_path(&d.join("x.h5"))
+                .file_name()
+                .unwrap()
+                .to_string_lossy()
+                .rsplit_once(TMP_MARK)
+                .unwrap()
+                .0,
+            ".x.h5"
+        );
     }
 
     #[test]

@@ -98,14 +98,16 @@ pub fn run_jobs(dir: &SweepDir, jobs: &[Job], opts: &RunOptions) -> anyhow::Resu
     Ok(report)
 }
 
-/// Decides what to run; removes leftovers of killed processes.
+/// Decides what to run; removes leftovers of killed processes (of these jobs only).
 fn triage<'a>(
     dir: &SweepDir,
     jobs: &'a [Job],
     report: &mut RunReport,
 ) -> anyhow::Result<Vec<&'a Job>> {
     std::fs::create_dir_all(dir.jobs_dir())?;
-    atomic::cleanup_temps(&dir.jobs_dir())?;
+    let ids: std::collections::BTreeSet<&str> = jobs.iter().map(|j| j.id.as_str()).collect();
+    let owned = |name: &str| name.split_once('.').is_some_and(|(id, _)| ids.contains(id));
+    atomic::cleanup_temps(&dir.jobs_dir(), owned)?;
     let mut todo = Vec::new();
     for j in jobs {
         let st = status::job_status(dir, j);
