@@ -218,30 +218,36 @@ fail_start() {
 
 # --- stop, env, logs ---------------------------------------------------------------------
 
-# stop_pid NAME PIDFILE: SIGTERM, wait up to 10 s, then SIGKILL.
-stop_pid() {
-    local name=$1 pidfile=$2 pid i
-    [[ -s $pidfile ]] || return 0
-    pid=$(cat "$pidfile")
-    if kill -0 "$pid" 2>/dev/null; then
-        kill "$pid" 2>/dev/null || true
-        for i in $(seq 1 50); do
-            kill -0 "$pid" 2>/dev/null || break
-            sleep 0.2
+# stop_pids NAME... : SIGTERM to each daemon whose pid file is in $dir/run, wait up to
+# 10 s for all of them together (each takes 1-2 s to shut down), then SIGKILL the rest.
+stop_pids() {
+    local dir=$1 name pid i
+    shift
+    local -A pids=()
+    for name in "$@"; do
+        [[ -s $dir/run/$name.pid ]] || continue
+        pid=$(cat "$dir/run/$name.pid")
+        kill "$pid" 2>/dev/null && pids[$name]=$pid
+    done
+    for i in $(seq 1 50); do
+        for name in "${!pids[@]}"; do
+            kill -0 "${pids[$name]}" 2>/dev/null || unset "pids[$name]"
         done
-        if kill -0 "$pid" 2>/dev/null; then
-            log "$name ($pid) ignored SIGTERM; killing"
-            kill -9 "$pid" 2>/dev/null || true
-        fi
-    fi
-    rm -f "$pidfile"
+        ((${#pids[@]} == 0)) && break
+        sleep 0.2
+    done
+    for name in "${!pids[@]}"; do
+        log "$name (${pids[$name]}) ignored SIGTERM; killing"
+        kill -9 "${pids[$name]}" 2>/dev/null || true
+    done
+    for name in "$@"; do rm -f "$dir/run/$name.pid"; done
 }
 
 stop_daemons() {
     local dir=$1
-    stop_pid slurmd "$dir/run/slurmd.pid"
-    stop_pid slurmctld "$dir/run/slurmctld.pid"
-    stop_pid munged "$dir/run/munged.pid"
+    # The Slurm daemons first: munged must outlive their last authenticated message.
+    stop_pids "$dir" slurmd slurmctld
+    stop_pids "$dir" munged
 }
 
 # Cancel every job and wait for their steps to end, so no job process outlives slurmd.

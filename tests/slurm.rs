@@ -23,13 +23,17 @@ use sweep::status::{self, JobState};
 /// How long any one wait on Slurm may take before the test fails with the cluster's logs.
 const WAIT: Duration = Duration::from_secs(300);
 
-/// Four jobs of a few seconds each: a narrow box, two layers, a short run. The checkpoint
-/// interval is long here; the cancellation case passes a short one to `sweep slurm`.
+/// Four jobs of one to five seconds each: a narrow box, two layers, t_c = 1e-4 (at
+/// MODEL.md's 1e-6 a resting bed costs millions of events per t0). The checkpoint interval
+/// is long here; the cancellation case passes a short one to `sweep slurm`.
 const SWEEP: &str = r#"{"name": "slurmtest", "seed": 11, "seeds": 2,
     "checkpoint_seconds": 600,
     "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}},
-             "run": {"t_end": 1}},
+             "collision": {"t_c": 1e-4}, "run": {"t_end": 15}},
     "profiles": {"log": {"u_star": [2, 4]}}}"#;
+
+/// How long a local `sweep` command may take: a hung engine fails the test, not CI.
+const LOCAL_LIMIT: Duration = Duration::from_secs(300);
 
 /// Datasets left out of the comparison: wall time differs between any two runs.
 const NOT_COMPARED: [&str; 1] = ["wall_seconds"];
@@ -47,8 +51,48 @@ fn sweep_bin() -> PathBuf {
 
 /// Runs the sweep binary locally (no Slurm) and returns its stdout; fails the test if it fails.
 fn sweep(args: &[&OsStr]) -> String {
-    let out = Command::new(sweep_bin()).args(args).output().unwrap();
-    check(out, &format!("sweep {:?}", args))
+    let what = format!("sweep {args:?}");
+    let out = output_within(Command::new(sweep_bin()).args(args), LOCAL_LIMIT, &what);
+    check(out, &what)
+}
+
+/// Runs `cmd` to completion like `Command::output`, but kills it (by its pid: it is our
+/// child) and fails the test once `limit` has passed.
+fn output_within(cmd: &mut Command, limit: Duration, what: &str) -> Output {
+    use std::process::Stdio;
+    let mut child = cmd
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Drain the pipes on threads so a chatty child never blocks on a full pipe.
+    let mut stdout = child.stdout.take().unwrap();
+    let mut stderr = child.stderr.take().unwrap();
+    let out_t = std::thread::spawn(move || read_all(&mut stdout));
+    let err_t = std::thread::spawn(move || read_all(&mut stderr));
+    let t0 = Instant::now();
+    let status = loop {
+        if let Some(st) = child.try_wait().unwrap() {
+            break st;
+        }
+        if t0.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("{what} still running after {limit:?}: killed");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    Output {
+        status,
+        stdout: out_t.join().unwrap(),
+        stderr: err_t.join().unwrap(),
+    }
+}
+
+fn read_all(r: &mut impl std::io::Read) -> Vec<u8> {
+    let mut v = Vec::new();
+    let _ = r.read_to_end(&mut v);
+    v
 }
 
 /// What of a `summary.h5` must agree between runs: every group, attribute and dataset,
@@ -74,8 +118,9 @@ fn local_summary() -> &'static [String] {
         ]);
         sweep(&["aggregate".as_ref(), dir.as_os_str()]);
         let dump = comparable(&dir.join("summary.h5"));
+        // Four finished jobs, or the comparisons would compare next to nothing.
         assert!(
-            dump.iter().any(|l| l.starts_with("/jobs/q_sat ")),
+            dump.iter().any(|l| l.starts_with("/jobs/q_sat [4] ")),
             "{dump:#?}"
         );
         dump

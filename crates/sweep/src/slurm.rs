@@ -19,6 +19,11 @@ use anyhow::{bail, ensure, Context, Result};
 
 /// Arguments of `sweep slurm`.
 #[derive(clap::Args, Debug)]
+#[command(after_help = "Examples:
+  sweep slurm sweeps/log.json --out /scratch/me/log --time 02:00:00 --max-parallel 50
+  sweep slurm sweeps/log.json --out /scratch/me/log --time 02:00:00 --max-parallel 50 --submit
+  sweep slurm sweeps/log.json --out /scratch/me/log --resume --submit   # rerun what is not done
+Scripts and Slurm logs go to DIR/slurm/; see docs/cluster.md.")]
 pub struct SlurmArgs {
     /// The sweep definition (JSON).
     pub sweep: PathBuf,
