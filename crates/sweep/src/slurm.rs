@@ -8,14 +8,15 @@
 //!
 //! Layout written under `DIR/slurm/`: `array.sh`, `aggregate.sh`, `submit.sh` (the sbatch
 //! commands, for submitting by hand), `logs/` (Slurm's output files) and
-//! `submissions.jsonl` (one line per `--submit`: the job ids, to refuse a resume while a
-//! previous submission is still queued).
+//! `submissions.jsonl` (one line per `--submit`: the job ids and indices; a record for
+//! people and tests). A resume is refused while squeue lists a job running this `DIR`'s
+//! scripts, so no job runs twice at once.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use anyhow::{bail, ensure, Context, Result};
+use anyhow::{ensure, Context, Result};
 
 /// Arguments of `sweep slurm`.
 #[derive(clap::Args, Debug)]
@@ -104,6 +105,7 @@ struct Plan {
     checkpoint_seconds: Option<f64>,
     sbatch_options: Vec<String>,
     resume: bool,
+    submit: bool,
 }
 
 impl Plan {
@@ -166,6 +168,7 @@ impl Plan {
             checkpoint_seconds: args.checkpoint_seconds,
             sbatch_options: args.sbatch_options.clone(),
             resume: args.resume,
+            submit: args.submit,
         })
     }
 
@@ -261,13 +264,14 @@ impl Plan {
     fn submit_commands(&self, indices: &[usize]) -> String {
         let agg = shell_quote(&self.aggregate_script_path().display().to_string());
         if indices.is_empty() {
-            return format!("sbatch --parsable {agg}\n");
+            return format!("echo \"aggregate job $(sbatch --parsable {agg})\"\n");
         }
         let spec = array_spec(indices, self.max_parallel);
         let arr = shell_quote(&self.array_script_path().display().to_string());
         format!(
             "array=$(sbatch --parsable --array={spec} {arr})\n\
-             sbatch --parsable --dependency=afterany:\"${{array%%;*}}\" {agg}\n"
+             echo \"array job ${{array%%;*}}\"\n\
+             echo \"aggregate job $(sbatch --parsable --dependency=afterany:\"${{array%%;*}}\" {agg})\"\n"
         )
     }
 
@@ -296,25 +300,28 @@ impl Plan {
 
 /// The indices to submit: all jobs, or with `--resume` those not done.
 fn select_indices(plan: &Plan, jobs: usize, not_done: Vec<usize>) -> Result<Vec<usize>> {
-    if !plan.resume {
-        // A plain submission over finished work would silently redo or race it.
+    // Only a submission can make a job run twice; printing commands needs no squeue (and
+    // works where Slurm is not installed).
+    if plan.submit {
+        let live = live_jobs(plan)?;
         ensure!(
-            not_done.len() == jobs,
-            "{} already has {} of {jobs} jobs done; use --resume to submit the rest",
-            plan.dir.display(),
-            jobs - not_done.len()
-        );
-        return Ok((0..jobs).collect());
-    }
-    let live = live_jobs(&plan.slurm_dir())?;
-    if !live.is_empty() {
-        bail!(
+            live.is_empty(),
             "jobs {live:?} of an earlier submission for {} are still queued or running; \
              wait for them or scancel them, then resume",
             plan.dir.display()
         );
     }
-    Ok(not_done)
+    if plan.resume {
+        return Ok(not_done);
+    }
+    // A plain submission over finished work would silently redo or race it.
+    ensure!(
+        not_done.len() == jobs,
+        "{} already has {} of {jobs} jobs done; use --resume to submit the rest",
+        plan.dir.display(),
+        jobs - not_done.len()
+    );
+    Ok((0..jobs).collect())
 }
 
 /// One `--submit`: what was submitted, as recorded in `submissions.jsonl`.
@@ -352,26 +359,27 @@ impl Submission {
     }
 }
 
-/// Job ids from `submissions.jsonl` that squeue still lists (pending, running, completing).
-fn live_jobs(slurm_dir: &Path) -> Result<Vec<u64>> {
-    let path = slurm_dir.join("submissions.jsonl");
-    let Ok(text) = std::fs::read_to_string(&path) else {
-        return Ok(Vec::new());
-    };
-    let mut ours = Vec::new();
-    for line in text.lines().filter(|l| !l.trim().is_empty()) {
-        let s: Submission =
-            serde_json::from_str(line).with_context(|| format!("{}", path.display()))?;
-        ours.extend(s.array_job);
-        ours.push(s.aggregate_job);
-    }
-    // %F is the array's job id for array tasks and the job id otherwise; listing all jobs
-    // avoids squeue's error for ids it has already forgotten.
-    let out = run_tool(Command::new("squeue").args(["-h", "-o", "%F"]))?;
-    let queued: Vec<u64> = out.lines().filter_map(|l| l.trim().parse().ok()).collect();
-    ours.retain(|id| queued.contains(id));
-    ours.dedup();
-    Ok(ours)
+/// Ids of this directory's jobs that squeue still lists (pending, running, completing):
+/// those whose batch script is this `DIR`'s `array.sh` or `aggregate.sh`, however they were
+/// submitted (`--submit`, `submit.sh`, or sbatch by hand).
+fn live_jobs(plan: &Plan) -> Result<Vec<u64>> {
+    // %F: the array's job id for array tasks, the job id otherwise; %o: the script.
+    let out = run_tool(Command::new("squeue").args(["-h", "-o", "%F|%o"]))?;
+    let scripts = [plan.array_script_path(), plan.aggregate_script_path()];
+    Ok(ours_in_queue(&out, &scripts))
+}
+
+/// The job ids of `squeue -o "%F|%o"` lines running one of `scripts`, each once.
+fn ours_in_queue(squeue: &str, scripts: &[PathBuf]) -> Vec<u64> {
+    let mut ids: Vec<u64> = squeue
+        .lines()
+        .filter_map(|l| l.trim().split_once('|'))
+        .filter(|(_, cmd)| scripts.iter().any(|s| Path::new(cmd) == s))
+        .filter_map(|(id, _)| id.parse().ok())
+        .collect();
+    ids.sort_unstable();
+    ids.dedup();
+    ids
 }
 
 /// Runs `sbatch --parsable ARGS SCRIPT` and returns the job id.
@@ -589,6 +597,7 @@ mod tests {
             checkpoint_seconds: Some(30.0),
             sbatch_options: vec!["--account=phys".into()],
             resume: false,
+            submit: false,
         }
     }
 
@@ -624,12 +633,24 @@ mod tests {
         assert_eq!(
             s,
             "array=$(sbatch --parsable --array=3,7-8%4 /scratch/u/run1/slurm/array.sh)\n\
-             sbatch --parsable --dependency=afterany:\"${array%%;*}\" /scratch/u/run1/slurm/aggregate.sh\n"
+             echo \"array job ${array%%;*}\"\n\
+             echo \"aggregate job $(sbatch --parsable --dependency=afterany:\"${array%%;*}\" /scratch/u/run1/slurm/aggregate.sh)\"\n"
         );
         assert_eq!(
             plan().submit_commands(&[]),
-            "sbatch --parsable /scratch/u/run1/slurm/aggregate.sh\n"
+            "echo \"aggregate job $(sbatch --parsable /scratch/u/run1/slurm/aggregate.sh)\"\n"
         );
+    }
+
+    #[test]
+    fn queued_jobs_are_ours_by_their_script_path() {
+        let p = plan();
+        let scripts = [p.array_script_path(), p.aggregate_script_path()];
+        let squeue = "12|/scratch/u/run1/slurm/array.sh\n12|/scratch/u/run1/slurm/array.sh\n\
+                      13|/scratch/u/run1/slurm/aggregate.sh\n14|/scratch/u/run10/slurm/array.sh\n\
+                      15|(null)\n";
+        assert_eq!(ours_in_queue(squeue, &scripts), [12, 13]);
+        assert!(ours_in_queue("", &scripts).is_empty());
     }
 
     #[test]
