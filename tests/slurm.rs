@@ -477,3 +477,52 @@ fn cancelled_task_resumes_from_its_checkpoint_into_the_local_summary() {
     assert!(log.contains("(1 resumed from a checkpoint)"), "{log}");
     assert_eq!(comparable(&dir.join("summary.h5")), local_summary());
 }
+
+#[test]
+fn failed_task_is_rerun_by_one_resume_into_the_local_summary() {
+    let scratch = Scratch::new("failed");
+    let cluster = Cluster::start(&scratch.0.join("cluster"));
+    let def = write_definition(&scratch.0);
+    let dir = scratch.0.join("failed");
+    // A `sweep` that fails array task 1 the first time (as a node failure or a bad
+    // module load would), and is the real binary otherwise.
+    let wrapper = scratch.0.join("flaky-sweep");
+    let marker = scratch.0.join("failed-once");
+    let script = format!(
+        "#!/bin/bash\n\
+         if [ \"${{SLURM_ARRAY_TASK_ID:-}}\" = 1 ] && [ ! -e {m} ]; then touch {m}; exit 3; fi\n\
+         exec {bin} \"$@\"\n",
+        m = marker.display(),
+        bin = sweep_bin().display()
+    );
+    std::fs::write(&wrapper, script).unwrap();
+    check(
+        Command::new("chmod")
+            .arg("+x")
+            .arg(&wrapper)
+            .output()
+            .unwrap(),
+        "chmod",
+    );
+    let bin = wrapper.display().to_string();
+    let opts = ["--max-parallel", "2", "--sweep-bin", bin.as_str()];
+
+    let (array, agg, _) = cluster.submit(&def, &dir, &opts);
+    cluster.wait_for_job(agg);
+    let mut states = cluster.job_states(&array.unwrap().to_string());
+    states.sort();
+    assert_eq!(states, ["COMPLETED", "COMPLETED", "COMPLETED", "FAILED"]);
+    use JobState::{Done, Pending};
+    assert_eq!(job_states(&dir), [Done, Pending, Done, Done]);
+
+    // Rerunning only what failed is one command.
+    let (_, agg2, indices) = cluster.submit(&def, &dir, &[&["--resume"], &opts[..]].concat());
+    assert_eq!(indices, [1]);
+    assert_eq!(
+        cluster.wait_for_job(agg2),
+        "COMPLETED",
+        "{}",
+        cluster.logs()
+    );
+    assert_eq!(comparable(&dir.join("summary.h5")), local_summary());
+}
