@@ -1,10 +1,12 @@
 //! `sweep slurm` against a real Slurm: a one-node cluster on loopback started by
 //! `scripts/slurm-local.sh` (munged, slurmctld, slurmd by hand), stopped by a drop guard.
+//! Each test has its own cluster (own directory and ports), so they run in parallel.
 //!
-//! The claims: a sweep submitted as a job array aggregates into the same summary as a local
-//! run of the same sweep; and after `scancel` of a running array task, one
-//! `sweep slurm --resume --submit` finishes the sweep, the interrupted job continuing from
-//! its checkpoint, into that same summary.
+//! The claims, each into the same summary as one entirely local run of the same sweep:
+//! a sweep submitted as a job array; a sweep half run locally (`sweep run-job`) and
+//! finished with `--resume` on Slurm; a running array task `scancel`led, then one
+//! `sweep slurm --resume --submit` that continues it from its checkpoint; a failed task
+//! rerun alone by that same one command (the `afterany` aggregation ran regardless).
 //!
 //! "The same summary" means: every dataset of `summary.h5` equal bit for bit, except the
 //! wall-clock ones (see [`comparable`]). Slurm must be installed (`scripts/slurm-local.sh
