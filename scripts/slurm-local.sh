@@ -182,6 +182,7 @@ node_idle() {
 
 cmd_start() {
     local dir=${1:?usage: start DIR}
+    [[ $(id -u) -eq 0 ]] || die "start must run as root (the rig runs daemons and jobs as root)"
     [[ -z "$(missing_binaries)" ]] ||
         die "missing $(missing_binaries | tr '\n' ' '); run: scripts/slurm-local.sh install"
     mkdir -p "$dir"
