@@ -24,6 +24,20 @@ pub fn initial_grains(s: &Scenario, rng: &mut ChaCha8Rng) -> GrainSet {
     match s.grains.init {
         InitialState::Bed { layers, speed } => deposit_bed(s, layers, speed, rng),
         InitialState::Lattice { n, speed } => lattice(s, n as usize, speed, rng),
+        InitialState::Explicit { ref grains } => GrainSet {
+            grains: grains
+                .iter()
+                .map(|e| Grain {
+                    x: e.x,
+                    y: e.y,
+                    vx: e.vx,
+                    vy: e.vy,
+                    t: 0.0,
+                    radius: 0.5 * e.d,
+                    t_last_collision: T_NEVER,
+                })
+                .collect(),
+        },
     }
 }
 

@@ -30,18 +30,33 @@ pub fn vertical_at(g: &Grain, t: f64, gravity: f64) -> (f64, f64) {
     (g.y + (g.vy - 0.5 * gravity * dt) * dt, g.vy - gravity * dt)
 }
 
+/// Normal closing speeds below this many ulps of the grains' speeds cannot be reversed by a
+/// collision in floating point (the change is lost when added to the velocities).
+pub const UNRESOLVABLE_ULPS: f64 = 8.0;
+
 /// Time until two disks at separation (dx, dy), relative velocity (dvx, dvy) = v2 − v1 and
-/// contact distance `sigma` touch, or `None` if they never do. Overlapped and approaching
-/// gives `Some(0.0)`; receding (or tangent) gives `None`.
+/// contact distance `sigma` touch, or `None` if they never do. Overlapped (or touching) and
+/// approaching gives `Some(0.0)`; receding or tangent gives `None`. `v_scale` is the sum of
+/// the absolute velocity components of both grains: touching pairs whose closing speed is
+/// below [`UNRESOLVABLE_ULPS`] ulps of it move together as far as f64 can tell, and colliding
+/// them would change nothing and repeat forever at the same instant, so they get `None`.
 #[inline]
-pub fn pair_contact_time(dx: f64, dy: f64, dvx: f64, dvy: f64, sigma: f64) -> Option<f64> {
+pub fn pair_contact_time(
+    dx: f64,
+    dy: f64,
+    dvx: f64,
+    dvy: f64,
+    sigma: f64,
+    v_scale: f64,
+) -> Option<f64> {
     let b = dx * dvx + dy * dvy;
     if b >= 0.0 {
         return None;
     }
     let c = dx * dx + dy * dy - sigma * sigma;
     if c <= 0.0 {
-        return Some(0.0);
+        let resolvable = -b > UNRESOLVABLE_ULPS * f64::EPSILON * v_scale * sigma;
+        return resolvable.then_some(0.0);
     }
     let vv = dvx * dvx + dvy * dvy;
     let disc = b * b - vv * c;
@@ -113,21 +128,35 @@ mod tests {
 
     #[test]
     fn head_on_pair_meets_at_the_gap_over_the_closing_speed() {
-        let t = pair_contact_time(2.0, 0.0, -1.0, 0.0, 1.0).unwrap();
+        let t = pair_contact_time(2.0, 0.0, -1.0, 0.0, 1.0, 1.0).unwrap();
         assert!((t - 1.0).abs() < 1e-15);
     }
 
     #[test]
     fn receding_or_missing_pairs_never_meet() {
-        assert_eq!(pair_contact_time(2.0, 0.0, 1.0, 0.0, 1.0), None);
-        assert_eq!(pair_contact_time(2.0, 5.0, -1.0, 0.0, 1.0), None);
+        assert_eq!(pair_contact_time(2.0, 0.0, 1.0, 0.0, 1.0, 1.0), None);
+        assert_eq!(pair_contact_time(2.0, 5.0, -1.0, 0.0, 1.0, 1.0), None);
         // Overlapped but receding: ignored.
-        assert_eq!(pair_contact_time(0.9, 0.0, 0.1, 0.0, 1.0), None);
+        assert_eq!(pair_contact_time(0.9, 0.0, 0.1, 0.0, 1.0, 1.0), None);
     }
 
     #[test]
     fn overlapped_approaching_pair_collides_now() {
-        assert_eq!(pair_contact_time(0.999, 0.0, -0.1, 0.0, 1.0), Some(0.0));
+        assert_eq!(
+            pair_contact_time(0.999, 0.0, -0.1, 0.0, 1.0, 1.0),
+            Some(0.0)
+        );
+    }
+
+    #[test]
+    fn touching_pair_closing_below_round_off_is_left_alone() {
+        // Two grains moving at 6 l0/t0 side by side, closing at 1e-16 l0/t0: a collision
+        // could not change their velocities, so it must not be scheduled.
+        assert_eq!(pair_contact_time(1.0, 0.0, -1e-16, 0.0, 1.0, 12.0), None);
+        assert_eq!(
+            pair_contact_time(1.0, 0.0, -1e-10, 0.0, 1.0, 12.0),
+            Some(0.0)
+        );
     }
 
     #[test]

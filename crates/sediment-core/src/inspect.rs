@@ -90,7 +90,15 @@ impl Simulation {
             );
             for (j, &(xj, yj, vxj, vyj, rj)) in state.iter().enumerate().skip(i + 1) {
                 let dx = min_image((xj - x).rem_euclid(l), l);
-                let tau = crate::flight::pair_contact_time(dx, yj - y, vxj - vx, vyj - vy, r + rj);
+                let v_scale = vx.abs() + vy.abs() + vxj.abs() + vyj.abs();
+                let tau = crate::flight::pair_contact_time(
+                    dx,
+                    yj - y,
+                    vxj - vx,
+                    vyj - vy,
+                    r + rj,
+                    v_scale,
+                );
                 consider(tau, PhysicalEvent::Pair(i, j));
             }
         }

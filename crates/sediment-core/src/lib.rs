@@ -1,6 +1,107 @@
 //! # sediment-core: event-driven hard disks dragged by a fluid
 //!
-//! (The physicist's page on the scheme is being written; see `simulation` for the loop.)
+//! A 2-D bed of inelastic hard disks (MODEL.md in the project's shared notes) resting on a
+//! rough plate and dragged by a prescribed fluid velocity profile. Pure computation: no
+//! files, no terminal. The data flow is
+//! [`Scenario`] → [`Simulation`] → [`RunOutput`] (observables, steady state, counters).
+//!
+//! ```
+//! use sediment_core::{Scenario, Simulation, Profile};
+//! let mut s = Scenario::default();            // MODEL.md's standard scene
+//! s.fluid.profile = Profile::Parabolic;
+//! s.fluid.u_star = 1.5;
+//! s.domain.width = 8.0;                       // a small box for the example
+//! s.run.t_end = 0.5;
+//! let mut sim = Simulation::new(&s)?;         // validates, builds the seeded bed
+//! while !sim.is_finished() {
+//!     sim.step()?;                            // one drag interval
+//! }
+//! let out = sim.finish();
+//! assert_eq!(out.flux.unwrap().q.len(), 6);   // samples at t = 0, 0.1, …, 0.5
+//! # Ok::<(), sediment_core::SimError>(())
+//! ```
+//!
+//! ## Units and parameters
+//! Lengths in l0, times in t0, every grain has mass 1; g = 12 l0/t0² downwards. Every
+//! parameter of MODEL.md is a field of [`Scenario`] (serde, unknown fields rejected) with
+//! MODEL.md's default; [`Scenario::validate`] names the field and the allowed range of any
+//! bad value. Choices MODEL.md leaves open are parameters too, listed below with the
+//! reason for their default.
+//!
+//! ## The scheme
+//! **Free flight.** Between events a grain follows its exact parabola ([`flight`]). Grains
+//! are advanced only when an event touches them; each keeps its own clock.
+//!
+//! **Events.** Pair contacts are roots of the quadratic of the relative motion, which is a
+//! straight line because both grains feel the same gravity; plate, surface and cell-row
+//! crossings are roots of the flight's quadratic. Predictions follow the *stable
+//! algorithm* of Bannerman et al. (Comp. Part. Mech. 2014): no root is negative, an
+//! approaching pair found overlapped by round-off collides at once, a receding one is
+//! ignored — so no event is ever scheduled in the past and the loop checks it.
+//!
+//! **Scheduling.** A cell list ([`cells`], cells ≥ one largest diameter, periodic in x)
+//! limits pair predictions to the 3 × 3 neighbourhood; after a crossing only the strip that
+//! came into reach is examined. Each grain has one queue entry, its earliest event, in a
+//! tournament tree ([`event_queue`]): O(1) peek, O(log N) update, ties broken by grain id so
+//! the order is deterministic. Invalidation is lazy: a pair entry carries the partner's
+//! event counter and is re-predicted when it reaches the top stale. New pair times are
+//! offered to the partner, which keeps every entry at or before the grain's true next event.
+//!
+//! **Collisions** ([`collision`]): MODEL.md's rule with normal restitution r and tangential
+//! restitution β (β = −1: smooth). **TC model**: each grain remembers its last collision
+//! (wall contacts included); if either grain of a pair collided less than t_c ago, the
+//! collision is elastic and smooth (r = 1, β = −1) and counted in
+//! [`Counters::tc_elastic`]. **Walls**: the plate reverses the whole velocity, the surface
+//! only v_y.
+//!
+//! **Drag** ([`drag`], [`fluid`]). Drag acts as velocity kicks at a fixed interval Δt_d
+//! (`drag.interval`, default 0.01 t0) on every grain whose centre is above y0 (the others are
+//! not touched). Each kick integrates dv/dt = −γ(v − u_f) exactly for u_f frozen at the
+//! grain's height — exponential relaxation for the linear law, |w| ← |w|/(1 + c|w|Δt) for the
+//! quadratic law — so it never overshoots u_f for any γΔt_d. Two schemes
+//! (`drag.scheme`):
+//! - `lie`: a full kick at the end of each interval, samples taken before it: **first order**
+//!   in Δt_d;
+//! - `strang` (default): half kicks either side of every interval (merged into one full
+//!   kick at interior points, since the kicks are exact flows), samples taken between the
+//!   two halves: **second order** in Δt_d.
+//!
+//! The test `tests/single_grain.rs` measures the orders on a grain relaxing to u_f
+//! (observed slopes 1 and 2 within ±0.15, both laws).
+//!
+//! **Sync points.** Every Δt_d all grains are brought to the common time, the samples due
+//! are taken, the kick is applied and the cell list and queue are rebuilt from the state.
+//! These are the checkpoint points: [`Simulation::checkpoint`] captures the state alone
+//! (grains with their clocks and TC stamps, RNG, schedule indices, observers, counters);
+//! [`Simulation::restore`] rebuilds the scratch exactly as the uninterrupted run does, so
+//! a resumed run is bit-identical to one that never stopped (`tests/checkpoint.rs`).
+//!
+//! ## Observables ([`observe`]) and the steady state ([`steady`])
+//! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
+//! [`scenario::Observe`]: the flux q(t) = (1/L) Σ v_x; the kinetic energy per grain split
+//! into horizontal and vertical parts; the v_x histogram (bins configurable, optionally per
+//! height bin); height profiles of number density, mean v_x and flux density. The end of
+//! the transient is found by MSER-5 truncation of q(t) (White 1997); the saturated flux is
+//! the mean after it and its standard error comes from batch means with 20 batches
+//! (Schmeiser 1982). Histograms and profiles are averaged over the same steady part.
+//! [`steady::analyze`] is the same analysis as a standalone function of any series.
+//!
+//! ## Choices MODEL.md leaves open
+//! | parameter | default | why |
+//! |---|---|---|
+//! | `drag.interval` Δt_d | 0.01 t0 | ≪ the linear relaxation time 1/γ = 1 t0 and the flight time of a one-diameter hop (≈ 0.4 t0); see BENCHMARKS.md |
+//! | `drag.scheme` | `strang` | second order at the same cost as first-order Lie splitting |
+//! | TC elastic collision | r = 1 and β = −1 | an elastic TC collision conserves energy exactly |
+//! | `grains.init` | `bed`, six layers, speed 0.01 | N = layers × round(L / mean d); seeded deposition, each grain at the lowest of 16 random x positions, 10⁻³ d clearance |
+//! | sizes | exactly round(0.2 N) large grains, shuffled by the seed | fixes the mixture across seeds |
+//! | `steady.mser_batch`, `steady.batches` | 5, 20 | MSER-5 and Schmeiser's 10–30 batches |
+//! | `observe.pdf` bins | 80 over −2 … 18 l0/t0 | out-of-range samples are counted, not dropped silently |
+//!
+//! ## Known cost: resting contacts under the TC model
+//! Inelastic grains resting on each other (and on the elastic plate) under gravity collide
+//! at rates near 1/t_c per contact: with MODEL.md's t_c = 10⁻⁶ the standard scene's resting
+//! bed reaches of order 10⁸ events per t0. `sweep bench` and BENCHMARKS.md give the
+//! measured figures for t_c = 10⁻⁶ and 10⁻⁴, and the effect of t_c on the saturated flux.
 
 pub mod bed;
 pub mod cells;
@@ -22,7 +123,7 @@ pub use output::{
     Counters, EnergySeries, FluxSeries, HeightProfiles, RunOutput, SteadyState, VelocityPdf,
 };
 pub use scenario::{Profile, Scenario, ScenarioError};
-pub use simulation::{Checkpoint, SimError, Simulation};
+pub use simulation::{Checkpoint, MomentumLedger, SimError, Simulation};
 
 /// Version of the engine, stored in every job file.
 pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");

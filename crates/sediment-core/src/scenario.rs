@@ -93,6 +93,28 @@ pub enum InitialState {
         /// Each velocity component drawn uniformly in ±`speed`, then the mean removed.
         speed: f64,
     },
+    /// Grains given one by one (e.g. a configuration saved from another run, or contacts and
+    /// exact ties for stress tests). Touching is allowed, overlapping is not.
+    Explicit {
+        /// The grains.
+        grains: Vec<ExplicitGrain>,
+    },
+}
+
+/// One grain of an [`InitialState::Explicit`] configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExplicitGrain {
+    /// Horizontal position (l0), in [0, L).
+    pub x: f64,
+    /// Height of the centre (l0), in [d/2, h − d/2].
+    pub y: f64,
+    /// Horizontal velocity (l0/t0).
+    pub vx: f64,
+    /// Vertical velocity (l0/t0).
+    pub vy: f64,
+    /// Diameter (l0), > 0; the cell list uses the largest of these and the mixture's.
+    pub d: f64,
 }
 
 /// The pair collision rule and the TC model (MODEL.md).
@@ -398,10 +420,14 @@ impl Scenario {
     /// Largest grain diameter present (l0).
     pub fn max_diameter(&self) -> f64 {
         let g = &self.grains;
-        if g.large_fraction > 0.0 {
+        let mix = if g.large_fraction > 0.0 {
             g.d_large.max(g.d_small)
         } else {
             g.d_small
+        };
+        match &g.init {
+            InitialState::Explicit { grains } => grains.iter().map(|e| e.d).fold(mix, f64::max),
+            _ => mix,
         }
     }
 
@@ -493,6 +519,7 @@ impl Scenario {
                     ));
                 }
             }
+            InitialState::Explicit { ref grains } => self.validate_explicit(grains)?,
             InitialState::Lattice { n, speed } => {
                 if n < 1 {
                     return Err(err("grains.init.n", n, ">= 1".into()));
@@ -506,6 +533,41 @@ impl Scenario {
                         "grains.init.n",
                         n,
                         format!("small enough for a lattice in the box (packing fraction {phi:.3} > 0.85)"),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_explicit(&self, grains: &[ExplicitGrain]) -> Result<(), ScenarioError> {
+        const F: &str = "grains.init.grains";
+        if grains.is_empty() {
+            return Err(err(F, 0, "a non-empty list".into()));
+        }
+        let (l, h) = (self.domain.width, self.domain.height);
+        for (k, g) in grains.iter().enumerate() {
+            let r = 0.5 * g.d;
+            let ok = [g.x, g.y, g.vx, g.vy, g.d].iter().all(|v| v.is_finite());
+            if !ok || g.d <= 0.0 || !(0.0..l).contains(&g.x) || g.y < r || g.y > h - r {
+                return Err(err(
+                    F,
+                    format!("grain {k} {g:?}"),
+                    format!("finite, d > 0, x in [0, {l}), y in [d/2, {h} - d/2]"),
+                ));
+            }
+        }
+        for (a, ga) in grains.iter().enumerate() {
+            for (b, gb) in grains.iter().enumerate().skip(a + 1) {
+                let mut dx = (ga.x - gb.x).abs();
+                dx = dx.min(l - dx);
+                let dy = ga.y - gb.y;
+                let sigma = 0.5 * (ga.d + gb.d);
+                if dx * dx + dy * dy < sigma * sigma * (1.0 - 1e-12) {
+                    return Err(err(
+                        F,
+                        format!("grains {a} and {b}"),
+                        "not overlapping".into(),
                     ));
                 }
             }

@@ -58,7 +58,18 @@ pub(crate) struct State {
     pub(crate) next_sample: u64,
     pub(crate) observers: Observers,
     pub(crate) counters: Counters,
+    pub(crate) ledger: MomentumLedger,
     pub(crate) finished: bool,
+}
+
+/// Where horizontal momentum came from: grain–grain collisions conserve it, so
+/// Σ v_x(t) − Σ v_x(0) = `drag_x` + `plate_x` up to round-off.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct MomentumLedger {
+    /// Horizontal impulse given by drag kicks.
+    pub drag_x: f64,
+    /// Horizontal impulse given by the plate (v → −v).
+    pub plate_x: f64,
 }
 
 /// Parameters of the loop resolved once from the scenario.
@@ -173,6 +184,7 @@ impl Simulation {
             next_sample: 0,
             observers: Observers::new(scenario),
             counters: Counters::default(),
+            ledger: MomentumLedger::default(),
             finished: false,
         };
         let mut sim = Simulation::from_state(state);
@@ -244,6 +256,11 @@ impl Simulation {
     /// Counters so far.
     pub fn counters(&self) -> &Counters {
         &self.state.counters
+    }
+
+    /// Horizontal impulses from drag and plate so far.
+    pub fn momentum_ledger(&self) -> &MomentumLedger {
+        &self.state.ledger
     }
 
     /// Advances to the next sync point (one drag interval, or to t_end).
@@ -394,9 +411,15 @@ impl Simulation {
                 }
             }
             EventKind::DiskPlate => {
+                let v_min = self.params.gravity * self.params.t_c;
                 let g = self.touch(i);
+                let dpx = -2.0 * g.vx;
                 g.vx = -g.vx;
-                g.vy = -g.vy;
+                // A grain resting exactly on the plate (v_y = 0) would be reflected into
+                // itself at the same instant forever; it leaves at no less than g·t_c, a
+                // bounce of period 2 t_c — the TC model's own time scale.
+                g.vy = (-g.vy).max(v_min);
+                self.state.ledger.plate_x += dpx;
                 self.state.counters.plate_contacts += 1;
                 self.after_change(i);
             }
@@ -678,15 +701,17 @@ impl Simulation {
         if p.drag == Drag::None {
             return;
         }
-        let mut kicked = 0;
+        let (mut kicked, mut impulse) = (0, 0.0);
         for g in &mut self.state.grains.grains {
             if p.fluid.acts_at(g.y) {
-                let u = p.fluid.velocity(g.y);
+                let (u, vx0) = (p.fluid.velocity(g.y), g.vx);
                 p.drag.kick(&mut g.vx, &mut g.vy, u, 2.0 * g.radius, dt);
+                impulse += g.vx - vx0;
                 kicked += 1;
             }
         }
         self.state.counters.grains_kicked += kicked;
+        self.state.ledger.drag_x += impulse;
     }
 
     /// Cells from positions, counters reset, every grain predicted afresh.
@@ -721,6 +746,7 @@ impl Simulation {
                 gj.vx - gi.vx,
                 gj.vy - gi.vy,
                 gi.radius + gj.radius,
+                speed_scale(&gi, gj.vx, gj.vy),
             );
             if let Some(tau) = tau {
                 if now + tau < best.t {
@@ -745,6 +771,12 @@ impl Simulation {
         }
         Ok(())
     }
+}
+
+/// Sum of the absolute velocity components of grain `gi` and a partner moving at (vx, vy).
+#[inline]
+fn speed_scale(gi: &crate::grain::Grain, vx: f64, vy: f64) -> f64 {
+    gi.vx.abs() + gi.vy.abs() + vx.abs() + vy.abs()
 }
 
 /// The earlier of two events (the first on a tie).
@@ -777,7 +809,9 @@ fn pair_candidate(
     let dx = min_image(gj.x + gj.vx * dt - gi.x, p.width);
     let dy = gj.y + (gj.vy - 0.5 * p.gravity * dt) * dt - gi.y;
     let dvy = gj.vy - p.gravity * dt - gi.vy;
-    let Some(tau) = pair_contact_time(dx, dy, gj.vx - gi.vx, dvy, gi.radius + gj.radius) else {
+    let v_scale = speed_scale(gi, gj.vx, dvy + gi.vy);
+    let Some(tau) = pair_contact_time(dx, dy, gj.vx - gi.vx, dvy, gi.radius + gj.radius, v_scale)
+    else {
         return;
     };
     let t = now + tau;
