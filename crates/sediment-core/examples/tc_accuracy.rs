@@ -1,6 +1,7 @@
 //! Cost and saturated flux against the TC time t_c, over a few seeds per scene.
 //!
-//! `cargo run --release -p sediment-core --example tc_accuracy -- [t_end] [seeds]`
+//! `cargo run --release -p sediment-core --example tc_accuracy -- [t_end] [seeds] [scene]`
+//! (scene: `log`, `parabolic` or both when absent)
 //! Prints one line per run and a summary per (scene, t_c): mean q_sat over seeds, its
 //! standard error from the seed scatter, and the mean wall seconds per simulated t0.
 
@@ -19,7 +20,7 @@ fn main() {
     ];
     println!("scene t_c seeds q_mean q_sem wall_s_per_t0 events_per_t0");
     for (profile, u) in scenes {
-        for t_c in [1e-4, 1e-5] {
+        for t_c in [1e-4, 1e-5, 1e-6] {
             let (mut q, mut wall, mut events) = (Vec::new(), 0.0, 0.0);
             for seed in 1..=seeds {
                 let mut s = perf::standard_scene(profile, u);

@@ -133,8 +133,6 @@ impl Params {
 struct Scratch {
     cells: CellList,
     sched: Schedule,
-    /// Reused buffer for the grains a crossing brings into reach.
-    new_neighbours: Vec<u32>,
 }
 
 /// The queue and the per-grain bookkeeping that invalidates its entries.
@@ -211,7 +209,6 @@ impl Simulation {
                     count: vec![0; n],
                     other: vec![Event::NONE; n],
                 },
-                new_neighbours: Vec::new(),
             },
         };
         sim.rebuild();
@@ -547,12 +544,7 @@ impl Simulation {
         let crossing = self.crossing_event(i);
         let mut best = earlier(self.scratch.sched.other[i], self.wall_event(i));
         let gi = self.state.grains.grains[i];
-        let mut list = std::mem::take(&mut self.scratch.new_neighbours);
-        list.clear();
-        self.scratch
-            .cells
-            .for_each_new_neighbour(i, face, |j| list.push(j as u32));
-        for &j in &list {
+        self.scratch.cells.for_each_new_neighbour(i, face, |j| {
             pair_candidate(
                 &self.params,
                 &self.state.grains,
@@ -560,12 +552,11 @@ impl Simulation {
                 now,
                 &gi,
                 i,
-                j as usize,
+                j,
                 true,
                 &mut best,
-            );
-        }
-        self.scratch.new_neighbours = list;
+            )
+        });
         self.scratch.sched.other[i] = best;
         self.scratch.sched.queue.set(i, earlier(best, crossing));
     }

@@ -75,11 +75,10 @@ const SCENES: [(Profile, f64); 5] = [
 /// The TC time of the shipped sweeps; MODEL.md's 1e-6 is measured separately below.
 const TC_SWEEPS: f64 = 1e-4;
 
-/// Under MODEL.md's t_c = 1e-6 the resting bed's event rate climbs towards ~1e8 per t0
-/// within the first 0.1 t0, so only the first `TC_MODEL_WINDOW` t0 after deposition are
-/// timed: a lower bound on the cost.
+/// MODEL.md's t_c; its resting contacts rattle at ~1/t_c, so it is timed over shorter
+/// windows (fractions of the budget's).
 const TC_MODEL: f64 = 1e-6;
-const TC_MODEL_WINDOW: f64 = 0.04;
+const TC_MODEL_SHARE: f64 = 0.25;
 
 /// Runs the benchmarks and prints them.
 pub fn run(args: &BenchArgs) -> Result<()> {
@@ -97,7 +96,11 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     let mut scenes = Vec::new();
     let cases = [
         (TC_SWEEPS, b.warmup, b.window),
-        (TC_MODEL, 0.0, TC_MODEL_WINDOW),
+        (
+            TC_MODEL,
+            b.warmup * TC_MODEL_SHARE,
+            b.window * TC_MODEL_SHARE,
+        ),
     ];
     for (t_c, warmup, window) in cases {
         for (profile, u) in SCENES {
