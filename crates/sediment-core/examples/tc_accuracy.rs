@@ -18,6 +18,10 @@ fn main() {
         (Profile::Parabolic, 0.5),
         (Profile::Parabolic, 1.5),
     ];
+    let only = args.next();
+    let scenes = scenes
+        .into_iter()
+        .filter(|(p, _)| only.as_deref().is_none_or(|o| o == p.name()));
     println!("scene t_c seeds q_mean q_sem wall_s_per_t0 events_per_t0");
     for (profile, u) in scenes {
         for t_c in [1e-4, 1e-5, 1e-6] {
