@@ -23,6 +23,10 @@ fn elastic_gas_conserves_energy_and_never_overlaps_over_a_million_collisions() {
         worst_overlap = worst_overlap.max(sim.max_overlap());
         worst_drift = worst_drift.max((kinetic_energy(&sim) / e0 - 1.0).abs());
     }
+    eprintln!(
+        "{} collisions: energy drift {worst_drift:.2e}, overlap {worst_overlap:.2e}",
+        sim.counters().pair_collisions
+    );
     assert!(worst_drift < 1e-10, "relative energy drift {worst_drift:e}");
     assert!(
         worst_overlap < 1e-9,
@@ -53,6 +57,7 @@ fn collision_rate_of_equal_disks_matches_enskog_within_5_percent() {
     let omega = 2.0 * 1.0 * density * chi * (std::f64::consts::PI * temperature).sqrt();
     let enskog = 0.5 * n as f64 * omega;
     let ratio = rate / enskog;
+    eprintln!("collision rate {rate:.1}/t0, Enskog {enskog:.1}/t0, ratio {ratio:.4}");
     assert!(
         (ratio - 1.0).abs() < 0.05,
         "measured {rate:.0}/t0, Enskog {enskog:.0}/t0, ratio {ratio:.4}"

@@ -78,6 +78,7 @@ fn observed_order(linear: bool, scheme: KickScheme) -> f64 {
 fn lie_kicks_converge_at_first_order() {
     for linear in [true, false] {
         let p = observed_order(linear, KickScheme::Lie);
+        eprintln!("Lie, linear law = {linear}: observed order {p:.3}");
         assert!((p - 1.0).abs() < 0.15, "linear={linear}: order {p}");
     }
 }
@@ -86,6 +87,7 @@ fn lie_kicks_converge_at_first_order() {
 fn strang_kicks_converge_at_second_order() {
     for linear in [true, false] {
         let p = observed_order(linear, KickScheme::Strang);
+        eprintln!("Strang, linear law = {linear}: observed order {p:.3}");
         assert!((p - 2.0).abs() < 0.15, "linear={linear}: order {p}");
     }
 }
