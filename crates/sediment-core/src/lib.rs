@@ -99,9 +99,16 @@
 //!
 //! ## Known cost: resting contacts under the TC model
 //! Inelastic grains resting on each other (and on the elastic plate) under gravity collide
-//! at rates near 1/t_c per contact: with MODEL.md's t_c = 10⁻⁶ the standard scene's resting
-//! bed reaches of order 10⁸ events per t0. `sweep bench` and BENCHMARKS.md give the
-//! measured figures for t_c = 10⁻⁶ and 10⁻⁴, and the effect of t_c on the saturated flux.
+//! about every t_c per contact: near threshold, with MODEL.md's t_c = 10⁻⁶, the standard
+//! scene costs ~2·10⁷ events and several wall seconds per t0; a mobile bed (log u* ≥ 10)
+//! costs 10–100 ms. BENCHMARKS.md measures the cost against the saturated-flux bias for
+//! t_c = 10⁻⁴, 10⁻⁵, 10⁻⁶ (10⁻⁵: within noise of 10⁻⁶ at 3–10× less cost).
+//!
+//! Two degenerate cases are resolved explicitly, because each would otherwise repeat one
+//! event at one instant forever: a grain resting exactly on the plate (v_y = 0) leaves it at
+//! no less than g·t_c, and a touching pair whose closing speed is below what f64 can
+//! resolve against the grains' speeds is not scheduled ([`flight::pair_contact_time`]).
+//! `tests/stress.rs` runs the extreme scenes that found them.
 
 pub mod bed;
 pub mod cells;

@@ -1,7 +1,7 @@
 //! The event loop: predicts, schedules and executes events, and runs the sync points where
 //! drag kicks and the queue rebuild happen.
 //!
-//! Owns the [`Simulation`] type. Its state ([`State`]: grains, TC clocks, RNG, schedule
+//! Owns the [`Simulation`] type. Its state (`State`: grains, TC clocks, RNG, schedule
 //! indices, observers, counters) is kept apart from the loop's scratch (event queue, cell
 //! list, per-grain event counters), so a checkpoint is the state alone and the scratch is
 //! rebuilt. The loop between two sync points is pure event-driven dynamics: peek, stream the
