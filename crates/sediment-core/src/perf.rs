@@ -144,6 +144,51 @@ pub fn scene_rate(
     })
 }
 
+/// Saturated flux of one scene over several seeds, with its cost.
+#[derive(Debug, Clone, Serialize)]
+pub struct EnsembleFlux {
+    /// Seeds run (1 ..= seeds).
+    pub seeds: u64,
+    /// Mean over seeds of the saturated flux.
+    pub q_mean: f64,
+    /// Standard error of that mean from the seed scatter.
+    pub q_sem: f64,
+    /// Mean wall seconds per simulated t0, whole runs from the initial state.
+    pub wall_seconds_per_sim_time: f64,
+    /// Mean events per simulated t0.
+    pub events_per_sim_time: f64,
+}
+
+/// Runs `s` to its end with seeds 1 ..= `seeds` (≥ 2) and summarises the saturated flux.
+/// Fails if a run errs or has no steady state.
+pub fn ensemble_flux(s: &Scenario, seeds: u64) -> Result<EnsembleFlux, SimError> {
+    let (mut q, mut wall, mut events) = (Vec::new(), 0.0, 0.0);
+    for seed in 1..=seeds {
+        let mut s = s.clone();
+        s.run.seed = seed;
+        let start = Instant::now();
+        let mut sim = Simulation::new(&s)?;
+        sim.run_to_end()?;
+        wall += start.elapsed().as_secs_f64() / s.run.t_end;
+        events += sim.counters().events() as f64 / s.run.t_end;
+        let steady = sim.finish().steady.ok_or_else(|| SimError::Numerical {
+            t: s.run.t_end,
+            what: "no steady state in the flux series".into(),
+        })?;
+        q.push(steady.q_sat);
+    }
+    let n = q.len() as f64;
+    let mean = q.iter().sum::<f64>() / n;
+    let var = q.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+    Ok(EnsembleFlux {
+        seeds,
+        q_mean: mean,
+        q_sem: (var / n).sqrt(),
+        wall_seconds_per_sim_time: wall / n,
+        events_per_sim_time: events / n,
+    })
+}
+
 /// Least-squares slope of ln y against ln x: the exponent of a power law.
 pub fn power_law_exponent(x: &[f64], y: &[f64]) -> f64 {
     let lx: Vec<f64> = x.iter().map(|v| v.ln()).collect();
