@@ -8,12 +8,16 @@
 //! grains involved to now, execute, bump their counters, re-predict them (offering each new
 //! pair time to the partner). Stale entries are re-predicted when they reach the top.
 
+mod predict;
+
+use predict::earlier;
+
 use crate::bed::initial_grains;
 use crate::cells::CellList;
 use crate::collision::{collide, Restitution};
 use crate::drag::Drag;
 use crate::event_queue::{Event, EventKind, EventQueue, Face};
-use crate::flight::{fall_time, pair_contact_time, rise_time, stream};
+use crate::flight::stream;
 use crate::fluid::FluidProfile;
 use crate::grain::{GrainId, GrainSet};
 use crate::observe::Observers;
@@ -502,135 +506,6 @@ impl Simulation {
         cells.move_to(i, col, row);
     }
 
-    // ----- prediction -----
-
-    /// Predicts grain `i`'s next event afresh at the current time. With `offer`, each pair
-    /// time is also given to the partner if it beats the partner's own entry.
-    fn predict(&mut self, i: GrainId, offer: bool) {
-        self.predict_skipping(i, offer, None);
-    }
-
-    /// [`Self::predict`], without offering to `skip` (a partner about to be re-predicted).
-    fn predict_skipping(&mut self, i: GrainId, offer: bool, skip: Option<GrainId>) {
-        let now = self.state.t_now;
-        stream(&mut self.state.grains.grains[i], now, self.params.gravity);
-        let crossing = self.crossing_event(i);
-        let mut best = self.wall_event(i);
-        let gi = self.state.grains.grains[i];
-        let skip = skip.unwrap_or(usize::MAX);
-        self.scratch.cells.for_each_neighbour(i, |j| {
-            pair_candidate(
-                &self.params,
-                &self.state.grains,
-                &mut self.scratch.sched,
-                now,
-                &gi,
-                i,
-                j,
-                offer && j != skip,
-                &mut best,
-            )
-        });
-        self.scratch.sched.other[i] = best;
-        self.scratch.sched.queue.set(i, earlier(best, crossing));
-    }
-
-    /// After a crossing only the strip of cells that just came into reach holds new pair
-    /// candidates; the earlier candidates are kept in `other` (still valid: the grain's
-    /// trajectory did not change, and stale partners are caught when they reach the top).
-    fn predict_after_crossing(&mut self, i: GrainId, face: Face) {
-        let now = self.state.t_now;
-        stream(&mut self.state.grains.grains[i], now, self.params.gravity);
-        let crossing = self.crossing_event(i);
-        let mut best = earlier(self.scratch.sched.other[i], self.wall_event(i));
-        let gi = self.state.grains.grains[i];
-        self.scratch.cells.for_each_new_neighbour(i, face, |j| {
-            pair_candidate(
-                &self.params,
-                &self.state.grains,
-                &mut self.scratch.sched,
-                now,
-                &gi,
-                i,
-                j,
-                true,
-                &mut best,
-            )
-        });
-        self.scratch.sched.other[i] = best;
-        self.scratch.sched.queue.set(i, earlier(best, crossing));
-    }
-
-    /// Grain `i`'s next cell crossing (grain streamed to now).
-    fn crossing_event(&self, i: GrainId) -> Event {
-        let now = self.state.t_now;
-        let p = &self.params;
-        let g = &self.state.grains.grains[i];
-        let cells = &self.scratch.cells;
-        let (col, row) = cells.col_row(i);
-        let mut best = Event::NONE;
-        let mut consider = |tau: Option<f64>, face: Face| {
-            if let Some(tau) = tau {
-                if now + tau < best.t {
-                    best = Event {
-                        t: now + tau,
-                        kind: EventKind::CellCrossing(face),
-                    };
-                }
-            }
-        };
-        if g.vx > 0.0 {
-            let edge = (col + 1) as f64 * cells.cw;
-            consider(Some(((edge - g.x) / g.vx).max(0.0)), Face::Right);
-        } else if g.vx < 0.0 {
-            let edge = col as f64 * cells.cw;
-            consider(Some(((g.x - edge) / -g.vx).max(0.0)), Face::Left);
-        }
-        if row + 1 < cells.ncy {
-            consider(
-                rise_time(g.y, g.vy, p.gravity, (row + 1) as f64 * cells.ch),
-                Face::Up,
-            );
-        }
-        if row > 0 {
-            consider(
-                fall_time(g.y, g.vy, p.gravity, row as f64 * cells.ch),
-                Face::Down,
-            );
-        }
-        best
-    }
-
-    /// Grain `i`'s next wall contact, looked for only in the boundary rows: a grain cannot
-    /// reach a wall without first crossing into them, which re-predicts it.
-    fn wall_event(&self, i: GrainId) -> Event {
-        let now = self.state.t_now;
-        let p = &self.params;
-        let g = &self.state.grains.grains[i];
-        let (_, row) = self.scratch.cells.col_row(i);
-        let mut best = Event::NONE;
-        if row + 1 == self.scratch.cells.ncy {
-            if let Some(tau) = rise_time(g.y, g.vy, p.gravity, p.height - g.radius) {
-                best = Event {
-                    t: now + tau,
-                    kind: EventKind::DiskSurface,
-                };
-            }
-        }
-        if row == 0 {
-            if let Some(tau) = fall_time(g.y, g.vy, p.gravity, g.radius) {
-                best = earlier(
-                    best,
-                    Event {
-                        t: now + tau,
-                        kind: EventKind::DiskPlate,
-                    },
-                );
-            }
-        }
-        best
-    }
-
     // ----- sync points -----
 
     /// Brings every grain to `t_sync`, takes the samples due there, kicks, and rebuilds the
@@ -721,33 +596,6 @@ impl Simulation {
         self.scratch.sched.queue.rebuild_tree();
     }
 
-    /// Grain `i`'s next event without touching the queue (all grains at `t_now`).
-    fn predict_value(&self, i: GrainId) -> Event {
-        let now = self.state.t_now;
-        let p = self.params;
-        let grains = &self.state.grains.grains;
-        let gi = grains[i];
-        let mut best = self.wall_event(i);
-        self.scratch.cells.for_each_neighbour(i, |j| {
-            let gj = &grains[j];
-            let dx = min_image(gj.x - gi.x, p.width);
-            let tau = pair_contact_time(
-                dx,
-                gj.y - gi.y,
-                gj.vx - gi.vx,
-                gj.vy - gi.vy,
-                gi.radius + gj.radius,
-                speed_scale(&gi, gj.vx, gj.vy),
-            );
-            if let Some(tau) = tau {
-                if now + tau < best.t {
-                    best = pair_event(now + tau, j, 0);
-                }
-            }
-        });
-        best
-    }
-
     fn check_state(&self) -> Result<(), SimError> {
         let p = &self.params;
         for (i, g) in self.state.grains.grains.iter().enumerate() {
@@ -761,70 +609,6 @@ impl Simulation {
             }
         }
         Ok(())
-    }
-}
-
-/// Sum of the absolute velocity components of grain `gi` and a partner moving at (vx, vy).
-#[inline]
-fn speed_scale(gi: &crate::grain::Grain, vx: f64, vy: f64) -> f64 {
-    gi.vx.abs() + gi.vy.abs() + vx.abs() + vy.abs()
-}
-
-/// The earlier of two events (the first on a tie).
-#[inline]
-fn earlier(a: Event, b: Event) -> Event {
-    if b.t < a.t {
-        b
-    } else {
-        a
-    }
-}
-
-/// Pair time of `i` (at now, state `gi`) with neighbour `j`: kept in `best` if earlier, and
-/// with `offer` given to `j` if it beats `j`'s queue entry.
-#[inline]
-#[allow(clippy::too_many_arguments)]
-fn pair_candidate(
-    p: &Params,
-    grains: &GrainSet,
-    scratch: &mut Schedule,
-    now: f64,
-    gi: &crate::grain::Grain,
-    i: GrainId,
-    j: GrainId,
-    offer: bool,
-    best: &mut Event,
-) {
-    let gj = &grains.grains[j];
-    let dt = now - gj.t;
-    let dx = min_image(gj.x + gj.vx * dt - gi.x, p.width);
-    let dy = gj.y + (gj.vy - 0.5 * p.gravity * dt) * dt - gi.y;
-    let dvy = gj.vy - p.gravity * dt - gi.vy;
-    let v_scale = speed_scale(gi, gj.vx, dvy + gi.vy);
-    let Some(tau) = pair_contact_time(dx, dy, gj.vx - gi.vx, dvy, gi.radius + gj.radius, v_scale)
-    else {
-        return;
-    };
-    let t = now + tau;
-    if t < best.t {
-        *best = pair_event(t, j, scratch.count[j]);
-    }
-    if offer && t < scratch.queue.get(j).t {
-        let e = pair_event(t, i, scratch.count[i]);
-        if t < scratch.other[j].t {
-            scratch.other[j] = e;
-        }
-        scratch.queue.set(j, e);
-    }
-}
-
-fn pair_event(t: f64, partner: GrainId, partner_count: u32) -> Event {
-    Event {
-        t,
-        kind: EventKind::DiskDisk {
-            partner: partner as u32,
-            partner_count,
-        },
     }
 }
 
