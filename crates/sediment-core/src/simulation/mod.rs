@@ -8,7 +8,10 @@
 //! grains involved to now, execute, bump their counters, re-predict them (offering each new
 //! pair time to the partner). Stale entries are re-predicted when they reach the top.
 
+mod checkpoint;
 mod predict;
+
+pub use checkpoint::Checkpoint;
 
 use predict::earlier;
 
@@ -150,19 +153,6 @@ struct Schedule {
     other: Vec<Event>,
 }
 
-/// The whole resumable state at a sync point. Restoring it with [`Simulation::restore`]
-/// continues bit-identically to a run that never stopped.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-pub struct Checkpoint {
-    /// Layout version of this struct; restore refuses others.
-    pub format: u32,
-    /// Engine version that wrote it.
-    pub engine_version: String,
-    pub(crate) state: State,
-}
-
-const CHECKPOINT_FORMAT: u32 = 1;
-
 /// A running simulation.
 #[derive(Debug, Clone)]
 pub struct Simulation {
@@ -280,36 +270,6 @@ impl Simulation {
             self.step()?;
         }
         Ok(())
-    }
-
-    /// Captures the whole state; restoring it continues bit-identically.
-    pub fn checkpoint(&self) -> Checkpoint {
-        Checkpoint {
-            format: CHECKPOINT_FORMAT,
-            engine_version: crate::ENGINE_VERSION.to_string(),
-            state: self.state.clone(),
-        }
-    }
-
-    /// Rebuilds a simulation from a checkpoint.
-    pub fn restore(cp: Checkpoint) -> Result<Self, SimError> {
-        if cp.format != CHECKPOINT_FORMAT {
-            return Err(SimError::Checkpoint(format!(
-                "format {} (this engine reads {CHECKPOINT_FORMAT})",
-                cp.format
-            )));
-        }
-        cp.state.scenario.validate()?;
-        let n = cp.state.grains.len();
-        if cp.state.grains.grains.iter().any(|g| g.t != cp.state.t_now) {
-            return Err(SimError::Checkpoint(
-                "grain clocks differ from the sync time".into(),
-            ));
-        }
-        if n == 0 {
-            return Err(SimError::Checkpoint("no grains".into()));
-        }
-        Ok(Simulation::from_state(cp.state))
     }
 
     /// Ends the run: steady-state analysis and the observables.

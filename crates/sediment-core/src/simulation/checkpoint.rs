@@ -1,0 +1,54 @@
+//! Checkpoints: the whole state at a sync point, and restoring it.
+//!
+//! Part of [`super`]. A checkpoint is the `State` alone (grains with their clocks and TC
+//! stamps, RNG, schedule indices, observers, counters, momentum ledger); the scratch (queue,
+//! cells, event counters) is rebuilt on restore exactly as every sync point rebuilds it, so
+//! a resumed run is bit-identical to one that never stopped.
+
+use super::{SimError, Simulation, State};
+use serde::{Deserialize, Serialize};
+
+/// The whole resumable state at a sync point. Restoring it with [`Simulation::restore`]
+/// continues bit-identically to a run that never stopped.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct Checkpoint {
+    /// Layout version of this struct; restore refuses others.
+    pub format: u32,
+    /// Engine version that wrote it.
+    pub engine_version: String,
+    pub(crate) state: State,
+}
+
+const CHECKPOINT_FORMAT: u32 = 1;
+
+impl Simulation {
+    /// Captures the whole state; restoring it continues bit-identically.
+    pub fn checkpoint(&self) -> Checkpoint {
+        Checkpoint {
+            format: CHECKPOINT_FORMAT,
+            engine_version: crate::ENGINE_VERSION.to_string(),
+            state: self.state.clone(),
+        }
+    }
+
+    /// Rebuilds a simulation from a checkpoint.
+    pub fn restore(cp: Checkpoint) -> Result<Self, SimError> {
+        if cp.format != CHECKPOINT_FORMAT {
+            return Err(SimError::Checkpoint(format!(
+                "format {} (this engine reads {CHECKPOINT_FORMAT})",
+                cp.format
+            )));
+        }
+        cp.state.scenario.validate()?;
+        let n = cp.state.grains.len();
+        if cp.state.grains.grains.iter().any(|g| g.t != cp.state.t_now) {
+            return Err(SimError::Checkpoint(
+                "grain clocks differ from the sync time".into(),
+            ));
+        }
+        if n == 0 {
+            return Err(SimError::Checkpoint("no grains".into()));
+        }
+        Ok(Simulation::from_state(cp.state))
+    }
+}
