@@ -10,6 +10,15 @@ use crate::grain::{GrainId, GrainSet};
 
 const NIL: u32 = u32::MAX;
 
+/// Which cells around a grain a neighbour walk covers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reach {
+    /// The whole 3 × 3 block.
+    Block,
+    /// Only the strip of three cells that came into reach by crossing this face.
+    NewStrip(Face),
+}
+
 /// Grid geometry and membership lists (intrusive doubly linked lists: O(1) moves).
 #[derive(Debug, Clone)]
 pub struct CellList {
@@ -87,6 +96,15 @@ impl CellList {
         }
         if n != NIL {
             self.prev[n as usize] = p;
+        }
+    }
+
+    /// Calls `f` for every grain other than `i` within `reach` of `i`'s cell.
+    #[inline]
+    pub fn for_each_in(&self, i: GrainId, reach: Reach, f: impl FnMut(GrainId)) {
+        match reach {
+            Reach::Block => self.for_each_neighbour(i, f),
+            Reach::NewStrip(face) => self.for_each_new_neighbour(i, face, f),
         }
     }
 

@@ -6,6 +6,7 @@
 //! the queue, the per-grain `other` entries and the grains' clocks (streaming to now).
 
 use super::{min_image, Params, Schedule, Simulation};
+use crate::cells::Reach;
 use crate::event_queue::{Event, EventKind, Face};
 use crate::flight::{fall_time, pair_contact_time, rise_time, stream};
 use crate::grain::{Grain, GrainId, GrainSet};
@@ -19,13 +20,34 @@ impl Simulation {
 
     /// [`Self::predict`], without offering to `skip` (a partner about to be re-predicted).
     pub(super) fn predict_skipping(&mut self, i: GrainId, offer: bool, skip: Option<GrainId>) {
+        self.settle(i, Reach::Block, None, offer, skip);
+    }
+
+    /// After a crossing only the strip of cells that just came into reach holds new pair
+    /// candidates; the earlier candidates are kept in `other` (still valid: the grain's
+    /// trajectory did not change, and stale partners are caught when they reach the top).
+    pub(super) fn predict_after_crossing(&mut self, i: GrainId, face: Face) {
+        let kept = self.scratch.sched.other[i];
+        self.settle(i, Reach::NewStrip(face), Some(kept), true, None);
+    }
+
+    /// Streams `i` to now and sets its entries from its crossing, its walls, `kept` (earlier
+    /// candidates still valid) and the pair candidates within `reach`.
+    fn settle(
+        &mut self,
+        i: GrainId,
+        reach: Reach,
+        kept: Option<Event>,
+        offer: bool,
+        skip: Option<GrainId>,
+    ) {
         let now = self.state.t_now;
         stream(&mut self.state.grains.grains[i], now, self.params.gravity);
         let crossing = self.crossing_event(i);
-        let mut best = self.wall_event(i);
+        let mut best = earlier(kept.unwrap_or(Event::NONE), self.wall_event(i));
         let gi = self.state.grains.grains[i];
         let skip = skip.unwrap_or(usize::MAX);
-        self.scratch.cells.for_each_neighbour(i, |j| {
+        self.scratch.cells.for_each_in(i, reach, |j| {
             pair_candidate(
                 &self.params,
                 &self.state.grains,
@@ -35,32 +57,6 @@ impl Simulation {
                 i,
                 j,
                 offer && j != skip,
-                &mut best,
-            )
-        });
-        self.scratch.sched.other[i] = best;
-        self.scratch.sched.queue.set(i, earlier(best, crossing));
-    }
-
-    /// After a crossing only the strip of cells that just came into reach holds new pair
-    /// candidates; the earlier candidates are kept in `other` (still valid: the grain's
-    /// trajectory did not change, and stale partners are caught when they reach the top).
-    pub(super) fn predict_after_crossing(&mut self, i: GrainId, face: Face) {
-        let now = self.state.t_now;
-        stream(&mut self.state.grains.grains[i], now, self.params.gravity);
-        let crossing = self.crossing_event(i);
-        let mut best = earlier(self.scratch.sched.other[i], self.wall_event(i));
-        let gi = self.state.grains.grains[i];
-        self.scratch.cells.for_each_new_neighbour(i, face, |j| {
-            pair_candidate(
-                &self.params,
-                &self.state.grains,
-                &mut self.scratch.sched,
-                now,
-                &gi,
-                i,
-                j,
-                true,
                 &mut best,
             )
         });
