@@ -1,7 +1,6 @@
 //! The engine's next event equals the one found by checking every pair and wall.
 
 mod common;
-use sediment_core::scenario::InitialState;
 use sediment_core::Simulation;
 
 fn check_against_brute_force(mut s: sediment_core::Scenario, events: usize) {
@@ -38,13 +37,7 @@ fn next_event_matches_brute_force_in_a_small_gas_without_gravity() {
 #[test]
 fn next_event_matches_brute_force_in_an_inelastic_bed_under_gravity() {
     for seed in 1..4 {
-        let mut s = common::small_bed(1e9);
-        s.domain.width = 4.0;
-        s.domain.height = 4.0;
-        s.grains.init = InitialState::Bed {
-            layers: 3,
-            speed: 1.0,
-        };
+        let mut s = common::tiny_bed(3, 1.0, 1e9);
         s.run.seed = seed;
         check_against_brute_force(s, 3000);
     }

@@ -64,14 +64,7 @@ fn run_checked(s: &Scenario, label: &str) -> Report {
 }
 
 fn small_bed(t_end: f64) -> Scenario {
-    let mut s = common::small_bed(t_end);
-    s.domain.width = 4.0;
-    s.domain.height = 4.0;
-    s.grains.init = InitialState::Bed {
-        layers: 2,
-        speed: 0.5,
-    };
-    s
+    common::tiny_bed(2, 0.5, t_end)
 }
 
 fn sticky(r: f64, t_end: f64) {

@@ -1,18 +1,12 @@
 //! The TC model keeps inelastic grains resting under gravity from collapsing.
 
 mod common;
-use sediment_core::scenario::{DragLawChoice, InitialState};
+use sediment_core::scenario::DragLawChoice;
 use sediment_core::Simulation;
 
 #[test]
 fn dropped_inelastic_grains_settle_without_stalling_and_tc_collisions_are_counted() {
-    let mut s = common::small_bed(0.3);
-    s.domain.width = 4.0;
-    s.domain.height = 4.0;
-    s.grains.init = InitialState::Bed {
-        layers: 2,
-        speed: 2.0,
-    };
+    let mut s = common::tiny_bed(2, 2.0, 0.3);
     s.collision.restitution = 0.4;
     s.collision.t_c = 1e-6;
     s.drag.law = DragLawChoice::None;

@@ -39,3 +39,13 @@ pub fn small_bed(t_end: f64) -> Scenario {
     s.run.t_end = t_end;
     s
 }
+
+/// A 4 × 4 box holding `layers` layers dropped at velocity components up to ±`speed`
+/// (otherwise as [`small_bed`]).
+pub fn tiny_bed(layers: u32, speed: f64, t_end: f64) -> Scenario {
+    let mut s = small_bed(t_end);
+    s.domain.width = 4.0;
+    s.domain.height = 4.0;
+    s.grains.init = InitialState::Bed { layers, speed };
+    s
+}
