@@ -47,6 +47,8 @@ pub struct Scenario {
     pub observe: Observe,
     /// How the steady state is detected in q(t).
     pub steady: SteadyConfig,
+    /// The quiescent-bed shortcut: grains at rest in the bed are frozen.
+    pub sleep: Sleep,
 }
 
 /// The box: periodic in x, plate at y = 0, reflecting fluid surface at y = h.
@@ -257,6 +259,27 @@ pub struct ProfilesConfig {
     pub bins: u32,
 }
 
+/// The quiescent-bed shortcut (see the crate docs, "Sleeping grains"). A grain falls asleep
+/// at a sync point once its speed has stayed below `speed` at `sync_points` consecutive sync
+/// points and it touches the plate or a sleeper; a sleeper is frozen (no gravity, no drag,
+/// no events of its own) and acts as an immovable disk until an impact faster than
+/// `wake_speed` or a moving neighbour wakes it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Sleep {
+    /// Whether grains may sleep at all.
+    pub enabled: bool,
+    /// Speed (l0/t0) below which a grain counts as at rest, > 0.
+    pub speed: f64,
+    /// Consecutive sync points at rest before a grain may sleep, >= 1.
+    pub sync_points: u32,
+    /// Normal closing speed (l0/t0) of an impact that wakes the sleeper it hits, > 0.
+    pub wake_speed: f64,
+    /// Gap (l0) under which two surfaces count as touching, for support and for waking the
+    /// neighbours of a moving grain, > 0.
+    pub contact_gap: f64,
+}
+
 /// Steady-state detection parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -279,6 +302,19 @@ impl Default for Scenario {
             run: Run::default(),
             observe: Observe::default(),
             steady: SteadyConfig::default(),
+            sleep: Sleep::default(),
+        }
+    }
+}
+
+impl Default for Sleep {
+    fn default() -> Self {
+        Sleep {
+            enabled: false,
+            speed: 0.05,
+            sync_points: 5,
+            wake_speed: 0.5,
+            contact_gap: 0.01,
         }
     }
 }
@@ -495,6 +531,17 @@ impl Scenario {
         if self.steady.batches < 2 {
             return Err(err("steady.batches", self.steady.batches, ">= 2".into()));
         }
+        self.validate_sleep()
+    }
+
+    fn validate_sleep(&self) -> Result<(), ScenarioError> {
+        let s = &self.sleep;
+        positive("sleep.speed", s.speed)?;
+        if s.sync_points < 1 {
+            return Err(err("sleep.sync_points", s.sync_points, ">= 1".into()));
+        }
+        positive("sleep.wake_speed", s.wake_speed)?;
+        positive("sleep.contact_gap", s.contact_gap)?;
         Ok(())
     }
 
