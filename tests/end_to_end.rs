@@ -6,7 +6,9 @@
 mod support;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use sediment_core::{Counters, FluxSeries, RunOutput, SteadyState, VelocityPdf};
+use sediment_core::{
+    Counters, FluxSeries, RunOutput, SteadyState, StopReason, StopRecord, VelocityPdf,
+};
 use support::*;
 use sweep::job::JobRun;
 use sweep::layout::{self, SweepDir};
@@ -228,6 +230,13 @@ fn synthetic_output(q: f64, sigma: f64) -> RunOutput {
             first_steady_sample: 0,
             method: "synthetic".into(),
         }),
+        stop: StopRecord {
+            reason: StopReason::MaxTime,
+            t_stop: 1.0,
+            t_max: 1.0,
+            adaptive: false,
+            rule: "synthetic".into(),
+        },
         counters: Counters::default(),
     }
 }

@@ -86,6 +86,30 @@
 //! (Schmeiser 1982). Histograms and profiles are averaged over the same steady part.
 //! [`steady::analyze`] is the same analysis as a standalone function of any series.
 //!
+//! ## Adaptive run length ([`stopping`])
+//! Off by default (`stop.enabled = false`): every run lasts `run.t_end`, as before. On,
+//! `run.t_end` is the maximum, and the run ends at the first check (every
+//! `stop.check_interval`, rounded to whole drag intervals, and at `run.t_end`) where
+//! - the transient is over: MSER's cut lies strictly inside its search range (a cut at the
+//!   edge means q(t) still drifts);
+//! - the steady part lasts at least `stop.min_steady`;
+//! - the error of q_sat is at most max(`stop.target_rel_err` · |q_sat|, `stop.abs_err`).
+//!   The error is the larger of the reported batch-means error and one from batches four
+//!   times longer, since a short run has short batches and batch means then underestimate
+//!   the error.
+//!
+//! The absolute floor `abs_err` (l0²/t0) is what lets a run with q_sat ≈ 0 (below
+//! threshold) stop, since no relative target can be met there; with the defaults it takes
+//! over below q_sat = 10⁻³ / 0.02 = 0.05. A check is one MSER pass over the series
+//! (microseconds); the decision reads only the simulated series and the sync count, never
+//! the wall clock, so it is deterministic and a restored checkpoint stops at the same sync
+//! point. A stopped run is a prefix, bit for bit, of the run to `run.t_end`
+//! (`tests/adaptive_stop.rs`). [`RunOutput::stop`] records the rule that ended the run
+//! (`max_time`, `rel_err`, `abs_err`), when, and the rule's parameters. What a run cannot
+//! see, the rule cannot see either: a relaxation slower than the steady part, or switching
+//! between long-lived states near threshold, is not in the per-run error (BENCHMARKS.md,
+//! "Adaptive run length", measures both).
+//!
 //! ## Choices MODEL.md leaves open
 //! | parameter | default | why |
 //! |---|---|---|
@@ -95,6 +119,7 @@
 //! | `grains.init` | `bed`, six layers, speed 0.01 | N = layers × round(L / mean d); seeded deposition, each grain at the lowest of 16 random x positions, 10⁻³ d clearance |
 //! | sizes | exactly round(0.2 N) large grains, shuffled by the seed | fixes the mixture across seeds |
 //! | `steady.mser_batch`, `steady.batches` | 5, 20 | MSER-5 and Schmeiser's 10–30 batches |
+//! | `stop` | off; on: `target_rel_err` 0.02, `abs_err` 10⁻³ l0²/t0, `min_steady` 50 t0, `check_interval` 1 t0 | off leaves every run as it was. The floor takes over where 2 % of q_sat is below 10⁻³ (q_sat < 0.05: creep at most). Above threshold the steady part, not the 2 % target, sets the stop: with 20 t0 the relaxation after the transient biased q_sat by +0.8 % (log u* = 10) and +12 % (log u* = 2) against 100 t0 runs, with 50 t0 by +0.3 % and +1.5 % (BENCHMARKS.md). A check costs microseconds, so 1 t0 keeps the overshoot small |
 //! | `observe.pdf` bins | 80 over −2 … 18 l0/t0 | out-of-range samples are counted, not dropped silently |
 //!
 //! ## Known cost: resting contacts under the TC model
@@ -125,9 +150,11 @@ pub mod perf;
 pub mod scenario;
 pub mod simulation;
 pub mod steady;
+pub mod stopping;
 
 pub use output::{
-    Counters, EnergySeries, FluxSeries, HeightProfiles, RunOutput, SteadyState, VelocityPdf,
+    Counters, EnergySeries, FluxSeries, HeightProfiles, RunOutput, SteadyState, StopReason,
+    StopRecord, VelocityPdf,
 };
 pub use scenario::{Profile, Scenario, ScenarioError};
 pub use simulation::{Checkpoint, MomentumLedger, SimError, Simulation};

@@ -2,7 +2,8 @@
 //! counters and the steady-state summary.
 //!
 //! Plain data with units in the field docs. Collection lives in [`crate::observe`], the
-//! steady-state analysis in [`crate::steady`]; this module only defines the shapes.
+//! steady-state analysis in [`crate::steady`], the stop rule in [`crate::stopping`]; this
+//! module only defines the shapes.
 
 use serde::{Deserialize, Serialize};
 
@@ -76,6 +77,69 @@ pub struct SteadyState {
     pub method: String,
 }
 
+/// Which rule ended a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopReason {
+    /// The run reached `run.t_end`: a fixed-length run, or the adaptive rule's target was
+    /// still unmet at the last check (at `run.t_end`).
+    MaxTime,
+    /// The adaptive rule: stderr of q_sat ≤ `stop.target_rel_err` · |q_sat|.
+    RelErr,
+    /// The adaptive rule's absolute floor: stderr ≤ `stop.abs_err` (relative target unmet,
+    /// typically q_sat ≈ 0).
+    AbsErr,
+}
+
+impl StopReason {
+    /// The name used in files (`max_time`, `rel_err`, `abs_err`).
+    pub fn name(self) -> &'static str {
+        match self {
+            StopReason::MaxTime => "max_time",
+            StopReason::RelErr => "rel_err",
+            StopReason::AbsErr => "abs_err",
+        }
+    }
+}
+
+/// How a run ended (decided by [`crate::stopping`]), in [`RunOutput::stop`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StopRecord {
+    /// The rule that ended the run.
+    pub reason: StopReason,
+    /// Simulated time at which the run ended (t0); equals [`RunOutput::t_end`].
+    pub t_stop: f64,
+    /// The maximum run length `run.t_end` (t0).
+    pub t_max: f64,
+    /// Whether the adaptive rule was on.
+    pub adaptive: bool,
+    /// The rule in words, with its parameters.
+    pub rule: String,
+}
+
+impl StopRecord {
+    /// True if the adaptive rule ended the run (its target was met).
+    pub fn converged(&self) -> bool {
+        self.reason != StopReason::MaxTime
+    }
+
+    /// One line for people: `converged (rel_err) at t = 35.2 of at most 100`.
+    pub fn summary(&self) -> String {
+        match (self.reason, self.adaptive) {
+            (StopReason::MaxTime, false) => format!("fixed length t = {}", self.t_stop),
+            (StopReason::MaxTime, true) => {
+                format!("target not met by run.t_end = {}", self.t_max)
+            }
+            (r, _) => format!(
+                "converged ({}) at t = {} of at most {}",
+                r.name(),
+                self.t_stop,
+                self.t_max
+            ),
+        }
+    }
+}
+
 /// Event and work counters: what the engine spent its time on.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counters {
@@ -130,6 +194,8 @@ pub struct RunOutput {
     /// Steady-state summary from q(t); `None` if the flux was not collected or the series is
     /// too short to analyse.
     pub steady: Option<SteadyState>,
+    /// Which rule ended the run, and when.
+    pub stop: StopRecord,
     /// Work counters.
     pub counters: Counters,
 }

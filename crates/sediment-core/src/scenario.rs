@@ -43,6 +43,8 @@ pub struct Scenario {
     pub drag: Drag,
     /// Run length, sampling and seed.
     pub run: Run,
+    /// Adaptive run length: stop once q_sat is known well enough (off by default).
+    pub stop: Stop,
     /// Which observables to collect; anything not asked for costs nothing.
     pub observe: Observe,
     /// How the steady state is detected in q(t).
@@ -222,6 +224,30 @@ pub struct Run {
     pub seed: u64,
 }
 
+/// Adaptive run length ([`crate::stopping`]). Off by default: every run lasts `run.t_end`.
+/// On, `run.t_end` becomes the maximum: at every check (each `check_interval`, and at
+/// `run.t_end`) the flux series is analysed as at the end of a run, and the run stops once
+/// the transient is over, the steady part lasts at least `min_steady`, and the standard
+/// error of q_sat is at most max(`target_rel_err` · |q_sat|, `abs_err`). The absolute floor
+/// exists because a relative target can never be met where q_sat ≈ 0 (below threshold).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Stop {
+    /// Whether a run may stop before `run.t_end`. Needs `observe.flux`.
+    pub enabled: bool,
+    /// Target standard error of q_sat relative to |q_sat|, in [0, 1); 0 leaves only
+    /// `abs_err`.
+    pub target_rel_err: f64,
+    /// Absolute floor of the target (l0²/t0), >= 0: a run whose q_sat standard error is
+    /// below it stops even if the relative target is out of reach (q_sat ≈ 0). 0 = no floor.
+    pub abs_err: f64,
+    /// Minimum duration of the steady part (t0) after the MSER cut, >= 0.
+    pub min_steady: f64,
+    /// Simulated time between checks (t0), >= `drag.interval`; rounded to a whole number of
+    /// drag intervals, since checks happen at sync points.
+    pub check_interval: f64,
+}
+
 /// Observables to collect.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -300,6 +326,7 @@ impl Default for Scenario {
             fluid: Fluid::default(),
             drag: Drag::default(),
             run: Run::default(),
+            stop: Stop::default(),
             observe: Observe::default(),
             steady: SteadyConfig::default(),
             sleep: Sleep::default(),
@@ -381,6 +408,18 @@ impl Default for Run {
             t_end: 100.0,
             sample_interval: 0.1,
             seed: 1,
+        }
+    }
+}
+
+impl Default for Stop {
+    fn default() -> Self {
+        Stop {
+            enabled: false,
+            target_rel_err: 0.02,
+            abs_err: 1e-3,
+            min_steady: 50.0,
+            check_interval: 1.0,
         }
     }
 }
@@ -520,6 +559,7 @@ impl Scenario {
         positive("drag.interval", self.drag.interval)?;
         positive("run.t_end", self.run.t_end)?;
         positive("run.sample_interval", self.run.sample_interval)?;
+        self.validate_stop()?;
         self.validate_observe()?;
         if self.steady.mser_batch < 1 {
             return Err(err(
@@ -617,6 +657,52 @@ impl Scenario {
                         "not overlapping".into(),
                     ));
                 }
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_stop(&self) -> Result<(), ScenarioError> {
+        let s = &self.stop;
+        if !(s.target_rel_err.is_finite() && (0.0..1.0).contains(&s.target_rel_err)) {
+            return Err(err(
+                "stop.target_rel_err",
+                s.target_rel_err,
+                "in [0, 1)".into(),
+            ));
+        }
+        non_negative("stop.abs_err", s.abs_err)?;
+        if s.target_rel_err == 0.0 && s.abs_err == 0.0 {
+            return Err(err(
+                "stop.abs_err",
+                s.abs_err,
+                "> 0 when stop.target_rel_err = 0 (otherwise no target can be met)".into(),
+            ));
+        }
+        non_negative("stop.min_steady", s.min_steady)?;
+        if !(s.check_interval.is_finite() && s.check_interval >= self.drag.interval) {
+            return Err(err(
+                "stop.check_interval",
+                s.check_interval,
+                format!("finite and >= drag.interval = {}", self.drag.interval),
+            ));
+        }
+        // Cross-checks against the run only matter if the rule is on: a disabled rule's
+        // defaults must not reject a short run.
+        if s.enabled {
+            if !self.observe.flux {
+                return Err(err(
+                    "stop.enabled",
+                    s.enabled,
+                    "false unless observe.flux = true (the rule reads q(t))".into(),
+                ));
+            }
+            if s.min_steady >= self.run.t_end {
+                return Err(err(
+                    "stop.min_steady",
+                    s.min_steady,
+                    format!("< run.t_end = {} (the maximum run length)", self.run.t_end),
+                ));
             }
         }
         Ok(())
@@ -749,6 +835,71 @@ mod tests {
             })),
             "observe.pdf.v_max"
         );
+    }
+
+    #[test]
+    fn bad_stop_rules_name_the_field() {
+        let on = |s: &mut Scenario| s.stop.enabled = true;
+        assert_eq!(
+            field_of(|s| s.stop.target_rel_err = 1.5),
+            "stop.target_rel_err"
+        );
+        assert_eq!(
+            field_of(|s| s.stop.target_rel_err = -0.01),
+            "stop.target_rel_err"
+        );
+        assert_eq!(
+            field_of(|s| s.stop.target_rel_err = f64::NAN),
+            "stop.target_rel_err"
+        );
+        assert_eq!(field_of(|s| s.stop.abs_err = -1e-3), "stop.abs_err");
+        assert_eq!(
+            field_of(|s| {
+                s.stop.target_rel_err = 0.0;
+                s.stop.abs_err = 0.0;
+            }),
+            "stop.abs_err"
+        );
+        assert_eq!(field_of(|s| s.stop.min_steady = -1.0), "stop.min_steady");
+        assert_eq!(
+            field_of(|s| s.stop.check_interval = 0.001),
+            "stop.check_interval"
+        );
+        assert_eq!(
+            field_of(|s| {
+                on(s);
+                s.observe.flux = false;
+            }),
+            "stop.enabled"
+        );
+        assert_eq!(
+            field_of(|s| {
+                on(s);
+                s.stop.min_steady = s.run.t_end;
+            }),
+            "stop.min_steady"
+        );
+    }
+
+    #[test]
+    fn a_disabled_stop_rule_does_not_constrain_the_run() {
+        // The default min_steady (50 t0) is longer than this run; only an enabled rule cares.
+        let mut s = Scenario::default();
+        s.run.t_end = 1.0;
+        s.validate().unwrap();
+        s.stop.enabled = true;
+        let e = s.validate().unwrap_err();
+        assert!(e.to_string().contains("run.t_end = 1"), "{e}");
+        s.stop.min_steady = 0.5;
+        s.validate().unwrap();
+    }
+
+    #[test]
+    fn unknown_stop_fields_are_rejected() {
+        let e = serde_json::from_str::<Scenario>(r#"{"stop": {"target": 0.1}}"#).unwrap_err();
+        assert!(e.to_string().contains("target"), "{e}");
+        let s: Scenario = serde_json::from_str(r#"{"stop": {"enabled": true}}"#).unwrap();
+        assert!(s.stop.enabled && s.stop.target_rel_err == 0.02);
     }
 
     #[test]

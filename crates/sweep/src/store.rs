@@ -660,7 +660,7 @@ fn join(items: impl Iterator<Item = String>) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use sediment_core::{Counters, FluxSeries, SteadyState, VelocityPdf};
+    use sediment_core::{Counters, FluxSeries, SteadyState, StopReason, StopRecord, VelocityPdf};
 
     fn scratch(name: &str) -> PathBuf {
         let d = std::env::temp_dir().join(format!("sweep-store-{name}-{}", std::process::id()));
@@ -712,6 +712,13 @@ mod tests {
                 first_steady_sample: 1,
                 method: "test".into(),
             }),
+            stop: StopRecord {
+                reason: StopReason::RelErr,
+                t_stop: 1.0,
+                t_max: 4.0,
+                adaptive: true,
+                rule: "test rule".into(),
+            },
             counters: Counters::default(),
         }
     }

@@ -27,6 +27,7 @@ use crate::observe::Observers;
 use crate::output::{Counters, RunOutput};
 use crate::scenario::{KickScheme, Scenario, ScenarioError};
 use crate::steady;
+use crate::stopping;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -67,6 +68,9 @@ pub(crate) struct State {
     pub(crate) counters: Counters,
     pub(crate) ledger: MomentumLedger,
     pub(crate) finished: bool,
+    /// The adaptive rule that ended the run, if one did ([`stopping::at_sync`]).
+    #[serde(default)]
+    pub(crate) stopped: Option<crate::StopReason>,
 }
 
 /// Where horizontal momentum came from: grain–grain collisions conserve it, so
@@ -178,6 +182,7 @@ impl Simulation {
             counters: Counters::default(),
             ledger: MomentumLedger::default(),
             finished: false,
+            stopped: None,
         };
         let mut sim = Simulation::from_state(state);
         sim.start();
@@ -239,7 +244,7 @@ impl Simulation {
         self.state.t_now
     }
 
-    /// True once `run.t_end` is reached.
+    /// True once `run.t_end` is reached, or the adaptive stop rule ended the run.
     pub fn is_finished(&self) -> bool {
         self.state.finished
     }
@@ -290,6 +295,7 @@ impl Simulation {
             pdf,
             profiles,
             steady,
+            stop: stopping::record(s, self.state.t_now, self.state.stopped),
             counters: self.state.counters,
         }
     }
@@ -496,7 +502,9 @@ impl Simulation {
         }
         self.state.counters.kicks += 1;
         self.state.syncs += 1;
-        if t_sync >= p.t_end {
+        let (scenario, flux) = (&self.state.scenario, self.state.observers.flux());
+        self.state.stopped = stopping::at_sync(scenario, self.state.syncs, t_sync >= p.t_end, flux);
+        if t_sync >= p.t_end || self.state.stopped.is_some() {
             self.state.finished = true;
             return Ok(());
         }
