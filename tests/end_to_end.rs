@@ -95,6 +95,10 @@ fn check_job_layout(path: &std::path::Path) {
     for a in sweep::store::STEADY_ATTRS {
         assert!(steady.attr(a).is_ok(), "steady/{a} missing");
     }
+    let stop = f.group("stop").unwrap();
+    for a in sweep::store::STOP_ATTRS {
+        assert!(stop.attr(a).is_ok(), "stop/{a} missing");
+    }
     let t = read_f64s(&f, "flux/t");
     assert_eq!(t.len(), read_f64s(&f, "flux/q").len());
     assert!(!t.is_empty(), "flux series is empty");
@@ -126,17 +130,18 @@ fn check_summary_layout(path: &std::path::Path) {
         "q_sat",
         "q_sat_stderr",
         "transient_length",
+        "t_stop",
         "wall_seconds",
     ] {
         assert_eq!(read_f64s(&f, &format!("jobs/{ds}")).len(), n, "jobs/{ds}");
     }
-    for ds in ["job_id", "profile", "seed"] {
+    for ds in ["job_id", "profile", "seed", "stop_reason"] {
         assert_eq!(shape(&f, &format!("jobs/{ds}")), [n], "jobs/{ds}");
     }
     for (profile, us) in [("log", vec![2.0, 6.0]), ("parabolic", vec![0.5, 1.0])] {
         let g = format!("ensemble/{profile}");
         assert_eq!(read_f64s(&f, &format!("{g}/u_star")), us);
-        for ds in ["q_mean", "q_sem", "transient_mean"] {
+        for ds in ["q_mean", "q_sem", "transient_mean", "t_stop_mean"] {
             assert_eq!(read_f64s(&f, &format!("{g}/{ds}")).len(), 2, "{g}/{ds}");
         }
         let seeds = f
@@ -149,6 +154,131 @@ fn check_summary_layout(path: &std::path::Path) {
         assert_eq!(shape(&f, &format!("{g}/pdf")), [2, bins]);
     }
     assert!(f.group("fits").is_ok());
+}
+
+fn read_str_attr(loc: &hdf5::Location, name: &str) -> String {
+    loc.attr(name)
+        .unwrap()
+        .read_scalar::<hdf5::types::VarLenUnicode>()
+        .unwrap()
+        .as_str()
+        .to_string()
+}
+
+/// A sweep with the adaptive stop rule, one loose target and one out of reach: every job
+/// file records which rule ended it and when, `status` and `aggregate` say so, and
+/// summary.h5 carries the stop columns.
+#[test]
+fn sweep_with_the_stop_rule_records_why_each_job_ended() {
+    let d = scratch("stop");
+    let text = tiny_def("stop", 6.0, &[6.0], &[], 2)
+        .replace(
+            r#""run": {"#,
+            r#""stop": {"enabled": true, "abs_err": 0, "min_steady": 1, "check_interval": 0.5}, "run": {"#,
+        )
+        .replace(
+            r#""profiles": {"log""#,
+            r#""vary": {"stop.target_rel_err": [0.5, 1e-9]}, "profiles": {"log""#,
+        );
+    let def = write(&d, "stop.json", &text);
+    let out = d.join("out");
+    let printed = ok(sweep().arg("run").arg(&def).arg("--out").arg(&out));
+    assert!(printed.contains("4 jobs: 4 finished now"), "{printed}");
+    assert!(printed.contains("converged (rel_err) at t = "), "{printed}");
+    assert!(
+        printed.contains("target not met by run.t_end = 6"),
+        "{printed}"
+    );
+
+    let e = layout::load(&SweepDir::new(&out)).unwrap();
+    for j in &e.jobs {
+        let path = SweepDir::new(&out).job_h5(&j.id);
+        check_job_layout(&path);
+        let f = hdf5::File::open(&path).unwrap();
+        let stop = f.group("stop").unwrap();
+        let reason = read_str_attr(&stop, "reason");
+        let t_stop = stop.attr("t_stop").unwrap().read_scalar::<f64>().unwrap();
+        let t_max = stop.attr("t_max").unwrap().read_scalar::<f64>().unwrap();
+        let t_last = *read_f64s(&f, "flux/t").last().unwrap();
+        assert_eq!(t_max, 6.0);
+        assert!((t_last - t_stop).abs() < 1e-9, "{t_last} vs {t_stop}");
+        assert!(read_str_attr(&stop, "rule").starts_with("adaptive"));
+        if j.scenario.stop.target_rel_err == 0.5 {
+            assert_eq!(reason, "rel_err", "{}", j.label());
+            assert!(t_stop < t_max, "{}: stopped at {t_stop}", j.label());
+            let steady = f.group("steady").unwrap();
+            let q = steady.attr("q_sat").unwrap().read_scalar::<f64>().unwrap();
+            let se = steady
+                .attr("q_sat_stderr")
+                .unwrap()
+                .read_scalar::<f64>()
+                .unwrap();
+            assert!(se <= 0.5 * q.abs(), "{}: {q} ± {se}", j.label());
+        } else {
+            assert_eq!(reason, "max_time", "{}", j.label());
+            assert_eq!(t_stop, t_max);
+        }
+    }
+
+    let status: serde_json::Value =
+        serde_json::from_str(&ok(sweep().arg("status").arg(&out).arg("--json"))).unwrap();
+    assert_eq!(status["counts"]["done"], 4, "{status}");
+    let reasons: Vec<&str> = status["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j["reason"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        reasons
+            .iter()
+            .filter(|r| r.starts_with("converged"))
+            .count(),
+        2,
+        "{reasons:?}"
+    );
+    assert_eq!(
+        reasons
+            .iter()
+            .filter(|r| r.starts_with("target not met"))
+            .count(),
+        2,
+        "{reasons:?}"
+    );
+
+    let table = ok(sweep().arg("aggregate").arg(&out));
+    assert!(
+        table.contains("t_stop") && table.contains("converged"),
+        "{table}"
+    );
+    assert!(table.contains("2/2") && table.contains("0/2"), "{table}");
+    let f = hdf5::File::open(out.join("summary.h5")).unwrap();
+    let reasons = f
+        .dataset("jobs/stop_reason")
+        .unwrap()
+        .read_raw::<hdf5::types::VarLenUnicode>()
+        .unwrap();
+    let mut reasons: Vec<&str> = reasons.iter().map(|r| r.as_str()).collect();
+    reasons.sort();
+    assert_eq!(reasons, ["max_time", "max_time", "rel_err", "rel_err"]);
+    assert_eq!(read_f64s(&f, "jobs/t_stop").len(), 4);
+    let mut converged = Vec::new();
+    for g in f.group("ensemble").unwrap().member_names().unwrap() {
+        let n = f
+            .dataset(&format!("ensemble/{g}/n_converged"))
+            .unwrap()
+            .read_raw::<u64>()
+            .unwrap();
+        converged.push((g, n));
+    }
+    converged.sort();
+    assert_eq!(
+        converged,
+        [
+            ("log;stop.target_rel_err=0.5".to_string(), vec![2]),
+            ("log;stop.target_rel_err=1e-9".to_string(), vec![0])
+        ]
+    );
 }
 
 /// Synthetic job files with q_sat = a (u* − u_t)² and Gaussian scatter over seeds, then

@@ -100,6 +100,8 @@ fn job_columns(records: &[(Job, JobRecord)]) -> SummaryJobs {
         c.q_sat.push(r.q_sat);
         c.q_sat_stderr.push(r.q_sat_stderr);
         c.transient_length.push(r.transient_length);
+        c.t_stop.push(r.stop.t_stop);
+        c.stop_reason.push(r.stop.reason.name().to_string());
         c.wall_seconds.push(r.meta.wall_seconds);
     }
     c
@@ -143,6 +145,8 @@ fn ensemble(label: String, points: &[(f64, Vec<&JobRecord>)]) -> anyhow::Result<
         q_sem: Vec::new(),
         n_seeds: Vec::new(),
         transient_mean: Vec::new(),
+        t_stop_mean: Vec::new(),
+        n_converged: Vec::new(),
         pdf: Vec::new(),
         pdf_edges: edges,
     };
@@ -160,6 +164,10 @@ fn ensemble(label: String, points: &[(f64, Vec<&JobRecord>)]) -> anyhow::Result<
         t.n_seeds.push(n as u64);
         t.transient_mean
             .push(mean_of(rs.iter().map(|r| r.transient_length)));
+        t.t_stop_mean
+            .push(mean_of(rs.iter().map(|r| r.stop.t_stop)));
+        t.n_converged
+            .push(rs.iter().filter(|r| r.stop.converged()).count() as u64);
         t.pdf
             .extend(mean_pdf(rs, t.pdf_edges.len().saturating_sub(1)));
     }
@@ -255,18 +263,38 @@ pub fn table(agg: &Aggregate) -> String {
         ));
     }
     for e in &agg.summary.ensembles {
+        // Run lengths only say something when the adaptive rule could shorten them.
+        let adaptive = agg
+            .records
+            .iter()
+            .any(|(j, r)| j.ensemble() == e.label && r.stop.adaptive);
         out.push_str(&format!("\n{}\n", e.label));
         out.push_str(&format!(
-            "{:>8}  {:>12}  {:>10}  {:>5}  {:>10}  {:>10}\n",
+            "{:>8}  {:>12}  {:>10}  {:>5}  {:>10}  {:>10}",
             "u*", "q_mean", "q_sem", "seeds", "transient", "pdf peak v"
         ));
+        if adaptive {
+            out.push_str(&format!("  {:>8}  {:>9}", "t_stop", "converged"));
+        }
+        out.push('\n');
         let bins = e.pdf_edges.len().saturating_sub(1);
         for i in 0..e.u_star.len() {
             let peak = pdf_peak(&e.pdf_edges, &e.pdf[i * bins..(i + 1) * bins]);
             out.push_str(&format!(
-                "{:>8}  {:>12.5e}  {:>10.3e}  {:>5}  {:>10.2}  {:>10.2}\n",
+                "{:>8}  {:>12.5e}  {:>10.3e}  {:>5}  {:>10.2}  {:>10.2}",
                 e.u_star[i], e.q_mean[i], e.q_sem[i], e.n_seeds[i], e.transient_mean[i], peak
             ));
+            if adaptive {
+                let runs = agg.records.iter().filter(|(j, _)| {
+                    j.ensemble() == e.label && j.u_star.to_bits() == e.u_star[i].to_bits()
+                });
+                out.push_str(&format!(
+                    "  {:>8.1}  {:>9}",
+                    e.t_stop_mean[i],
+                    format!("{}/{}", e.n_converged[i], runs.count())
+                ));
+            }
+            out.push('\n');
         }
         out.push_str("fits (weighted by q_sem):\n");
         for a in agg.fits.iter().filter(|a| a.ensemble == e.label) {

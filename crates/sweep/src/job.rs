@@ -65,7 +65,8 @@ pub enum JobError {
 pub struct Tick {
     /// Simulated time (t0).
     pub sim_time: f64,
-    /// Target time (t0).
+    /// `run.t_end` (t0): the run's length, or its maximum if the adaptive stop rule is on
+    /// (the job may then finish before reaching it).
     pub t_end: f64,
     /// Events executed so far (including earlier sessions).
     pub events: u64,

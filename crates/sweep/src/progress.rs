@@ -210,15 +210,24 @@ impl Progress {
         }
     }
 
-    /// A job's file is written.
-    pub fn job_done(&self, index: usize, label: &str, wall_seconds: f64, events: u64) {
+    /// A job's file is written; `note` (e.g. how the adaptive stop rule ended it) is
+    /// appended to the line.
+    pub fn job_done(
+        &self,
+        index: usize,
+        label: &str,
+        wall_seconds: f64,
+        events: u64,
+        note: Option<&str>,
+    ) {
         self.remove(index);
         let n = self.done.fetch_add(1, Ordering::Relaxed) + 1;
         if let Mode::Bars { overall, .. } = &self.mode {
             overall.inc(1);
         }
+        let note = note.map(|t| format!(", {t}")).unwrap_or_default();
         self.println(&format!(
-            "[{n}/{}] done  {label} ({wall_seconds:.1} s, {events} events)",
+            "[{n}/{}] done  {label} ({wall_seconds:.1} s, {events} events{note})",
             self.total
         ));
     }

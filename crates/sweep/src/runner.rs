@@ -182,7 +182,8 @@ fn write_results(
             Ok(run) => {
                 finished += 1;
                 resumed += usize::from(run.resumed_from > 0.0);
-                progress.job_done(k, &j.label(), run.wall_seconds, run.events);
+                let note = stop_note(&run);
+                progress.job_done(k, &j.label(), run.wall_seconds, run.events, note.as_deref());
             }
             Err(reason) => {
                 if let Err(e) = record_failure(dir, j, &reason) {
@@ -194,6 +195,12 @@ fn write_results(
         }
     }
     (finished, resumed, failed)
+}
+
+/// How the adaptive stop rule ended a run, for the progress line (`None` if it was off).
+pub fn stop_note(run: &JobRun) -> Option<String> {
+    let stop = &run.output.stop;
+    stop.adaptive.then(|| stop.summary())
 }
 
 /// The root attributes of a job file.

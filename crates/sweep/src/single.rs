@@ -124,7 +124,14 @@ pub fn run(cfg: &SingleConfig) -> anyhow::Result<String> {
     let run = job::run(&spec, &mut |t| progress.job_tick(0, t))?;
     store::write_job(&cfg.out, &runner::job_meta(&job, &run), &run.output)?;
     let _ = std::fs::remove_file(&spec.ckpt_path);
-    progress.job_done(0, &job.label(), run.wall_seconds, run.events);
+    let note = runner::stop_note(&run);
+    progress.job_done(
+        0,
+        &job.label(),
+        run.wall_seconds,
+        run.events,
+        note.as_deref(),
+    );
     progress.finish();
     let q = run
         .output
@@ -133,8 +140,9 @@ pub fn run(cfg: &SingleConfig) -> anyhow::Result<String> {
         .map_or("no steady state".to_string(), |st| {
             format!("q_sat = {:.5e} ± {:.2e}", st.q_sat, st.q_sat_stderr)
         });
+    let stop = note.map(|n| format!(" ({n})")).unwrap_or_default();
     Ok(format!(
-        "{}: {} grains, t_end = {}, {q}; wrote {}\n",
+        "{}: {} grains, t_end = {}{stop}, {q}; wrote {}\n",
         job.label(),
         run.output.n_grains,
         run.output.t_end,

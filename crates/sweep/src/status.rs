@@ -51,7 +51,8 @@ pub struct JobStatus {
     pub seed_index: u32,
     /// The state.
     pub state: JobState,
-    /// Why it failed, or where an interrupted job stands.
+    /// Why it failed, where an interrupted job stands, or how a done job with the adaptive
+    /// stop rule ended (`None` for a done fixed-length job).
     pub reason: Option<String>,
 }
 
@@ -92,7 +93,7 @@ fn state_of(dir: &SweepDir, job: &Job) -> (JobState, Option<String>) {
     let h5 = dir.job_h5(&job.id);
     if h5.exists() {
         return match store::validate_job(&h5, &job.params_hash) {
-            Ok(()) => (JobState::Done, None),
+            Ok(()) => (JobState::Done, done_reason(&h5)),
             Err(e) => (
                 JobState::Failed,
                 Some(format!(
@@ -117,6 +118,15 @@ fn state_of(dir: &SweepDir, job: &Job) -> (JobState, Option<String>) {
     (JobState::Pending, None)
 }
 
+/// How a done job ended, if the adaptive rule could have shortened it.
+fn done_reason(h5: &std::path::Path) -> Option<String> {
+    match store::read_job_stop(h5) {
+        Ok(stop) if stop.adaptive => Some(stop.summary()),
+        Ok(_) => None,
+        Err(e) => Some(format!("stop record unreadable: {e}")),
+    }
+}
+
 fn checkpoint_reason(path: &std::path::Path, text: &str, job: &Job) -> String {
     let age = std::fs::metadata(path)
         .and_then(|m| m.modified())
@@ -126,7 +136,12 @@ fn checkpoint_reason(path: &std::path::Path, text: &str, job: &Job) -> String {
         .unwrap_or_default();
     match serde_json::from_str::<CheckpointHead>(text) {
         Ok(h) if h.params_hash == job.params_hash => {
-            format!("checkpoint at t = {:.2} of {}{age}", h.sim_time, h.t_end)
+            let of = if job.scenario.stop.enabled {
+                "of at most"
+            } else {
+                "of"
+            };
+            format!("checkpoint at t = {:.2} {of} {}{age}", h.sim_time, h.t_end)
         }
         Ok(_) => "checkpoint of other parameters (stale); it will be discarded".into(),
         Err(_) => "checkpoint unreadable; the job will restart from t = 0".into(),

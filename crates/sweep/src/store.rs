@@ -10,7 +10,7 @@
 use crate::atomic;
 use hdf5::types::{FloatSize, IntSize, TypeDescriptor, VarLenUnicode};
 use hdf5::{File, Group, Location};
-use sediment_core::RunOutput;
+use sediment_core::{RunOutput, StopReason, StopRecord};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -47,6 +47,9 @@ pub const JOB_ATTRS: [&str; 12] = [
 
 /// Attributes of the `steady` group.
 pub const STEADY_ATTRS: [&str; 4] = ["q_sat", "q_sat_stderr", "transient_length", "method"];
+
+/// Attributes of the `stop` group: which rule ended the run, and when.
+pub const STOP_ATTRS: [&str; 5] = ["reason", "t_stop", "t_max", "adaptive", "rule"];
 
 /// Why a file could not be written, read or accepted.
 #[derive(Debug, Error)]
@@ -119,6 +122,8 @@ pub struct JobRecord {
     pub q_sat_stderr: f64,
     /// Transient length (t0).
     pub transient_length: f64,
+    /// How the run ended (group `stop`).
+    pub stop: StopRecord,
     /// q(t) sample times.
     pub flux_t: Vec<f64>,
     /// q(t).
@@ -250,7 +255,39 @@ fn write_job_contents(file: &File, meta: &JobMeta, out: &RunOutput) -> hdf5::Res
     ds_f64(&g, "ky", &energy.ky)?;
     write_pdf(file, out)?;
     write_profiles(file, out)?;
-    write_steady(file, out)
+    write_steady(file, out)?;
+    write_stop(file, out)
+}
+
+fn write_stop(file: &File, out: &RunOutput) -> hdf5::Result<()> {
+    let g = group(file, "stop")?;
+    let st = &out.stop;
+    attr_str(&g, "reason", st.reason.name())?;
+    attr_f64(&g, "t_stop", st.t_stop)?;
+    attr_f64(&g, "t_max", st.t_max)?;
+    attr_u64(&g, "adaptive", u64::from(st.adaptive))?;
+    attr_str(&g, "rule", &st.rule)
+}
+
+fn read_stop(file: &File) -> hdf5::Result<StopRecord> {
+    let g = file.group("stop")?;
+    let name = read_str(&g, "reason")?;
+    let reason: StopReason = serde_json::from_value(serde_json::Value::String(name.clone()))
+        .map_err(|_| hdf5::Error::from(format!("unknown stop/reason {name:?}")))?;
+    Ok(StopRecord {
+        reason,
+        t_stop: read_f64(&g, "t_stop")?,
+        t_max: read_f64(&g, "t_max")?,
+        adaptive: read_u64(&g, "adaptive")? != 0,
+        rule: read_str(&g, "rule")?,
+    })
+}
+
+/// Reads the `stop` group of a job file.
+pub fn read_job_stop(path: &Path) -> Result<StopRecord, StoreError> {
+    File::open(path)
+        .and_then(|f| read_stop(&f))
+        .map_err(h5(path))
 }
 
 fn write_meta(file: &File, m: &JobMeta) -> hdf5::Result<()> {
@@ -383,6 +420,13 @@ pub fn validate_job(path: &Path, params_hash: &str) -> Result<(), StoreError> {
     if let Some(a) = STEADY_ATTRS.iter().find(|a| !names.iter().any(|n| n == *a)) {
         return Err(invalid(format!("attribute `steady/{a}` is missing")));
     }
+    let stop = file
+        .group("stop")
+        .map_err(|_| invalid("group `stop` is missing".into()))?;
+    let names = stop.attr_names().map_err(h5(path))?;
+    if let Some(a) = STOP_ATTRS.iter().find(|a| !names.iter().any(|n| n == *a)) {
+        return Err(invalid(format!("attribute `stop/{a}` is missing")));
+    }
     let stored = read_str(&file, "params_hash").map_err(h5(path))?;
     if stored != params_hash {
         return Err(invalid(format!(
@@ -404,6 +448,7 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
             q_sat: read_f64(&steady, "q_sat")?,
             q_sat_stderr: read_f64(&steady, "q_sat_stderr")?,
             transient_length: read_f64(&steady, "transient_length")?,
+            stop: read_stop(&file)?,
             flux_t: file.dataset("flux/t")?.read_raw::<f64>()?,
             flux_q: file.dataset("flux/q")?.read_raw::<f64>()?,
             pdf: sum_rows(&density, pdf_edges.len().saturating_sub(1)),
@@ -447,6 +492,10 @@ pub struct SummaryJobs {
     pub q_sat_stderr: Vec<f64>,
     /// Transient lengths.
     pub transient_length: Vec<f64>,
+    /// Simulated time at which each run ended (t0).
+    pub t_stop: Vec<f64>,
+    /// The rule that ended each run (`max_time`, `rel_err`, `abs_err`).
+    pub stop_reason: Vec<String>,
     /// Wall seconds.
     pub wall_seconds: Vec<f64>,
 }
@@ -466,6 +515,10 @@ pub struct EnsembleTable {
     pub n_seeds: Vec<u64>,
     /// Mean transient length.
     pub transient_mean: Vec<f64>,
+    /// Mean simulated run length over seeds (t0).
+    pub t_stop_mean: Vec<f64>,
+    /// Seeds whose run the adaptive rule ended (target met).
+    pub n_converged: Vec<u64>,
     /// Velocity bin edges (bins + 1).
     pub pdf_edges: Vec<f64>,
     /// Ensemble PDF, row-major u* × bins.
@@ -546,6 +599,8 @@ fn write_summary_contents(file: &File, s: &Summary) -> hdf5::Result<()> {
     ds_f64(&g, "q_sat", &j.q_sat)?;
     ds_f64(&g, "q_sat_stderr", &j.q_sat_stderr)?;
     ds_f64(&g, "transient_length", &j.transient_length)?;
+    ds_f64(&g, "t_stop", &j.t_stop)?;
+    ds_strs(&g, "stop_reason", &j.stop_reason)?;
     ds_f64(&g, "wall_seconds", &j.wall_seconds)?;
     let ens = group(file, "ensemble")?;
     for e in &s.ensembles {
@@ -569,6 +624,8 @@ fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<()> {
     ds_f64(&g, "q_sem", &e.q_sem)?;
     ds_u64(&g, "n_seeds", &e.n_seeds)?;
     ds_f64(&g, "transient_mean", &e.transient_mean)?;
+    ds_f64(&g, "t_stop_mean", &e.t_stop_mean)?;
+    ds_u64(&g, "n_converged", &e.n_converged)?;
     ds_f64(&g, "pdf_edges", &e.pdf_edges)?;
     let bins = e.pdf_edges.len().saturating_sub(1);
     ds_f64_2d(&g, "pdf", e.u_star.len(), bins, &e.pdf)
@@ -660,7 +717,7 @@ fn join(items: impl Iterator<Item = String>) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use sediment_core::{Counters, FluxSeries, SteadyState, StopReason, StopRecord, VelocityPdf};
+    use sediment_core::{Counters, FluxSeries, SteadyState, StopRecord, VelocityPdf};
 
     fn scratch(name: &str) -> PathBuf {
         let d = std::env::temp_dir().join(format!("sweep-store-{name}-{}", std::process::id()));
@@ -734,6 +791,9 @@ mod tests {
         assert_eq!(r.flux_q, vec![0.1, 0.2, 0.3]);
         assert_eq!(r.q_sat, 0.25);
         assert_eq!(r.pdf, vec![0.375, 0.625]);
+        assert_eq!(r.stop, output().stop);
+        assert!(r.stop.converged());
+        assert_eq!(read_job_stop(&p).unwrap(), output().stop);
         assert_eq!(
             std::fs::read_dir(&d).unwrap().count(),
             1,
@@ -753,6 +813,17 @@ mod tests {
         assert!(validate_job(&p, "abc").is_err());
         std::fs::write(&p, b"").unwrap();
         assert!(validate_job(&p, "abc").is_err());
+    }
+
+    #[test]
+    fn a_job_file_without_its_stop_record_is_rejected() {
+        // What a file written before the stop record existed looks like.
+        let d = scratch("nostop");
+        let p = d.join("j.h5");
+        write_job(&p, &meta(), &output()).unwrap();
+        File::open_rw(&p).unwrap().unlink("stop").unwrap();
+        let e = validate_job(&p, "abc").unwrap_err().to_string();
+        assert!(e.contains("group `stop` is missing"), "{e}");
     }
 
     #[test]

@@ -485,6 +485,48 @@ mod tests {
         assert_eq!(e.jobs[2].ensemble(), "log;collision.restitution=0.6");
     }
 
+    #[test]
+    fn the_stop_rule_flows_from_base_and_vary_into_every_job() {
+        let text = DEF
+            .replace(
+                r#""base": {"#,
+                r#""base": {"stop": {"enabled": true, "min_steady": 0.5}, "#,
+            )
+            .replace(
+                r#""profiles""#,
+                r#""vary": {"stop.target_rel_err": [0.01, 0.05]}, "profiles""#,
+            );
+        let e = parse(&text).unwrap();
+        assert_eq!(e.jobs.len(), 12);
+        assert!(e.jobs.iter().all(|j| j.scenario.stop.enabled));
+        assert_eq!(e.jobs[0].scenario.stop.min_steady, 0.5);
+        assert_eq!(e.jobs[0].scenario.stop.target_rel_err, 0.01);
+        assert_eq!(e.jobs[2].scenario.stop.target_rel_err, 0.05);
+        // The rule is a parameter: it changes the job's identity.
+        let plain = parse(DEF).unwrap();
+        assert_ne!(plain.jobs[0].id, e.jobs[0].id);
+        // A bad value is refused naming the field, before anything runs.
+        let bad = DEF.replace(
+            r#""base": {"#,
+            r#""base": {"stop": {"target_rel_err": 2}, "#,
+        );
+        assert!(
+            err_of(&bad).contains("stop.target_rel_err"),
+            "{}",
+            err_of(&bad)
+        );
+        // min_steady must fit under the maximum run length (t_end 100 by default here).
+        let long = DEF.replace(
+            r#""base": {"#,
+            r#""base": {"stop": {"enabled": true, "min_steady": 500}, "#,
+        );
+        assert!(
+            err_of(&long).contains("stop.min_steady"),
+            "{}",
+            err_of(&long)
+        );
+    }
+
     fn err_of(text: &str) -> String {
         parse(text).unwrap_err().to_string()
     }
