@@ -7,7 +7,7 @@
 //! "fairly compactly" (a little looser than random close packing) and is overlap-free by
 //! construction. N = layers × round(L / mean diameter).
 
-use crate::grain::{Grain, GrainSet, T_NEVER};
+use crate::grain::{Grain, GrainSet};
 use crate::scenario::{InitialState, Scenario};
 use rand::seq::SliceRandom;
 use rand::Rng;
@@ -27,15 +27,7 @@ pub fn initial_grains(s: &Scenario, rng: &mut ChaCha8Rng) -> GrainSet {
         InitialState::Explicit { ref grains } => GrainSet {
             grains: grains
                 .iter()
-                .map(|e| Grain {
-                    x: e.x,
-                    y: e.y,
-                    vx: e.vx,
-                    vy: e.vy,
-                    t: 0.0,
-                    radius: 0.5 * e.d,
-                    t_last_collision: T_NEVER,
-                })
+                .map(|e| Grain::new(e.x, e.y, e.vx, e.vy, 0.5 * e.d, 0.0))
                 .collect(),
         },
     }
@@ -76,15 +68,14 @@ fn deposit_bed(s: &Scenario, layers: u32, speed: f64, rng: &mut ChaCha8Rng) -> G
                 (best_x, best_y) = (x, y);
             }
         }
-        grains.push(Grain {
-            x: best_x,
-            y: best_y,
-            vx: speed * (2.0 * rng.random::<f64>() - 1.0),
-            vy: speed * (2.0 * rng.random::<f64>() - 1.0),
-            t: 0.0,
-            radius: r,
-            t_last_collision: T_NEVER,
-        });
+        grains.push(Grain::new(
+            best_x,
+            best_y,
+            speed * (2.0 * rng.random::<f64>() - 1.0),
+            speed * (2.0 * rng.random::<f64>() - 1.0),
+            r,
+            0.0,
+        ));
     }
     GrainSet { grains }
 }
@@ -115,14 +106,15 @@ fn lattice(s: &Scenario, n: usize, speed: f64, rng: &mut ChaCha8Rng) -> GrainSet
     let ny = n.div_ceil(nx);
     let (sx, sy) = (l / nx as f64, usable / ny as f64);
     let mut grains: Vec<Grain> = (0..n)
-        .map(|k| Grain {
-            x: (k % nx) as f64 * sx + 0.5 * sx,
-            y: 0.5 * dmax + ((k / nx) as f64 + 0.5) * sy,
-            vx: speed * (2.0 * rng.random::<f64>() - 1.0),
-            vy: speed * (2.0 * rng.random::<f64>() - 1.0),
-            t: 0.0,
-            radius: radii[k],
-            t_last_collision: T_NEVER,
+        .map(|k| {
+            Grain::new(
+                (k % nx) as f64 * sx + 0.5 * sx,
+                0.5 * dmax + ((k / nx) as f64 + 0.5) * sy,
+                speed * (2.0 * rng.random::<f64>() - 1.0),
+                speed * (2.0 * rng.random::<f64>() - 1.0),
+                radii[k],
+                0.0,
+            )
         })
         .collect();
     let (mx, my) = grains

@@ -27,6 +27,30 @@ pub struct Grain {
     pub radius: f64,
     /// Instant (t0) of its last collision with a grain or a wall: the TC model's clock.
     pub t_last_collision: f64,
+    /// Frozen by the quiescent-bed shortcut: at rest (v = 0), out of gravity, drag and the
+    /// event queue, an immovable disk to the others until woken.
+    #[serde(default)]
+    pub asleep: bool,
+    /// Consecutive sync points at which the grain was slower than `sleep.speed`.
+    #[serde(default)]
+    pub rest_syncs: u32,
+}
+
+impl Grain {
+    /// An awake grain with its clock at `t` that has never collided.
+    pub fn new(x: f64, y: f64, vx: f64, vy: f64, radius: f64, t: f64) -> Self {
+        Grain {
+            x,
+            y,
+            vx,
+            vy,
+            t,
+            radius,
+            t_last_collision: T_NEVER,
+            asleep: false,
+            rest_syncs: 0,
+        }
+    }
 }
 
 /// Index of a grain in a [`GrainSet`].

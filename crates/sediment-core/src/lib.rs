@@ -76,6 +76,40 @@
 //! [`Simulation::restore`] rebuilds the scratch exactly as the uninterrupted run does, so
 //! a resumed run is bit-identical to one that never stopped (`tests/checkpoint.rs`).
 //!
+//! ## Sleeping grains: the quiescent-bed shortcut (`sleep`, off by default)
+//! A bed at rest costs events at rates near 1/t_c per contact and carries no flux. With
+//! `sleep.enabled`, at each sync point a grain whose speed stayed below `sleep.speed` for
+//! `sleep.sync_points` sync points and that touches (gap < `sleep.contact_gap`) the plate or
+//! a sleeper **falls asleep**: v = 0, no gravity, no drag kick, no queue entry. To the others
+//! a sleeper is an immovable disk: the contact time of a parabola with a fixed disk is the
+//! first fall to zero of a quartic, found by bracketing the roots of its derivatives
+//! ([`roots`], [`flight::static_contact_time`]), looked for up to the next sync point (the
+//! rebuild there predicts everything afresh). A flying grain meets a sleeper in one of two
+//! ways:
+//! - **impact faster than `sleep.wake_speed`** (normal closing speed): the sleeper and the
+//!   sleepers touching it wake (v = 0, one level, no cascade) and the collision is the
+//!   ordinary one;
+//! - **softer**: the grain bounces off the sleeper as off a wall, with the TC rule on its own
+//!   clock, and leaves at no less than g·t_c (as on the plate, else a grain resting on a
+//!   sleeper would be found in contact again at the same instant forever).
+//!
+//! At sync points, a grain faster than `sleep.wake_speed` also wakes the sleepers it
+//! touches (the bed above them moves). This rule, not the sleep speed, is the threshold: a
+//! woken grain settling its last gap must not wake the next one and so on through the bed.
+//!
+//! **Momentum** handed to the frozen bed (bounces, and the tiny momentum of a grain as it
+//! falls asleep) is booked in [`MomentumLedger::bed_x`], so Σ v_x(t) − Σ v_x(0) equals
+//! drag + plate + bed impulses to round-off (checked in `tests/sleep.rs` and the stress
+//! suite). **No collapse**: sleepers never move, so a sleeping bed cannot shrink; the g·t_c
+//! floor keeps bounces off sleepers from accumulating at one instant. **Counters**:
+//! [`Counters::falls_asleep`], [`Counters::wakes`], [`Counters::sleeper_bounces`],
+//! [`Counters::sleeper_syncs`] (Σ sleepers over sync points).
+//!
+//! **What it costs in accuracy** is measured in BENCHMARKS.md ("Sleeping grains"): a still
+//! bed stops costing anything once asleep (≈ 16× less work below threshold); in a mobile bed
+//! few grains sleep and nothing is gained; slow sub-threshold creep (grains slower than
+//! `sleep.speed`) is frozen, which is why the shortcut is **off by default**.
+//!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
 //! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
 //! [`scenario::Observe`]: the flux q(t) = (1/L) Σ v_x; the kinetic energy per grain split
@@ -96,6 +130,10 @@
 //! | sizes | exactly round(0.2 N) large grains, shuffled by the seed | fixes the mixture across seeds |
 //! | `steady.mser_batch`, `steady.batches` | 5, 20 | MSER-5 and Schmeiser's 10–30 batches |
 //! | `observe.pdf` bins | 80 over −2 … 18 l0/t0 | out-of-range samples are counted, not dropped silently |
+//! | `sleep.enabled` | `false` | freezes sub-threshold creep slower than `sleep.speed`; see BENCHMARKS.md |
+//! | `sleep.speed`, `sleep.sync_points` | 0.05 l0/t0, 5 | well above TC rattling (≈ g·t_c) and far below hopping; 0.05 t0 at rest at Δt_d = 0.01 |
+//! | `sleep.wake_speed` | 0.5 l0/t0 | about the speed of a fall of 1 % of a diameter: what a rattling grain never reaches |
+//! | `sleep.contact_gap` | 0.01 l0 | ≥ the fall of a woken grain over one Δt_d (g Δt_d²/2 = 6·10⁻⁴), so a wake reaches the next layer |
 //!
 //! ## Known cost: resting contacts under the TC model
 //! Inelastic grains resting on each other (and on the elastic plate) under gravity collide
@@ -122,6 +160,7 @@ pub mod inspect;
 pub mod observe;
 pub mod output;
 pub mod perf;
+pub mod roots;
 pub mod scenario;
 pub mod simulation;
 pub mod steady;

@@ -270,22 +270,14 @@ impl ProfileAccumulator {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grain::{Grain, T_NEVER};
+    use crate::grain::Grain;
 
     fn still_grains(vx: &[f64]) -> GrainSet {
         GrainSet {
             grains: vx
                 .iter()
                 .enumerate()
-                .map(|(k, &v)| Grain {
-                    x: k as f64,
-                    y: 1.0 + k as f64,
-                    vx: v,
-                    vy: 0.0,
-                    t: 0.0,
-                    radius: 0.25,
-                    t_last_collision: T_NEVER,
-                })
+                .map(|(k, &v)| Grain::new(k as f64, 1.0 + k as f64, v, 0.0, 0.25, 0.0))
                 .collect(),
         }
     }

@@ -99,12 +99,26 @@ pub struct Counters {
     pub samples: u64,
     /// Sync points: all grains brought to a common time and the queue rebuilt.
     pub rebuilds: u64,
+    /// Bounces of flying grains off sleepers (immovable disks).
+    #[serde(default)]
+    pub sleeper_bounces: u64,
+    /// Grains put to sleep.
+    #[serde(default)]
+    pub falls_asleep: u64,
+    /// Sleepers woken (by an impact or a moving neighbour).
+    #[serde(default)]
+    pub wakes: u64,
+    /// Σ over sync points of the number of sleepers: divided by `rebuilds` and N, the mean
+    /// fraction of the bed that did no work.
+    #[serde(default)]
+    pub sleeper_syncs: u64,
 }
 
 impl Counters {
     /// Events popped from the queue (collisions, contacts, crossings, stale entries).
     pub fn events(&self) -> u64 {
         self.pair_collisions
+            + self.sleeper_bounces
             + self.plate_contacts
             + self.surface_contacts
             + self.cell_crossings

@@ -263,8 +263,8 @@ pub struct ProfilesConfig {
 /// at a sync point once its speed has stayed below `speed` at `sync_points` consecutive sync
 /// points and it touches the plate or a sleeper; a sleeper is frozen (no gravity, no drag,
 /// no events of its own) and acts as an immovable disk until an impact faster than
-/// `wake_speed` or a moving neighbour wakes it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// `wake_speed` or a neighbour moving faster than that wakes it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Sleep {
     /// Whether grains may sleep at all.
@@ -273,7 +273,8 @@ pub struct Sleep {
     pub speed: f64,
     /// Consecutive sync points at rest before a grain may sleep, >= 1.
     pub sync_points: u32,
-    /// Normal closing speed (l0/t0) of an impact that wakes the sleeper it hits, > 0.
+    /// Normal closing speed (l0/t0) of an impact that wakes the sleeper it hits, and the
+    /// speed of a grain that wakes the sleepers it touches at a sync point, > 0.
     pub wake_speed: f64,
     /// Gap (l0) under which two surfaces count as touching, for support and for waking the
     /// neighbours of a moving grain, > 0.

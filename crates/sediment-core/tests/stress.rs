@@ -25,7 +25,7 @@ fn run_checked(s: &Scenario, label: &str) -> Report {
     let mut sim = Simulation::new(s).unwrap_or_else(|e| panic!("{label}: {e}"));
     // Strang's opening half kick is already in the ledger at t = 0.
     let l0 = *sim.momentum_ledger();
-    let p0 = sim.grains().momentum_x() - l0.drag_x - l0.plate_x;
+    let p0 = sim.grains().momentum_x() - l0.total();
     let (mut max_overlap, mut peak, mut residual) = (0.0f64, 0.0f64, 0.0f64);
     // Not a law, a tripwire: elastic TC rattling in a tight cage can exceed 1/t_c per
     // contact, but a collapse or a zero-time loop blows far past this.
@@ -48,8 +48,9 @@ fn run_checked(s: &Scenario, label: &str) -> Report {
         );
         let ledger = sim.momentum_ledger();
         let p = sim.grains().momentum_x();
-        let scale = 1.0 + ledger.drag_x.abs() + ledger.plate_x.abs() + p0.abs();
-        residual = residual.max((p - p0 - ledger.drag_x - ledger.plate_x).abs() / scale);
+        let scale =
+            1.0 + ledger.drag_x.abs() + ledger.plate_x.abs() + ledger.bed_x.abs() + p0.abs();
+        residual = residual.max((p - p0 - ledger.total()).abs() / scale);
         assert!(residual < 1e-10, "{label}: momentum residual {residual:e}");
     }
     let report = Report {
@@ -108,6 +109,32 @@ fn thick_bed_of_thirty_layers_holds_together() {
 #[ignore]
 fn stress_long_thick_bed() {
     run_checked(&thick_bed(20.0), "30 layers, long");
+}
+
+/// The quiescent-bed shortcut under load: 30 layers, most of them asleep, hit by the
+/// mobile top layers; plastic collisions and a tiny t_c make the floor bounce matter.
+fn sleeping_thick_bed(t_c: f64, t_end: f64) -> Scenario {
+    let mut s = thick_bed(t_end);
+    s.sleep.enabled = true;
+    s.collision.restitution = 0.0;
+    s.collision.t_c = t_c;
+    s
+}
+
+#[test]
+fn thick_bed_asleep_under_a_saltating_layer_holds_together() {
+    let r = run_checked(&sleeping_thick_bed(1e-6, 0.5), "30 layers asleep, r = 0");
+    assert!(r.events > 0);
+}
+
+#[test]
+#[ignore]
+fn stress_long_thick_bed_asleep_with_tiny_tc() {
+    // Measured: 1.3e8 events in 1 t0, peak 8.4e8 events/t0, overlap 1.3e-15.
+    run_checked(
+        &sleeping_thick_bed(1e-8, 1.0),
+        "30 layers asleep, r = 0, t_c = 1e-8",
+    );
 }
 
 fn top_wall(profile: Profile, u: f64, t_end: f64) -> Scenario {

@@ -10,6 +10,7 @@
 
 mod checkpoint;
 mod predict;
+mod sleep;
 
 pub use checkpoint::Checkpoint;
 
@@ -25,7 +26,7 @@ use crate::fluid::FluidProfile;
 use crate::grain::{GrainId, GrainSet};
 use crate::observe::Observers;
 use crate::output::{Counters, RunOutput};
-use crate::scenario::{KickScheme, Scenario, ScenarioError};
+use crate::scenario::{KickScheme, Scenario, ScenarioError, Sleep};
 use crate::steady;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -70,13 +71,25 @@ pub(crate) struct State {
 }
 
 /// Where horizontal momentum came from: grain–grain collisions conserve it, so
-/// Σ v_x(t) − Σ v_x(0) = `drag_x` + `plate_x` up to round-off.
+/// Σ v_x(t) − Σ v_x(0) = `drag_x` + `plate_x` + `bed_x` up to round-off.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct MomentumLedger {
     /// Horizontal impulse given by drag kicks.
     pub drag_x: f64,
     /// Horizontal impulse given by the plate (v → −v).
     pub plate_x: f64,
+    /// Horizontal impulse given by the sleeping bed: bounces off sleepers, and minus the
+    /// momentum of each grain as it falls asleep. A frozen bed passes it to the ground, as
+    /// the contact network of a resting bed passes stress to the plate.
+    #[serde(default)]
+    pub bed_x: f64,
+}
+
+impl MomentumLedger {
+    /// Σ of all external horizontal impulses.
+    pub fn total(&self) -> f64 {
+        self.drag_x + self.plate_x + self.bed_x
+    }
 }
 
 /// Parameters of the loop resolved once from the scenario.
@@ -93,6 +106,7 @@ struct Params {
     scheme: KickScheme,
     t_end: f64,
     dt_sample: f64,
+    sleep: Sleep,
 }
 
 impl Params {
@@ -112,6 +126,7 @@ impl Params {
             scheme: s.drag.scheme,
             t_end: s.run.t_end,
             dt_sample: s.run.sample_interval,
+            sleep: s.sleep,
         }
     }
 
@@ -151,6 +166,9 @@ struct Schedule {
     /// Per-grain earliest non-crossing event (pair or wall). The queue holds the earlier of
     /// this and the next cell crossing, so a crossing only has to look at the new cells.
     other: Vec<Event>,
+    /// Instant of the next sync point: contacts with sleepers are looked for up to here
+    /// (the rebuild there predicts everything afresh).
+    t_next_sync: f64,
 }
 
 /// A running simulation.
@@ -187,10 +205,17 @@ impl Simulation {
     fn from_state(state: State) -> Self {
         let params = Params::new(&state.scenario);
         let n = state.grains.len();
+        // Sleep decisions look for touching neighbours up to contact_gap apart: the 3×3
+        // block must reach them.
+        let reach = if params.sleep.enabled {
+            params.sleep.contact_gap
+        } else {
+            0.0
+        };
         let cells = CellList::new(
             params.width,
             params.height,
-            state.scenario.max_diameter(),
+            state.scenario.max_diameter() + reach,
             n,
         );
         let mut sim = Simulation {
@@ -202,6 +227,7 @@ impl Simulation {
                     queue: EventQueue::new(n),
                     count: vec![0; n],
                     other: vec![Event::NONE; n],
+                    t_next_sync: 0.0,
                 },
             },
         };
@@ -414,6 +440,13 @@ impl Simulation {
     }
 
     fn pair_collision(&mut self, i: GrainId, j: GrainId) {
+        debug_assert!(
+            !self.state.grains.grains[i].asleep,
+            "sleepers own no events"
+        );
+        if self.state.grains.grains[j].asleep {
+            return self.hit_sleeper(i, j);
+        }
         let now = self.state.t_now;
         let (p, l) = (self.params, self.params.width);
         let grains = &mut self.state.grains.grains;
@@ -500,6 +533,7 @@ impl Simulation {
             self.state.finished = true;
             return Ok(());
         }
+        self.update_sleep();
         self.rebuild();
         self.state.counters.rebuilds += 1;
         Ok(())
@@ -521,7 +555,7 @@ impl Simulation {
         }
     }
 
-    /// Drag over `dt` on every grain the fluid acts on (all grains at a common time).
+    /// Drag over `dt` on every awake grain the fluid acts on (all grains at a common time).
     fn kick(&mut self, dt: f64) {
         let p = self.params;
         if p.drag == Drag::None {
@@ -529,7 +563,7 @@ impl Simulation {
         }
         let (mut kicked, mut impulse) = (0, 0.0);
         for g in &mut self.state.grains.grains {
-            if p.fluid.acts_at(g.y) {
+            if !g.asleep && p.fluid.acts_at(g.y) {
                 let (u, vx0) = (p.fluid.velocity(g.y), g.vx);
                 p.drag.kick(&mut g.vx, &mut g.vy, u, 2.0 * g.radius, dt);
                 impulse += g.vx - vx0;
@@ -544,10 +578,15 @@ impl Simulation {
     fn rebuild(&mut self) {
         self.scratch.cells.rebuild(&self.state.grains);
         self.scratch.sched.count.fill(0);
+        self.scratch.sched.t_next_sync = self.params.sync_time(self.state.syncs + 1);
         for i in 0..self.state.grains.len() {
             self.scratch.sched.queue.set_deferred(i, Event::NONE);
         }
         for i in 0..self.state.grains.len() {
+            if self.state.grains.grains[i].asleep {
+                self.scratch.sched.other[i] = Event::NONE;
+                continue;
+            }
             let other = self.predict_value(i);
             self.scratch.sched.other[i] = other;
             let e = earlier(other, self.crossing_event(i));

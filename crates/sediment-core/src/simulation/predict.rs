@@ -8,7 +8,7 @@
 use super::{min_image, Params, Schedule, Simulation};
 use crate::cells::Reach;
 use crate::event_queue::{Event, EventKind, Face};
-use crate::flight::{fall_time, pair_contact_time, rise_time, stream};
+use crate::flight::{fall_time, pair_contact_time, rise_time, static_contact_time, stream};
 use crate::grain::{Grain, GrainId, GrainSet};
 
 impl Simulation {
@@ -42,6 +42,10 @@ impl Simulation {
         skip: Option<GrainId>,
     ) {
         let now = self.state.t_now;
+        debug_assert!(
+            !self.state.grains.grains[i].asleep,
+            "sleepers are never predicted"
+        );
         stream(&mut self.state.grains.grains[i], now, self.params.gravity);
         let crossing = self.crossing_event(i);
         let mut best = earlier(kept.unwrap_or(Event::NONE), self.wall_event(i));
@@ -141,8 +145,17 @@ impl Simulation {
         let grains = &self.state.grains.grains;
         let gi = grains[i];
         let mut best = self.wall_event(i);
+        let horizon = self.scratch.sched.t_next_sync - now;
         self.scratch.cells.for_each_neighbour(i, |j| {
             let gj = &grains[j];
+            if gj.asleep {
+                if let Some(tau) = sleeper_contact_time(&p, &gi, gj, horizon) {
+                    if now + tau < best.t {
+                        best = pair_event(now + tau, j, 0);
+                    }
+                }
+                return;
+            }
             let dx = min_image(gj.x - gi.x, p.width);
             let tau = pair_contact_time(
                 dx,
@@ -194,6 +207,16 @@ fn pair_candidate(
     best: &mut Event,
 ) {
     let gj = &grains.grains[j];
+    if gj.asleep {
+        // Sleepers hold no queue entry: nothing to offer.
+        let horizon = scratch.t_next_sync - now;
+        if let Some(tau) = sleeper_contact_time(p, gi, gj, horizon) {
+            if now + tau < best.t {
+                *best = pair_event(now + tau, j, scratch.count[j]);
+            }
+        }
+        return;
+    }
     let dt = now - gj.t;
     let dx = min_image(gj.x + gj.vx * dt - gi.x, p.width);
     let dy = gj.y + (gj.vy - 0.5 * p.gravity * dt) * dt - gi.y;
@@ -214,6 +237,20 @@ fn pair_candidate(
         }
         scratch.queue.set(j, e);
     }
+}
+
+/// Contact time of flying grain `gi` (at now) with sleeper `gj`, up to `horizon`.
+#[inline]
+fn sleeper_contact_time(p: &Params, gi: &Grain, gj: &Grain, horizon: f64) -> Option<f64> {
+    static_contact_time(
+        min_image(gi.x - gj.x, p.width),
+        gi.y - gj.y,
+        gi.vx,
+        gi.vy,
+        p.gravity,
+        gi.radius + gj.radius,
+        horizon,
+    )
 }
 
 fn pair_event(t: f64, partner: GrainId, partner_count: u32) -> Event {

@@ -1,0 +1,198 @@
+//! The quiescent-bed shortcut: a resting bed falls asleep and stops costing events, hard
+//! impacts wake it, no invariant breaks while it sleeps, and a bed that sleeps and wakes
+//! carries the same flux as one that never slept.
+
+mod common;
+use sediment_core::{Checkpoint, Profile, Scenario, Simulation};
+
+/// A small bed in still fluid, sleeping allowed.
+fn still_bed(t_end: f64) -> Scenario {
+    let mut s = common::small_bed(t_end);
+    s.fluid.u_star = 0.0;
+    s.sleep.enabled = true;
+    s
+}
+
+/// Steps `sim` to its end, checking overlaps and the momentum ledger at every sync point.
+fn run_checked(sim: &mut Simulation) {
+    let p0 = sim.grains().momentum_x() - sim.momentum_ledger().total();
+    while !sim.is_finished() {
+        sim.step().unwrap();
+        let overlap = sim.max_overlap();
+        assert!(overlap < 1e-9, "overlap {overlap:e} at t = {}", sim.time());
+        let residual = sim.grains().momentum_x() - p0 - sim.momentum_ledger().total();
+        assert!(residual.abs() < 1e-10, "momentum residual {residual:e}");
+    }
+}
+
+fn asleep(sim: &Simulation) -> usize {
+    sim.grains().grains.iter().filter(|g| g.asleep).count()
+}
+
+#[test]
+fn a_resting_bed_falls_asleep_and_then_costs_no_events() {
+    let mut sim = Simulation::new(&still_bed(4.0)).unwrap();
+    run_checked(&mut sim);
+    assert_eq!(
+        asleep(&sim),
+        sim.n_grains(),
+        "every grain of a still bed sleeps"
+    );
+    // Once asleep, nothing happens: a further stretch executes no event at all.
+    let mut s = still_bed(5.0);
+    s.run.t_end = 5.0;
+    let mut longer = Simulation::new(&s).unwrap();
+    while longer.time() < 4.0 {
+        longer.step().unwrap();
+    }
+    let events = longer.counters().events();
+    longer.run_to_end().unwrap();
+    assert_eq!(longer.counters().events(), events);
+    assert!(longer
+        .grains()
+        .grains
+        .iter()
+        .all(|g| g.vx == 0.0 && g.vy == 0.0));
+}
+
+#[test]
+fn without_sleeping_the_same_bed_keeps_rattling() {
+    let mut s = still_bed(4.0);
+    s.sleep.enabled = false;
+    let mut sim = Simulation::new(&s).unwrap();
+    sim.run_to_end().unwrap();
+    assert_eq!(asleep(&sim), 0);
+    assert_eq!(sim.counters().falls_asleep, 0);
+}
+
+/// The still bed after it fell asleep, with its highest grain lifted to y = 7 and thrown
+/// down at `speed`: the checkpoint of the sleeping bed, edited.
+fn projectile_over_sleeping_bed(speed: f64) -> Simulation {
+    let mut settle = Simulation::new(&still_bed(4.0)).unwrap();
+    settle.run_to_end().unwrap();
+    assert_eq!(asleep(&settle), settle.n_grains());
+    let mut cp = serde_json::to_value(settle.checkpoint()).unwrap();
+    let state = &mut cp["state"];
+    state["scenario"]["run"]["t_end"] = 10.0.into();
+    state["finished"] = false.into();
+    let grains = state["grains"]["grains"].as_array_mut().unwrap();
+    let top = (0..grains.len())
+        .max_by(|&a, &b| {
+            grains[a]["y"]
+                .as_f64()
+                .partial_cmp(&grains[b]["y"].as_f64())
+                .unwrap()
+        })
+        .unwrap();
+    let g = &mut grains[top];
+    g["y"] = 7.0.into();
+    g["vx"] = (0.3 * speed).into();
+    g["vy"] = (-speed).into();
+    g["asleep"] = false.into();
+    let mut sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
+    assert_eq!(asleep(&sim), sim.n_grains() - 1);
+    sim.step().unwrap();
+    sim
+}
+
+#[test]
+fn a_hard_impact_wakes_the_bed_which_then_settles_again() {
+    let mut sim = projectile_over_sleeping_bed(6.0);
+    let before = *sim.counters();
+    run_checked(&mut sim);
+    let c = *sim.counters();
+    assert!(c.wakes > before.wakes + 5, "the impact woke grains: {c:?}");
+    assert!(
+        c.falls_asleep - before.falls_asleep >= c.wakes - before.wakes,
+        "{c:?}"
+    );
+    assert_eq!(
+        asleep(&sim),
+        sim.n_grains(),
+        "everything settled again: {c:?}"
+    );
+}
+
+#[test]
+fn a_soft_touch_bounces_off_the_sleeping_bed_without_waking_it() {
+    // Dropped from y = 7 it lands at about √(2·12·5.5) ≈ 11.5, above any wake speed we
+    // would use: raise the threshold to make this a soft touch.
+    let mut sim = projectile_over_sleeping_bed(0.0);
+    let mut cp = serde_json::to_value(sim.checkpoint()).unwrap();
+    cp["state"]["scenario"]["sleep"]["wake_speed"] = 100.0.into();
+    sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
+    let before = *sim.counters();
+    run_checked(&mut sim);
+    let c = *sim.counters();
+    assert!(c.sleeper_bounces > before.sleeper_bounces, "{c:?}");
+    // It bounces and rolls on the frozen surface and falls asleep on it; the bed never
+    // wakes (the same threshold governs waking by a fast neighbour at sync points).
+    assert_eq!(c.wakes, before.wakes, "{c:?}");
+    assert_eq!(asleep(&sim), sim.n_grains());
+}
+
+#[test]
+fn checkpoints_with_sleepers_restore_bit_identically() {
+    let json = |sim: Simulation| serde_json::to_string(&sim.finish()).unwrap();
+    let mut whole = projectile_over_sleeping_bed(6.0);
+    whole.run_to_end().unwrap();
+    let reference = json(whole);
+    for stop_after in [20usize, 60, 200] {
+        let mut sim = projectile_over_sleeping_bed(6.0);
+        for _ in 0..stop_after {
+            sim.step().unwrap();
+        }
+        assert!(asleep(&sim) > 0, "checkpoint taken with sleepers");
+        let text = serde_json::to_string(&sim.checkpoint()).unwrap();
+        let cp: Checkpoint = serde_json::from_str(&text).unwrap();
+        let mut resumed = Simulation::restore(cp).unwrap();
+        resumed.run_to_end().unwrap();
+        assert_eq!(json(resumed), reference, "stopped after {stop_after} steps");
+    }
+}
+
+/// Ensemble mean of q_sat over seeds and its standard error: the larger of the spread over
+/// seeds and the runs' own batch-means errors, over √n.
+fn ensemble(s: &Scenario, seeds: u64) -> (f64, f64, u64) {
+    let (mut q, mut se2, mut wakes) = (vec![], 0.0, 0);
+    for seed in 1..=seeds {
+        let mut s = s.clone();
+        s.run.seed = seed;
+        let mut sim = Simulation::new(&s).unwrap();
+        sim.run_to_end().unwrap();
+        wakes += sim.counters().wakes;
+        let st = sim.finish().steady.expect("steady state found");
+        q.push(st.q_sat);
+        se2 += st.q_sat_stderr * st.q_sat_stderr;
+    }
+    let n = q.len() as f64;
+    let mean = q.iter().sum::<f64>() / n;
+    let var = q.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
+    let se = (var.max(se2 / n) / n).sqrt();
+    (mean, se, wakes)
+}
+
+#[test]
+fn a_bed_that_sleeps_and_wakes_carries_the_flux_of_one_that_never_slept() {
+    // Parabolic u* = 0.5: a mobile bed whose lower layers keep falling asleep and being
+    // woken (thousands of wakes), so the flux depends on waking being right.
+    let mut s = sediment_core::perf::standard_scene(Profile::Parabolic, 0.5);
+    s.domain.width = 16.0;
+    s.collision.t_c = 1e-4;
+    s.run.t_end = 30.0;
+    s.observe.pdf = None;
+    s.observe.profiles = None;
+    let (q_awake, se_awake, none) = ensemble(&s, 4);
+    assert_eq!(none, 0);
+    s.sleep.enabled = true;
+    let (q_sleep, se_sleep, wakes) = ensemble(&s, 4);
+    assert!(wakes > 1000, "the scene exercises waking: {wakes} wakes");
+    let sigma = (se_awake * se_awake + se_sleep * se_sleep).sqrt();
+    let diff = q_sleep - q_awake;
+    // 3σ of the ensemble difference, or the benchmark's 1 % bias target if larger.
+    let tol = (3.0 * sigma).max(0.01 * q_awake.abs());
+    assert!(
+        diff.abs() < tol,
+        "q_sat {q_sleep:.3} ± {se_sleep:.3} asleep vs {q_awake:.3} ± {se_awake:.3} awake"
+    );
+}
