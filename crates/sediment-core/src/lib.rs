@@ -164,12 +164,13 @@ pub mod roots;
 pub mod scenario;
 pub mod simulation;
 pub mod steady;
+pub mod stress;
 
 pub use output::{
     Counters, EnergySeries, FluxSeries, HeightProfiles, RunOutput, SteadyState, VelocityPdf,
 };
 pub use scenario::{Profile, Scenario, ScenarioError};
-pub use simulation::{Checkpoint, MomentumLedger, SimError, Simulation};
+pub use simulation::{Checkpoint, EnergyLedger, MomentumLedger, SimError, Simulation};
 
 /// Version of the engine, stored in every job file.
 pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -67,6 +67,8 @@ pub(crate) struct State {
     pub(crate) observers: Observers,
     pub(crate) counters: Counters,
     pub(crate) ledger: MomentumLedger,
+    #[serde(default)]
+    pub(crate) energy: EnergyLedger,
     pub(crate) finished: bool,
 }
 
@@ -90,6 +92,34 @@ impl MomentumLedger {
     pub fn total(&self) -> f64 {
         self.drag_x + self.plate_x + self.bed_x
     }
+}
+
+/// Where mechanical energy E = Σ (v²/2 + g y) went: free flight conserves it exactly, so
+/// E(t) − E(0) = Σ of the fields up to round-off.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct EnergyLedger {
+    /// Work done by drag kicks.
+    pub drag: f64,
+    /// Change in grain–grain collisions (≤ 0; round-off only for elastic ones).
+    pub collisions: f64,
+    /// Change at the plate: the g·t_c floor of a grain resting on it (≥ 0).
+    pub plate: f64,
+    /// Change at sleepers: bounces off them, and the kinetic energy of grains as they fall
+    /// asleep.
+    pub bed: f64,
+}
+
+impl EnergyLedger {
+    /// Σ of all changes.
+    pub fn total(&self) -> f64 {
+        self.drag + self.collisions + self.plate + self.bed
+    }
+}
+
+/// Kinetic energy of a unit mass at velocity (vx, vy).
+#[inline]
+pub(crate) fn kinetic(vx: f64, vy: f64) -> f64 {
+    0.5 * (vx * vx + vy * vy)
 }
 
 /// Parameters of the loop resolved once from the scenario.
@@ -195,6 +225,7 @@ impl Simulation {
             observers: Observers::new(scenario),
             counters: Counters::default(),
             ledger: MomentumLedger::default(),
+            energy: EnergyLedger::default(),
             finished: false,
         };
         let mut sim = Simulation::from_state(state);
@@ -275,9 +306,14 @@ impl Simulation {
         &self.state.counters
     }
 
-    /// Horizontal impulses from drag and plate so far.
+    /// Horizontal impulses from drag, plate and sleeping bed so far.
     pub fn momentum_ledger(&self) -> &MomentumLedger {
         &self.state.ledger
+    }
+
+    /// Changes of mechanical energy by drag, collisions, plate and sleeping bed so far.
+    pub fn energy_ledger(&self) -> &EnergyLedger {
+        &self.state.energy
     }
 
     /// Advances to the next sync point (one drag interval, or to t_end).
@@ -401,11 +437,13 @@ impl Simulation {
                 let v_min = self.params.gravity * self.params.t_c;
                 let g = self.touch(i);
                 let dpx = -2.0 * g.vx;
+                let vy0 = g.vy;
                 g.vx = -g.vx;
                 // A grain resting exactly on the plate (v_y = 0) would be reflected into
                 // itself at the same instant forever; it leaves at no less than g·t_c, a
                 // bounce of period 2 t_c — the TC model's own time scale.
                 g.vy = (-g.vy).max(v_min);
+                self.state.energy.plate += 0.5 * (g.vy * g.vy - vy0 * vy0);
                 self.state.ledger.plate_x += dpx;
                 self.state.counters.plate_contacts += 1;
                 self.after_change(i);
@@ -467,6 +505,9 @@ impl Simulation {
             collide(&mut vi, &mut vj, dx, dy, e);
             [grains[i].vx, grains[i].vy] = vi;
             [grains[j].vx, grains[j].vy] = vj;
+            self.state.energy.collisions += kinetic(vi[0], vi[1]) + kinetic(vj[0], vj[1])
+                - kinetic(gi.vx, gi.vy)
+                - kinetic(gj.vx, gj.vy);
             self.state.counters.tc_elastic += tc as u64;
         }
         grains[i].t_last_collision = now;
@@ -561,17 +602,19 @@ impl Simulation {
         if p.drag == Drag::None {
             return;
         }
-        let (mut kicked, mut impulse) = (0, 0.0);
+        let (mut kicked, mut impulse, mut work) = (0, 0.0, 0.0);
         for g in &mut self.state.grains.grains {
             if !g.asleep && p.fluid.acts_at(g.y) {
-                let (u, vx0) = (p.fluid.velocity(g.y), g.vx);
+                let (u, vx0, e0) = (p.fluid.velocity(g.y), g.vx, kinetic(g.vx, g.vy));
                 p.drag.kick(&mut g.vx, &mut g.vy, u, 2.0 * g.radius, dt);
                 impulse += g.vx - vx0;
+                work += kinetic(g.vx, g.vy) - e0;
                 kicked += 1;
             }
         }
         self.state.counters.grains_kicked += kicked;
         self.state.ledger.drag_x += impulse;
+        self.state.energy.drag += work;
     }
 
     /// Cells from positions, counters reset, every grain predicted afresh.

@@ -7,7 +7,7 @@
 //! when a grain faster than `wake_speed` touches them. Momentum handed to the frozen bed is booked in
 //! `MomentumLedger::bed_x`. Contact *prediction* against sleepers is in `predict.rs`.
 
-use super::{min_image, Simulation};
+use super::{kinetic, min_image, Simulation};
 use crate::collision::Restitution;
 use crate::flight::stream;
 use crate::grain::GrainId;
@@ -78,6 +78,7 @@ impl Simulation {
     fn fall_asleep(&mut self, i: GrainId) {
         let g = &mut self.state.grains.grains[i];
         self.state.ledger.bed_x -= g.vx;
+        self.state.energy.bed -= kinetic(g.vx, g.vy);
         (g.vx, g.vy) = (0.0, 0.0);
         g.asleep = true;
         g.rest_syncs = 0;
@@ -149,11 +150,12 @@ impl Simulation {
         let (tx, ty) = (-ky, kx);
         let tangential = (1.0 + e.tangential) * (gi.vx * tx + gi.vy * ty);
         let g = &mut self.state.grains.grains[i];
-        let vx0 = g.vx;
+        let (vx0, e0) = (g.vx, kinetic(g.vx, g.vy));
         g.vx -= (closing + away) * kx + tangential * tx;
         g.vy -= (closing + away) * ky + tangential * ty;
         g.t_last_collision = now;
         self.state.ledger.bed_x += g.vx - vx0;
+        self.state.energy.bed += kinetic(g.vx, g.vy) - e0;
         self.state.counters.sleeper_bounces += 1;
         self.state.counters.tc_elastic += tc as u64;
         self.after_change(i);
