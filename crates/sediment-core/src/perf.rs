@@ -1,12 +1,13 @@
 //! Measurements of the engine's speed: the elastic-gas collision rate, the cost of the
-//! standard scene, and how that cost grows with N.
+//! standard scene, how that cost grows with N, and timed whole runs with their observables
+//! at several lengths (the accuracy benchmark's unit of work).
 //!
 //! Owns the benchmark scenes and the timing loops that `cargo bench` and `sweep bench`
 //! share, returning plain figures. It reads the wall clock but prints nothing and writes no
 //! file; assertions on speed belong nowhere (machines are shared and noisy).
 
 use crate::scenario::{DragLawChoice, InitialState, Scenario};
-use crate::{Profile, SimError, Simulation};
+use crate::{Profile, RunOutput, SimError, Simulation};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -189,6 +190,66 @@ pub fn ensemble_flux(s: &Scenario, seeds: u64) -> Result<EnsembleFlux, SimError>
     })
 }
 
+/// What a run would have handed back had it ended at `t_end`, with the wall time spent
+/// getting there.
+#[derive(Debug, Clone)]
+pub struct TimedOutput {
+    /// The length this output stands for (t0).
+    pub t_end: f64,
+    /// Wall seconds from building the simulation to reaching `t_end` (one core; the
+    /// analyses of earlier outputs are not counted).
+    pub wall_seconds: f64,
+    /// Events popped up to `t_end`.
+    pub events: u64,
+    /// Steady state, PDF and the rest, as [`Simulation::finish`] returns them at `t_end`.
+    pub output: RunOutput,
+}
+
+/// Runs `s` once to the largest of `t_ends` and returns, for each of them in ascending
+/// order, what a run of that length would have produced: the simulation is cloned and
+/// finished at each intermediate length. This equals a separate run with `run.t_end` set
+/// to that length up to round-off in the last sync time (a run ending at T syncs exactly at
+/// T, a longer one at k·Δt_d). Lengths are clamped to sync points by the engine as usual.
+pub fn run_to_lengths(s: &Scenario, t_ends: &[f64]) -> Result<Vec<TimedOutput>, SimError> {
+    let mut lengths: Vec<f64> = t_ends.to_vec();
+    lengths.sort_by(f64::total_cmp);
+    lengths.dedup();
+    let Some(&longest) = lengths.last() else {
+        return Ok(Vec::new());
+    };
+    let mut s = s.clone();
+    s.run.t_end = longest;
+    let start = Instant::now();
+    let mut sim = Simulation::new(&s)?;
+    let mut wall = start.elapsed().as_secs_f64();
+    let mut out = Vec::with_capacity(lengths.len());
+    // A length within a thousandth of a drag interval of a sync point ends there.
+    let tol = 1e-3 * s.drag.interval;
+    for &t_end in &lengths[..lengths.len() - 1] {
+        let start = Instant::now();
+        while sim.time() < t_end - tol && !sim.is_finished() {
+            sim.step()?;
+        }
+        wall += start.elapsed().as_secs_f64();
+        out.push(TimedOutput {
+            t_end,
+            wall_seconds: wall,
+            events: sim.counters().events(),
+            output: sim.clone().finish(),
+        });
+    }
+    let start = Instant::now();
+    sim.run_to_end()?;
+    wall += start.elapsed().as_secs_f64();
+    out.push(TimedOutput {
+        t_end: longest,
+        wall_seconds: wall,
+        events: sim.counters().events(),
+        output: sim.finish(),
+    });
+    Ok(out)
+}
+
 /// Least-squares slope of ln y against ln x: the exponent of a power law.
 pub fn power_law_exponent(x: &[f64], y: &[f64]) -> f64 {
     let lx: Vec<f64> = x.iter().map(|v| v.ln()).collect();
@@ -203,6 +264,39 @@ pub fn power_law_exponent(x: &[f64], y: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn outputs_at_shorter_lengths_match_runs_of_those_lengths() {
+        let mut s = standard_scene(Profile::Parabolic, 1.0);
+        s.domain.width = 6.0;
+        s.grains.init = InitialState::Bed {
+            layers: 2,
+            speed: 0.01,
+        };
+        s.collision.t_c = 1e-4;
+        s.steady.mser_batch = 2;
+        s.steady.batches = 4;
+        let outs = run_to_lengths(&s, &[1.5, 0.8]).unwrap();
+        assert_eq!(outs.len(), 2);
+        assert!(outs[0].t_end == 0.8 && outs[1].t_end == 1.5);
+        assert!(outs[0].events < outs[1].events);
+        for o in &outs {
+            let mut alone = s.clone();
+            alone.run.t_end = o.t_end;
+            let mut sim = Simulation::new(&alone).unwrap();
+            sim.run_to_end().unwrap();
+            assert_eq!(sim.counters().events(), o.events);
+            let alone = sim.finish();
+            let (a, b) = (alone.steady.unwrap(), o.output.steady.clone().unwrap());
+            assert_eq!(a.first_steady_sample, b.first_steady_sample);
+            assert!((a.q_sat - b.q_sat).abs() <= 1e-12 * a.q_sat.abs().max(1.0));
+            let (pa, pb) = (alone.pdf.unwrap(), o.output.pdf.clone().unwrap());
+            assert_eq!(pa.samples, pb.samples);
+            for (x, y) in pa.density.iter().zip(&pb.density) {
+                assert!((x - y).abs() <= 1e-12 * x.abs().max(1.0));
+            }
+        }
+    }
 
     #[test]
     fn power_law_exponent_recovers_the_power() {
