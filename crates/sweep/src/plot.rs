@@ -1,6 +1,7 @@
-//! SVG and PNG figures of sweep results: time series, flux laws, velocity PDFs.
+//! SVG and PNG figures of sweep results: time series, flux laws, velocity PDFs; and the
+//! accuracy benchmark's error-against-cost (Pareto) figures.
 //!
-//! Owns: the layout and styling of the three figure kinds, axis ranges, and writing each
+//! Owns: the layout and styling of the four figure kinds, axis ranges, and writing each
 //! figure as `<stem>.svg` and `<stem>.png` (parent directories created). Does not own: the
 //! numbers drawn (ensembles, fits and histograms are computed elsewhere) or file naming.
 //!
@@ -124,6 +125,67 @@ pub fn pdfs(
         curves,
         legend: SeriesLabelPosition::UpperRight,
         sequential: true,
+    };
+    write_both(stem, &fig)
+}
+
+/// One series of a Pareto figure: points joined in the given order, each with a vertical
+/// error bar and a short tag (e.g. the knob value) beside it.
+pub struct TaggedPoints<'a> {
+    /// Legend label.
+    pub label: String,
+    /// Abscissae (cost).
+    pub x: &'a [f64],
+    /// Ordinates (error).
+    pub y: &'a [f64],
+    /// Half-widths of the error bars (0: none).
+    pub err: &'a [f64],
+    /// Text beside each point.
+    pub tags: &'a [String],
+}
+
+/// Error against cost on log–log axes: one joined, tagged series per knob, with error bars,
+/// and an optional horizontal guide (a target) with its label. Points that are not
+/// positive are left out; a bar whose lower end is not positive is cut at the axis.
+pub fn pareto(
+    stem: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[TaggedPoints],
+    guide: Option<(f64, &str)>,
+) -> anyhow::Result<()> {
+    let mut out = Vec::with_capacity(series.len());
+    for s in series {
+        let n = s.x.len();
+        if s.y.len() != n || s.err.len() != n || s.tags.len() != n {
+            bail!(
+                "pareto: series {} has {} x, {} y, {} err and {} tags",
+                s.label,
+                n,
+                s.y.len(),
+                s.err.len(),
+                s.tags.len()
+            );
+        }
+        let points = ErrorPoints {
+            x: s.x,
+            y: s.y,
+            err: s.err,
+        };
+        let bars = error_bars(&points, true);
+        let tags = (0..n)
+            .filter(|&i| drawable(s.x[i], true) && drawable(s.y[i], true))
+            .map(|i| s.tags[i].clone())
+            .collect();
+        out.push((s.label.clone(), bars, tags));
+    }
+    let fig = ParetoFigure {
+        title,
+        x_label,
+        y_label,
+        series: out,
+        guide: guide.map(|(y, l)| (y, l.to_string())),
     };
     write_both(stem, &fig)
 }
@@ -403,6 +465,72 @@ impl FluxFigure<'_> {
     }
 }
 
+/// Tagged error-bar series joined by lines, on log–log axes.
+struct ParetoFigure<'a> {
+    title: &'a str,
+    x_label: &'a str,
+    y_label: &'a str,
+    /// Label, bars (x, low, y, high) and one tag per bar.
+    series: Vec<(String, Vec<Bar>, Vec<String>)>,
+    guide: Option<(f64, String)>,
+}
+
+impl Figure for ParetoFigure<'_> {
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        root.fill(&WHITE)?;
+        let bars = || self.series.iter().flat_map(|s| s.1.iter());
+        // Whole decades on x, so that a narrow cost range still gets labelled ticks.
+        let x = padded_range(bars().map(|b| b.0), true);
+        let x = (
+            10f64.powf(x.0.log10().floor()),
+            10f64.powf(x.1.log10().ceil()),
+        );
+        let ys = bars().flat_map(|b| [b.2, b.3]).chain(
+            self.guide
+                .as_ref()
+                .map(|g| g.0)
+                .filter(|&g| drawable(g, true)),
+        );
+        let y = padded_range(ys, true);
+        let mut chart = chart_builder(root, self.title)
+            .build_cartesian_2d((x.0..x.1).log_scale(), (y.0..y.1).log_scale())?;
+        configure_mesh(&mut chart, self.x_label, self.y_label)?;
+        if let Some((g, label)) = self.guide.as_ref().filter(|g| drawable(g.0, true)) {
+            let style = RGBColor(120, 120, 120).stroke_width(1);
+            chart
+                .draw_series(LineSeries::new([(x.0, *g), (x.1, *g)], style))?
+                .label(label.as_str())
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], style));
+        }
+        for (i, (label, bars, tags)) in self.series.iter().enumerate() {
+            let c = colour(i);
+            let style = c.stroke_width(2);
+            let shown: Vec<(&Bar, &String)> =
+                bars.iter().zip(tags).filter(|(b, _)| b.2 >= y.0).collect();
+            chart
+                .draw_series(LineSeries::new(
+                    shown.iter().map(|(b, _)| (b.0, b.2)),
+                    style,
+                ))?
+                .label(label.as_str())
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], style));
+            chart.draw_series(shown.iter().map(|(b, _)| {
+                let lo = b.1.map_or(y.0, |l| l.max(y.0));
+                ErrorBar::new_vertical(b.0, lo, b.2, b.3, c.filled(), 6)
+            }))?;
+            chart.draw_series(shown.iter().map(|(b, tag)| {
+                EmptyElement::at((b.0, b.2))
+                    + Text::new((*tag).clone(), (6, -16), ("sans-serif", 13).into_font())
+            }))?;
+        }
+        draw_legend(
+            &mut chart,
+            !self.series.is_empty(),
+            SeriesLabelPosition::UpperRight,
+        )
+    }
+}
+
 fn chart_builder<'a, 'b, DB: DrawingBackend>(
     root: &'a DrawingArea<DB, Shift>,
     title: &str,
@@ -622,6 +750,61 @@ mod tests {
             svg.contains("u* = 0.4") && svg.contains("u* = 0.8"),
             "legend labels missing"
         );
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn pareto_draws_tagged_series_and_leaves_out_zero_errors() {
+        let dir = scratch_dir("pareto");
+        let tags: Vec<String> = ["0.04", "0.02", "0.01"].map(String::from).to_vec();
+        let series = [
+            TaggedPoints {
+                label: "dt_drag (strang)".into(),
+                x: &[10.0, 20.0, 40.0],
+                y: &[0.02, 0.005, 0.0],
+                err: &[0.004, 0.01, 0.003],
+                tags: &tags,
+            },
+            TaggedPoints {
+                label: "t_c".into(),
+                x: &[5.0, 50.0, 500.0],
+                y: &[0.03, 0.004, 0.001],
+                err: &[0.002, 0.002, 0.002],
+                tags: &tags,
+            },
+        ];
+        let stem = dir.join("pareto_scene");
+        pareto(
+            &stem,
+            "Error against cost",
+            "wall s",
+            "|bias|",
+            &series,
+            Some((0.01, "1 %")),
+        )
+        .unwrap();
+        assert_figure(&stem, "Error against cost");
+        let svg = std::fs::read_to_string(with_extension(&stem, "svg")).unwrap();
+        assert!(svg.contains("0.04") && svg.contains("t_c") && svg.contains("1 %"));
+        let bad = [TaggedPoints {
+            tags: &tags[..1],
+            ..TaggedPoints {
+                label: "b".into(),
+                x: &[1.0],
+                y: &[1.0],
+                err: &[0.0],
+                tags: &[],
+            }
+        }];
+        assert!(pareto(&dir.join("b"), "t", "x", "y", &bad, None).is_ok());
+        let mismatched = [TaggedPoints {
+            label: "m".into(),
+            x: &[1.0, 2.0],
+            y: &[1.0],
+            err: &[0.0],
+            tags: &tags,
+        }];
+        assert!(pareto(&dir.join("m"), "t", "x", "y", &mismatched, None).is_err());
         std::fs::remove_dir_all(dir).unwrap();
     }
 
