@@ -190,19 +190,38 @@ pub fn ensemble_flux(s: &Scenario, seeds: u64) -> Result<EnsembleFlux, SimError>
     })
 }
 
-/// What a run would have handed back had it ended at `t_end`, with the wall time spent
-/// getting there.
+/// What a run would have handed back had it ended at `t_end`, with the time spent getting
+/// there.
 #[derive(Debug, Clone)]
 pub struct TimedOutput {
     /// The length this output stands for (t0).
     pub t_end: f64,
-    /// Wall seconds from building the simulation to reaching `t_end` (one core; the
-    /// analyses of earlier outputs are not counted).
+    /// Wall seconds from building the simulation to reaching `t_end` (the analyses of
+    /// earlier outputs are not counted).
     pub wall_seconds: f64,
+    /// The same span on the caller's second clock (see [`run_to_lengths`]).
+    pub cpu_seconds: f64,
     /// Events popped up to `t_end`.
     pub events: u64,
     /// Steady state, PDF and the rest, as [`Simulation::finish`] returns them at `t_end`.
     pub output: RunOutput,
+}
+
+/// Wall clock and a second clock read at the same instants.
+struct Stopwatch {
+    cpu: fn() -> f64,
+    wall: f64,
+    cpu_spent: f64,
+}
+
+impl Stopwatch {
+    fn time<T>(&mut self, f: impl FnOnce() -> T) -> T {
+        let (start, c0) = (Instant::now(), (self.cpu)());
+        let out = f();
+        self.cpu_spent += (self.cpu)() - c0;
+        self.wall += start.elapsed().as_secs_f64();
+        out
+    }
 }
 
 /// Runs `s` once to the largest of `t_ends` and returns, for each of them in ascending
@@ -210,7 +229,15 @@ pub struct TimedOutput {
 /// finished at each intermediate length. This equals a separate run with `run.t_end` set
 /// to that length up to round-off in the last sync time (a run ending at T syncs exactly at
 /// T, a longer one at k·Δt_d). Lengths are clamped to sync points by the engine as usual.
-pub fn run_to_lengths(s: &Scenario, t_ends: &[f64]) -> Result<Vec<TimedOutput>, SimError> {
+///
+/// `cpu` is a second clock in seconds (any origin), read where the wall clock is: the
+/// calling thread's CPU time, which a shared machine does not inflate. The engine has no
+/// such clock of its own (it needs the operating system); pass `|| 0.0` for none.
+pub fn run_to_lengths(
+    s: &Scenario,
+    t_ends: &[f64],
+    cpu: fn() -> f64,
+) -> Result<Vec<TimedOutput>, SimError> {
     let mut lengths: Vec<f64> = t_ends.to_vec();
     lengths.sort_by(f64::total_cmp);
     lengths.dedup();
@@ -219,34 +246,30 @@ pub fn run_to_lengths(s: &Scenario, t_ends: &[f64]) -> Result<Vec<TimedOutput>, 
     };
     let mut s = s.clone();
     s.run.t_end = longest;
-    let start = Instant::now();
-    let mut sim = Simulation::new(&s)?;
-    let mut wall = start.elapsed().as_secs_f64();
+    let mut clock = Stopwatch {
+        cpu,
+        wall: 0.0,
+        cpu_spent: 0.0,
+    };
+    let mut sim = clock.time(|| Simulation::new(&s))?;
     let mut out = Vec::with_capacity(lengths.len());
     // A length within a thousandth of a drag interval of a sync point ends there.
     let tol = 1e-3 * s.drag.interval;
-    for &t_end in &lengths[..lengths.len() - 1] {
-        let start = Instant::now();
-        while sim.time() < t_end - tol && !sim.is_finished() {
-            sim.step()?;
-        }
-        wall += start.elapsed().as_secs_f64();
+    for &t_end in &lengths {
+        clock.time(|| -> Result<(), SimError> {
+            while sim.time() < t_end - tol && !sim.is_finished() {
+                sim.step()?;
+            }
+            Ok(())
+        })?;
         out.push(TimedOutput {
             t_end,
-            wall_seconds: wall,
+            wall_seconds: clock.wall,
+            cpu_seconds: clock.cpu_spent,
             events: sim.counters().events(),
             output: sim.clone().finish(),
         });
     }
-    let start = Instant::now();
-    sim.run_to_end()?;
-    wall += start.elapsed().as_secs_f64();
-    out.push(TimedOutput {
-        t_end: longest,
-        wall_seconds: wall,
-        events: sim.counters().events(),
-        output: sim.finish(),
-    });
     Ok(out)
 }
 
@@ -276,7 +299,7 @@ mod tests {
         s.collision.t_c = 1e-4;
         s.steady.mser_batch = 2;
         s.steady.batches = 4;
-        let outs = run_to_lengths(&s, &[1.5, 0.8]).unwrap();
+        let outs = run_to_lengths(&s, &[1.5, 0.8], || 0.0).unwrap();
         assert_eq!(outs.len(), 2);
         assert!(outs[0].t_end == 0.8 && outs[1].t_end == 1.5);
         assert!(outs[0].events < outs[1].events);

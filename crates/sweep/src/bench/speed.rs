@@ -1,6 +1,7 @@
-//! `sweep bench`: the engine's headline speed figures, as a table or one JSON object.
+//! `sweep bench` (or `sweep bench speed`): the engine's headline speed figures, as a table
+//! or one JSON object.
 //!
-//! Owns the choice of benchmark cases and their printing; the timing loops are
+//! Owns the choice of speed cases and their printing; the timing loops are
 //! `sediment_core::perf`. Everything runs on one core, in sequence. Figures vary with the
 //! machine's load: compare ratios measured in one run.
 
@@ -9,10 +10,10 @@ use sediment_core::perf::{self, GasRate, SceneRate};
 use sediment_core::Profile;
 use serde::Serialize;
 
-/// Arguments of `sweep bench`.
+/// Arguments of `sweep bench [speed]`.
 #[derive(clap::Args, Debug)]
-#[command(after_help = "Examples:\n  sweep bench --quick\n  sweep bench --json > bench.json")]
-pub struct BenchArgs {
+#[command(after_help = "Examples:\n  sweep bench --quick\n  sweep bench speed --json > bench.json")]
+pub struct SpeedArgs {
     /// Print one JSON object instead of tables.
     #[arg(long)]
     pub json: bool,
@@ -81,7 +82,7 @@ const TC_MODEL: f64 = 1e-6;
 const TC_MODEL_SHARE: f64 = 0.25;
 
 /// Runs the benchmarks and prints them.
-pub fn run(args: &BenchArgs) -> Result<()> {
+pub fn run(args: &SpeedArgs) -> Result<()> {
     let b = Budget::new(args.quick);
     let say = |msg: &str| {
         if !args.json {

@@ -1,0 +1,50 @@
+//! `sweep bench`: the engine benchmarks, two of them.
+//!
+//! - [`speed`] (`sweep bench`, or `sweep bench speed`): how fast the engine runs: the
+//!   elastic gas, the standard scenes, cost against N.
+//! - [`accuracy`] (`sweep bench accuracy`): run time against error of every numerical knob,
+//!   measured against a converged reference.
+//!
+//! This module owns only the command's shape (a subcommand, or the speed benchmark's own
+//! flags when there is none) and the dispatch.
+
+pub mod accuracy;
+pub mod speed;
+
+use anyhow::Result;
+
+/// Arguments of `sweep bench`: a benchmark, or the speed benchmark's flags directly.
+#[derive(clap::Args, Debug)]
+#[command(
+    args_conflicts_with_subcommands = true,
+    after_help = "Examples:
+  sweep bench --quick                      # speed figures (same as `sweep bench speed --quick`)
+  sweep bench accuracy --quick             # run time against error, about 2 minutes
+  sweep bench accuracy --json > acc.json   # the full accuracy benchmark (hours)"
+)]
+pub struct BenchArgs {
+    /// Which benchmark [default: speed].
+    #[command(subcommand)]
+    pub which: Option<BenchCommand>,
+    /// The speed benchmark's flags, when no benchmark is named.
+    #[command(flatten)]
+    pub speed: speed::SpeedArgs,
+}
+
+/// The benchmarks.
+#[derive(clap::Subcommand, Debug)]
+pub enum BenchCommand {
+    /// Engine speed: elastic gas, standard scenes, cost against N (the default).
+    Speed(speed::SpeedArgs),
+    /// Run time against the error of q_sat and of the velocity PDF, per numerical knob.
+    Accuracy(accuracy::AccuracyArgs),
+}
+
+/// Runs the chosen benchmark.
+pub fn run(args: &BenchArgs) -> Result<()> {
+    match &args.which {
+        None => speed::run(&args.speed),
+        Some(BenchCommand::Speed(a)) => speed::run(a),
+        Some(BenchCommand::Accuracy(a)) => accuracy::run(a),
+    }
+}
