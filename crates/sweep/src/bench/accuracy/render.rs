@@ -24,8 +24,10 @@ pub fn tables(r: &Report) -> String {
         "bias = (q_sat - q_ref)/q_ref, q_sat the mean over seeds of each seed's saturated flux;",
         "2σ = twice the standard error of that difference from the seed scatter (both ensembles);",
         "noise = |bias| <= 2σ; PDF L1 = sum over bins (tails included) of |p - p_ref|, 0 to 2;",
-        "* = on the knob's Pareto front of (wall s, |bias|), of (wall s, σ) for t_end and seeds;",
-        "wall s, cpu s: one core, summed over the seeds; s/t0 and x ref on wall seconds.",
+        "* = on the knob's Pareto front of (cpu s, |bias|), of (cpu s, σ) for t_end and seeds;",
+        "wall s: each run's own wall time, summed over the seeds; cpu s: the same runs' thread",
+        "CPU time (= wall time on a core of their own); cpu s/t0, x ref (speed-up over the",
+        "reference), the Pareto front, the figures and the targets all use cpu s.",
     ] {
         let _ = writeln!(t, "{line}");
     }
@@ -61,11 +63,11 @@ fn scene_tables(t: &mut String, r: &Report, sc: &SceneSummary) {
         "   reference q_sat = {:.4} ± {:.4}; PDF L1 noise floor (odd vs even seeds) = {:.4}",
         sc.q_ref, sc.q_ref_se, sc.pdf_noise_floor
     );
-    let ref_wall = r
+    let ref_cpu = r
         .rows
         .iter()
         .find(|x| x.scene == sc.name && x.knob == Knob::Reference.name())
-        .map_or(f64::NAN, |x| x.wall_seconds);
+        .map_or(f64::NAN, |x| x.cpu_seconds);
     for knob in Knob::ALL {
         let rows: Vec<&Row> = r
             .rows
@@ -84,7 +86,7 @@ fn scene_tables(t: &mut String, r: &Report, sc: &SceneSummary) {
             "n",
             "wall s",
             "cpu s",
-            "s/t0",
+            "cpu s/t0",
             "x ref",
             "q_sat",
             "bias %",
@@ -103,8 +105,8 @@ fn scene_tables(t: &mut String, r: &Report, sc: &SceneSummary) {
                 x.settings.seeds,
                 x.wall_seconds,
                 x.cpu_seconds,
-                x.wall_seconds_per_sim_time,
-                ref_wall / x.wall_seconds,
+                x.cpu_seconds / (x.settings.t_end * x.settings.seeds as f64),
+                ref_cpu / x.cpu_seconds,
                 x.q_sat,
                 100.0 * x.q_sat_bias_rel,
                 200.0 * x.q_sat_stat_err_rel,
@@ -128,7 +130,7 @@ fn defaults_table(t: &mut String, r: &Report) {
     let _ = writeln!(
         t,
         "\nDefaults against the reference (targets: |bias| <= max(1 %, σ), speed-up >= \
-         {SPEEDUP_TARGET}, under {SPEED_TARGET} wall s per t0)"
+         {SPEEDUP_TARGET} and under {SPEED_TARGET} s per t0, both on cpu seconds)"
     );
     let _ = writeln!(
         t,
@@ -218,7 +220,7 @@ fn figure(r: &Report, scene: &str, stem: &Path) -> Result<()> {
             } else {
                 format!("{} (|bias|, bars 2σ)", knob.name())
             },
-            x: rows.iter().map(|x| x.wall_seconds).collect(),
+            x: rows.iter().map(|x| x.cpu_seconds).collect(),
             y: rows.iter().map(|x| pareto_error(x)).collect(),
             err: rows
                 .iter()
@@ -246,7 +248,7 @@ fn figure(r: &Report, scene: &str, stem: &Path) -> Result<()> {
     plot::pareto(
         stem,
         &format!("{scene}: q_sat error against cost ({:?})", r.mode).to_lowercase(),
-        "wall seconds (one core, summed over seeds)",
+        "CPU seconds (one core per run, summed over seeds)",
         "relative error of q_sat",
         &series,
         Some((BIAS_TARGET, "1 % target")),
