@@ -33,7 +33,7 @@ pub struct AccuracyArgs {
     /// Print one JSON object instead of the tables.
     #[arg(long)]
     pub json: bool,
-    /// Tiny budgets (4 t0 runs, 2 seeds, t_c >= 1e-5): checks the benchmark, not the engine.
+    /// Short budgets (4 t0 runs, 2 seeds, t_c >= 1e-5): checks the benchmark, not the engine.
     #[arg(long)]
     pub quick: bool,
     /// Seconds-long budgets on a small box, for the test suite.
@@ -42,8 +42,8 @@ pub struct AccuracyArgs {
     /// Directory for accuracy.json, accuracy.txt and the figures.
     #[arg(long, default_value = "results/bench-accuracy")]
     pub out: PathBuf,
-    /// Worker threads, one run each [default: all cores]. Wall times are per run, so they
-    /// do not depend on this (apart from the machine's contention).
+    /// Worker threads, one run each [default: all cores]. Times are per run: CPU times do
+    /// not depend on this; wall times do only through contention for the cores.
     #[arg(long)]
     pub threads: Option<usize>,
 }
