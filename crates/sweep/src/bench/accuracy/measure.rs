@@ -11,7 +11,7 @@ use super::plan::{self, Budget, Job, SCENES};
 use anyhow::{anyhow, Context, Result};
 use rayon::prelude::*;
 use sediment_core::perf::{self, TimedOutput};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
 /// One run reduced at one length.
@@ -71,13 +71,20 @@ pub fn run_all(budget: &Budget, jobs: &[Job], threads: usize) -> Result<Measurem
     let cost = |j: &Job| j.t_ends.last().copied().unwrap_or(0.0) / j.config.t_c;
     order.sort_by(|&a, &b| cost(&jobs[b]).total_cmp(&cost(&jobs[a])).then(a.cmp(&b)));
     let done = AtomicUsize::new(0);
+    // After a failure the remaining runs are skipped: the benchmark fails either way, and a
+    // full run is hours long.
+    let failed = AtomicBool::new(false);
     let start = Instant::now();
     let results: Vec<(usize, Result<Vec<RunFigures>>)> = pool.install(|| {
         order
             .par_iter()
             .with_max_len(1)
+            .filter(|_| !failed.load(Ordering::Relaxed))
             .map(|&k| {
                 let r = run_one(budget, &jobs[k]);
+                if r.is_err() {
+                    failed.store(true, Ordering::Relaxed);
+                }
                 let n = done.fetch_add(1, Ordering::Relaxed) + 1;
                 eprintln!(
                     "[{n}/{}] {}: {}",
@@ -99,8 +106,13 @@ pub fn run_all(budget: &Budget, jobs: &[Job], threads: usize) -> Result<Measurem
     for (k, r) in results {
         runs[k] = Some(r?);
     }
+    let runs = runs
+        .into_iter()
+        .enumerate()
+        .map(|(k, r)| r.with_context(|| format!("{} was not run", label(&jobs[k]))))
+        .collect::<Result<Vec<_>>>()?;
     Ok(Measurements {
-        runs: runs.into_iter().map(|r| r.unwrap_or_default()).collect(),
+        runs,
         elapsed_seconds: start.elapsed().as_secs_f64(),
     })
 }

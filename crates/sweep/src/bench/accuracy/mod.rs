@@ -65,10 +65,19 @@ fn config(a: &AccuracyArgs) -> Result<Config> {
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    Ok(Config {
-        budget: Budget::new(mode),
-        threads,
-    })
+    let budget = Budget::new(mode);
+    for (what, s) in [
+        ("DEFAULTS", budget.defaults()),
+        ("REFERENCE", budget.reference()),
+    ] {
+        if s.seeds < 2 {
+            bail!(
+                "plan.rs {what}.seeds = {}: the statistical error needs at least 2 seeds",
+                s.seeds
+            );
+        }
+    }
+    Ok(Config { budget, threads })
 }
 
 /// Runs the benchmark, prints it and writes its files.
