@@ -27,6 +27,7 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug)]
 #[command(after_help = "Examples:
   sweep bench accuracy --quick                 # about 2 minutes on 2 cores; figures labelled QUICK
+  sweep bench accuracy --medium                # about an hour: the figures in BENCHMARKS.md
   sweep bench accuracy --json > accuracy.json  # the full benchmark: hours (see BENCHMARKS.md)
   sweep bench accuracy --out /tmp/acc --threads 1")]
 pub struct AccuracyArgs {
@@ -36,6 +37,10 @@ pub struct AccuracyArgs {
     /// Short budgets (4 t0 runs, 2 seeds, t_c >= 1e-5): checks the benchmark, not the engine.
     #[arg(long)]
     pub quick: bool,
+    /// Converged reference, every knob, 25 t0 runs of 5 seeds: about an hour on 2 cores
+    /// (the figures in BENCHMARKS.md).
+    #[arg(long, conflicts_with_all = ["quick", "tiny"])]
+    pub medium: bool,
     /// Seconds-long budgets on a small box, for the test suite.
     #[arg(long, hide = true, conflicts_with = "quick")]
     pub tiny: bool,
@@ -55,10 +60,11 @@ struct Config {
 }
 
 fn config(a: &AccuracyArgs) -> Result<Config> {
-    let mode = match (a.quick, a.tiny) {
-        (_, true) => Mode::Tiny,
-        (true, false) => Mode::Quick,
-        (false, false) => Mode::Full,
+    let mode = match (a.quick, a.medium, a.tiny) {
+        (_, _, true) => Mode::Tiny,
+        (true, _, false) => Mode::Quick,
+        (false, true, false) => Mode::Medium,
+        (false, false, false) => Mode::Full,
     };
     let threads = match a.threads {
         Some(0) => bail!("--threads 0: must be >= 1"),

@@ -34,7 +34,7 @@ pub const DEFAULTS: Settings = Settings {
     t_c: 1e-5,
     dt_drag: 0.01,
     scheme: KickScheme::Strang,
-    sleep: true,
+    sleep: false,
     t_end: 100.0,
     seeds: 5,
 };
@@ -129,6 +129,10 @@ pub const SCENES: [Scene; 5] = [
 pub enum Mode {
     /// The benchmark proper: [`DEFAULTS`] and [`REFERENCE`] as written (hours).
     Full,
+    /// The converged reference (t_c = 1e-6) and every knob, with 25 t0 runs of 5 seeds and
+    /// a coarser grid (no Lie at 0.005, no t_c below 1e-6, no runs longer than the
+    /// defaults'): the figures of BENCHMARKS.md, about an hour on two cores.
+    Medium,
     /// Same code path, tiny budgets: 4 t0, 2 seeds, t_c >= 1e-5 (a couple of minutes).
     Quick,
     /// Seconds, for the end-to-end test: a small box, 2 t0, t_c >= 1e-4.
@@ -171,6 +175,17 @@ impl Budget {
                 t_c: vec![1e-4, 1e-5, 1e-6],
                 length_factors: vec![0.25, 0.5, 1.0, 2.0],
                 seed_counts: vec![2, 3, 5, 8],
+                geometry: None,
+            },
+            Mode::Medium => Budget {
+                mode,
+                t_end: Some(25.0),
+                seeds: Some(5),
+                t_c_floor: 0.0,
+                dt_drag: vec![0.04, 0.02, 0.01],
+                t_c: vec![1e-4, 1e-5, 1e-6],
+                length_factors: vec![0.25, 0.5, 1.0],
+                seed_counts: vec![2, 3, 5],
                 geometry: None,
             },
             Mode::Quick => Budget {
@@ -488,7 +503,7 @@ mod tests {
 
     #[test]
     fn every_scenario_of_every_budget_is_valid() {
-        for mode in [Mode::Full, Mode::Quick, Mode::Tiny] {
+        for mode in [Mode::Full, Mode::Medium, Mode::Quick, Mode::Tiny] {
             let b = Budget::new(mode);
             for j in jobs(&rows(&b)) {
                 scenario(&b, &j).validate().unwrap();

@@ -245,7 +245,11 @@ pub fn build(
     Ok(Report {
         mode: budget.mode,
         note: match budget.mode {
-            Mode::Full => "full budgets: the figures of BENCHMARKS.md",
+            Mode::Full => "full budgets (100 t0, 5 seeds, t_c down to 1e-8)",
+            Mode::Medium => {
+                "MEDIUM budgets (25 t0 runs, 5 seeds, reference t_c = 1e-6): the figures of \
+                 BENCHMARKS.md"
+            }
             Mode::Quick => {
                 "QUICK budgets (4 t0 runs, 2 seeds, t_c >= 1e-5, reference t_c = 1e-5): \
                  a check that the benchmark works, not converged figures"
