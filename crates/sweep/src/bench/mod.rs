@@ -4,12 +4,15 @@
 //!   elastic gas, the standard scenes, cost against N.
 //! - [`accuracy`] (`sweep bench accuracy`): run time against error of every numerical knob,
 //!   measured against a converged reference.
+//! - [`stress`] (`sweep bench stress`): extreme scenes with every invariant checked.
 //!
 //! This module owns only the command's shape (a subcommand, or the speed benchmark's own
 //! flags when there is none) and the dispatch.
 
 pub mod accuracy;
 pub mod speed;
+pub mod speed_target;
+pub mod stress;
 
 use anyhow::Result;
 
@@ -20,7 +23,8 @@ use anyhow::Result;
     after_help = "Examples:
   sweep bench --quick                      # speed figures (same as `sweep bench speed --quick`)
   sweep bench accuracy --quick             # run time against error, about 2 minutes
-  sweep bench accuracy --json > acc.json   # the full accuracy benchmark (hours)"
+  sweep bench accuracy --json > acc.json   # the full accuracy benchmark (hours)
+  sweep bench stress --long                # extreme scenes, invariants checked (minutes)"
 )]
 pub struct BenchArgs {
     /// Which benchmark [default: speed].
@@ -38,6 +42,8 @@ pub enum BenchCommand {
     Speed(speed::SpeedArgs),
     /// Run time against the error of q_sat and of the velocity PDF, per numerical knob.
     Accuracy(accuracy::AccuracyArgs),
+    /// Extreme scenes with overlaps, momentum and energy balances and event rates checked.
+    Stress(stress::StressArgs),
 }
 
 /// Runs the chosen benchmark.
@@ -46,5 +52,6 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         None => speed::run(&args.speed),
         Some(BenchCommand::Speed(a)) => speed::run(a),
         Some(BenchCommand::Accuracy(a)) => accuracy::run(a),
+        Some(BenchCommand::Stress(a)) => stress::run(a),
     }
 }

@@ -10,6 +10,8 @@ use sediment_core::perf::{self, GasRate, SceneRate};
 use sediment_core::Profile;
 use serde::Serialize;
 
+use super::speed_target::{self, TargetPoint};
+
 /// Arguments of `sweep bench [speed]`.
 #[derive(clap::Args, Debug)]
 #[command(after_help = "Examples:\n  sweep bench --quick\n  sweep bench speed --json > bench.json")]
@@ -39,6 +41,7 @@ struct Report {
     scaling_scene: String,
     scaling: Vec<ScalingPoint>,
     scaling_exponent: f64,
+    speed_target: Vec<TargetPoint>,
 }
 
 struct Budget {
@@ -115,6 +118,7 @@ pub fn run(args: &SpeedArgs) -> Result<()> {
         }
     }
     let (scaling, scaling_exponent) = scaling(&b, &say)?;
+    let speed_target = speed_target::measure(b.warmup, b.window * TC_MODEL_SHARE, &say)?;
     let report = Report {
         quick: args.quick,
         elastic_gas,
@@ -122,6 +126,7 @@ pub fn run(args: &SpeedArgs) -> Result<()> {
         scaling_scene: format!("log u* = 10, six layers, t_c = {TC_SWEEPS:e}"),
         scaling,
         scaling_exponent,
+        speed_target,
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
@@ -206,4 +211,5 @@ fn print_tables(r: &Report) {
         );
     }
     println!("fitted exponent: cost ∝ N^{:.3}", r.scaling_exponent);
+    speed_target::print(&r.speed_target);
 }

@@ -163,6 +163,10 @@ fn reduce(o: &TimedOutput) -> Result<RunFigures> {
 }
 
 /// CPU time of the calling thread (POSIX `CLOCK_THREAD_CPUTIME_ID`), in seconds.
+///
+/// Why `unsafe`: std has no thread CPU clock, and on this shared machine identical runs of
+/// the quick benchmark differed 3× in wall time while their CPU times agreed; comparisons
+/// of cost must not depend on who else holds the core. One libc call, nothing retained.
 pub fn thread_cpu_seconds() -> f64 {
     let mut ts = libc::timespec {
         tv_sec: 0,
