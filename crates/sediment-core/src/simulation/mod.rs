@@ -10,6 +10,7 @@
 
 mod checkpoint;
 mod predict;
+mod sleep;
 
 pub use checkpoint::Checkpoint;
 
@@ -25,7 +26,7 @@ use crate::fluid::FluidProfile;
 use crate::grain::{GrainId, GrainSet};
 use crate::observe::Observers;
 use crate::output::{Counters, RunOutput};
-use crate::scenario::{KickScheme, Scenario, ScenarioError};
+use crate::scenario::{KickScheme, Scenario, ScenarioError, Sleep};
 use crate::steady;
 use crate::stopping;
 use rand::SeedableRng;
@@ -67,6 +68,8 @@ pub(crate) struct State {
     pub(crate) observers: Observers,
     pub(crate) counters: Counters,
     pub(crate) ledger: MomentumLedger,
+    #[serde(default)]
+    pub(crate) energy: EnergyLedger,
     pub(crate) finished: bool,
     /// The adaptive rule that ended the run, if one did ([`stopping::at_sync`]).
     #[serde(default)]
@@ -74,13 +77,53 @@ pub(crate) struct State {
 }
 
 /// Where horizontal momentum came from: grain–grain collisions conserve it, so
-/// Σ v_x(t) − Σ v_x(0) = `drag_x` + `plate_x` up to round-off.
+/// Σ v_x(t) − Σ v_x(0) = `drag_x` + `plate_x` + `bed_x` up to round-off.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct MomentumLedger {
     /// Horizontal impulse given by drag kicks.
     pub drag_x: f64,
     /// Horizontal impulse given by the plate (v → −v).
     pub plate_x: f64,
+    /// Horizontal impulse given by the sleeping bed: bounces off sleepers, and minus the
+    /// momentum of each grain as it falls asleep. A frozen bed passes it to the ground, as
+    /// the contact network of a resting bed passes stress to the plate.
+    #[serde(default)]
+    pub bed_x: f64,
+}
+
+impl MomentumLedger {
+    /// Σ of all external horizontal impulses.
+    pub fn total(&self) -> f64 {
+        self.drag_x + self.plate_x + self.bed_x
+    }
+}
+
+/// Where mechanical energy E = Σ (v²/2 + g y) went: free flight conserves it exactly, so
+/// E(t) − E(0) = Σ of the fields up to round-off.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct EnergyLedger {
+    /// Work done by drag kicks.
+    pub drag: f64,
+    /// Change in grain–grain collisions (≤ 0; round-off only for elastic ones).
+    pub collisions: f64,
+    /// Change at the plate: the g·t_c floor of a grain resting on it (≥ 0).
+    pub plate: f64,
+    /// Change at sleepers: bounces off them, and the kinetic energy of grains as they fall
+    /// asleep.
+    pub bed: f64,
+}
+
+impl EnergyLedger {
+    /// Σ of all changes.
+    pub fn total(&self) -> f64 {
+        self.drag + self.collisions + self.plate + self.bed
+    }
+}
+
+/// Kinetic energy of a unit mass at velocity (vx, vy).
+#[inline]
+pub(crate) fn kinetic(vx: f64, vy: f64) -> f64 {
+    0.5 * (vx * vx + vy * vy)
 }
 
 /// Parameters of the loop resolved once from the scenario.
@@ -97,6 +140,7 @@ struct Params {
     scheme: KickScheme,
     t_end: f64,
     dt_sample: f64,
+    sleep: Sleep,
 }
 
 impl Params {
@@ -116,6 +160,7 @@ impl Params {
             scheme: s.drag.scheme,
             t_end: s.run.t_end,
             dt_sample: s.run.sample_interval,
+            sleep: s.sleep,
         }
     }
 
@@ -155,6 +200,9 @@ struct Schedule {
     /// Per-grain earliest non-crossing event (pair or wall). The queue holds the earlier of
     /// this and the next cell crossing, so a crossing only has to look at the new cells.
     other: Vec<Event>,
+    /// Instant of the next sync point: contacts with sleepers are looked for up to here
+    /// (the rebuild there predicts everything afresh).
+    t_next_sync: f64,
 }
 
 /// A running simulation.
@@ -181,6 +229,7 @@ impl Simulation {
             observers: Observers::new(scenario),
             counters: Counters::default(),
             ledger: MomentumLedger::default(),
+            energy: EnergyLedger::default(),
             finished: false,
             stopped: None,
         };
@@ -192,10 +241,17 @@ impl Simulation {
     fn from_state(state: State) -> Self {
         let params = Params::new(&state.scenario);
         let n = state.grains.len();
+        // Sleep decisions look for touching neighbours up to contact_gap apart: the 3×3
+        // block must reach them.
+        let reach = if params.sleep.enabled {
+            params.sleep.contact_gap
+        } else {
+            0.0
+        };
         let cells = CellList::new(
             params.width,
             params.height,
-            state.scenario.max_diameter(),
+            state.scenario.max_diameter() + reach,
             n,
         );
         let mut sim = Simulation {
@@ -207,6 +263,7 @@ impl Simulation {
                     queue: EventQueue::new(n),
                     count: vec![0; n],
                     other: vec![Event::NONE; n],
+                    t_next_sync: 0.0,
                 },
             },
         };
@@ -254,9 +311,14 @@ impl Simulation {
         &self.state.counters
     }
 
-    /// Horizontal impulses from drag and plate so far.
+    /// Horizontal impulses from drag, plate and sleeping bed so far.
     pub fn momentum_ledger(&self) -> &MomentumLedger {
         &self.state.ledger
+    }
+
+    /// Changes of mechanical energy by drag, collisions, plate and sleeping bed so far.
+    pub fn energy_ledger(&self) -> &EnergyLedger {
+        &self.state.energy
     }
 
     /// Advances to the next sync point (one drag interval, or to t_end).
@@ -381,11 +443,13 @@ impl Simulation {
                 let v_min = self.params.gravity * self.params.t_c;
                 let g = self.touch(i);
                 let dpx = -2.0 * g.vx;
+                let vy0 = g.vy;
                 g.vx = -g.vx;
                 // A grain resting exactly on the plate (v_y = 0) would be reflected into
                 // itself at the same instant forever; it leaves at no less than g·t_c, a
                 // bounce of period 2 t_c — the TC model's own time scale.
                 g.vy = (-g.vy).max(v_min);
+                self.state.energy.plate += 0.5 * (g.vy * g.vy - vy0 * vy0);
                 self.state.ledger.plate_x += dpx;
                 self.state.counters.plate_contacts += 1;
                 self.after_change(i);
@@ -420,6 +484,13 @@ impl Simulation {
     }
 
     fn pair_collision(&mut self, i: GrainId, j: GrainId) {
+        debug_assert!(
+            !self.state.grains.grains[i].asleep,
+            "sleepers own no events"
+        );
+        if self.state.grains.grains[j].asleep {
+            return self.hit_sleeper(i, j);
+        }
         let now = self.state.t_now;
         let (p, l) = (self.params, self.params.width);
         let grains = &mut self.state.grains.grains;
@@ -440,6 +511,9 @@ impl Simulation {
             collide(&mut vi, &mut vj, dx, dy, e);
             [grains[i].vx, grains[i].vy] = vi;
             [grains[j].vx, grains[j].vy] = vj;
+            self.state.energy.collisions += kinetic(vi[0], vi[1]) + kinetic(vj[0], vj[1])
+                - kinetic(gi.vx, gi.vy)
+                - kinetic(gj.vx, gj.vy);
             self.state.counters.tc_elastic += tc as u64;
         }
         grains[i].t_last_collision = now;
@@ -508,6 +582,7 @@ impl Simulation {
             self.state.finished = true;
             return Ok(());
         }
+        self.update_sleep();
         self.rebuild();
         self.state.counters.rebuilds += 1;
         Ok(())
@@ -529,33 +604,40 @@ impl Simulation {
         }
     }
 
-    /// Drag over `dt` on every grain the fluid acts on (all grains at a common time).
+    /// Drag over `dt` on every awake grain the fluid acts on (all grains at a common time).
     fn kick(&mut self, dt: f64) {
         let p = self.params;
         if p.drag == Drag::None {
             return;
         }
-        let (mut kicked, mut impulse) = (0, 0.0);
+        let (mut kicked, mut impulse, mut work) = (0, 0.0, 0.0);
         for g in &mut self.state.grains.grains {
-            if p.fluid.acts_at(g.y) {
-                let (u, vx0) = (p.fluid.velocity(g.y), g.vx);
+            if !g.asleep && p.fluid.acts_at(g.y) {
+                let (u, vx0, e0) = (p.fluid.velocity(g.y), g.vx, kinetic(g.vx, g.vy));
                 p.drag.kick(&mut g.vx, &mut g.vy, u, 2.0 * g.radius, dt);
                 impulse += g.vx - vx0;
+                work += kinetic(g.vx, g.vy) - e0;
                 kicked += 1;
             }
         }
         self.state.counters.grains_kicked += kicked;
         self.state.ledger.drag_x += impulse;
+        self.state.energy.drag += work;
     }
 
     /// Cells from positions, counters reset, every grain predicted afresh.
     fn rebuild(&mut self) {
         self.scratch.cells.rebuild(&self.state.grains);
         self.scratch.sched.count.fill(0);
+        self.scratch.sched.t_next_sync = self.params.sync_time(self.state.syncs + 1);
         for i in 0..self.state.grains.len() {
             self.scratch.sched.queue.set_deferred(i, Event::NONE);
         }
         for i in 0..self.state.grains.len() {
+            if self.state.grains.grains[i].asleep {
+                self.scratch.sched.other[i] = Event::NONE;
+                continue;
+            }
             let other = self.predict_value(i);
             self.scratch.sched.other[i] = other;
             let e = earlier(other, self.crossing_event(i));
