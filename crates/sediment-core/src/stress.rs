@@ -228,8 +228,9 @@ impl Checker {
     }
 }
 
-/// A small bed (L = 8, h = 8, three layers, t_c = 1e-4, log u* = 6).
-fn small_bed(t_end: f64) -> Scenario {
+/// A small bed (L = 8, h = 8, three layers, t_c = 1e-4, log u* = 6) that runs in a fraction
+/// of a second: the base of most stress scenes and of the engine's integration tests.
+pub fn small_bed(t_end: f64) -> Scenario {
     let mut s = Scenario::default();
     s.domain.width = 8.0;
     s.domain.height = 8.0;

@@ -25,19 +25,10 @@ pub fn lone_grain() -> Scenario {
     s
 }
 
-/// A small bed (L = 8, three layers) that runs in a fraction of a second.
+/// A small bed (L = 8, three layers) that runs in a fraction of a second: the stress
+/// scenes' base, [`sediment_core::stress::small_bed`].
 pub fn small_bed(t_end: f64) -> Scenario {
-    let mut s = Scenario::default();
-    s.domain.width = 8.0;
-    s.domain.height = 8.0;
-    s.grains.init = InitialState::Bed {
-        layers: 3,
-        speed: 0.1,
-    };
-    s.collision.t_c = 1e-4;
-    s.fluid.u_star = 6.0;
-    s.run.t_end = t_end;
-    s
+    sediment_core::stress::small_bed(t_end)
 }
 
 /// A 4 × 4 box holding `layers` layers dropped at velocity components up to ±`speed`
