@@ -145,10 +145,11 @@ impl Simulation {
         let grains = &self.state.grains.grains;
         let gi = grains[i];
         let mut best = self.wall_event(i);
-        let horizon = self.scratch.sched.t_next_sync - now;
+        let t_sync = self.scratch.sched.t_next_sync;
         self.scratch.cells.for_each_neighbour(i, |j| {
             let gj = &grains[j];
             if gj.asleep {
+                let horizon = t_sync.min(best.t) - now;
                 if let Some(tau) = sleeper_contact_time(&p, &gi, gj, horizon) {
                     if now + tau < best.t {
                         best = pair_event(now + tau, j, 0);
@@ -208,8 +209,10 @@ fn pair_candidate(
 ) {
     let gj = &grains.grains[j];
     if gj.asleep {
-        // Sleepers hold no queue entry: nothing to offer.
-        let horizon = scratch.t_next_sync - now;
+        // Sleepers hold no queue entry: nothing to offer. Only a contact before the
+        // grain's best candidate matters, and a short horizon rejects most sleepers
+        // without solving their quartic.
+        let horizon = scratch.t_next_sync.min(best.t) - now;
         if let Some(tau) = sleeper_contact_time(p, gi, gj, horizon) {
             if now + tau < best.t {
                 *best = pair_event(now + tau, j, scratch.count[j]);
