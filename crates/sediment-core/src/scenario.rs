@@ -681,16 +681,17 @@ impl Scenario {
             ));
         }
         non_negative("stop.min_steady", s.min_steady)?;
-        if !(s.check_interval.is_finite() && s.check_interval >= self.drag.interval) {
-            return Err(err(
-                "stop.check_interval",
-                s.check_interval,
-                format!("finite and >= drag.interval = {}", self.drag.interval),
-            ));
-        }
+        positive("stop.check_interval", s.check_interval)?;
         // Cross-checks against the run only matter if the rule is on: a disabled rule's
-        // defaults must not reject a short run.
+        // defaults must not reject a short run, nor a gas that syncs every 100 t0.
         if s.enabled {
+            if s.check_interval < self.drag.interval {
+                return Err(err(
+                    "stop.check_interval",
+                    s.check_interval,
+                    format!(">= drag.interval = {}", self.drag.interval),
+                ));
+            }
             if !self.observe.flux {
                 return Err(err(
                     "stop.enabled",
@@ -863,7 +864,14 @@ mod tests {
         );
         assert_eq!(field_of(|s| s.stop.min_steady = -1.0), "stop.min_steady");
         assert_eq!(
-            field_of(|s| s.stop.check_interval = 0.001),
+            field_of(|s| s.stop.check_interval = f64::INFINITY),
+            "stop.check_interval"
+        );
+        assert_eq!(
+            field_of(|s| {
+                on(s);
+                s.stop.check_interval = 0.001;
+            }),
             "stop.check_interval"
         );
         assert_eq!(
@@ -893,6 +901,10 @@ mod tests {
         assert!(e.to_string().contains("run.t_end = 1"), "{e}");
         s.stop.min_steady = 0.5;
         s.validate().unwrap();
+        // Nor does a disabled rule's check interval bind a gas that syncs every 100 t0
+        // (`sweep bench` runs one).
+        let gas = crate::perf::elastic_gas_scenario(100, 0.3, 100.0);
+        gas.validate().unwrap();
     }
 
     #[test]
