@@ -105,10 +105,12 @@
 //! [`Counters::falls_asleep`], [`Counters::wakes`], [`Counters::sleeper_bounces`],
 //! [`Counters::sleeper_syncs`] (Σ sleepers over sync points).
 //!
-//! **What it costs in accuracy** is measured in BENCHMARKS.md ("Sleeping grains"): a still
-//! bed stops costing anything once asleep (≈ 16× less work below threshold); in a mobile bed
-//! few grains sleep and nothing is gained; slow sub-threshold creep (grains slower than
-//! `sleep.speed`) is frozen, which is why the shortcut is **off by default**.
+//! **What it costs in accuracy** is measured in BENCHMARKS.md ("Sleeping grains"): a bed at
+//! rest stops costing anything once asleep (8–51× less work at and below threshold); in a
+//! mobile bed under 2 % of the grains sleep and it costs 13–55 % more; but the small flux
+//! just below and at threshold (slow creep, intermittent rearrangements: q_sat ≈ 10⁻²…10⁻¹)
+//! is frozen to ≈ 0, which moves the apparent threshold. That is why the shortcut is **off
+//! by default**.
 //!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
 //! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
