@@ -102,7 +102,8 @@ impl Poly {
         let (mut a, mut b) = (lo, hi);
         let mut t = 0.5 * (a + b);
         for _ in 0..100 {
-            if same(self.eval(t)) {
+            let ft = self.eval(t);
+            if same(ft) {
                 a = t;
             } else {
                 b = t;
@@ -111,7 +112,7 @@ impl Poly {
             if b - a <= tol {
                 break;
             }
-            let step = self.eval(t) / dp.eval(t);
+            let step = ft / dp.eval(t);
             let next = t - step;
             if !(next > a && next < b) {
                 t = 0.5 * (a + b);
