@@ -426,6 +426,20 @@ pub struct Sleep {
     /// their job ids.
     #[serde(skip_serializing_if = "SleepCriterion::is_speed")]
     pub criterion: SleepCriterion,
+    /// Distance (l0) a grain may wander from where its rest spell began and still count as
+    /// at rest, > 0 (`criterion = displacement` only). Left out of the scenario's JSON at
+    /// its default, so scenarios without it keep their job ids.
+    #[serde(skip_serializing_if = "Sleep::is_default_displacement")]
+    pub displacement: f64,
+}
+
+impl Sleep {
+    /// Default of [`Sleep::displacement`]: 2 % of a small grain's diameter.
+    pub const DEFAULT_DISPLACEMENT: f64 = 0.01;
+
+    fn is_default_displacement(d: &f64) -> bool {
+        *d == Self::DEFAULT_DISPLACEMENT
+    }
 }
 
 /// The sleeping criterion beyond slowness and support.
@@ -439,6 +453,12 @@ pub enum SleepCriterion {
     /// height must be balanced by non-negative normal forces from the plate and the
     /// sleepers it touches; re-tested for every sleeper at every sync point.
     Balance,
+    /// At rest means still rather than slow: a grain counts as at rest at a sync point if
+    /// it lies within `displacement` of where its current rest spell began, and it sleeps
+    /// after `sync_points` such sync points (so `sync_points` sets the window: 100 sync
+    /// points are 1 t0 at Δt_d = 0.01) while touching the plate or a sleeper. A creeping
+    /// grain, however slow, leaves its spot and stays awake.
+    Displacement,
 }
 
 impl SleepCriterion {
@@ -484,6 +504,7 @@ impl Default for Sleep {
             wake_speed: 0.5,
             contact_gap: 0.01,
             criterion: SleepCriterion::Speed,
+            displacement: Sleep::DEFAULT_DISPLACEMENT,
         }
     }
 }
@@ -787,6 +808,7 @@ impl Scenario {
         }
         positive("sleep.wake_speed", s.wake_speed)?;
         positive("sleep.contact_gap", s.contact_gap)?;
+        positive("sleep.displacement", s.displacement)?;
         Ok(())
     }
 

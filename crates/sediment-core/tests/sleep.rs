@@ -250,6 +250,14 @@ fn a_grain_pinned_between_the_plate_and_a_sleeper_wakes_it() {
 /// grains bouncing on the plate in step is a zero-time loop of pair contacts, which the
 /// trap guard stops.)
 fn grain_in_a_pocket(criterion: sediment_core::scenario::SleepCriterion, drag: f64) -> Simulation {
+    Simulation::new(&grain_in_a_pocket_scenario(criterion, drag)).unwrap()
+}
+
+/// The scenario of [`grain_in_a_pocket`].
+fn grain_in_a_pocket_scenario(
+    criterion: sediment_core::scenario::SleepCriterion,
+    drag: f64,
+) -> Scenario {
     use sediment_core::fluid::FluidProfile;
     use sediment_core::scenario::{DragLawChoice, ExplicitGrain, InitialState};
     let mut s = still_bed(2.0);
@@ -278,7 +286,7 @@ fn grain_in_a_pocket(criterion: sediment_core::scenario::SleepCriterion, drag: f
     s.fluid.u_star = 1.0;
     let f = FluidProfile::from_scenario(&s).velocity(y_top);
     s.fluid.u_star = drag / f;
-    Simulation::new(&s).unwrap()
+    s
 }
 
 #[test]
@@ -377,3 +385,59 @@ fn with_the_balance_criterion_a_resting_bed_sleeps_an_impact_wakes_it_and_moment
     );
     assert_eq!(serde_json::to_string(&resumed.finish()).unwrap(), reference);
 }
+
+/// [`grain_in_a_pocket_scenario`] with the displacement criterion over 50 sync points
+/// (0.5 t0).
+fn grain_in_a_pocket_still(drag: f64) -> Simulation {
+    use sediment_core::scenario::SleepCriterion;
+    let mut s = grain_in_a_pocket_scenario(SleepCriterion::Displacement, drag);
+    s.sleep.sync_points = 50;
+    Simulation::new(&s).unwrap()
+}
+
+#[test]
+fn with_the_displacement_criterion_a_creeping_grain_stays_awake_and_a_held_one_sleeps() {
+    // The push the speed criterion freezes (test above): slower than sleep.speed, but it
+    // leaves its spot, so it never sleeps, while the still row under it does.
+    let top = 16;
+    let mut creeping = grain_in_a_pocket_still(7.2);
+    let x0 = creeping.grains().grains[top].x;
+    let mut most_asleep = 0;
+    while !creeping.is_finished() {
+        creeping.step().unwrap();
+        let g = &creeping.grains().grains[top];
+        assert!(!g.asleep, "asleep at t = {}: {g:?}", creeping.time());
+        most_asleep = most_asleep.max(asleep(&creeping));
+    }
+    assert_eq!(most_asleep, 16, "{:?}", creeping.counters());
+    let width = creeping.scenario().domain.width;
+    let moved = (creeping.grains().grains[top].x - x0).rem_euclid(width);
+    assert!(moved > 0.2, "the grain crept out of the pocket: {moved}");
+    // A push the pocket holds: the grain stays put and sleeps.
+    let mut held = grain_in_a_pocket_still(3.0);
+    held.run_to_end().unwrap();
+    assert!(held.grains().grains[top].asleep, "{:?}", held.counters());
+}
+
+#[test]
+fn with_the_displacement_criterion_a_still_bed_sleeps_and_checkpoints_restore_bit_identically() {
+    let mut s = still_bed(4.0);
+    s.sleep.criterion = sediment_core::scenario::SleepCriterion::Displacement;
+    s.sleep.sync_points = 50;
+    let mut whole = Simulation::new(&s).unwrap();
+    let mut part = whole.clone();
+    run_checked(&mut whole);
+    assert_eq!(asleep(&whole), whole.n_grains(), "{:?}", whole.counters());
+    // Stopped half-way, while rest spells are being counted from their anchors.
+    while part.time() < 1.0 {
+        part.step().unwrap();
+    }
+    let (_, cp) = common::checkpoint_through_json(&part);
+    let mut resumed = Simulation::restore(cp).unwrap();
+    resumed.run_to_end().unwrap();
+    assert_eq!(
+        serde_json::to_string(&resumed.finish()).unwrap(),
+        serde_json::to_string(&whole.finish()).unwrap()
+    );
+}
+

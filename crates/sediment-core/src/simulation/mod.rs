@@ -83,6 +83,10 @@ pub(crate) struct State {
     /// The adaptive rule that ended the run, if one did ([`stopping::at_sync`]).
     #[serde(default)]
     pub(crate) stopped: Option<crate::StopReason>,
+    /// Where each grain's current rest spell began (`sleep.criterion = displacement`;
+    /// empty until first used).
+    #[serde(default)]
+    pub(crate) rest_anchors: Vec<(f64, f64)>,
 }
 
 /// Where horizontal momentum came from: grain–grain collisions conserve it, so
@@ -245,6 +249,7 @@ impl Simulation {
             energy: EnergyLedger::default(),
             finished: false,
             stopped: None,
+            rest_anchors: Vec::new(),
         };
         let mut sim = Simulation::from_state(state);
         sim.start();

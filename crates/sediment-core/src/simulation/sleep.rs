@@ -56,16 +56,22 @@ impl Simulation {
             return;
         }
         let (rest2, wake2) = (rule.speed * rule.speed, rule.wake_speed * rule.wake_speed);
+        let still = rule.criterion == SleepCriterion::Displacement;
+        if still {
+            self.count_still_syncs();
+        }
         let mut moving = Vec::new();
         for (i, g) in self.state.grains.grains.iter_mut().enumerate() {
             if g.asleep {
                 continue;
             }
             let v2 = g.vx * g.vx + g.vy * g.vy;
-            if v2 < rest2 {
-                g.rest_syncs = g.rest_syncs.saturating_add(1);
-            } else {
-                g.rest_syncs = 0;
+            if !still {
+                g.rest_syncs = if v2 < rest2 {
+                    g.rest_syncs.saturating_add(1)
+                } else {
+                    0
+                };
             }
             // Only a grain moving as fast as a waking impact wakes what it touches: a
             // woken grain settling its last gap must not wake the next, and so on through
@@ -93,12 +99,53 @@ impl Simulation {
                 && g.rest_syncs >= rule.sync_points
                 && self.supported(i)
                 && (!balance || self.holds(i))
+                && (!still || self.rests_on_sleepers(i))
             {
                 self.fall_asleep(i);
             }
         }
         let asleep = self.state.grains.grains.iter().filter(|g| g.asleep).count();
         self.state.counters.sleeper_syncs += asleep as u64;
+    }
+
+    /// `sleep.criterion = displacement`: an awake grain within `sleep.displacement` of its
+    /// anchor (where its rest spell began) adds a sync point at rest; one beyond it starts a
+    /// new spell anchored where it is now.
+    fn count_still_syncs(&mut self) {
+        let (width, limit) = (self.params.width, self.params.sleep.displacement);
+        let anchors = &mut self.state.rest_anchors;
+        if anchors.len() != self.state.grains.len() {
+            // First use: every spell begins here.
+            *anchors = self.state.grains.grains.iter().map(|g| (g.x, g.y)).collect();
+        }
+        for (g, a) in self.state.grains.grains.iter_mut().zip(anchors.iter_mut()) {
+            if g.asleep {
+                continue;
+            }
+            let (dx, dy) = (min_image(g.x - a.0, width), g.y - a.1);
+            if dx * dx + dy * dy <= limit * limit {
+                g.rest_syncs = g.rest_syncs.saturating_add(1);
+            } else {
+                *a = (g.x, g.y);
+                g.rest_syncs = 0;
+            }
+        }
+    }
+
+    /// True if nothing awake touches grain `i` from below (within `sleep.contact_gap`): the
+    /// frozen region grows from the plate up, so a sleeper never rests on an awake grain,
+    /// which the plate would bounce into it at the TC rate (the pinned case of
+    /// [`Self::hit_sleeper`]; measured: without this rule a still bed under the
+    /// displacement criterion wakes and re-sleeps without end).
+    fn rests_on_sleepers(&self, i: GrainId) -> bool {
+        let gap = self.params.sleep.contact_gap;
+        let y = self.state.grains.grains[i].y;
+        let mut awake_below = false;
+        self.scratch.cells.for_each_neighbour(i, |j| {
+            let gj = &self.state.grains.grains[j];
+            awake_below |= j != i && !gj.asleep && gj.y < y && self.surface_gap(i, j) < gap;
+        });
+        !awake_below
     }
 
     /// True if grain `i` touches the plate or a sleeper (within `sleep.contact_gap`).

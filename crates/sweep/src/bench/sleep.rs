@@ -50,6 +50,16 @@ pub struct SleepArgs {
     /// Sleeping criterion of the scheme under test.
     #[arg(long, value_enum, default_value = "balance")]
     pub criterion: CriterionArg,
+    /// Sync points at rest before a grain sleeps (sleep.sync_points), >= 1 [default: 100
+    /// (1 t0) for `displacement`, the scenario's default otherwise].
+    #[arg(long)]
+    pub sync_points: Option<u32>,
+    /// How far a still grain may wander (sleep.displacement, l0; `displacement` only), > 0.
+    #[arg(long)]
+    pub displacement: Option<f64>,
+    /// Run only these points, as PROFILE:U (e.g. `--only parabolic:0.05`); repeatable.
+    #[arg(long, value_name = "PROFILE:U")]
+    pub only: Vec<String>,
     /// Velocity floor of the scheme under test (collision.elastic_speed, l0/t0), >= 0.
     #[arg(long, default_value_t = 0.0)]
     pub elastic_speed: f64,
@@ -68,6 +78,8 @@ pub enum CriterionArg {
     Speed,
     /// Also in static equilibrium under gravity and twice the drag at rest.
     Balance,
+    /// Still (within sleep.displacement of one spot) rather than slow, and supported.
+    Displacement,
 }
 
 /// One point of the report (the JSON schema, plus what the run measured).
@@ -126,9 +138,23 @@ pub fn run(args: &SleepArgs) -> Result<()> {
     let criterion = match args.criterion {
         CriterionArg::Speed => SleepCriterion::Speed,
         CriterionArg::Balance => SleepCriterion::Balance,
+        CriterionArg::Displacement => SleepCriterion::Displacement,
     };
+    if let Some(n) = args.sync_points {
+        anyhow::ensure!(n >= 1, "--sync-points must be >= 1 (got {n})");
+    }
+    if let Some(d) = args.displacement {
+        anyhow::ensure!(
+            d.is_finite() && d > 0.0,
+            "--displacement must be > 0 (got {d})"
+        );
+    }
+    let chosen = chosen_points(&args.only)?;
     let mut plan = Vec::new();
     for (k, &(profile, u)) in POINTS.iter().enumerate() {
+        if !chosen.contains(&k) {
+            continue;
+        }
         for on in [false, true] {
             for seed in 1..=seeds {
                 plan.push((
@@ -173,6 +199,7 @@ pub fn run(args: &SleepArgs) -> Result<()> {
     let points: Vec<SleepPoint> = POINTS
         .iter()
         .enumerate()
+        .filter(|(k, _)| chosen.contains(k))
         .map(|(k, &(profile, u))| summarise(profile, u, k, &figures))
         .collect();
     let default_on = Scenario::default().sleep.enabled;
@@ -184,6 +211,7 @@ pub fn run(args: &SleepArgs) -> Result<()> {
             "t_c": T_C,
             "criterion": format!("{criterion:?}").to_lowercase(),
             "elastic_speed": args.elastic_speed,
+            "sync_points": plan_sync_points(criterion, args),
             "points": points,
         });
         println!("{}", serde_json::to_string_pretty(&out)?);
@@ -212,8 +240,45 @@ fn scenario(
     if on {
         s.sleep.criterion = criterion;
         s.collision.elastic_speed = args.elastic_speed;
+        let window = if criterion == SleepCriterion::Displacement {
+            100
+        } else {
+            s.sleep.sync_points
+        };
+        s.sleep.sync_points = args.sync_points.unwrap_or(window);
+        if let Some(d) = args.displacement {
+            s.sleep.displacement = d;
+        }
     }
     s
+}
+
+/// The `sleep.sync_points` the scheme-on runs use.
+fn plan_sync_points(criterion: SleepCriterion, args: &SleepArgs) -> u32 {
+    let p = POINTS[0];
+    scenario(p.0, p.1, 1, 1.0, true, criterion, args).sleep.sync_points
+}
+
+/// Indices into [`POINTS`] named by `--only` (all of them without it).
+fn chosen_points(only: &[String]) -> Result<Vec<usize>> {
+    if only.is_empty() {
+        return Ok((0..POINTS.len()).collect());
+    }
+    let known = || {
+        POINTS
+            .iter()
+            .map(|(p, u)| format!("{}:{u}", p.name()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    only.iter()
+        .map(|o| {
+            POINTS
+                .iter()
+                .position(|(p, u)| format!("{}:{u}", p.name()) == *o)
+                .with_context(|| format!("--only {o}: not one of the points ({})", known()))
+        })
+        .collect()
 }
 
 fn run_one(s: &Scenario) -> Result<RunFigures> {
