@@ -173,8 +173,21 @@ fn ensemble(s: &Scenario, seeds: u64) -> (f64, f64, u64) {
 
 #[test]
 fn a_bed_that_sleeps_and_wakes_carries_the_flux_of_one_that_never_slept() {
-    // Parabolic u* = 0.5: a mobile bed whose lower layers keep falling asleep and being
-    // woken (thousands of wakes), so the flux depends on waking being right.
+    sleeping_carries_the_awake_flux(|_| {});
+}
+
+#[test]
+fn under_the_displacement_criterion_too_a_bed_that_sleeps_and_wakes_carries_the_awake_flux() {
+    sleeping_carries_the_awake_flux(|s| {
+        s.sleep.criterion = sediment_core::scenario::SleepCriterion::Displacement;
+        s.sleep.sync_points = 100;
+    });
+}
+
+/// Parabolic u* = 0.5: a mobile bed whose lower layers keep falling asleep and being woken
+/// (thousands of wakes), so the flux depends on waking being right. `rule` sets the
+/// sleeping criterion.
+fn sleeping_carries_the_awake_flux(rule: impl Fn(&mut Scenario)) {
     let mut s = sediment_core::perf::standard_scene(Profile::Parabolic, 0.5);
     s.domain.width = 16.0;
     s.collision.t_c = 1e-4;
@@ -184,6 +197,7 @@ fn a_bed_that_sleeps_and_wakes_carries_the_flux_of_one_that_never_slept() {
     let (q_awake, se_awake, none) = ensemble(&s, 4);
     assert_eq!(none, 0);
     s.sleep.enabled = true;
+    rule(&mut s);
     let (q_sleep, se_sleep, wakes) = ensemble(&s, 4);
     assert!(wakes > 1000, "the scene exercises waking: {wakes} wakes");
     let sigma = (se_awake * se_awake + se_sleep * se_sleep).sqrt();
@@ -440,4 +454,3 @@ fn with_the_displacement_criterion_a_still_bed_sleeps_and_checkpoints_restore_bi
         serde_json::to_string(&whole.finish()).unwrap()
     );
 }
-

@@ -93,7 +93,14 @@ impl Simulation {
                 }
             }
         }
-        for i in 0..self.state.grains.len() {
+        let mut order: Vec<GrainId> = (0..self.state.grains.len()).collect();
+        if still {
+            // From the plate up, so a still cluster freezes in one sync point: each grain
+            // sees the sleepers below it that fell asleep in this pass.
+            let y = |i: GrainId| self.state.grains.grains[i].y;
+            order.sort_by(|&a, &b| y(a).total_cmp(&y(b)).then(a.cmp(&b)));
+        }
+        for i in order {
             let g = &self.state.grains.grains[i];
             if !g.asleep
                 && g.rest_syncs >= rule.sync_points
@@ -116,7 +123,13 @@ impl Simulation {
         let anchors = &mut self.state.rest_anchors;
         if anchors.len() != self.state.grains.len() {
             // First use: every spell begins here.
-            *anchors = self.state.grains.grains.iter().map(|g| (g.x, g.y)).collect();
+            *anchors = self
+                .state
+                .grains
+                .grains
+                .iter()
+                .map(|g| (g.x, g.y))
+                .collect();
         }
         for (g, a) in self.state.grains.grains.iter_mut().zip(anchors.iter_mut()) {
             if g.asleep {
@@ -295,6 +308,13 @@ impl Simulation {
         // woken beneath it). Waking the sleeper lets the gap open as in an awake bed.
         let recent = p.contacts.tc_elastic(now, &[gi.t_last_collision]);
         if closing > p.sleep.wake_speed || (p.pinned_wake && recent && self.pinned(i, j, n)) {
+            if p.sleep.criterion == SleepCriterion::Displacement {
+                // The waker's rest spell restarts with the sleeper's: two still grains that
+                // woke each other then come to rest together and freeze in one sync point,
+                // instead of waking each other in turn for ever (measured on two grains
+                // side by side on the plate, through the pinned rule).
+                self.state.grains.grains[i].rest_syncs = 0;
+            }
             self.wake(j);
             let woken = self.wake_touching(j);
             self.pair_collision(i, j);

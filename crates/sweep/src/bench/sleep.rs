@@ -256,7 +256,9 @@ fn scenario(
 /// The `sleep.sync_points` the scheme-on runs use.
 fn plan_sync_points(criterion: SleepCriterion, args: &SleepArgs) -> u32 {
     let p = POINTS[0];
-    scenario(p.0, p.1, 1, 1.0, true, criterion, args).sleep.sync_points
+    scenario(p.0, p.1, 1, 1.0, true, criterion, args)
+        .sleep
+        .sync_points
 }
 
 /// Indices into [`POINTS`] named by `--only` (all of them without it).
