@@ -339,3 +339,41 @@ fn mkdir(p: PathBuf) -> PathBuf {
     std::fs::create_dir_all(&p).unwrap();
     p
 }
+
+#[test]
+fn a_directory_without_job_files_is_reported_from_its_summary_alone() {
+    // The committed form of a results directory: summary.h5 and sweep.json, no jobs/.
+    let d = scratch("report-published");
+    let out = aggregated(&d, "published");
+    let full = std::fs::read_to_string({
+        ok(sweep().arg("report").arg(&out));
+        out.join("report.html")
+    })
+    .unwrap();
+    std::fs::rename(out.join("jobs"), d.join("jobs-kept")).unwrap();
+    std::fs::remove_file(out.join("report.html")).unwrap();
+    ok(sweep().arg("report").arg(&out));
+    let page = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let states = |p: &str| {
+        Html::parse_document(p)
+            .select(&sel("span[class^=state-]"))
+            .map(text_of)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        states(&page),
+        states(&full),
+        "every job done, as with its files"
+    );
+    assert!(states(&page).iter().all(|s| s == "done"));
+    assert_eq!(page.matches("<svg").count(), full.matches("<svg").count());
+
+    // A summary that lacks a job cannot be trusted there: no files to aggregate again.
+    std::fs::rename(d.join("jobs-kept"), out.join("jobs")).unwrap();
+    let one = job_files(&out).into_iter().next().unwrap();
+    std::fs::remove_file(&one).unwrap();
+    ok(sweep().arg("aggregate").arg(&out));
+    std::fs::remove_dir_all(out.join("jobs")).unwrap();
+    let e = fails(sweep().arg("report").arg(&out));
+    assert!(e.contains("no job files"), "{e}");
+}

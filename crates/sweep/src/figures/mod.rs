@@ -14,7 +14,8 @@
 //!
 //! A summary that is missing, of an older layout, or stale (another definition, or not
 //! the jobs finished now) is refused with a one-line error that says to run
-//! `sweep aggregate`.
+//! `sweep aggregate`. A directory without job files at all (the committed
+//! `results/NAME/`) is read from its summary alone, if that holds every job.
 
 pub mod draw;
 pub mod symlog;
@@ -71,6 +72,19 @@ pub fn current_summary(dir: &SweepDir) -> anyhow::Result<Summary> {
             summary.fingerprint,
             expanded.fingerprint
         );
+    }
+    if !dir.jobs_dir().exists() {
+        // A published directory (the committed results/NAME/: summary.h5 and sweep.json,
+        // no job files): the summary is the record, if it holds every job of the sweep.
+        if summary.jobs.job_id.len() as u64 != summary.jobs_total {
+            bail!(
+                "{} holds {} of {} jobs and {root} has no job files to aggregate again",
+                path.display(),
+                summary.jobs.job_id.len(),
+                summary.jobs_total
+            );
+        }
+        return Ok(summary);
     }
     let mut done: Vec<String> = status::scan(dir, &expanded.jobs)
         .into_iter()

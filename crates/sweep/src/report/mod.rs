@@ -50,7 +50,11 @@ const HIDDEN_COLUMNS: [&str; 6] = [
 pub fn run(dir: &SweepDir) -> anyhow::Result<PathBuf> {
     let summary = figures::current_summary(dir)?;
     let expanded = sweep_dir::load(dir)?;
-    let statuses = status::scan(dir, &expanded.jobs);
+    let statuses = if dir.jobs_dir().exists() {
+        status::scan(dir, &expanded.jobs)
+    } else {
+        status::from_summary(&expanded.jobs, &summary.jobs.job_id)
+    };
     let mut ensemble_columns = Vec::new();
     for e in &summary.ensembles {
         let cols = columns::ensemble_columns(&dir.summary(), &e.label, e.u_star.len())?;
@@ -342,7 +346,7 @@ impl Page<'_> {
             .collect();
         let _ = writeln!(
             b,
-            "<h2 id=\"jobs\">Jobs</h2>\n<p class=\"note\">Every job of the definition, in expansion order, with its state from the files now in the directory; the numbers of finished jobs from <code>summary.h5</code> (transient and t_stop in t0, wall time in s).</p>"
+            "<h2 id=\"jobs\">Jobs</h2>\n<p class=\"note\">Every job of the definition, in expansion order, with its state from the files now in the directory (from <code>summary.h5</code> in a directory without job files, such as a committed <code>results/NAME/</code>); the numbers of finished jobs from <code>summary.h5</code> (transient and t_stop in t0, wall time in s).</p>"
         );
         let open = if rows.len() <= JOBS_SHOWN_OPEN {
             " open"

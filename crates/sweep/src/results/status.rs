@@ -76,6 +76,26 @@ struct FailedFile {
     reason: String,
 }
 
+/// The states of a published directory (no job files; see
+/// [`crate::figures::current_summary`]): a job is done if the summary holds it.
+pub fn from_summary(jobs: &[SweepJob], done_ids: &[String]) -> Vec<JobStatus> {
+    jobs.iter()
+        .map(|j| JobStatus {
+            index: j.index,
+            id: j.id.clone(),
+            profile: j.profile.name().to_string(),
+            u_star: j.u_star,
+            seed_index: j.seed_index,
+            state: if done_ids.contains(&j.id) {
+                JobState::Done
+            } else {
+                JobState::Pending
+            },
+            reason: None,
+        })
+        .collect()
+}
+
 /// Scans the files of every job; jobs a live `sweep run` holds are `running`.
 pub fn scan(dir: &SweepDir, jobs: &[SweepJob]) -> Vec<JobStatus> {
     let running = crate::results::lock::live_running(dir).unwrap_or_default();
