@@ -1,0 +1,97 @@
+//! The reproduced results of the shipped overnight sweeps, committed under `results/NAME/`
+//! (`summary.h5`, `sweep.json`, `plots/*.svg`, `report.html`): each summary is a valid file
+//! of the current layout, aggregated from exactly the jobs the shipped definition
+//! `sweeps/NAME.json` expands to now. A definition or an engine default changed without
+//! a rerun changes the fingerprint or the job ids, and fails here. A copy of the
+//! committed summary and `sweep.json` alone (no job files) is enough for `sweep report`.
+
+#[path = "support.rs"]
+mod support;
+use std::path::{Path, PathBuf};
+use support::*;
+use sweep::define::definition::read_definition;
+use sweep::store;
+
+/// The sweeps whose results are committed. A sweep joins this list when its full run is
+/// committed (the `.gitignore` lets exactly these files through).
+const COMMITTED: [&str; 1] = ["log"];
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+#[test]
+fn committed_summaries_are_current_and_match_the_shipped_definitions() {
+    for name in COMMITTED {
+        let dir = root().join("results").join(name);
+        let summary = store::read_summary(&dir.join("summary.h5"))
+            .unwrap_or_else(|e| panic!("results/{name}/summary.h5: {e}"));
+        let shipped = read_definition(&root().join(format!("sweeps/{name}.json")))
+            .unwrap_or_else(|e| panic!("sweeps/{name}.json: {e}"));
+        assert_eq!(
+            summary.fingerprint, shipped.fingerprint,
+            "results/{name}/summary.h5 was aggregated from another definition than sweeps/{name}.json: rerun the sweep"
+        );
+        let mut held = summary.jobs.job_id.clone();
+        let mut expected: Vec<String> = shipped.jobs.iter().map(|j| j.id.clone()).collect();
+        held.sort();
+        expected.sort();
+        assert_eq!(
+            held, expected,
+            "results/{name}/summary.h5 does not hold every job of sweeps/{name}.json as it expands now (an engine default changed?): rerun the sweep"
+        );
+        assert_eq!(summary.jobs_total, expected.len() as u64);
+        let stored: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(dir.join("sweep.json")).expect("results/NAME/sweep.json"),
+        )
+        .unwrap();
+        assert_eq!(stored["fingerprint"], shipped.fingerprint.as_str());
+        let report = std::fs::read_to_string(dir.join("report.html")).expect("report.html");
+        assert!(
+            report.contains(&shipped.fingerprint),
+            "report.html of another run"
+        );
+        let svgs = std::fs::read_dir(dir.join("plots"))
+            .expect("results/NAME/plots")
+            .filter(|e| e.as_ref().unwrap().path().extension() == Some("svg".as_ref()))
+            .count();
+        assert!(svgs > 0, "results/{name}/plots holds no figure");
+    }
+}
+
+#[test]
+fn gitignore_lets_through_exactly_the_committed_results() {
+    let text = std::fs::read_to_string(root().join(".gitignore")).unwrap();
+    let mut let_through: Vec<String> = text
+        .lines()
+        .filter_map(|l| l.strip_prefix("!results/"))
+        .filter_map(|l| l.split('/').next())
+        .filter(|d| !d.is_empty() && *d != ".gitkeep")
+        .map(str::to_string)
+        .collect();
+    let_through.sort();
+    let_through.dedup();
+    let mut committed: Vec<String> = COMMITTED.iter().map(|s| s.to_string()).collect();
+    committed.sort();
+    assert_eq!(let_through, committed);
+}
+
+#[test]
+fn a_reader_regenerates_the_report_from_the_committed_files_alone() {
+    for name in COMMITTED {
+        let scratch = scratch(&format!("committed_{name}"));
+        let dir = scratch.join(name);
+        std::fs::create_dir_all(&dir).unwrap();
+        for file in ["summary.h5", "sweep.json"] {
+            std::fs::copy(root().join("results").join(name).join(file), dir.join(file)).unwrap();
+        }
+        ok(sweep().arg("report").arg(&dir));
+        let page = std::fs::read_to_string(dir.join("report.html")).unwrap();
+        let committed =
+            std::fs::read_to_string(root().join("results").join(name).join("report.html")).unwrap();
+        // The same figures as the committed page, and every job done.
+        let figures = |p: &str| p.matches("<svg").count();
+        assert_eq!(figures(&page), figures(&committed), "results/{name}");
+        assert!(!page.contains(">pending<"), "a job shown as not done");
+    }
+}
