@@ -174,7 +174,9 @@
 //! a sleeper restarts its own rest spell too, so two still grains that woke each other come
 //! to rest together (without that, two grains side by side on the plate woke each other in
 //! turn for ever through the squeezed rule). A creeping grain, however slow, leaves its
-//! spot and stays awake (`tests/sleep.rs`). What it cannot see is intermittent creep: a
+//! spot and stays awake (`tests/sleep.rs`). What it cannot see is a creep slower than
+//! `displacement` per window (the whole bed at log u* = 1 drifts at ≈ 0.002 l0/t0) and
+//! intermittent creep: a
 //! grain still for the whole window that the next rearrangement would have moved is frozen
 //! out of it (a frozen grain feels no drag), which BENCHMARKS.md measures at threshold.
 //!
@@ -280,7 +282,7 @@
 //! | `stop` | off; on: `target_rel_err` 0.02, `abs_err` 10⁻³ l0²/t0, `min_steady` 50 t0, `check_interval` 1 t0 | off leaves every run as it was. The floor takes over where 2 % of q_sat is below 10⁻³ (q_sat < 0.05: creep at most). Above threshold the steady part, not the 2 % target, sets the stop: a short steady part carries the slow relaxation after the transient into q_sat, and 50 t0 is where that bias fell to about the noise (BENCHMARKS.md, "Adaptive run length"). A check costs microseconds, so 1 t0 keeps the overshoot small |
 //! | `observe.pdf` bins | 80 over −2 … 18 l0/t0 | out-of-range samples are counted, not dropped silently |
 //! | `sleep.enabled` | `false` | freezes sub-threshold creep slower than `sleep.speed`; see BENCHMARKS.md |
-//! | `sleep.criterion` | `speed` | `displacement` (stillness over a window) freezes a bed at rest completely (log u* = 1: 11 → 0.002 CPU s/t0) but also the intermittent creep at threshold; `balance` (static equilibrium) kept q_sat within noise at the seven near-threshold points but measured 1.0–1.7× dearer than no sleeping there (BENCHMARKS.md, `sweep bench sleep`); left out of the scenario JSON at its default, so job ids are unchanged |
+//! | `sleep.criterion` | `speed` | `displacement` (stillness over a window) freezes a still bed completely (log u* = 1, 8–12 t0: 11 → 0.002 CPU s/t0) but also the slow creep there (q_sat 0.019 → 0 over 100 t0) and the intermittent creep at threshold; `balance` (static equilibrium) kept q_sat within noise at the seven near-threshold points but measured 1.0–1.7× dearer than no sleeping there (BENCHMARKS.md, `sweep bench sleep`); left out of the scenario JSON at its default, so job ids are unchanged |
 //! | `sleep.displacement` | 0.01 l0 | 2 % of a small grain's diameter: far above TC rattling (≈ g·t_c² per bounce), far below a creeping grain's travel over a 1 t0 window at the slowest creep resolved (0.01 l0/t0); `displacement` criterion only, left out of the scenario JSON at its default |
 //! | `collision.elastic_speed` | 0 (off) | in a first measurement (one seed, 2 t0 from the initial bed at log u* = 1 and 1.25, floor 0.01) it cut the events about 2× and the CPU 1.5×, far from the 10× asked (BENCHMARKS.md); left out of the scenario JSON when 0 |
 //! | `sleep.speed`, `sleep.sync_points` | 0.05 l0/t0, 5 | well above TC rattling (≈ g·t_c) and far below hopping; 0.05 t0 at rest at Δt_d = 0.01 |
