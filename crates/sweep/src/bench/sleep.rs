@@ -11,6 +11,7 @@
 //! velocity floor (`collision.elastic_speed`).
 
 use super::accuracy::measure::thread_cpu_seconds;
+use crate::analyze::stats;
 use anyhow::{Context, Result};
 use rayon::prelude::*;
 use sediment_core::scenario::SleepCriterion;
@@ -211,7 +212,7 @@ pub fn run(args: &SleepArgs) -> Result<()> {
             "t_c": T_C,
             "criterion": format!("{criterion:?}").to_lowercase(),
             "elastic_speed": args.elastic_speed,
-            "sync_points": plan_sync_points(criterion, args),
+            "sync_points": sync_points(criterion, args),
             "points": points,
         });
         println!("{}", serde_json::to_string_pretty(&out)?);
@@ -240,12 +241,7 @@ fn scenario(
     if on {
         s.sleep.criterion = criterion;
         s.collision.elastic_speed = args.elastic_speed;
-        let window = if criterion == SleepCriterion::Displacement {
-            100
-        } else {
-            s.sleep.sync_points
-        };
-        s.sleep.sync_points = args.sync_points.unwrap_or(window);
+        s.sleep.sync_points = sync_points(criterion, args);
         if let Some(d) = args.displacement {
             s.sleep.displacement = d;
         }
@@ -253,12 +249,15 @@ fn scenario(
     s
 }
 
-/// The `sleep.sync_points` the scheme-on runs use.
-fn plan_sync_points(criterion: SleepCriterion, args: &SleepArgs) -> u32 {
-    let p = POINTS[0];
-    scenario(p.0, p.1, 1, 1.0, true, criterion, args)
-        .sleep
-        .sync_points
+/// The `sleep.sync_points` the scheme-on runs use: `--sync-points`, else 100 (1 t0) for
+/// the stillness criterion and the scenario's default for the others.
+fn sync_points(criterion: SleepCriterion, args: &SleepArgs) -> u32 {
+    let window = if criterion == SleepCriterion::Displacement {
+        100
+    } else {
+        sediment_core::scenario::Sleep::default().sync_points
+    };
+    args.sync_points.unwrap_or(window)
 }
 
 /// Indices into [`POINTS`] named by `--only` (all of them without it).
@@ -308,13 +307,6 @@ fn run_one(s: &Scenario) -> Result<RunFigures> {
     })
 }
 
-fn mean_sem(x: &[f64]) -> (f64, f64) {
-    let n = x.len() as f64;
-    let mean = x.iter().sum::<f64>() / n;
-    let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-    (mean, (var / n).sqrt())
-}
-
 fn summarise(profile: Profile, u: f64, k: usize, all: &[(usize, bool, RunFigures)]) -> SleepPoint {
     let of = |on: bool| -> Vec<RunFigures> {
         all.iter()
@@ -324,10 +316,11 @@ fn summarise(profile: Profile, u: f64, k: usize, all: &[(usize, bool, RunFigures
     };
     let (off, on) = (of(false), of(true));
     let avg = |v: &[RunFigures], f: fn(&RunFigures) -> f64| {
-        mean_sem(&v.iter().map(f).collect::<Vec<_>>()).0
+        stats::mean(&v.iter().map(f).collect::<Vec<_>>())
     };
-    let (q_off, q_off_sem) = mean_sem(&off.iter().map(|f| f.q).collect::<Vec<_>>());
-    let (q_on, q_on_sem) = mean_sem(&on.iter().map(|f| f.q).collect::<Vec<_>>());
+    let q_off = stats::mean_sem(&off.iter().map(|f| f.q).collect::<Vec<_>>());
+    let q_on = stats::mean_sem(&on.iter().map(|f| f.q).collect::<Vec<_>>());
+    let (q_off, q_off_sem, q_on, q_on_sem) = (q_off.mean, q_off.sem, q_on.mean, q_on.sem);
     let sigma = (q_off_sem * q_off_sem + q_on_sem * q_on_sem).sqrt();
     SleepPoint {
         profile: profile.name().to_string(),
