@@ -4,7 +4,7 @@
 //! Owns the commands' names, flags, help texts and their translation into calls of the
 //! library modules. Nothing here computes results.
 
-use crate::analyze::aggregate;
+use crate::analyze::{aggregate, compare};
 use crate::define::{
     self,
     definition::{self, Expanded},
@@ -65,6 +65,8 @@ pub enum Command {
     Plot(DirArgs),
     /// One self-contained page, DIR/report.html: definition, jobs, ensembles, fits, figures.
     Report(DirArgs),
+    /// Point by point, does a sweep reproduce a reference sweep (the bias test of a shortcut)?
+    Compare(CompareArgs),
     /// Run one scenario into one job file.
     Single(SingleArgs),
     /// Replay a job and draw its grains as an animated GIF (and an extended-XYZ file).
@@ -150,6 +152,27 @@ pub struct StatusArgs {
 pub struct DirArgs {
     /// A sweep results directory.
     pub dir: PathBuf,
+}
+
+/// `sweep compare`.
+#[derive(Args, Debug)]
+#[command(
+    after_help = "At every (ensemble, u*) point both sweeps have: q_sat, q_creep, q_saltation and the \
+transient length as z = (test - ref) / combined standard error over seeds (|z| > 2 flagged), the \
+velocity PDF by a permutation test on the seeds' PDFs (p < 0.05 flagged), and the cost as events \
+and wall seconds per job. Both directories need their job files.
+
+Example:
+  sweep run sweeps/bench-floor-v01-log.json && sweep compare results/log results/bench-floor-v01-log"
+)]
+pub struct CompareArgs {
+    /// The reference sweep's results directory.
+    pub reference: PathBuf,
+    /// The sweep to test against it.
+    pub test: PathBuf,
+    /// One JSON object instead of the table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `sweep single`.
@@ -254,6 +277,15 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Report(a) => {
             let path = crate::report::run(&SweepDir::new(&a.dir))?;
             output::line(&format!("wrote {}", path.display()));
+            Ok(())
+        }
+        Command::Compare(a) => {
+            let c = compare::run(&SweepDir::new(&a.reference), &SweepDir::new(&a.test))?;
+            if a.json {
+                output::json(&c);
+            } else {
+                output::text(&compare::table(&c));
+            }
             Ok(())
         }
         Command::Single(a) => cmd_single(&a),

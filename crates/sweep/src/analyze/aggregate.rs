@@ -50,22 +50,7 @@ pub struct Aggregate {
 
 /// Reads every finished job of `dir` and computes ensembles and fits.
 pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
-    let expanded = sweep_dir::load(dir)?;
-    let statuses = status::scan(dir, &expanded.jobs);
-    let mut records = Vec::new();
-    for (j, s) in expanded.jobs.iter().zip(&statuses) {
-        if s.state == JobState::Done {
-            let r = store::read_job(&dir.job_h5(&j.id))?;
-            records.push((j.clone(), r));
-        }
-    }
-    if records.is_empty() {
-        bail!(
-            "{}: no finished jobs to aggregate (see `sweep status {}`)",
-            dir.root.display(),
-            dir.root.display()
-        );
-    }
+    let (expanded, records) = finished_records(dir)?;
     let ensembles = ensembles(&records)?;
     let fits = fit_all(&ensembles, &expanded, &records);
     let summary = Summary {
@@ -82,6 +67,28 @@ pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
         missing: expanded.jobs.len() - records.len(),
         records,
     })
+}
+
+/// The sweep of `dir` and the records of its finished jobs, in expansion order; an error
+/// if none has finished.
+pub fn finished_records(dir: &SweepDir) -> anyhow::Result<(Expanded, Vec<(SweepJob, JobRecord)>)> {
+    let expanded = sweep_dir::load(dir)?;
+    let statuses = status::scan(dir, &expanded.jobs);
+    let mut records = Vec::new();
+    for (j, s) in expanded.jobs.iter().zip(&statuses) {
+        if s.state == JobState::Done {
+            let r = store::read_job(&dir.job_h5(&j.id))?;
+            records.push((j.clone(), r));
+        }
+    }
+    if records.is_empty() {
+        bail!(
+            "{}: no finished jobs (see `sweep status {}`)",
+            dir.root.display(),
+            dir.root.display()
+        );
+    }
+    Ok((expanded, records))
 }
 
 /// Computes, writes `DIR/summary.h5` and returns the printed table.

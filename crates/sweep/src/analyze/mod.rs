@@ -1,11 +1,13 @@
 //! From job files to numbers: the small statistics every caller shares ([`stats`]),
 //! ensembles over seeds and the `sweep aggregate` command ([`aggregate`]), the flux-law
-//! fits ([`fit`]) and the creep/saltation split across u* ([`regimes`]).
+//! fits ([`fit`]), the creep/saltation split across u* ([`regimes`]) and the point-by-point
+//! comparison of two sweeps, the bias test of a numerical shortcut ([`compare`]).
 //!
 //! Reads job files through [`crate::store`] and writes `summary.h5` through it; draws
 //! nothing (that is [`crate::figures`], which reads the summary).
 
 pub mod aggregate;
+pub mod compare;
 pub mod fit;
 pub mod regimes;
 pub mod stats;

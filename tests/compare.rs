@@ -1,0 +1,89 @@
+//! `sweep compare REF DIR`: a sweep compared with itself run again agrees exactly (z = 0,
+//! PDF p = 1, the same events: the engine is deterministic); one whose physics differs
+//! (doubled gravity) is flagged; sweeps without a common point, or without job files,
+//! give a one-line error.
+
+#[path = "support.rs"]
+mod support;
+use std::path::{Path, PathBuf};
+use support::*;
+
+/// Runs the tiny sweep `text` into `dir/name`.
+fn run_sweep(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let def = write(dir, &format!("{name}.json"), text);
+    let out = dir.join(name);
+    ok(sweep()
+        .arg("run")
+        .arg(&def)
+        .arg("--out")
+        .arg(&out)
+        .args(["--threads", "2"]));
+    out
+}
+
+fn compare_json(reference: &Path, test: &Path) -> serde_json::Value {
+    let text = ok(sweep()
+        .arg("compare")
+        .arg(reference)
+        .arg(test)
+        .arg("--json"));
+    serde_json::from_str(&text).unwrap()
+}
+
+fn scalar<'a>(point: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
+    point["scalars"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|d| d["name"] == name)
+        .unwrap()
+}
+
+#[test]
+fn a_rerun_agrees_exactly_and_stronger_gravity_is_flagged() {
+    let d = scratch("compare");
+    let def = |name: &str| tiny_def(name, 6.0, &[6.0], &[], 4);
+    let a = run_sweep(&d, "a", &def("a"));
+    let b = run_sweep(&d, "b", &def("b"));
+    let heavy = def("heavy").replace(r#""base": {"#, r#""base": {"gravity": 2.0, "#);
+    let c = run_sweep(&d, "heavy", &heavy);
+
+    let same = compare_json(&a, &b);
+    let points = same["points"].as_array().unwrap();
+    assert_eq!(points.len(), 1, "{same}");
+    let p = &points[0];
+    for name in ["q_sat", "q_creep", "q_saltation", "transient"] {
+        assert_eq!(scalar(p, name)["z"], 0.0, "{name}: {p}");
+    }
+    assert_eq!(p["pdf"]["p"], 1.0, "{p}");
+    assert_eq!(
+        p["pdf"]["permutations"], 70,
+        "4 + 4 seeds: C(8, 4) relabellings"
+    );
+    assert_eq!(p["events_ratio"], 1.0, "{p}");
+    assert_eq!(p["pdf"]["tv_distance"], 0.0, "{p}");
+
+    let differs = compare_json(&a, &c);
+    let p = &differs["points"][0];
+    let z = scalar(p, "q_sat")["z"].as_f64().unwrap();
+    assert!(z.abs() > 2.0, "doubling g moves q_sat well beyond 2σ: {p}");
+    let table = ok(sweep().arg("compare").arg(&a).arg(&c));
+    assert!(table.contains(" !"), "flagged lines are marked:\n{table}");
+    assert!(table.contains("1 of 1 points flagged"), "{table}");
+}
+
+#[test]
+fn sweeps_without_a_common_point_or_job_files_are_refused_in_one_line() {
+    let d = scratch("compare-bad");
+    let a = run_sweep(&d, "a", &tiny_def("a", 2.0, &[6.0], &[], 2));
+    let other = run_sweep(&d, "other", &tiny_def("other", 2.0, &[8.0], &[], 2));
+    let err = fails(sweep().arg("compare").arg(&a).arg(&other));
+    assert!(err.contains("share no (ensemble, u*) point"), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+
+    let empty = d.join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let err = fails(sweep().arg("compare").arg(&a).arg(&empty));
+    assert!(err.contains("empty"), "names the directory: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+}
