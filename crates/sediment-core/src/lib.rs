@@ -183,6 +183,8 @@
 //! **Velocity floor** (`collision.elastic_speed`, default 0 = off; DynamO's ElasticV): a
 //! contact closing slower than it is elastic, so a resting contact chatters at the floor's
 //! speed rather than at g·t_c. It is the rule of [`collision`], independent of sleeping.
+//! It changes the dynamics of every slow contact, moving grains' included, so its bias is
+//! what decides: measured against the log sweep, the table of defaults below.
 //!
 //! What each costs and moves near threshold is measured by `sweep bench sleep`
 //! (BENCHMARKS.md, "Sleeping grains"); both are off by default.
@@ -284,7 +286,7 @@
 //! | `sleep.enabled` | `false` | freezes sub-threshold creep slower than `sleep.speed`; see BENCHMARKS.md |
 //! | `sleep.criterion` | `speed` | `displacement` (stillness over a window) freezes a still bed completely (log u* = 1, 8–12 t0: 11 → 0.002 CPU s/t0) but also the slow creep there (q_sat 0.019 → 0 over 100 t0) and the intermittent creep at threshold; `balance` (static equilibrium) kept q_sat within noise at the seven near-threshold points but measured 1.0–1.7× dearer than no sleeping there (BENCHMARKS.md, `sweep bench sleep`); left out of the scenario JSON at its default, so job ids are unchanged |
 //! | `sleep.displacement` | 0.01 l0 | 2 % of a small grain's diameter: far above TC rattling (≈ g·t_c² per bounce), far below a creeping grain's travel over a 1 t0 window at the slowest creep resolved (0.01 l0/t0); `displacement` criterion only, left out of the scenario JSON at its default |
-//! | `collision.elastic_speed` | 0 (off) | in a first measurement (one seed, 2 t0 from the initial bed at log u* = 1 and 1.25, floor 0.01) it cut the events about 2× and the CPU 1.5×, far from the 10× asked (BENCHMARKS.md); left out of the scenario JSON when 0 |
+//! | `collision.elastic_speed` | 0 (off) | at the log sweep's settings (5 seeds × 100 t0 against `results/log`, `sweep compare`): 0.03 keeps q_sat, q_creep, q_saltation and the transient within 1σ at u* = 1–2 and saves 3–8× in events, but moves the resting grains' velocity PDF (the sign of their rattle) at u* = 1 and 1.25; 0.1 saves 5–24× and biases q_sat there (−30 % at u* = 1, ×6.7 at 1.25). Off until a value passes at every near-threshold point (BENCHMARKS.md, *The velocity floor at the protocol*); left out of the scenario JSON when 0 |
 //! | `sleep.speed`, `sleep.sync_points` | 0.05 l0/t0, 5 | well above TC rattling (≈ g·t_c) and far below hopping; 0.05 t0 at rest at Δt_d = 0.01 |
 //! | `sleep.wake_speed` | 0.5 l0/t0 | about the speed of a fall of 1 % of a diameter: what a rattling grain never reaches |
 //! | `sleep.contact_gap` | 0.01 l0 | ≥ the fall of a woken grain over one Δt_d (g Δt_d²/2 = 6·10⁻⁴), so a wake reaches the next layer |
