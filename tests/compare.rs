@@ -10,15 +10,7 @@ use support::*;
 
 /// Runs the tiny sweep `text` into `dir/name`.
 fn run_sweep(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let def = write(dir, &format!("{name}.json"), text);
-    let out = dir.join(name);
-    ok(sweep()
-        .arg("run")
-        .arg(&def)
-        .arg("--out")
-        .arg(&out)
-        .args(["--threads", "2"]));
-    out
+    run_definition(dir, name, text, name)
 }
 
 fn compare_json(reference: &Path, test: &Path) -> serde_json::Value {

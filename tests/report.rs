@@ -21,14 +21,7 @@ fn aggregated(dir: &Path, name: &str) -> PathBuf {
         r#""log": {"u_star""#,
         r#""log": {"fits": {"power": {"u_star_min": 2}}, "u_star""#,
     );
-    let def = write(dir, &format!("{name}.json"), &text);
-    let out = dir.join("out");
-    ok(sweep()
-        .arg("run")
-        .arg(&def)
-        .arg("--out")
-        .arg(&out)
-        .args(["--threads", "2"]));
+    let out = run_definition(dir, name, &text, "out");
     ok(sweep().arg("aggregate").arg(&out));
     out
 }

@@ -46,6 +46,20 @@ pub fn tiny_def(name: &str, t_end: f64, log_u: &[f64], parabolic_u: &[f64], seed
     )
 }
 
+/// Writes the definition `text` to `dir/<name>.json`, runs it on 2 threads into
+/// `dir/<out>` and returns that directory.
+pub fn run_definition(dir: &Path, name: &str, text: &str, out: &str) -> PathBuf {
+    let def = write(dir, &format!("{name}.json"), text);
+    let out = dir.join(out);
+    ok(sweep()
+        .arg("run")
+        .arg(&def)
+        .arg("--out")
+        .arg(&out)
+        .args(["--threads", "2"]));
+    out
+}
+
 /// Writes `text` to `dir/file` and returns the path.
 pub fn write(dir: &Path, file: &str, text: &str) -> PathBuf {
     let p = dir.join(file);
