@@ -4,7 +4,8 @@
 //! seed 1) for WARMUP t0, then over WINDOW t0 prints the CPU seconds and events per t0,
 //! the mean q, the share of events and of q by height (bins of 0.5 l0, by the lower-index
 //! grain of each event), and, by starting height, how many grains stayed within 0.01 l0 of
-//! where the window began. KEY=VALUE overrides any scenario field by its JSON path
+//! where the window began, and the window's flux from the grains' displacements, from the
+//! observer's samples and from the velocities before each kick. KEY=VALUE overrides any scenario field by its JSON path
 //! (`sleep.enabled=true`, `collision.elastic_speed=0.03`). The events of grains that stay
 //! still bound what any scheme that leaves moving grains exact can save.
 //!
@@ -129,11 +130,13 @@ fn main() {
     let mut n = [0u32; 16];
     let mut still = [0u32; 16];
     let mut disp = [0.0f64; 16];
+    let mut sum_dx = 0.0;
     for (g, &(x0, y0)) in sim.grains().grains.iter().zip(&start) {
         let mut dx = (g.x - x0).rem_euclid(l);
         if dx > l / 2.0 {
             dx -= l;
         }
+        sum_dx += dx;
         let d = (dx * dx + (g.y - y0).powi(2)).sqrt();
         let b = ((y0 / 0.5) as usize).min(15);
         n[b] += 1;
@@ -157,5 +160,24 @@ fn main() {
     println!(
         "  displacement over window by start-height bin: {}",
         dd.join("; ")
+    );
+    // The flux three ways over the window: from the grains' displacements (what moved),
+    // from the observer's samples (Strang: between the two half kicks of a sync point) and
+    // from the velocities just before each sync point's kick (`q_win` above).
+    let out = sim.finish();
+    let flux = out.flux.expect("the standard scene observes the flux");
+    let window: Vec<f64> = flux
+        .t
+        .iter()
+        .zip(&flux.q)
+        .filter(|(t, _)| **t > warm + 1e-9)
+        .map(|(_, q)| *q)
+        .collect();
+    println!(
+        "  q over the window: from displacements {:.4}, observer samples {:.4} ({} samples), before the kicks {:.4}",
+        sum_dx / (l * win),
+        window.iter().sum::<f64>() / window.len() as f64,
+        window.len(),
+        tally.q_sum / tally.q_n as f64
     );
 }

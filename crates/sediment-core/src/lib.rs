@@ -175,8 +175,7 @@
 //! to rest together (without that, two grains side by side on the plate woke each other in
 //! turn for ever through the squeezed rule). A creeping grain, however slow, leaves its
 //! spot and stays awake (`tests/sleep.rs`). What it cannot see is a creep slower than
-//! `displacement` per window (the whole bed at log u* = 1 drifts at ≈ 0.002 l0/t0) and
-//! intermittent creep: a
+//! `displacement` per window and intermittent creep: a
 //! grain still for the whole window that the next rearrangement would have moved is frozen
 //! out of it (a frozen grain feels no drag), which BENCHMARKS.md measures at threshold.
 //!
@@ -212,6 +211,24 @@
 //! the mean after it and its standard error comes from batch means with 20 batches
 //! (Schmeiser 1982). Histograms and profiles are averaged over the same steady part.
 //! [`steady::analyze`] is the same analysis as a standalone function of any series.
+//!
+//! **Known bias of the sampled flux on a held bed** (measured 2026-12-15, not yet fixed).
+//! Under Strang the samples are taken between the two half kicks, which is the interval's
+//! mean velocity for a grain in free flight but not for one its contacts hold: the half kick
+//! (a Δt_d/2, with a its drag acceleration at rest) is in the sample, and the contacts take
+//! it back within the next few collisions, so the grain samples as moving while it stays
+//! where it is. On a bed at rest q(t) therefore reads ≈ +0.02 l0²/t0 instead of 0. Measured
+//! with `examples/rattle.rs` over 8–12 t0 at t_c = 10⁻⁵ (seed 1): log u* = 1, the flux from
+//! the grains' displacements 0.0002, the observer's samples 0.0188, the velocities just
+//! before each kick −0.029 (mean |displacement| < 0.001 l0 in every layer); parabolic
+//! u* = 0.05: −0.0000, 0.0207, −0.026. Where the bed moves the difference is within the
+//! sampling noise: log 1.25: 0.492 against 0.504; log 2: 12.33 against 12.37; parabolic 0.1:
+//! 1.649 against 1.649. The velocity PDF and the flux split sample the same instants, so a
+//! held grain's v_x in them is shifted by the same half kick. The exact flux is the time
+//! average of Σ v_x over each sample interval, i.e. the grains' net displacement, which the
+//! engine can integrate exactly (Σ v_x is piecewise constant between the events that change
+//! it: kicks, plate, surface and sleeper contacts); that fix changes q at and below
+//! threshold and calls for rerunning the shipped sweeps.
 //!
 //! ## Motion regimes and size segregation ([`regimes`], [`segregation`], [`surface`])
 //! Two more observers, on by default (`observe.regimes`, `observe.segregation`), read the
@@ -284,7 +301,7 @@
 //! | `stop` | off; on: `target_rel_err` 0.02, `abs_err` 10⁻³ l0²/t0, `min_steady` 50 t0, `check_interval` 1 t0 | off leaves every run as it was. The floor takes over where 2 % of q_sat is below 10⁻³ (q_sat < 0.05: creep at most). Above threshold the steady part, not the 2 % target, sets the stop: a short steady part carries the slow relaxation after the transient into q_sat, and 50 t0 is where that bias fell to about the noise (BENCHMARKS.md, "Adaptive run length"). A check costs microseconds, so 1 t0 keeps the overshoot small |
 //! | `observe.pdf` bins | 80 over −2 … 18 l0/t0 | out-of-range samples are counted, not dropped silently |
 //! | `sleep.enabled` | `false` | freezes sub-threshold creep slower than `sleep.speed`; see BENCHMARKS.md |
-//! | `sleep.criterion` | `speed` | `displacement` (stillness over a window) freezes a still bed completely (log u* = 1, 8–12 t0: 11 → 0.002 CPU s/t0) but also the slow creep there (q_sat 0.019 → 0 over 100 t0) and the intermittent creep at threshold; `balance` (static equilibrium) kept q_sat within noise at the seven near-threshold points but measured 1.0–1.7× dearer than no sleeping there (BENCHMARKS.md, `sweep bench sleep`); left out of the scenario JSON at its default, so job ids are unchanged |
+//! | `sleep.criterion` | `speed` | `displacement` (stillness over a window) freezes a still bed completely (log u* = 1, 8–12 t0: 11 → 0.002 CPU s/t0; q_sat 0.019 → 0 over 100 t0, where 0.019 is the observer's bias on a held bed, *Observables*, and 0 the net displacement) but also the intermittent creep at threshold; `balance` (static equilibrium) kept q_sat within noise at the seven near-threshold points but measured 1.0–1.7× dearer than no sleeping there (BENCHMARKS.md, `sweep bench sleep`); left out of the scenario JSON at its default, so job ids are unchanged |
 //! | `sleep.displacement` | 0.01 l0 | 2 % of a small grain's diameter: far above TC rattling (≈ g·t_c² per bounce), far below a creeping grain's travel over a 1 t0 window at the slowest creep resolved (0.01 l0/t0); `displacement` criterion only, left out of the scenario JSON at its default |
 //! | `collision.elastic_speed` | 0 (off) | at the log sweep's settings (5 seeds × 100 t0 against `results/log`, `sweep compare`): 0.03 keeps q_sat, q_creep, q_saltation and the transient within 1σ at u* = 1–2 and saves 3–8× in events, but moves the resting grains' velocity PDF (the sign of their rattle) at u* = 1 and 1.25; 0.1 saves 5–24× and biases q_sat there (−30 % at u* = 1, ×6.7 at 1.25). Off until a value passes at every near-threshold point (BENCHMARKS.md, *The velocity floor at the protocol*); left out of the scenario JSON when 0 |
 //! | `sleep.speed`, `sleep.sync_points` | 0.05 l0/t0, 5 | well above TC rattling (≈ g·t_c) and far below hopping; 0.05 t0 at rest at Δt_d = 0.01 |
