@@ -221,7 +221,9 @@
 //! with `examples/rattle.rs` over 8–12 t0 at t_c = 10⁻⁵ (seed 1): log u* = 1, the flux from
 //! the grains' displacements 0.0002, the observer's samples 0.0188, the velocities just
 //! before each kick −0.029 (mean |displacement| < 0.001 l0 in every layer); parabolic
-//! u* = 0.05: −0.0000, 0.0207, −0.026. Where the bed moves the difference is within the
+//! u* = 0.05: −0.0000, 0.0207, −0.026. The bias scales with the kick: at Δt_d = 0.005
+//! (`rattle log 1 8 4 drag.interval=0.005`) the three read 0.0015, 0.0106 and −0.0137.
+//! Where the bed moves the difference is within the
 //! sampling noise: log 1.25: 0.492 against 0.504; log 2: 12.33 against 12.37; parabolic 0.1:
 //! 1.649 against 1.649. The velocity PDF and the flux split sample the same instants, so a
 //! held grain's v_x in them is shifted by the same half kick. The exact flux is the time
