@@ -5,7 +5,8 @@
 //! the mean q, the share of events and of q by height (bins of 0.5 l0, by the lower-index
 //! grain of each event), and, by starting height, how many grains stayed within 0.01 l0 of
 //! where the window began, and the window's flux from the grains' displacements, from the
-//! observer's samples and from the velocities before each kick. KEY=VALUE overrides any scenario field by its JSON path
+//! observer's samples, from the velocities before each kick and from Σ v_x half-way between
+//! kicks. KEY=VALUE overrides any scenario field by its JSON path
 //! (`sleep.enabled=true`, `collision.elastic_speed=0.03`). The events of grains that stay
 //! still bound what any scheme that leaves moving grains exact can save.
 //!
@@ -23,14 +24,31 @@ struct Tally {
     q_n: u64,
     width: f64,
     q_by_height: [f64; 16],
+    /// Drag interval and the next mid-interval instant (q sampled there as well).
+    dt_drag: f64,
+    next_mid: f64,
+    mid_sum: f64,
+    mid_n: u64,
+}
+impl Tally {
+    /// Σ v_x / L at every mid-interval instant up to `t` (velocities are constant between
+    /// events in x, so the state before the event at `t` is the state at those instants).
+    fn mid_samples(&mut self, sim: &Simulation, t: f64) {
+        while self.next_mid <= t {
+            self.mid_sum += sim.grains().momentum_x() / self.width;
+            self.mid_n += 1;
+            self.next_mid += self.dt_drag;
+        }
+    }
 }
 impl EventHandler for Tally {
     fn before_event(
         &mut self,
         sim: &Simulation,
-        _t: f64,
+        t: f64,
         e: Option<PhysicalEvent>,
     ) -> ControlFlow<()> {
+        self.mid_samples(sim, t);
         let i = match e {
             Some(PhysicalEvent::Pair(a, _))
             | Some(PhysicalEvent::Plate(a))
@@ -41,7 +59,8 @@ impl EventHandler for Tally {
         self.by_height[((y / 0.5) as usize).min(15)] += 1;
         ControlFlow::Continue(())
     }
-    fn before_sync(&mut self, sim: &Simulation, _t: f64) {
+    fn before_sync(&mut self, sim: &Simulation, t: f64) {
+        self.mid_samples(sim, t);
         self.q_sum += sim.grains().momentum_x() / self.width;
         self.q_n += 1;
         for g in &sim.grains().grains {
@@ -97,6 +116,10 @@ fn main() {
         q_n: 0,
         width: s.domain.width,
         q_by_height: [0.0; 16],
+        dt_drag: s.drag.interval,
+        next_mid: sim.time() + 0.5 * s.drag.interval,
+        mid_sum: 0.0,
+        mid_n: 0,
     };
     let start: Vec<(f64, f64)> = sim.grains().grains.iter().map(|g| (g.x, g.y)).collect();
     while !sim.is_finished() {
@@ -174,10 +197,11 @@ fn main() {
         .map(|(_, q)| *q)
         .collect();
     println!(
-        "  q over the window: from displacements {:.4}, observer samples {:.4} ({} samples), before the kicks {:.4}",
+        "  q over the window: from displacements {:.4}, observer samples {:.4} ({} samples), before the kicks {:.4}, mid-interval {:.4}",
         sum_dx / (l * win),
         window.iter().sum::<f64>() / window.len() as f64,
         window.len(),
-        tally.q_sum / tally.q_n as f64
+        tally.q_sum / tally.q_n as f64,
+        tally.mid_sum / tally.mid_n as f64
     );
 }

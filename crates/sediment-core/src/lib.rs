@@ -225,7 +225,12 @@
 //! (`rattle log 1 8 4 drag.interval=0.005`) the three read 0.0015, 0.0106 and −0.0137.
 //! Where the bed moves the difference is within the
 //! sampling noise: log 1.25: 0.492 against 0.504; log 2: 12.33 against 12.37; parabolic 0.1:
-//! 1.649 against 1.649. The velocity PDF and the flux split sample the same instants, so a
+//! 1.649 against 1.649. Sampling half-way between kicks instead (the example prints that
+//! too) reads −0.0058 at log u* = 1 and −0.0072 at parabolic 0.05: a third of the bias and
+//! of the other sign, since a held grain's response to the kick is locked to its phase;
+//! where the bed moves it is as good as the displacements (12.330 against 12.331 at log 2,
+//! 1.647 against 1.649 at parabolic 0.1). So a shift of the sample instants is no fix; the
+//! interval average below is. The velocity PDF and the flux split sample the same instants, so a
 //! held grain's v_x in them is shifted by the same half kick. The exact flux is the time
 //! average of Σ v_x over each sample interval, i.e. the grains' net displacement, which the
 //! engine can integrate exactly (Σ v_x is piecewise constant between the events that change
