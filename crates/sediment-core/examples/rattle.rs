@@ -6,7 +6,9 @@
 //! grain of each event), and, by starting height, how many grains stayed within 0.01 l0 of
 //! where the window began, and the window's flux from the grains' displacements, from the
 //! observer's samples, from the velocities before each kick and from Σ v_x half-way between
-//! kicks. KEY=VALUE overrides any scenario field by its JSON path
+//! kicks. The observer's reading is the interval mean (the displacements again, up to the
+//! window's first interval); `observe.flux_velocity=instant` shows the old instant reading,
+//! which carries half a kick on a held bed. KEY=VALUE overrides any scenario field by its JSON path
 //! (`sleep.enabled=true`, `collision.elastic_speed=0.03`). The events of grains that stay
 //! still bound what any scheme that leaves moving grains exact can save.
 //!
@@ -185,7 +187,8 @@ fn main() {
         dd.join("; ")
     );
     // The flux three ways over the window: from the grains' displacements (what moved),
-    // from the observer's samples (Strang: between the two half kicks of a sync point) and
+    // from the observer's samples (`observe.flux_velocity`: interval means, or Σ v_x between
+    // the two half kicks of a sync point if `instant`) and
     // from the velocities just before each sync point's kick (`q_win` above).
     let out = sim.finish();
     let flux = out.flux.expect("the standard scene observes the flux");

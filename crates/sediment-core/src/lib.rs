@@ -204,7 +204,8 @@
 //!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
 //! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
-//! [`scenario::Observe`]: the flux q(t) = (1/L) Σ v_x; the kinetic energy per grain split
+//! [`scenario::Observe`]: the flux q(t) = (1/L) Σ ū_x, ū_x each grain's mean v_x over the
+//! sample interval (below); the kinetic energy per grain split
 //! into horizontal and vertical parts; the v_x histogram (bins configurable, optionally per
 //! height bin); height profiles of number density, mean v_x and flux density. The end of
 //! the transient is found by MSER-5 truncation of q(t) (White 1997); the saturated flux is
@@ -212,31 +213,26 @@
 //! (Schmeiser 1982). Histograms and profiles are averaged over the same steady part.
 //! [`steady::analyze`] is the same analysis as a standalone function of any series.
 //!
-//! **Known bias of the sampled flux on a held bed** (measured 2026-12-15, not yet fixed).
-//! Under Strang the samples are taken between the two half kicks, which is the interval's
-//! mean velocity for a grain in free flight but not for one its contacts hold: the half kick
-//! (a Δt_d/2, with a its drag acceleration at rest) is in the sample, and the contacts take
-//! it back within the next few collisions, so the grain samples as moving while it stays
-//! where it is. On a bed at rest q(t) therefore reads ≈ +0.02 l0²/t0 instead of 0. Measured
-//! with `examples/rattle.rs` over 8–12 t0 at t_c = 10⁻⁵ (seed 1): log u* = 1, the flux from
-//! the grains' displacements 0.0002, the observer's samples 0.0188, the velocities just
-//! before each kick −0.029 (mean |displacement| < 0.001 l0 in every layer); parabolic
-//! u* = 0.05: −0.0000, 0.0207, −0.026. The bias scales with the kick: at Δt_d = 0.005
-//! (`rattle log 1 8 4 drag.interval=0.005`) the three read 0.0015, 0.0106 and −0.0137.
-//! Where the bed moves the difference is within the
-//! sampling noise: log 1.25: 0.492 against 0.504; log 2: 12.33 against 12.37; parabolic 0.1:
-//! 1.649 against 1.649. Sampling half-way between kicks instead (the example prints that
-//! too) reads −0.0058 at log u* = 1 and −0.0072 at parabolic 0.05: a third of the bias and
-//! of the other sign, since a held grain's response to the kick is locked to its phase;
-//! where the bed moves it is as good as the displacements (12.330 against 12.331 at log 2,
-//! 1.647 against 1.649 at parabolic 0.1). So a shift of the sample instants is no fix; the
-//! interval average below is. The velocity PDF and the flux split sample the same instants, so a
-//! held grain's v_x in them is shifted by the same half kick. The exact flux is the time
-//! average of Σ v_x over each sample interval, i.e. the grains' net displacement, which the
-//! engine can integrate exactly (Σ v_x is piecewise constant between the events that change
-//! it: kicks, plate, surface and sleeper contacts); that fix changes q at and below
-//! threshold and calls for rerunning the shipped sweeps.
-//!
+//! **Fluxes come from displacements** ([`displacement`]; `observe.flux_velocity`, default
+//! `interval_mean`). Every flux an observer reports (q, its height profile, its split into
+//! creep and saltation, the PDF's fast flux) is built from each grain's net displacement
+//! over the sample interval divided by the interval, the exact time average of its v_x;
+//! distributions (the PDF's counts, the classes, the energy) read the state at the sample
+//! instant. The instant's v_x (`"instant"`, the engine's reading until 2026-12-15) is biased
+//! on a bed its contacts hold: under Strang the samples fall between the two half kicks,
+//! and a held grain carries the half kick (a Δt_d/2, a its drag acceleration at rest) in
+//! the sample and gives it back to its neighbours within the next few collisions, so it
+//! samples as moving while it stays where it is. Measured with `examples/rattle.rs` over
+//! 8–12 t0 at t_c = 10⁻⁵ (seed 1), the instant reading against the displacements: log
+//! u* = 1, 0.0188 against 0.0002 (mean |displacement| < 0.001 l0 in every layer);
+//! parabolic u* = 0.05, 0.0207 against −0.0000; at Δt_d = 0.005 the instant bias halves
+//! (0.0106), as a half-kick bias must. Where the bed moves the two agree within the
+//! sampling noise (log 1.25: 0.504 against 0.492; log 2: 12.37 against 12.33; parabolic
+//! 0.1: 1.649 both). Sampling half-way between kicks reads −0.006 on the resting bed: the
+//! held grain's response is locked to the kick's phase, so no choice of sample instant
+//! removes the bias. `rattle` prints all these readings; `tests/flux_displacement.rs`
+//! checks that the interval-mean q integrates to the grains' net displacement exactly.
+
 //! ## Motion regimes and size segregation ([`regimes`], [`segregation`], [`surface`])
 //! Two more observers, on by default (`observe.regimes`, `observe.segregation`), read the
 //! same samples and change nothing in the dynamics (no RNG, no event; a run with them off
@@ -314,6 +310,7 @@
 //! | `sleep.speed`, `sleep.sync_points` | 0.05 l0/t0, 5 | well above TC rattling (≈ g·t_c) and far below hopping; 0.05 t0 at rest at Δt_d = 0.01 |
 //! | `sleep.wake_speed` | 0.5 l0/t0 | about the speed of a fall of 1 % of a diameter: what a rattling grain never reaches |
 //! | `sleep.contact_gap` | 0.01 l0 | ≥ the fall of a woken grain over one Δt_d (g Δt_d²/2 = 6·10⁻⁴), so a wake reaches the next layer |
+//! | `observe.flux_velocity` | `interval_mean` | a flux counts what crosses a line, i.e. the grains' net displacements; the instant's v_x (`instant`) reads half a drag kick on a held bed (+0.019 at log u* = 1 where the bed is at rest), *Observables*. Serialised always, so job ids changed with it and directories of the older reading do not resume |
 //! | `observe.regimes.rest_speed` | 0.05 l0/t0 | the sleeping shortcut's notion of rest: 10 t0 to move one small diameter, while a one-diameter hop starts at √(2 g d) ≈ 3.5 and TC rattling is ≈ g·t_c |
 //! | `observe.regimes.surface_fraction` | ½ | the half-density surface; a parameter because the surface of a sheared, dilating bed is not sharp |
 //! | `observe.regimes.saltation_height` | 1 mean diameter | reptation hops are of order one diameter (Durán et al. 2011); higher flights are saltation in MODEL.md's restricted sense |
@@ -354,6 +351,7 @@
 pub mod bed;
 pub mod cells;
 pub mod collision;
+mod displacement;
 pub mod drag;
 pub mod event_queue;
 pub mod flight;

@@ -9,13 +9,14 @@
 //! grains at the sample instant without advancing them. It does not decide when samples
 //! happen (see [`crate::simulation`]).
 
+use crate::displacement::Displacements;
 use crate::flight::vertical_at;
 use crate::grain::GrainSet;
 use crate::output::{
     EnergySeries, FluxSeries, HeightProfiles, RegimeSeries, SegregationSeries, VelocityPdf,
 };
 use crate::regimes::{Contact, RegimeSnapshot, RegimesAccumulator};
-use crate::scenario::{PdfConfig, Scenario, SteadyConfig};
+use crate::scenario::{FluxVelocity, PdfConfig, Scenario, SteadyConfig};
 use crate::segregation::{large_above, SegregationAccumulator};
 use serde::{Deserialize, Serialize};
 
@@ -62,6 +63,8 @@ pub struct Observers {
     block: usize,
     samples: usize,
     dt_sample: f64,
+    flux_velocity: FluxVelocity,
+    displacements: Displacements,
     flux: Option<FluxSeries>,
     energy: Option<EnergySeries>,
     pdf: Option<PdfAccumulator>,
@@ -83,6 +86,8 @@ impl Observers {
             block: s.steady.mser_batch.max(1) as usize,
             samples: 0,
             dt_sample: s.run.sample_interval,
+            flux_velocity: o.flux_velocity,
+            displacements: Displacements::default(),
             flux: o.flux.then(FluxSeries::default),
             energy: o.energy.then(EnergySeries::default),
             pdf: o.pdf.clone().map(|cfg| PdfAccumulator {
@@ -113,6 +118,12 @@ impl Observers {
                 .segregation
                 .then(|| SegregationAccumulator::new(s.gravity)),
         }
+    }
+
+    /// The event loop moved grain `i` by a periodic wrap, from x = `before` to `after`.
+    #[inline]
+    pub(crate) fn wrapped(&mut self, i: usize, before: f64, after: f64) {
+        self.displacements.wrapped(i, before, after);
     }
 
     /// The event loop reports a contact at instant `t`, before any velocity changes.
@@ -170,13 +181,17 @@ impl Observers {
         self.flux.as_ref()
     }
 
-    /// Records every requested observable at instant `t`.
+    /// Records every requested observable at instant `t`. Fluxes (q, its height profile,
+    /// its split) are built from each grain's velocity of `observe.flux_velocity`
+    /// ([`crate::displacement`]); distributions (the PDF's counts, the classes, the energy)
+    /// from the instant's state.
     pub fn sample(&mut self, t: f64, grains: &GrainSet) {
         let f = self.frame;
         let new_block = self.samples % self.block == 0;
+        let u = self.displacements.sample(t, grains, self.flux_velocity);
         if let Some(flux) = &mut self.flux {
             flux.t.push(t);
-            flux.q.push(grains.momentum_x() / f.width);
+            flux.q.push(u.iter().sum::<f64>() / f.width);
         }
         if let Some(e) = &mut self.energy {
             let n = grains.len().max(1) as f64;
@@ -191,13 +206,13 @@ impl Observers {
             e.ky.push(ky / n);
         }
         if let Some(p) = &mut self.pdf {
-            p.sample(t, grains, f, new_block);
+            p.sample(t, grains, u, f, new_block);
         }
         if let Some(p) = &mut self.profiles {
-            p.sample(t, grains, f, new_block);
+            p.sample(t, grains, u, f, new_block);
         }
         if let Some(r) = &mut self.regimes {
-            r.sample(t, grains);
+            r.sample(t, grains, u);
         }
         if let Some(s) = &mut self.segregation {
             s.sample(t, grains);
@@ -251,7 +266,8 @@ impl PdfAccumulator {
         (self.cfg.bins * self.cfg.height_bins) as usize
     }
 
-    fn sample(&mut self, t: f64, grains: &GrainSet, f: Frame, new_block: bool) {
+    /// Counts each grain's v_x at `t`; sums its flux velocity `u` per bin.
+    fn sample(&mut self, t: f64, grains: &GrainSet, u: &[f64], f: Frame, new_block: bool) {
         let (nb, nh) = (self.cfg.bins as usize, self.cfg.height_bins as usize);
         if new_block {
             self.counts.extend(std::iter::repeat_n(0, self.row()));
@@ -263,7 +279,7 @@ impl PdfAccumulator {
         let base = self.counts.len() - self.row();
         let vbase = self.sum_vx.len() - nb;
         let last = self.under.len() - 1;
-        for g in &grains.grains {
+        for (g, &u) in grains.grains.iter().zip(u) {
             let hb = if nh == 1 {
                 0
             } else {
@@ -273,12 +289,12 @@ impl PdfAccumulator {
             match bin_of(g.vx, self.cfg.v_min, self.cfg.v_max, nb) {
                 Some(b) => {
                     self.counts[base + hb * nb + b] += 1;
-                    self.sum_vx[vbase + b] += g.vx;
+                    self.sum_vx[vbase + b] += u;
                 }
                 None if g.vx < self.cfg.v_min => self.under[last] += 1,
                 None => {
                     self.over[last] += 1;
-                    self.over_vx[last] += g.vx;
+                    self.over_vx[last] += u;
                 }
             }
         }
@@ -376,7 +392,8 @@ impl PdfAccumulator {
 }
 
 impl ProfileAccumulator {
-    fn sample(&mut self, t: f64, grains: &GrainSet, f: Frame, new_block: bool) {
+    /// Bins each grain by its height at `t`, with its flux velocity `u`.
+    fn sample(&mut self, t: f64, grains: &GrainSet, u: &[f64], f: Frame, new_block: bool) {
         if self.count.is_empty() {
             self.large_above = large_above(grains);
         }
@@ -387,7 +404,7 @@ impl ProfileAccumulator {
         }
         let base = self.count.len() - self.bins;
         let split = self.large_above.unwrap_or(f64::INFINITY);
-        for g in &grains.grains {
+        for (g, &u) in grains.grains.iter().zip(u) {
             let (y, _) = vertical_at(g, t, f.gravity);
             let b = bin_of(y, 0.0, f.height, self.bins).unwrap_or(if y < 0.0 {
                 0
@@ -395,7 +412,7 @@ impl ProfileAccumulator {
                 self.bins - 1
             });
             self.count[base + b] += 1;
-            self.sum_vx[base + b] += g.vx;
+            self.sum_vx[base + b] += u;
             self.count_large[base + b] += (2.0 * g.radius > split) as u32;
         }
     }

@@ -261,19 +261,20 @@ impl RegimesAccumulator {
         )
     }
 
-    pub(crate) fn sample(&mut self, t: f64, grains: &GrainSet) {
+    /// Classifies every grain at `t` and holds its flux velocity `u` for booking.
+    pub(crate) fn sample(&mut self, t: f64, grains: &GrainSet, u: &[f64]) {
         let geo = self.init(grains, t);
         let k = self.t.len();
         let y_s = self.surface(grains, t, geo.slabs);
         let rest2 = self.cfg.rest_speed * self.cfg.rest_speed;
         let (mut sum_rest, mut n_rest) = (0.0, 0);
-        for (g, f) in grains.grains.iter().zip(&mut self.flights) {
+        for ((g, f), &u) in grains.grains.iter().zip(&mut self.flights).zip(u) {
             let (_, vy) = vertical_at(g, t, self.gravity);
             if g.vx * g.vx + vy * vy < rest2 {
-                sum_rest += g.vx;
+                sum_rest += u;
                 n_rest += 1;
             } else {
-                f.pending.push((k as u32, g.vx));
+                f.pending.push((k as u32, u));
             }
         }
         self.t.push(t);
@@ -500,6 +501,11 @@ mod tests {
         GrainSet { grains }
     }
 
+    /// The tests' trajectories are made, so the flux velocity is the instant's v_x.
+    fn instant_vx(grains: &GrainSet) -> Vec<f64> {
+        grains.grains.iter().map(|g| g.vx).collect()
+    }
+
     fn observer() -> RegimesAccumulator {
         RegimesAccumulator::new(RegimesConfig::default(), 4.0, 4.0, G, 0.01)
     }
@@ -537,7 +543,7 @@ mod tests {
                 b.t = t;
             }
             o.before_sync(&grains, t);
-            o.sample(t, &grains);
+            o.sample(t, &grains, &instant_vx(&grains));
         }
         o.finish(Some(0), &SteadyConfig::default(), 0.1, (f64::NAN, f64::NAN))
     }
@@ -604,7 +610,7 @@ mod tests {
             if t > 1.0 {
                 grains.grains[last].t = t;
             }
-            o.sample(t, &grains);
+            o.sample(t, &grains, &instant_vx(&grains));
         }
         let r = o.finish(Some(0), &SteadyConfig::default(), 0.1, (f64::NAN, f64::NAN));
         assert!(r.bed_surface[0] < y0 + 0.5 * D && r.bed_surface[0] > y0 - D);

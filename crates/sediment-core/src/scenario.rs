@@ -350,6 +350,9 @@ pub struct Stop {
 pub struct Observe {
     /// Flux time series q(t) = (1/L) Σ v_x. Needed for the steady-state analysis.
     pub flux: bool,
+    /// Which velocity of each grain the fluxes (q, its split and its height profile) are
+    /// built from ([`crate::displacement`]).
+    pub flux_velocity: FluxVelocity,
     /// Kinetic energy per grain over time, split horizontal / vertical.
     pub energy: bool,
     /// Horizontal-velocity PDF over the steady part.
@@ -362,6 +365,19 @@ pub struct Observe {
     /// Size segregation: mean heights of the large and the small grains and their index
     /// ([`crate::segregation`]).
     pub segregation: bool,
+}
+
+/// Which velocity of a grain a sample's fluxes use (why: [`crate::displacement`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FluxVelocity {
+    /// Its net displacement over the sample interval divided by the interval: the exact
+    /// time average of v_x, unbiased on a bed that its contacts hold.
+    #[default]
+    IntervalMean,
+    /// Its v_x at the sample instant: the engine's reading before 2026-12-15, which
+    /// carries half a drag kick on a held bed (q ≈ +0.02 on a resting standard bed).
+    Instant,
 }
 
 /// Parameters of the regimes observer (criterion in [`crate::regimes`]).
@@ -595,6 +611,7 @@ impl Default for Observe {
     fn default() -> Self {
         Observe {
             flux: true,
+            flux_velocity: FluxVelocity::IntervalMean,
             energy: true,
             pdf: Some(PdfConfig::default()),
             profiles: Some(ProfilesConfig::default()),

@@ -7,7 +7,7 @@
 
 mod common;
 use sediment_core::drag::{CdModel, Drag};
-use sediment_core::scenario::{DragLawChoice, KickScheme};
+use sediment_core::scenario::{DragLawChoice, FluxVelocity, KickScheme};
 use sediment_core::{Profile, Scenario, Simulation};
 
 /// C_D(Re) as printed in each reference (not the engine's code).
@@ -169,8 +169,9 @@ fn stokes_limit_is_the_linear_law_with_gamma_from_the_stokes_constant() {
 #[test]
 fn a_grain_in_a_viscous_fluid_relaxes_like_the_stokes_linear_law() {
     // Schiller–Naumann in a fluid so viscous that Re ≈ 4e-4: γ = 18 ν ρ_f/(ρ_p d²) = 1/t0,
-    // up to the correction 0.15 Re^0.687 = 7e-4. Sampled between Strang half kicks, the
-    // grain follows v_x = u_f (1 − e^{−γt}) as under the linear law.
+    // up to the correction 0.15 Re^0.687 = 7e-4. The grain follows v_x = u_f (1 − e^{−γt})
+    // as under the linear law: sampled between Strang half kicks at the instant, and as its
+    // exact mean over each sample interval by the default flux velocity.
     let (nu, d) = (10.0, 0.5);
     let mut s = lone_empirical(CdModel::SchillerNaumann, nu);
     s.drag.density_ratio = Some(d * d / (18.0 * nu));
@@ -178,19 +179,28 @@ fn a_grain_in_a_viscous_fluid_relaxes_like_the_stokes_linear_law() {
     s.fluid.profile = Profile::Parabolic;
     s.fluid.u_star = 1e-4;
     s.run.t_end = 3.0;
-    let mut sim = Simulation::new(&s).unwrap();
-    sim.run_to_end().unwrap();
-    let y = sim.grains().grains[0].y;
-    let u_f = 1e-4 * (y - 0.5) * (s.domain.height - 0.5 * (y + 0.5));
-    assert!(u_f * d / nu < 5e-4);
-    let flux = sim.finish().flux.unwrap();
-    for (t, q) in flux.t.iter().zip(&flux.q) {
-        let vx = q * s.domain.width;
-        let stokes = u_f * (1.0 - (-t).exp());
-        assert!(
-            (vx - stokes).abs() < 1e-3 * u_f,
-            "t = {t}: {vx} vs {stokes}"
-        );
+    let dt_s = s.run.sample_interval;
+    for which in [FluxVelocity::Instant, FluxVelocity::IntervalMean] {
+        s.observe.flux_velocity = which;
+        let mut sim = Simulation::new(&s).unwrap();
+        sim.run_to_end().unwrap();
+        let y = sim.grains().grains[0].y;
+        let u_f = 1e-4 * (y - 0.5) * (s.domain.height - 0.5 * (y + 0.5));
+        assert!(u_f * d / nu < 5e-4);
+        let flux = sim.finish().flux.unwrap();
+        for (k, (t, q)) in flux.t.iter().zip(&flux.q).enumerate() {
+            let vx = q * s.domain.width;
+            let stokes = match which {
+                FluxVelocity::IntervalMean if k > 0 => {
+                    u_f * (1.0 - ((-(t - dt_s)).exp() - (-t).exp()) / dt_s)
+                }
+                _ => u_f * (1.0 - (-t).exp()),
+            };
+            assert!(
+                (vx - stokes).abs() < 1e-3 * u_f,
+                "{which:?} t = {t}: {vx} vs {stokes}"
+            );
+        }
     }
 }
 

@@ -1,7 +1,7 @@
 //! One grain: exact flight and bounce under gravity; drag relaxation and its order.
 
 mod common;
-use sediment_core::scenario::{DragLawChoice, KickScheme};
+use sediment_core::scenario::{DragLawChoice, FluxVelocity, KickScheme};
 use sediment_core::{Profile, Simulation};
 
 #[test]
@@ -92,26 +92,47 @@ fn strang_kicks_converge_at_second_order() {
     }
 }
 
-#[test]
-fn drag_relaxes_velocity_to_the_exact_law_at_sample_instants_under_strang() {
+/// The lone grain dragged from rest by the linear law under Strang kicks, without
+/// gravity: (u_f, flux series) with the fluxes read by `which`.
+fn relaxing_grain(which: FluxVelocity) -> (f64, f64, sediment_core::FluxSeries, f64) {
     let mut s = common::lone_grain();
     s.gravity = 0.0;
     s.fluid.profile = Profile::Parabolic;
     s.fluid.u_star = 0.1;
     s.drag.law = DragLawChoice::Linear;
+    s.observe.flux_velocity = which;
     s.run.t_end = 3.0;
-    let sim = {
-        let mut sim = Simulation::new(&s).unwrap();
-        sim.run_to_end().unwrap();
-        sim
-    };
+    let mut sim = Simulation::new(&s).unwrap();
+    sim.run_to_end().unwrap();
     let y = sim.grains().grains[0].y;
     let u_f = 0.1 * (y - 0.5) * (s.domain.height - 0.5 * (y + 0.5));
-    let out = sim.finish();
-    let flux = out.flux.unwrap();
+    let flux = sim.finish().flux.unwrap();
+    (u_f, s.domain.width, flux, s.drag.interval)
+}
+
+#[test]
+fn drag_relaxes_velocity_to_the_exact_law_at_sample_instants_under_strang() {
+    let (u_f, width, flux, _) = relaxing_grain(FluxVelocity::Instant);
     for (t, q) in flux.t.iter().zip(&flux.q) {
-        let vx = q * s.domain.width;
+        let vx = q * width;
         let exact = u_f * (1.0 - (-t).exp());
         assert!((vx - exact).abs() < 1e-12 * u_f, "t = {t}: {vx} vs {exact}");
+    }
+}
+
+#[test]
+fn interval_mean_flux_is_the_exact_mean_of_the_kicked_velocity() {
+    // Between sync points t_j the velocity is constant: the exact law's value half a drag
+    // interval on, u_f (1 − e^{−(t_j + Δt_d/2)}) (the second half kick is exact too).
+    let (u_f, width, flux, dt) = relaxing_grain(FluxVelocity::IntervalMean);
+    for k in 1..flux.t.len() {
+        let (t0, t1) = (flux.t[k - 1], flux.t[k]);
+        let n = ((t1 - t0) / dt).round() as usize;
+        let mean = (0..n)
+            .map(|j| u_f * (1.0 - (-(t0 + (j as f64 + 0.5) * dt)).exp()))
+            .sum::<f64>()
+            / n as f64;
+        let vx = flux.q[k] * width;
+        assert!((vx - mean).abs() < 1e-11 * u_f, "t = {t1}: {vx} vs {mean}");
     }
 }

@@ -20,7 +20,8 @@ pub struct Checkpoint {
 }
 
 /// 2: the observers hold the regimes and segregation state (flights, pending samples).
-const CHECKPOINT_FORMAT: u32 = 2;
+/// 3: they hold each grain's position at the previous sample ([`crate::displacement`]).
+const CHECKPOINT_FORMAT: u32 = 3;
 
 impl Simulation {
     /// Captures the whole state; restoring it continues bit-identically.

@@ -542,15 +542,18 @@ impl Simulation {
         let cells = &mut self.scratch.cells;
         let (mut col, mut row) = cells.col_row(i);
         let g = &mut self.state.grains.grains[i];
+        let x = g.x;
         match face {
             Face::Right if col + 1 == cells.ncx => {
                 col = 0;
                 g.x -= self.params.width;
+                self.state.observers.wrapped(i, x, g.x);
             }
             Face::Right => col += 1,
             Face::Left if col == 0 => {
                 col = cells.ncx - 1;
                 g.x += self.params.width;
+                self.state.observers.wrapped(i, x, g.x);
             }
             Face::Left => col -= 1,
             Face::Up => row += 1,
@@ -567,11 +570,16 @@ impl Simulation {
         let p = self.params;
         self.state.t_now = t_sync;
         self.state.observers.before_sync(&self.state.grains, t_sync);
-        for g in &mut self.state.grains.grains {
+        let observers = &mut self.state.observers;
+        for (i, g) in self.state.grains.grains.iter_mut().enumerate() {
             stream(g, t_sync, p.gravity);
+            let x = g.x;
             g.x = g.x.rem_euclid(p.width);
             if g.x >= p.width {
                 g.x = 0.0;
+            }
+            if g.x != x {
+                observers.wrapped(i, x, g.x);
             }
         }
         self.check_state()?;
