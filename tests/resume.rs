@@ -1,5 +1,6 @@
 //! Resume: a sweep killed with SIGKILL mid-job (a real child process) and then resumed
-//! gives a summary identical to an uninterrupted run; a truncated job file is detected and
+//! gives a summary identical to an uninterrupted run; SIGTERM or SIGINT checkpoints the
+//! running job at once and stops, and the resumed run is identical too; a truncated job file is detected and
 //! rerun; a changed definition is refused unless it only extends and `--extend` is given.
 //!
 //! "Identical" here means: every dataset and every attribute holds the same values, bit for
@@ -107,6 +108,87 @@ fn sigkill_mid_job_then_resume_matches_an_uninterrupted_run() {
         !ckpt.exists(),
         "checkpoint removed once the job file is in place"
     );
+}
+
+/// Sends `signal` (`TERM`, `INT`) to `child` with the system's `kill`.
+fn signal(child: &std::process::Child, signal: &str) {
+    let status = std::process::Command::new("kill")
+        .arg(format!("-{signal}"))
+        .arg(child.id().to_string())
+        .status()
+        .unwrap();
+    assert!(status.success(), "kill -{signal} failed");
+}
+
+#[test]
+fn sigterm_or_sigint_checkpoints_the_running_job_and_resume_matches() {
+    let d = scratch("signal");
+    let text = tiny_def("signal", KILL_T_END, &[4.0], &[], 1).replace(TC_DEFAULT.0, TC_DEFAULT.1);
+    let reference = run_definition(&d, "signal", &text, "reference");
+    let id = sweep::results::sweep_dir::load(&sweep::results::sweep_dir::SweepDir::new(&reference))
+        .unwrap()
+        .jobs[0]
+        .id
+        .clone();
+    let def = d.join("signal.json");
+    for sig in ["TERM", "INT"] {
+        let out = d.join(format!("stopped-{sig}"));
+        // No periodic checkpoint: any checkpoint is the signal's.
+        let mut child = sweep()
+            .arg("run")
+            .arg(&def)
+            .arg("--out")
+            .arg(&out)
+            .args(["--threads", "1", "--checkpoint-seconds", "100000"])
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut stdout = std::io::BufReader::new(child.stdout.take().unwrap());
+        let mut seen = String::new();
+        while !seen.contains("start") {
+            let mut line = String::new();
+            let n = std::io::BufRead::read_line(&mut stdout, &mut line).unwrap();
+            assert!(n > 0, "the run ended before its job started: {seen}");
+            seen.push_str(&line);
+        }
+        std::thread::sleep(Duration::from_millis(300));
+        signal(&child, sig);
+        let mut rest = String::new();
+        std::io::Read::read_to_string(&mut stdout, &mut rest).unwrap();
+        let out_status = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out_status.stderr).into_owned();
+        let h5 = out.join("jobs").join(format!("{id}.h5"));
+        assert!(
+            !h5.exists(),
+            "SIG{sig}: the job finished before the signal: make KILL_T_END longer"
+        );
+        assert!(!out_status.status.success(), "SIG{sig}: exit status 0");
+        assert!(
+            stderr.contains("interrupted by a signal: 1 running jobs checkpointed, 0 not started"),
+            "SIG{sig}: {stderr}"
+        );
+        assert!(rest.contains("(checkpointed)"), "SIG{sig}: {rest}");
+        let ckpt = out.join("jobs").join(format!("{id}.ckpt.json"));
+        let t = checkpoint_time(&ckpt).expect("the signal's checkpoint");
+        assert!(t > 0.0 && t < KILL_T_END, "SIG{sig}: checkpoint at t = {t}");
+        let status: serde_json::Value =
+            serde_json::from_str(&ok(sweep().arg("status").arg(&out).arg("--json"))).unwrap();
+        assert_eq!(status["jobs"][0]["state"], "interrupted", "{status}");
+
+        let text = ok(sweep()
+            .arg("run")
+            .arg(&def)
+            .arg("--out")
+            .arg(&out)
+            .args(["--threads", "1"]));
+        assert!(text.contains("(1 resumed from a checkpoint)"), "{text}");
+        assert_eq!(
+            dump(&h5),
+            dump(&reference.join("jobs").join(format!("{id}.h5"))),
+            "SIG{sig}: resumed job differs"
+        );
+    }
 }
 
 #[test]

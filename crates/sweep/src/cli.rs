@@ -9,9 +9,9 @@ use crate::define::{
     self,
     definition::{self, Expanded},
 };
-use crate::execute::progress;
 use crate::execute::runner::{self, RunOptions};
 use crate::execute::single::{self, Overrides, SingleConfig};
+use crate::execute::{interrupt, progress};
 use crate::figures;
 use crate::movie::{self, MovieRequest};
 use crate::output;
@@ -365,6 +365,7 @@ fn cmd_run(a: &RunArgs) -> anyhow::Result<()> {
     std::fs::create_dir_all(&cfg.dir.root)
         .with_context(|| format!("creating {}", cfg.dir.root.display()))?;
     let held = lock::lock(&cfg.dir, LockMode::Exclusive)?;
+    interrupt::install().context("installing the SIGINT/SIGTERM handler")?;
     prepare(&cfg.dir, &cfg.expanded, cfg.extend)?;
     let report = runner::run_jobs(&cfg.dir, &cfg.expanded.jobs, &cfg.opts, &held)?;
     finish_run(&cfg.dir, &report)?;
@@ -385,6 +386,14 @@ fn finish_run(dir: &SweepDir, r: &runner::RunReport) -> anyhow::Result<()> {
         r.failed.len(),
         dir.root.display()
     ));
+    if !r.interrupted.is_empty() || r.not_started > 0 {
+        bail!(
+            "interrupted by a signal: {} running jobs checkpointed, {} not started; the same `sweep run` (or `sweep status {}`) resumes them",
+            r.interrupted.len(),
+            r.not_started,
+            dir.root.display()
+        );
+    }
     if let Some((label, reason)) = r.failed.first() {
         bail!(
             "{} of {} jobs failed (first: {label}: {reason}); `sweep status {}` lists them, `sweep run` again retries them",
@@ -414,6 +423,7 @@ fn cmd_run_job(a: &RunJobArgs) -> anyhow::Result<()> {
         interactive: progress::interactive(),
     };
     let held = lock::lock(&dir, LockMode::Shared)?;
+    interrupt::install().context("installing the SIGINT/SIGTERM handler")?;
     let report = runner::run_jobs(&dir, std::slice::from_ref(job), &opts, &held)?;
     finish_run(&dir, &report)
 }
@@ -462,6 +472,7 @@ fn cmd_single(a: &SingleArgs) -> anyhow::Result<()> {
         checkpoint_seconds: check_seconds(a.checkpoint_seconds)?,
         interactive: progress::interactive(),
     };
+    interrupt::install().context("installing the SIGINT/SIGTERM handler")?;
     output::text(&single::run(&cfg)?);
     if let Some(gif) = &a.movie {
         let req = MovieRequest::new(

@@ -6,6 +6,7 @@
 //! bit-exact). It does not write job files (the writer thread does, through
 //! [`crate::store`]) and knows nothing of terminals: progress goes to a callback.
 
+use crate::execute::interrupt;
 use crate::results::atomic;
 use sediment_core::{Checkpoint, RunOutput, Scenario, SimError, Simulation};
 use serde::{Deserialize, Serialize};
@@ -50,6 +51,12 @@ pub enum JobError {
     /// The engine refused or broke.
     #[error(transparent)]
     Sim(#[from] SimError),
+    /// A stop signal arrived ([`interrupt`]); the run is checkpointed at `sim_time`.
+    #[error("interrupted by a signal at t = {sim_time:.3}; checkpoint written")]
+    Interrupted {
+        /// Simulated time of the checkpoint (t0).
+        sim_time: f64,
+    },
     /// The checkpoint could not be written.
     #[error("cannot write checkpoint {path}: {error}")]
     Checkpoint {
@@ -83,7 +90,7 @@ struct CheckpointFile {
 }
 
 /// Runs a job to its end, resuming from its checkpoint if one of the same parameters
-/// exists. A checkpoint that does not parse, is of other parameters, or that the engine
+/// exists; a stop signal checkpoints it and returns [`JobError::Interrupted`]. A checkpoint that does not parse, is of other parameters, or that the engine
 /// rejects is moved aside (`.rejected-N`) and the job starts from t = 0.
 pub fn run(spec: &JobSpec, on_tick: &mut dyn FnMut(Tick)) -> Result<JobRun, JobError> {
     let (mut sim, prior_wall) = match resume(spec) {
@@ -99,6 +106,13 @@ pub fn run(spec: &JobSpec, on_tick: &mut dyn FnMut(Tick)) -> Result<JobRun, JobE
     while !sim.is_finished() {
         sim.step()?;
         let now = Instant::now();
+        if interrupt::requested() && !sim.is_finished() {
+            write_checkpoint(spec, &sim, prior_wall + (now - start).as_secs_f64())?;
+            on_tick(tick(&sim, t_end));
+            return Err(JobError::Interrupted {
+                sim_time: sim.time(),
+            });
+        }
         if now - last_ckpt >= interval && !sim.is_finished() {
             let wall = prior_wall + (now - start).as_secs_f64();
             write_checkpoint(spec, &sim, wall)?;

@@ -7,7 +7,8 @@
 //! not parse definitions or draw progress itself.
 
 use crate::define::definition::SweepJob;
-use crate::execute::job::{self, JobRun, JobSpec};
+use crate::execute::interrupt;
+use crate::execute::job::{self, JobError, JobRun, JobSpec};
 use crate::execute::progress::Progress;
 use crate::results::atomic;
 use crate::results::lock::DirLock;
@@ -48,11 +49,16 @@ pub struct RunReport {
     pub failed: Vec<(String, String)>,
     /// Invalid job files moved aside, to be rerun.
     pub moved_aside: Vec<PathBuf>,
+    /// Stopped by a signal and checkpointed: label and simulated time.
+    pub interrupted: Vec<(String, f64)>,
+    /// Not started because a signal came first.
+    pub not_started: usize,
 }
 
 enum Message {
     Finished(usize, Box<JobRun>),
     Failed(usize, String),
+    Interrupted(usize, f64),
 }
 
 /// Runs every job of `jobs` that is not done yet. `lock` is the caller's hold on the
@@ -92,16 +98,22 @@ pub fn run_jobs(
                 .enumerate()
                 .with_max_len(1)
                 .for_each_with(tx, |tx, (k, j)| {
+                    if interrupt::requested() {
+                        return;
+                    }
                     lock.job_started(&j.id);
                     let msg = run_one(dir, j, k, opts, &progress);
                     let _ = tx.send(msg);
                 });
         });
-        let (finished, resumed, failed) = writer.join().expect("writer thread panicked");
-        report.finished = finished;
-        report.resumed = resumed;
-        report.failed = failed;
+        let ended = writer.join().expect("writer thread panicked");
+        report.finished = ended.finished;
+        report.resumed = ended.resumed;
+        report.failed = ended.failed;
+        report.interrupted = ended.interrupted;
     });
+    report.not_started =
+        todo.len() - report.finished - report.failed.len() - report.interrupted.len();
     progress.finish();
     Ok(report)
 }
@@ -166,6 +178,7 @@ fn run_one(
     }));
     match result {
         Ok(Ok(run)) => Message::Finished(k, Box::new(run)),
+        Ok(Err(JobError::Interrupted { sim_time })) => Message::Interrupted(k, sim_time),
         Ok(Err(e)) => Message::Failed(k, e.to_string()),
         Err(p) => Message::Failed(k, format!("engine panicked: {}", panic_text(&p))),
     }
@@ -178,6 +191,15 @@ fn panic_text(p: &Box<dyn std::any::Any + Send>) -> String {
         .unwrap_or_else(|| "(no message)".into())
 }
 
+/// What the writer thread saw end.
+#[derive(Default)]
+struct Ended {
+    finished: usize,
+    resumed: usize,
+    failed: Vec<(String, String)>,
+    interrupted: Vec<(String, f64)>,
+}
+
 /// The writer thread: the only writer of job files.
 fn write_results(
     dir: &SweepDir,
@@ -185,19 +207,29 @@ fn write_results(
     rx: mpsc::Receiver<Message>,
     progress: &Progress,
     lock: &DirLock,
-) -> (usize, usize, Vec<(String, String)>) {
-    let (mut finished, mut resumed, mut failed) = (0, 0, Vec::new());
+) -> Ended {
+    let mut ended = Ended::default();
     for msg in rx {
         let (k, outcome) = match msg {
             Message::Finished(k, run) => (k, write_job_file(dir, todo[k], &run).map(|()| run)),
             Message::Failed(k, reason) => (k, Err(reason)),
+            Message::Interrupted(k, t) => {
+                let j = todo[k];
+                lock.job_ended(&j.id);
+                progress.println(&format!(
+                    "stopped {} at t = {t:.3} (checkpointed)",
+                    j.label()
+                ));
+                ended.interrupted.push((j.label(), t));
+                continue;
+            }
         };
         let j = todo[k];
         lock.job_ended(&j.id);
         match outcome {
             Ok(run) => {
-                finished += 1;
-                resumed += usize::from(run.resumed_from > 0.0);
+                ended.finished += 1;
+                ended.resumed += usize::from(run.resumed_from > 0.0);
                 let note = stop_note(&run);
                 progress.job_done(k, &j.label(), run.wall_seconds, run.events, note.as_deref());
             }
@@ -206,11 +238,11 @@ fn write_results(
                     progress.println(&format!("cannot record failure of {}: {e}", j.label()));
                 }
                 progress.job_failed(k, &j.label(), &reason);
-                failed.push((j.label(), reason));
+                ended.failed.push((j.label(), reason));
             }
         }
     }
-    (finished, resumed, failed)
+    ended
 }
 
 /// How the adaptive stop rule ended a run, for the progress line (`None` if it was off).
