@@ -370,3 +370,36 @@ fn a_directory_without_job_files_is_reported_from_its_summary_alone() {
     let e = fails(sweep().arg("report").arg(&out));
     assert!(e.contains("no job files"), "{e}");
 }
+
+#[test]
+fn a_pdf_range_that_misses_samples_is_reported_with_its_share() {
+    // Grains dragged at u* = 20 run faster than 0.5 l0/t0; the bed at u* = 1 does not.
+    let d = scratch("report-pdf-range");
+    let text = tiny_def("narrow", 2.0, &[1.0, 20.0], &[], 1).replace(
+        r#""v_min": -2, "v_max": 18"#,
+        r#""v_min": -0.5, "v_max": 0.5"#,
+    );
+    let out = run_definition(&d, "narrow", &text, "out");
+    let table = ok(sweep().arg("aggregate").arg(&out));
+    let warning = table
+        .lines()
+        .find(|l| l.starts_with("warning: the PDF range [-0.5, 0.5]"))
+        .unwrap_or_else(|| panic!("no PDF range warning in:\n{table}"));
+    assert!(warning.contains("u* = 20 ("), "{warning}");
+    assert!(!warning.contains("u* = 1 ("), "{warning}");
+    let summary = sweep::store::read_summary(&out.join("summary.h5")).unwrap();
+    let outside = &summary.ensembles[0].pdf_outside;
+    assert!(outside[1] > 0.01 && outside[1] <= 1.0, "{outside:?}");
+    ok(sweep().arg("report").arg(&out));
+    let page = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(
+        page.contains("misses more than 1 % of the samples"),
+        "no warning in the report"
+    );
+    assert!(page.contains("pdf_outside"), "no column in the report");
+
+    // The tests' usual range (-2 … 18) holds every sample of the bed at rest: no warning.
+    let wide = run_definition(&d, "wide", &tiny_def("wide", 2.0, &[1.0], &[], 1), "wide");
+    let table = ok(sweep().arg("aggregate").arg(&wide));
+    assert!(!table.contains("warning: the PDF range"), "{table}");
+}

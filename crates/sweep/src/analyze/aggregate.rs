@@ -164,6 +164,7 @@ fn ensemble(label: String, points: &[(f64, Vec<&JobRecord>)]) -> anyhow::Result<
         n_runs: Vec::new(),
         pdf: Vec::new(),
         pdf_edges: edges,
+        pdf_outside: Vec::new(),
         flux: flux_series(points),
         regimes: regimes::table(points),
     };
@@ -186,6 +187,8 @@ fn ensemble(label: String, points: &[(f64, Vec<&JobRecord>)]) -> anyhow::Result<
         t.n_converged
             .push(rs.iter().filter(|r| r.stop.converged()).count() as u64);
         t.n_runs.push(rs.len() as u64);
+        t.pdf_outside
+            .push(stats::mean_finite(rs.iter().map(|r| r.pdf_outside)));
         let pdfs: Vec<&[f64]> = rs.iter().map(|r| r.pdf.as_slice()).collect();
         t.pdf.extend(stats::mean_vectors(
             &pdfs,
@@ -331,8 +334,8 @@ pub fn table(agg: &Aggregate) -> String {
             .any(|(j, r)| j.ensemble() == e.label && r.stop.adaptive);
         out.push_str(&format!("\n{}\n", e.label));
         out.push_str(&format!(
-            "{:>8}  {:>12}  {:>10}  {:>5}  {:>10}  {:>10}",
-            "u*", "q_mean", "q_sem", "seeds", "transient", "pdf peak v"
+            "{:>8}  {:>12}  {:>10}  {:>5}  {:>10}  {:>10}  {:>9}",
+            "u*", "q_mean", "q_sem", "seeds", "transient", "pdf peak v", "pdf out %"
         ));
         if adaptive {
             out.push_str(&format!("  {:>8}  {:>9}", "t_stop", "converged"));
@@ -342,8 +345,14 @@ pub fn table(agg: &Aggregate) -> String {
         for i in 0..e.u_star.len() {
             let peak = pdf_peak(&e.pdf_edges, &e.pdf[i * bins..(i + 1) * bins]);
             out.push_str(&format!(
-                "{:>8}  {:>12.5e}  {:>10.3e}  {:>5}  {:>10.2}  {:>10.2}",
-                e.u_star[i], e.q_mean[i], e.q_sem[i], e.n_seeds[i], e.transient_mean[i], peak
+                "{:>8}  {:>12.5e}  {:>10.3e}  {:>5}  {:>10.2}  {:>10.2}  {:>9.2}",
+                e.u_star[i],
+                e.q_mean[i],
+                e.q_sem[i],
+                e.n_seeds[i],
+                e.transient_mean[i],
+                peak,
+                100.0 * e.pdf_outside[i]
             ));
             if adaptive {
                 let runs = agg.records.iter().filter(|(j, _)| {
@@ -357,6 +366,7 @@ pub fn table(agg: &Aggregate) -> String {
             }
             out.push('\n');
         }
+        out.push_str(&pdf_range_warning(e));
         out.push_str(&regimes_lines(e));
         out.push_str("fits (weighted by q_sem):\n");
         for a in agg.fits.iter().filter(|a| a.ensemble == e.label) {
@@ -364,6 +374,29 @@ pub fn table(agg: &Aggregate) -> String {
         }
     }
     out
+}
+
+/// Share of the samples outside the PDF range above which the table warns (1 %).
+pub const PDF_OUTSIDE_WARN: f64 = 0.01;
+
+/// A line naming the u* whose PDFs miss more than [`PDF_OUTSIDE_WARN`] of the samples
+/// (empty if none do).
+pub fn pdf_range_warning(e: &EnsembleTable) -> String {
+    let cut: Vec<String> = e
+        .u_star
+        .iter()
+        .zip(&e.pdf_outside)
+        .filter(|(_, &f)| f > PDF_OUTSIDE_WARN)
+        .map(|(u, f)| format!("{u} ({:.1} %)", 100.0 * f))
+        .collect();
+    if cut.is_empty() {
+        return String::new();
+    }
+    let (lo, hi) = (e.pdf_edges[0], e.pdf_edges[e.pdf_edges.len() - 1]);
+    format!(
+        "warning: the PDF range [{lo}, {hi}] l0/t0 misses more than 1 % of the samples at u* = {}: widen observe.pdf (v_min, v_max) to see them\n",
+        cut.join(", ")
+    )
 }
 
 /// The flux split per u* and the two u* it defines.

@@ -16,7 +16,7 @@
 
 pub mod html;
 
-use crate::analyze::aggregate::range_text;
+use crate::analyze::aggregate::{self, range_text};
 use crate::analyze::fit::Law;
 use crate::define::definition::Expanded;
 use crate::figures;
@@ -224,6 +224,14 @@ impl Page<'_> {
                 .collect();
             let _ = writeln!(b, "<h3>{}</h3>", esc(&e.label));
             b.push_str(&html::table("ensemble", &header, &rows));
+            let warning = aggregate::pdf_range_warning(e);
+            if !warning.is_empty() {
+                let _ = writeln!(
+                    b,
+                    "<p class=\"note\"><strong>{}</strong></p>",
+                    esc(warning.trim())
+                );
+            }
         }
     }
 

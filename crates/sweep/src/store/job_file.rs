@@ -67,6 +67,8 @@ pub struct JobRecord {
     pub pdf_edges: Vec<f64>,
     /// PDF over velocity, summed over height bins.
     pub pdf: Vec<f64>,
+    /// Share of the grain samples of the PDF's steady part outside its velocity range.
+    pub pdf_outside: f64,
     /// Steady creep flux (NaN: regimes off or no steady state).
     pub q_creep_sat: f64,
     /// Its standard error.
@@ -326,6 +328,9 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
         let (density, _) = get_f64_matrix(&pdf, &s::PDF_DENSITY)?;
         let regimes = file.group(s::REGIMES.path)?;
         let segregation = file.group(s::SEGREGATION.path)?;
+        let meta = read_meta(&file)?;
+        let outside = get_u64(&pdf, &s::PDF_UNDERFLOW)? + get_u64(&pdf, &s::PDF_OVERFLOW)?;
+        let grain_samples = get_u64(&pdf, &s::PDF_SAMPLES)? * meta.n_grains;
         Ok(JobRecord {
             q_creep_sat: get_f64(&regimes, &s::REGIMES_Q_CREEP_SAT)?,
             q_creep_sat_stderr: get_f64(&regimes, &s::REGIMES_Q_CREEP_SAT_STDERR)?,
@@ -334,7 +339,7 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
             top_hits_per_t0: get_f64(&regimes, &s::REGIMES_TOP_HITS_PER_T0)?,
             segregation_index_sat: get_f64(&segregation, &s::SEGREGATION_INDEX_SAT)?,
             segregation_index_sat_stderr: get_f64(&segregation, &s::SEGREGATION_INDEX_SAT_STDERR)?,
-            meta: read_meta(&file)?,
+            meta,
             q_sat: get_f64(&steady, &s::STEADY_Q_SAT)?,
             q_sat_stderr: get_f64(&steady, &s::STEADY_Q_SAT_STDERR)?,
             transient_length: get_f64(&steady, &s::STEADY_TRANSIENT_LENGTH)?,
@@ -343,6 +348,7 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
             flux_q: get_f64s(&flux, &s::FLUX_Q)?,
             pdf: sum_rows(&density, pdf_edges.len().saturating_sub(1)),
             pdf_edges,
+            pdf_outside: outside as f64 / grain_samples.max(1) as f64,
         })
     };
     read().map_err(h5(path))
@@ -492,6 +498,8 @@ pub(crate) mod tests {
         assert_eq!(r.flux_q, vec![0.1, 0.2, 0.3]);
         assert_eq!(r.q_sat, 0.25);
         assert_eq!(r.pdf, vec![0.375, 0.625]);
+        // One overflow in 3 samples of 60 grains.
+        assert_eq!(r.pdf_outside, 1.0 / 180.0);
         assert_eq!(r.stop, output().stop);
         assert!(r.stop.converged());
         assert_eq!(read_job_stop(&p).unwrap(), output().stop);

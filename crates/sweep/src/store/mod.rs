@@ -614,6 +614,7 @@ mod schema_tests {
                 n_runs: vec![1, 1],
                 pdf_edges: vec![0.0, 1.0, 2.0],
                 pdf: vec![0.5, 0.5, 0.25, 0.75],
+                pdf_outside: vec![0.0, 0.125],
                 flux: FluxSeriesTable {
                     cols: 3,
                     first_seed: vec![0, 0],

@@ -456,6 +456,8 @@ pub mod summary {
     pub const ENS_PDF_EDGES: Object = req("pdf_edges", F64s);
     /// Ensemble PDF, u* × bins.
     pub const ENS_PDF: Object = req("pdf", F64Matrix);
+    /// Mean over seeds of the share of grain samples outside the PDF's velocity range.
+    pub const ENS_PDF_OUTSIDE: Object = req("pdf_outside", F64s);
     /// Seed index of the run shown as "first seed" in q(t) figures.
     pub const ENS_FLUX_FIRST_SEED: Object = req("flux_first_seed", U64s);
     /// Sample instants of that run, u* × samples (NaN after `flux_n_first`).
@@ -506,6 +508,7 @@ pub mod summary {
             ENS_N_RUNS,
             ENS_PDF_EDGES,
             ENS_PDF,
+            ENS_PDF_OUTSIDE,
             ENS_FLUX_FIRST_SEED,
             ENS_FLUX_T,
             ENS_FLUX_Q_FIRST,

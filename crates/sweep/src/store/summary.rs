@@ -107,6 +107,9 @@ pub struct EnsembleTable {
     pub pdf_edges: Vec<f64>,
     /// Ensemble PDF, row-major u* × bins.
     pub pdf: Vec<f64>,
+    /// Mean over seeds of the share of grain samples outside the PDF's velocity range
+    /// (under- and overflow): the part of the distribution the PDF does not show.
+    pub pdf_outside: Vec<f64>,
     /// q(t) for the figures.
     pub flux: FluxSeriesTable,
     /// The flux split and segregation over u*.
@@ -255,6 +258,7 @@ fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<()> {
     put_f64s(&g, &s::ENS_PDF_EDGES, &e.pdf_edges)?;
     let bins = e.pdf_edges.len().saturating_sub(1);
     put_f64_matrix(&g, &s::ENS_PDF, rows, bins, &e.pdf)?;
+    put_f64s(&g, &s::ENS_PDF_OUTSIDE, &e.pdf_outside)?;
     let f = &e.flux;
     put_u64s(&g, &s::ENS_FLUX_FIRST_SEED, &f.first_seed)?;
     put_f64_matrix(&g, &s::ENS_FLUX_T, rows, f.cols, &f.t)?;
@@ -374,6 +378,7 @@ fn read_ensemble(g: &Group, label: &str) -> hdf5::Result<EnsembleTable> {
         n_runs: get_u64s(g, &s::ENS_N_RUNS)?,
         pdf_edges: get_f64s(g, &s::ENS_PDF_EDGES)?,
         pdf,
+        pdf_outside: get_f64s(g, &s::ENS_PDF_OUTSIDE)?,
         flux: FluxSeriesTable {
             cols,
             first_seed: get_u64s(g, &s::ENS_FLUX_FIRST_SEED)?,
