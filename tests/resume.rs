@@ -27,6 +27,21 @@ fn checkpoint_time(path: &Path) -> Option<f64> {
     serde_json::from_str::<serde_json::Value>(&text).ok()?["sim_time"].as_f64()
 }
 
+/// `sweep status` calls the one job of `out` interrupted, and the same `sweep run` resumes
+/// it from its checkpoint.
+fn status_interrupted_then_resume(def: &Path, out: &Path) {
+    let status: serde_json::Value =
+        serde_json::from_str(&ok(sweep().arg("status").arg(out).arg("--json"))).unwrap();
+    assert_eq!(status["jobs"][0]["state"], "interrupted", "{status}");
+    let text = ok(sweep()
+        .arg("run")
+        .arg(def)
+        .arg("--out")
+        .arg(out)
+        .args(["--threads", "1"]));
+    assert!(text.contains("(1 resumed from a checkpoint)"), "{text}");
+}
+
 #[test]
 fn sigkill_mid_job_then_resume_matches_an_uninterrupted_run() {
     let d = scratch("kill");
@@ -84,17 +99,7 @@ fn sigkill_mid_job_then_resume_matches_an_uninterrupted_run() {
     );
     assert!(t_killed < KILL_T_END);
 
-    let status: serde_json::Value =
-        serde_json::from_str(&ok(sweep().arg("status").arg(&out).arg("--json"))).unwrap();
-    assert_eq!(status["jobs"][0]["state"], "interrupted", "{status}");
-
-    let text = ok(sweep()
-        .arg("run")
-        .arg(&def)
-        .arg("--out")
-        .arg(&out)
-        .args(["--threads", "1"]));
-    assert!(text.contains("(1 resumed from a checkpoint)"), "{text}");
+    status_interrupted_then_resume(&def, &out);
     ok(sweep().arg("aggregate").arg(&out));
     assert_eq!(
         dump(&out.join("summary.h5")),
@@ -172,17 +177,7 @@ fn sigterm_or_sigint_checkpoints_the_running_job_and_resume_matches() {
         let ckpt = out.join("jobs").join(format!("{id}.ckpt.json"));
         let t = checkpoint_time(&ckpt).expect("the signal's checkpoint");
         assert!(t > 0.0 && t < KILL_T_END, "SIG{sig}: checkpoint at t = {t}");
-        let status: serde_json::Value =
-            serde_json::from_str(&ok(sweep().arg("status").arg(&out).arg("--json"))).unwrap();
-        assert_eq!(status["jobs"][0]["state"], "interrupted", "{status}");
-
-        let text = ok(sweep()
-            .arg("run")
-            .arg(&def)
-            .arg("--out")
-            .arg(&out)
-            .args(["--threads", "1"]));
-        assert!(text.contains("(1 resumed from a checkpoint)"), "{text}");
+        status_interrupted_then_resume(&def, &out);
         assert_eq!(
             dump(&h5),
             dump(&reference.join("jobs").join(format!("{id}.h5"))),

@@ -4,8 +4,7 @@
 
 mod common;
 use sediment_core::scenario::{FluxVelocity, KickScheme};
-use sediment_core::{EventHandler, PhysicalEvent, Simulation};
-use std::ops::ControlFlow;
+use sediment_core::{EventHandler, Simulation};
 
 /// Runs `s` one sync point at a time, unwrapping every grain's x between sync points
 /// (|v| Δt_d ≪ L/2 here), and returns the observer's q series, its sample instants, and
@@ -75,14 +74,6 @@ fn interval_mean_flux_is_the_net_displacement_between_samples() {
 struct MomentumAtSync(Vec<(f64, f64)>, f64);
 impl EventHandler for MomentumAtSync {
     const SEES_EVENTS: bool = false;
-    fn before_event(
-        &mut self,
-        _: &Simulation,
-        _: f64,
-        _: Option<PhysicalEvent>,
-    ) -> ControlFlow<()> {
-        ControlFlow::Continue(())
-    }
     fn before_sync(&mut self, sim: &Simulation, t: f64) {
         self.0.push((t, sim.grains().momentum_x() / self.1));
     }
