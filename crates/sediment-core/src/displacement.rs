@@ -19,7 +19,7 @@
 //!
 //! ## How
 //! x advances only by free flight, so Δx_i = x_i(t_k) − x_i(t_{k−1}) + the shifts the
-//! periodic wrap took away in between, which the event loop reports ([`Self::wrapped`]) at
+//! periodic wrap took away in between, which the event loop reports (`Displacements::wrapped`) at
 //! the two places it wraps x (a cell crossing through the box's side, and the
 //! normalisation at sync points). Differences of positions within the box keep round-off at
 //! 10⁻¹⁴ l0 whatever the run length. The first sample of a run, and a second sample at the

@@ -351,7 +351,7 @@
 pub mod bed;
 pub mod cells;
 pub mod collision;
-mod displacement;
+pub mod displacement;
 pub mod drag;
 pub mod event_queue;
 pub mod flight;

@@ -7,7 +7,9 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Flux time series q(t) = (1/L) Σ_i v_x,i (l0²/t0 per unit width, i.e. l0/t0 × grains/l0).
+/// Flux time series q(t) = (1/L) Σ_i ū_x,i (l0²/t0 per unit width, i.e. l0/t0 × grains/l0),
+/// ū_x,i grain i's mean v_x over the interval ending at t (`observe.flux_velocity`;
+/// [`crate::displacement`]).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct FluxSeries {
     /// Sample instants (t0).
@@ -53,10 +55,10 @@ pub struct HeightProfiles {
     pub y_edges: Vec<f64>,
     /// Number density of grain centres (grains / l0²).
     pub density: Vec<f64>,
-    /// Mean horizontal velocity of the grains in the bin (l0/t0); NaN where the bin was
+    /// Mean horizontal flux velocity ū_x (as for q) of the grains in the bin (l0/t0); NaN where the bin was
     /// always empty.
     pub mean_vx: Vec<f64>,
-    /// Flux density Σ v_x / (L Δy) (1/t0); integrates over y to the mean flux q.
+    /// Flux density Σ ū_x / (L Δy) (1/t0); integrates over y to the mean flux q.
     pub flux: Vec<f64>,
     /// Number density of the large grains' centres (grains / l0²); size classes as in
     /// [`crate::segregation`]. `density_large + density_small = density`.
