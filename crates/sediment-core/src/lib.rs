@@ -200,7 +200,10 @@
 //! rest stops costing anything once asleep, but a grain creeping slower than `sleep.speed`
 //! is exactly what the speed criterion freezes, so the small flux just below and at
 //! threshold (slow creep, intermittent rearrangements) is lost, which moves the apparent
-//! threshold. That is why the shortcut is **off by default**.
+//! threshold. The stillness criterion, measured with the exact flux observer at the log
+//! sweep's settings, keeps q_sat within 1.3σ at the resting points at 38–43× fewer events
+//! but removes the rare bursts of creep that make q_sat there (BENCHMARKS.md, *Stillness at
+//! the protocol*). That is why the shortcut is **off by default**.
 //!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
 //! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
@@ -304,7 +307,7 @@
 //! | `stop` | off; on: `target_rel_err` 0.02, `abs_err` 10⁻³ l0²/t0, `min_steady` 50 t0, `check_interval` 1 t0 | off leaves every run as it was. The floor takes over where 2 % of q_sat is below 10⁻³ (q_sat < 0.05: creep at most). Above threshold the steady part, not the 2 % target, sets the stop: a short steady part carries the slow relaxation after the transient into q_sat, and 50 t0 is where that bias fell to about the noise (BENCHMARKS.md, "Adaptive run length"). A check costs microseconds, so 1 t0 keeps the overshoot small |
 //! | `observe.pdf` bins | 80 over −2 … 18 l0/t0 | out-of-range samples are counted, not dropped silently |
 //! | `sleep.enabled` | `false` | freezes sub-threshold creep slower than `sleep.speed`; see BENCHMARKS.md |
-//! | `sleep.criterion` | `speed` | `displacement` (stillness over a window) freezes a still bed completely (log u* = 1, 8–12 t0: 11 → 0.002 CPU s/t0; q_sat 0.019 → 0 over 100 t0, where 0.019 is the observer's bias on a held bed, *Observables*, and 0 the net displacement) but also the intermittent creep at threshold; `balance` (static equilibrium) kept q_sat within noise at the seven near-threshold points but measured 1.0–1.7× dearer than no sleeping there (BENCHMARKS.md, `sweep bench sleep`); left out of the scenario JSON at its default, so job ids are unchanged |
+//! | `sleep.criterion` | `speed` | `displacement` (stillness over a window) freezes a still bed completely (log u* = 1, 8–12 t0: 11 → 0.002 CPU s/t0; at the log sweep's settings 38–43× fewer events at u* = 1 and 1.25 and q_sat 0 against 0.0006 ± 0.0005 and 0.014 ± 0.011 off, within 1.3σ) but also the rare bursts of creep that make q_sat there (none in 10 sleeping runs, three in 10 off), and saves nothing at u* = 1.5; `balance` (static equilibrium) kept q_sat within noise at the seven near-threshold points but measured 1.0–1.7× dearer than no sleeping there (BENCHMARKS.md, `sweep bench sleep`); left out of the scenario JSON at its default, so job ids are unchanged |
 //! | `sleep.displacement` | 0.01 l0 | 2 % of a small grain's diameter: far above TC rattling (≈ g·t_c² per bounce), far below a creeping grain's travel over a 1 t0 window at the slowest creep resolved (0.01 l0/t0); `displacement` criterion only, left out of the scenario JSON at its default |
 //! | `collision.elastic_speed` | 0 (off) | at the log sweep's settings (5 seeds × 100 t0 against `results/log`, `sweep compare`): 0.03 keeps q_sat, q_creep, q_saltation and the transient within 1σ at u* = 1–2 and saves 3–8× in events, but moves the resting grains' velocity PDF (the sign of their rattle) at u* = 1 and 1.25; 0.1 saves 5–24× and biases q_sat there (−30 % at u* = 1, ×6.7 at 1.25). Off until a value passes at every near-threshold point (BENCHMARKS.md, *The velocity floor at the protocol*); left out of the scenario JSON when 0 |
 //! | `sleep.speed`, `sleep.sync_points` | 0.05 l0/t0, 5 | well above TC rattling (≈ g·t_c) and far below hopping; 0.05 t0 at rest at Δt_d = 0.01 |
