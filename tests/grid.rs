@@ -1,5 +1,6 @@
 //! Grid expansion: job ids are stable when points are added, and engine seeds are derived
-//! from the sweep seed and the id exactly as docs/sweep.md specifies.
+//! from the sweep seed and the id exactly as docs/sweep.md specifies; every definition in
+//! `sweeps/` expands.
 
 use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha20Rng;
@@ -132,4 +133,35 @@ fn id_ignores_how_a_number_is_written() {
     let a = definition::parse(&def("[2]", "[0.5]", 1, "")).unwrap();
     let b = definition::parse(&def("[2.0]", "[0.50]", 1, "")).unwrap();
     assert_eq!(a.jobs, b.jobs);
+}
+
+#[test]
+fn every_shipped_definition_expands() {
+    // A definition in sweeps/ that no longer parses or validates (a field renamed in the
+    // engine, a value out of range) would otherwise be found only when someone runs it.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps");
+    let mut names = Vec::new();
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension() != Some("json".as_ref()) {
+            continue;
+        }
+        let e = definition::read_definition(&path)
+            .unwrap_or_else(|err| panic!("{}: {err}", path.display()));
+        assert!(!e.jobs.is_empty(), "{}: no jobs", path.display());
+        let stem = path.file_stem().unwrap().to_str().unwrap().to_string();
+        assert_eq!(
+            e.def.name,
+            stem,
+            "{}: name differs from the file name",
+            path.display()
+        );
+        names.push(stem);
+    }
+    for shipped in ["quick", "log", "parabolic"] {
+        assert!(
+            names.iter().any(|n| n == shipped),
+            "sweeps/{shipped}.json missing"
+        );
+    }
 }
