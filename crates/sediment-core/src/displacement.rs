@@ -39,7 +39,9 @@ pub(crate) struct Displacements {
     /// Per grain, Σ (x before − x after) over the wraps since the previous sample (l0):
     /// what to add to the change of x to get the displacement.
     wrap_shift: Vec<f64>,
-    /// ū of each grain at the latest sample (l0/t0).
+    /// ū of each grain at the latest sample (l0/t0): scratch handed to the observers, not
+    /// state, so a checkpoint leaves it out.
+    #[serde(skip)]
     mean_vx: Vec<f64>,
 }
 
@@ -59,10 +61,16 @@ impl Displacements {
         let dt = t - self.t_prev;
         let no_interval = self.x_prev.len() != grains.len() || dt <= 0.0;
         if no_interval || which == FluxVelocity::Instant {
-            self.mean_vx = grains.grains.iter().map(|g| g.vx).collect();
-            self.x_prev = x_now.collect();
-            self.wrap_shift = vec![0.0; grains.len()];
+            // Refilled in place: with `Instant` this runs at every sample.
+            self.mean_vx.clear();
+            self.mean_vx.extend(grains.grains.iter().map(|g| g.vx));
+            self.x_prev.clear();
+            self.x_prev.extend(x_now);
+            self.wrap_shift.clear();
+            self.wrap_shift.resize(grains.len(), 0.0);
         } else {
+            // After a restore the scratch is empty.
+            self.mean_vx.resize(grains.len(), 0.0);
             let moves = self.x_prev.iter_mut().zip(&mut self.wrap_shift);
             for ((x, (prev, shift)), u) in x_now.zip(moves).zip(&mut self.mean_vx) {
                 *u = (x - *prev + *shift) / dt;
