@@ -60,7 +60,9 @@ impl Simulation {
         if still {
             self.count_still_syncs();
         }
+        let any_asleep = self.state.grains.grains.iter().any(|g| g.asleep);
         let mut moving = Vec::new();
+        let mut candidates = Vec::new();
         for (i, g) in self.state.grains.grains.iter_mut().enumerate() {
             if g.asleep {
                 continue;
@@ -76,15 +78,18 @@ impl Simulation {
             // Only a grain moving as fast as a waking impact wakes what it touches: a
             // woken grain settling its last gap must not wake the next, and so on through
             // the bed.
-            if v2 > wake2 {
+            if v2 > wake2 && any_asleep {
                 moving.push(i);
+            }
+            if g.rest_syncs >= rule.sync_points {
+                candidates.push(i);
             }
         }
         for i in moving {
             self.wake_touching(i);
         }
         let balance = rule.criterion == SleepCriterion::Balance;
-        if balance {
+        if balance && any_asleep {
             // A sleeper whose supports woke, or that the drag would now push out of its
             // pocket, wakes (index order; the next sync point re-tests what it leaned on).
             for j in 0..self.state.grains.len() {
@@ -93,14 +98,15 @@ impl Simulation {
                 }
             }
         }
-        let mut order: Vec<GrainId> = (0..self.state.grains.len()).collect();
         if still {
             // From the plate up, so a still cluster freezes in one sync point: each grain
-            // sees the sleepers below it that fell asleep in this pass.
+            // sees the sleepers below it that fell asleep in this pass. Only candidates
+            // are sorted: the others cannot fall asleep in this pass, and where nothing
+            // is still (a saltating bed) the pass costs one sweep over the grains.
             let y = |i: GrainId| self.state.grains.grains[i].y;
-            order.sort_by(|&a, &b| y(a).total_cmp(&y(b)).then(a.cmp(&b)));
+            candidates.sort_by(|&a, &b| y(a).total_cmp(&y(b)).then(a.cmp(&b)));
         }
-        for i in order {
+        for i in candidates {
             let g = &self.state.grains.grains[i];
             if !g.asleep
                 && g.rest_syncs >= rule.sync_points

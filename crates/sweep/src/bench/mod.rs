@@ -12,6 +12,7 @@
 
 pub mod accuracy;
 pub mod sleep;
+pub mod sleep_speed;
 pub mod speed;
 pub mod speed_target;
 pub mod stress;

@@ -67,6 +67,11 @@ pub struct SleepArgs {
     /// Worker threads (runs in parallel; each run's CPU time is its own thread's).
     #[arg(long, default_value_t = 2)]
     pub threads: usize,
+    /// Instead of the seven points, the 18 points of the speed table (BENCHMARKS.md), scheme
+    /// off and on side by side: is the scheme anywhere more than 5 % dearer? (Full form:
+    /// 2 seeds, 5 t0 warm-up, 3 windows of >= 0.5 CPU s each; `--quick`: 1 seed, 1.5 t0.)
+    #[arg(long)]
+    pub speed_table: bool,
     /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -123,6 +128,15 @@ struct RunFigures {
 
 /// Runs the benchmark and prints the table or the JSON.
 pub fn run(args: &SleepArgs) -> Result<()> {
+    let criterion = match args.criterion {
+        CriterionArg::Speed => SleepCriterion::Speed,
+        CriterionArg::Balance => SleepCriterion::Balance,
+        CriterionArg::Displacement => SleepCriterion::Displacement,
+    };
+    check_scheme(args)?;
+    if args.speed_table {
+        return speed_table(args, criterion);
+    }
     let (seeds, t_end) = if args.quick { (2, 1.5) } else { (5, 100.0) };
     let seeds = args.seeds.unwrap_or(seeds);
     let t_end = args.t_end.unwrap_or(t_end);
@@ -131,25 +145,6 @@ pub fn run(args: &SleepArgs) -> Result<()> {
         t_end.is_finite() && t_end > 0.0,
         "--t-end must be > 0 (got {t_end})"
     );
-    anyhow::ensure!(
-        args.elastic_speed.is_finite() && args.elastic_speed >= 0.0,
-        "--elastic-speed must be >= 0 (got {})",
-        args.elastic_speed
-    );
-    let criterion = match args.criterion {
-        CriterionArg::Speed => SleepCriterion::Speed,
-        CriterionArg::Balance => SleepCriterion::Balance,
-        CriterionArg::Displacement => SleepCriterion::Displacement,
-    };
-    if let Some(n) = args.sync_points {
-        anyhow::ensure!(n >= 1, "--sync-points must be >= 1 (got {n})");
-    }
-    if let Some(d) = args.displacement {
-        anyhow::ensure!(
-            d.is_finite() && d > 0.0,
-            "--displacement must be > 0 (got {d})"
-        );
-    }
     let chosen = chosen_points(&args.only)?;
     let mut plan = Vec::new();
     for (k, &(profile, u)) in POINTS.iter().enumerate() {
@@ -237,16 +232,70 @@ fn scenario(
     s.run.t_end = t_end;
     s.observe.pdf = None;
     s.observe.profiles = None;
-    s.sleep.enabled = on;
+    s.sleep.enabled = false;
     if on {
-        s.sleep.criterion = criterion;
-        s.collision.elastic_speed = args.elastic_speed;
-        s.sleep.sync_points = sync_points(criterion, args);
-        if let Some(d) = args.displacement {
-            s.sleep.displacement = d;
-        }
+        switch_on(&mut s, criterion, args);
     }
     s
+}
+
+/// Checks the flags that set the scheme under test.
+fn check_scheme(args: &SleepArgs) -> Result<()> {
+    anyhow::ensure!(
+        args.elastic_speed.is_finite() && args.elastic_speed >= 0.0,
+        "--elastic-speed must be >= 0 (got {})",
+        args.elastic_speed
+    );
+    if let Some(n) = args.sync_points {
+        anyhow::ensure!(n >= 1, "--sync-points must be >= 1 (got {n})");
+    }
+    if let Some(d) = args.displacement {
+        anyhow::ensure!(
+            d.is_finite() && d > 0.0,
+            "--displacement must be > 0 (got {d})"
+        );
+    }
+    Ok(())
+}
+
+/// Turns the scheme under test on in `s`.
+fn switch_on(s: &mut Scenario, criterion: SleepCriterion, args: &SleepArgs) {
+    s.sleep.enabled = true;
+    s.sleep.criterion = criterion;
+    s.collision.elastic_speed = args.elastic_speed;
+    s.sleep.sync_points = sync_points(criterion, args);
+    if let Some(d) = args.displacement {
+        s.sleep.displacement = d;
+    }
+}
+
+/// `--speed-table`: the scheme's cost at the speed table's points.
+fn speed_table(args: &SleepArgs, criterion: SleepCriterion) -> Result<()> {
+    use super::sleep_speed::{self, Plan};
+    let plan = if args.quick { Plan::QUICK } else { Plan::FULL };
+    let plan = Plan {
+        seeds: args.seeds.unwrap_or(plan.seeds),
+        ..plan
+    };
+    anyhow::ensure!(plan.seeds >= 1, "--seeds must be >= 1 (got {})", plan.seeds);
+    let rows = sleep_speed::measure(plan, args.threads, &|s: &mut Scenario| {
+        switch_on(s, criterion, args)
+    })?;
+    if args.json {
+        let out = serde_json::json!({
+            "default_on": Scenario::default().sleep.enabled,
+            "t_c": T_C,
+            "criterion": format!("{criterion:?}").to_lowercase(),
+            "elastic_speed": args.elastic_speed,
+            "sync_points": sync_points(criterion, args),
+            "plan": plan,
+            "speed_table": rows,
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+    } else {
+        sleep_speed::print(&rows, plan);
+    }
+    Ok(())
 }
 
 /// The `sleep.sync_points` the scheme-on runs use: `--sync-points`, else 100 (1 t0) for

@@ -19,10 +19,10 @@ use serde::Serialize;
 pub const TARGET_SECONDS_PER_T0: f64 = 0.02;
 
 /// The TC time of the shipped overnight sweeps (sweeps/log.json, sweeps/parabolic.json).
-const T_C: f64 = 1e-5;
+pub const T_C: f64 = 1e-5;
 
 /// (profile, drag law, u* values): the shipped sweeps' ranges, thinned.
-const GRID: [(Profile, DragLawChoice, &[f64]); 3] = [
+pub const GRID: [(Profile, DragLawChoice, &[f64]); 3] = [
     (
         Profile::Log,
         DragLawChoice::Auto,
