@@ -395,6 +395,13 @@ pub struct RegimesConfig {
 }
 
 /// Bins of the velocity PDF.
+///
+/// Put a bin's centre, not an edge, at v_x = 0 (v_min an odd multiple of half the bin
+/// width, as in the default): a grain held at rest by its contacts is sampled with a
+/// residual speed of a few 0.01 l0/t0 of either sign (the half drag kick, the rattle), and
+/// a sleeping one at exactly 0, so with an edge at 0 the resting peak splits between two
+/// bins by that sign (measured: 24–35 % below 0 in a rattling bed, none in a sleeping one;
+/// BENCHMARKS.md, *Stillness*) and two runs of one resting bed differ in their PDF.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PdfConfig {
@@ -635,8 +642,8 @@ impl Default for PdfConfig {
     fn default() -> Self {
         PdfConfig {
             bins: 80,
-            v_min: -2.0,
-            v_max: 18.0,
+            v_min: -2.125,
+            v_max: 17.875,
             height_bins: 1,
         }
     }

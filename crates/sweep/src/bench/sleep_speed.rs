@@ -234,3 +234,47 @@ pub fn print(rows: &[SpeedRow], plan: Plan) {
         );
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One cheap point, tiny windows: the row carries what it measured, and the scheme-on
+    /// simulation is the one `on` configured (with sleeping on, some of a saltating bed's
+    /// plate layer falls asleep within 0.3 t0).
+    #[test]
+    fn a_row_measures_both_settings_and_the_scheme_on_one_sleeps() {
+        let plan = Plan {
+            seeds: 1,
+            warmup_t0: 0.3,
+            windows: 3,
+            window_cpu: 0.0,
+            window_t0: 0.2,
+        };
+        let on = |s: &mut Scenario| {
+            s.sleep.enabled = true;
+            s.sleep.sync_points = 5;
+        };
+        let r = row(plan, Profile::Log, DragLawChoice::Auto, 10.0, &on).unwrap();
+        assert_eq!(
+            (r.profile.as_str(), r.drag_law.as_str()),
+            ("log", "quadratic")
+        );
+        for c in [
+            r.cpu_per_t0_off,
+            r.cpu_per_t0_on,
+            r.events_per_t0_off,
+            r.events_per_t0_on,
+        ] {
+            assert!(c.is_finite() && c > 0.0, "{r:?}");
+        }
+        assert!((r.on_over_off - r.cpu_per_t0_on / r.cpu_per_t0_off).abs() < 1e-12);
+        assert!(r.asleep_fraction > 0.0 && r.asleep_fraction < 1.0, "{r:?}");
+    }
+
+    #[test]
+    fn median_of_odd_and_even_counts() {
+        assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(&[4.0, 1.0, 2.0, 3.0]), 2.5);
+    }
+}

@@ -1,0 +1,60 @@
+//! `sweep bench sleep` end to end, reduced forms: the issue's JSON schema, and the speed
+//! table's rows.
+
+#[path = "support.rs"]
+mod support;
+use serde_json::Value;
+use support::*;
+
+fn number(v: &Value, field: &str) -> f64 {
+    v[field]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{field} is not a number: {v}"))
+}
+
+#[test]
+fn bench_sleep_reports_the_issue_schema_for_one_point() {
+    let out = ok(sweep().args([
+        "bench",
+        "sleep",
+        "--only",
+        "log:2",
+        "--seeds",
+        "2",
+        "--t-end",
+        "0.3",
+        "--criterion",
+        "displacement",
+        "--json",
+    ]));
+    let v: Value = serde_json::from_str(&out).expect("one JSON object");
+    assert_eq!(
+        v["default_on"].as_bool(),
+        Some(sediment_core::Scenario::default().sleep.enabled)
+    );
+    assert_eq!(v["criterion"], "displacement");
+    let points = v["points"].as_array().expect("points");
+    assert_eq!(points.len(), 1, "{v}");
+    let p = &points[0];
+    assert_eq!(p["profile"], "log");
+    assert_eq!(number(p, "u_star"), 2.0);
+    for f in ["cpu_per_t0_off", "cpu_per_t0_on"] {
+        assert!(number(p, f) > 0.0, "{f}: {p}");
+    }
+    for f in ["q_off", "q_on"] {
+        assert!(number(p, f).is_finite(), "{f}: {p}");
+    }
+    for f in ["q_off_sem", "q_on_sem"] {
+        assert!(number(p, f) >= 0.0, "{f}: {p}");
+    }
+    let asleep = number(p, "asleep_fraction");
+    assert!((0.0..=1.0).contains(&asleep), "{p}");
+}
+
+#[test]
+fn bench_sleep_rejects_bad_flags_naming_them() {
+    let err = fails(sweep().args(["bench", "sleep", "--speed-table", "--displacement", "0"]));
+    assert!(err.contains("--displacement must be > 0"), "{err}");
+    let err = fails(sweep().args(["bench", "sleep", "--only", "log:7"]));
+    assert!(err.contains("--only log:7"), "{err}");
+}
