@@ -60,7 +60,10 @@ impl Simulation {
         if still {
             self.count_still_syncs();
         }
-        let any_asleep = self.state.grains.grains.iter().any(|g| g.asleep);
+        let sleepers: Vec<GrainId> = (0..self.state.grains.len())
+            .filter(|&i| self.state.grains.grains[i].asleep)
+            .collect();
+        let any_asleep = !sleepers.is_empty();
         let mut moving = Vec::new();
         let mut candidates = Vec::new();
         for (i, g) in self.state.grains.grains.iter_mut().enumerate() {
@@ -85,8 +88,14 @@ impl Simulation {
                 candidates.push(i);
             }
         }
-        for i in moving {
-            self.wake_touching(i);
+        if sleepers.len() < moving.len() {
+            // The same sleepers wake either way; scan around the fewer (a saltating bed
+            // has a few sleepers under many fast grains).
+            self.wake_if_touched(&sleepers, wake2);
+        } else {
+            for i in moving {
+                self.wake_touching(i);
+            }
         }
         let balance = rule.criterion == SleepCriterion::Balance;
         if balance && any_asleep {
@@ -247,6 +256,30 @@ impl Simulation {
         g.rest_syncs = 0;
         self.scratch.sched.count[j] = self.scratch.sched.count[j].wrapping_add(1);
         self.state.counters.wakes += 1;
+    }
+
+    /// Wakes every sleeper of `sleepers` that an awake grain faster than √`wake2` touches
+    /// (within `sleep.contact_gap`): what [`Self::wake_touching`] over those grains does.
+    fn wake_if_touched(&mut self, sleepers: &[GrainId], wake2: f64) {
+        let gap = self.params.sleep.contact_gap;
+        let grains = &self.state.grains.grains;
+        let touched: Vec<GrainId> = sleepers
+            .iter()
+            .copied()
+            .filter(|&j| {
+                let mut hit = false;
+                self.scratch.cells.for_each_neighbour(j, |i| {
+                    let g = &grains[i];
+                    hit |= !g.asleep
+                        && g.vx * g.vx + g.vy * g.vy > wake2
+                        && self.surface_gap(i, j) < gap;
+                });
+                hit
+            })
+            .collect();
+        for j in touched {
+            self.wake(j);
+        }
     }
 
     /// Wakes every sleeper touching grain `i` (one level: no cascade) and returns them.
