@@ -174,7 +174,7 @@ fn main() {
         .filter(|&b| n[b] > 0)
         .map(|b| {
             format!(
-                "[{}] n{} still{} mean|d|{:.3}",
+                "[{}] n{} still{} mean|d|{:.2e}",
                 b,
                 n[b],
                 still[b],
