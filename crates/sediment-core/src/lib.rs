@@ -203,7 +203,12 @@
 //! threshold. The stillness criterion, measured with the exact flux observer at the log
 //! sweep's settings, keeps q_sat within 1.3σ at the resting points at 38–43× fewer events
 //! but removes the rare bursts of creep that make q_sat there (BENCHMARKS.md, *Stillness at
-//! the protocol*). That is why the shortcut is **off by default**.
+//! the protocol*). Those bursts, and the slow drift of the resting bed between
+//! them, fall with the TC time (a tenth of t_c leaves 1–2 grains of 372 moving 0.01 l0 in
+//! 10 t0 instead of 42–113), so what the criterion removes is mostly the regularisation's
+//! (BENCHMARKS.md, *Stillness, continued*). Where the bed creeps it costs 5–65 % more CPU
+//! at the same number of events: a grain beside a sleeper is predicted against it with a
+//! quartic, not a quadratic. That is why the shortcut is **off by default**.
 //!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
 //! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
