@@ -14,7 +14,7 @@ use super::speed_target::{self, GRID};
 use anyhow::{Context, Result};
 use rayon::prelude::*;
 use sediment_core::scenario::DragLawChoice;
-use sediment_core::{perf, Profile, Scenario, Simulation};
+use sediment_core::{Profile, Scenario, Simulation};
 use serde::Serialize;
 
 /// How long each measurement runs.
@@ -150,14 +150,9 @@ fn row(
     })
 }
 
-/// The speed table's scene: the standard scene at the shipped TC time, no PDF or profiles,
-/// no end within any plan.
+/// The speed table's scene ([`speed_target::scene`]) with a seed and no end within any plan.
 fn scene(profile: Profile, law: DragLawChoice, u: f64, seed: u64) -> Scenario {
-    let mut s = perf::standard_scene(profile, u);
-    s.drag.law = law;
-    s.collision.t_c = speed_target::T_C;
-    s.observe.pdf = None;
-    s.observe.profiles = None;
+    let mut s = speed_target::scene(profile, law, u);
     s.run.seed = seed;
     s.run.t_end = 1e6;
     s

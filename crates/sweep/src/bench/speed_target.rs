@@ -12,7 +12,7 @@ use super::accuracy::measure::thread_cpu_seconds;
 use anyhow::Result;
 use sediment_core::perf;
 use sediment_core::scenario::DragLawChoice;
-use sediment_core::{Profile, Simulation};
+use sediment_core::{Profile, Scenario, Simulation};
 use serde::Serialize;
 
 /// Seconds of one core per simulated t0 that the target allows.
@@ -90,12 +90,8 @@ fn point(
     warmup: f64,
     window: f64,
 ) -> Result<TargetPoint> {
-    let mut s = perf::standard_scene(profile, u);
-    s.drag.law = law;
-    s.collision.t_c = T_C;
+    let mut s = scene(profile, law, u);
     s.sleep.enabled = sleep;
-    s.observe.pdf = None;
-    s.observe.profiles = None;
     s.run.t_end = warmup + window;
     let mut sim = Simulation::new(&s)?;
     while sim.time() < warmup {
@@ -122,6 +118,18 @@ fn point(
             / sim.n_grains() as f64,
         meets_target: cpu / dt < TARGET_SECONDS_PER_T0,
     })
+}
+
+/// A point's scene: the standard scene with the point's drag law at the shipped TC time,
+/// without the PDF and the profiles (what the overnight sweeps' jobs cost, less their
+/// histograms).
+pub fn scene(profile: Profile, law: DragLawChoice, u: f64) -> Scenario {
+    let mut s = perf::standard_scene(profile, u);
+    s.drag.law = law;
+    s.collision.t_c = T_C;
+    s.observe.pdf = None;
+    s.observe.profiles = None;
+    s
 }
 
 /// Prints the table.
