@@ -1,12 +1,15 @@
-//! A grain trapped under a sleeping bed keeps its energy (found in issue #11's parabolic
-//! runs: one bed of five never fell asleep). Reproducer, not a fix.
+//! A grain thrown up from the plate layer under a sleeping bed: does it come to rest? (The
+//! reproducer of a trap found in issue #11's parabolic runs: one bed of five never fell
+//! asleep.)
 //!
 //! `trapped [VY ...]` settles the still small bed of the stress suite (no fluid, sleeping
 //! on, t_c = 1e-4) until every grain sleeps (t = 4), then wakes each grain of the plate
 //! layer in turn, throws it up at VY (default 1) l0/t0, runs to t = 12 and prints its speed
 //! once per t0 (`z` = asleep) and how many grains are awake at the end. A grain that
-//! settles falls asleep within a t0; one caught between the plate and the sleepers above it
-//! bounces on at 0.07–0.37 l0/t0 to the end, under the TC rule's elastic contacts.
+//! settles falls asleep within a t0. Before the pinned rule caught a sleeper beside a fast
+//! grain on the plate, grain 4 (wedged between the plate and a sleeper) bounced on at
+//! 0.07–0.36 l0/t0 to the end, every contact inside t_c and so elastic; now every grain
+//! sleeps again (`tests/sleep.rs` checks it).
 //!
 //! ```text
 //! cargo build --release -p sediment-core --example trapped --features harness

@@ -144,7 +144,12 @@
 //!   surfaces with no gap between them would otherwise trap the grain: the plate's
 //!   v → −v sends it straight back into the sleeper, and the cycle repeats along a path as
 //!   long as the gap (a sleeper left resting on a grain woken beneath it, found in the
-//!   30-layer stress scene; `tests/sleep.rs` keeps it out).
+//!   30-layer stress scene; `tests/sleep.rs` keeps it out). A grain on the plate meeting a
+//!   sleeper beside or below it counts as squeezed too while it is faster than
+//!   `sleep.speed`: any path between the plate and a sleeper retraces itself, and with
+//!   every contact inside t_c a grain wedged there kept 0.07–0.36 l0/t0 for ever
+//!   (`examples/trapped.rs`; one parabolic bed of five never fell asleep); a grain merely
+//!   rattling beside a sleeper is slower and leaves it asleep.
 //!
 //! At sync points, a grain faster than `sleep.wake_speed` also wakes the sleepers it
 //! touches (the bed above them moves). This rule, not the sleep speed, is the threshold: a

@@ -454,3 +454,42 @@ fn with_the_displacement_criterion_a_still_bed_sleeps_and_checkpoints_restore_bi
         serde_json::to_string(&whole.finish()).unwrap()
     );
 }
+
+/// `examples/trapped.rs` as a test: every grain of the plate layer of the sleeping still
+/// bed, thrown up at 1 l0/t0, comes to rest and sleeps again within 4 t0. Before the pinned
+/// rule caught a sleeper beside a grain on the plate, one of them (a grain wedged between
+/// the plate and a sleeper, every contact inside t_c and so elastic) bounced on at
+/// 0.07–0.36 l0/t0 for ever.
+#[test]
+fn a_grain_thrown_up_from_the_plate_under_a_sleeping_bed_sleeps_again() {
+    let mut settle = Simulation::new(&still_bed(4.0)).unwrap();
+    settle.run_to_end().unwrap();
+    assert_eq!(asleep(&settle), settle.n_grains());
+    let base = serde_json::to_value(settle.checkpoint()).unwrap();
+    let plate: Vec<usize> = (0..settle.n_grains())
+        .filter(|&i| {
+            let g = &settle.grains().grains[i];
+            g.y - g.radius < 1e-3
+        })
+        .collect();
+    assert!(plate.len() > 5, "{} grains on the plate", plate.len());
+    for k in plate {
+        let mut cp = base.clone();
+        let state = &mut cp["state"];
+        state["scenario"]["run"]["t_end"] = 8.0.into();
+        state["finished"] = false.into();
+        let g = &mut state["grains"]["grains"][k];
+        g["vx"] = 0.001.into();
+        g["vy"] = 1.0.into();
+        g["asleep"] = false.into();
+        let mut sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
+        run_checked(&mut sim);
+        let g = &sim.grains().grains[k];
+        assert!(
+            g.asleep,
+            "grain {k} still awake at t = 8, speed {:.3e}",
+            g.vx.hypot(g.vy)
+        );
+        assert_eq!(asleep(&sim), sim.n_grains(), "grain {k}'s throw");
+    }
+}

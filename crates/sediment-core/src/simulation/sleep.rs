@@ -297,22 +297,26 @@ impl Simulation {
         touching
     }
 
-    /// True if grain `i`, meeting sleeper `j` along the unit normal `n` (from `i` to `j`),
-    /// is squeezed against it: it also touches (within `sleep.contact_gap`) the plate with
-    /// `j` above it, or another sleeper on the far side (normals within 37° of opposite,
-    /// [`PINNED_COS`]).
+    /// True if grain `i`, meeting sleeper `j` along the unit normal `n` (from `i` to `j`) at
+    /// `closing` speed, is squeezed against it: it also touches (within `sleep.contact_gap`)
+    /// the plate, with `j` above it or while still faster than `sleep.speed`, or another
+    /// sleeper on the far side (normals within 37° of opposite, [`PINNED_COS`]).
     ///
     /// The plate reverses the whole velocity (v → −v), so it sends a grain straight back
     /// into any sleeper above it: the two contacts repeat along one path whose length is the
     /// gap (measured in the 30-layer stress scene: 3·10⁻¹¹ t0 a cycle at a gap of 10⁻¹⁶).
+    /// Any path between the plate and a sleeper beside it retraces itself the same way, and
+    /// with every contact inside t_c (elastic) a grain wedged there keeps its energy for
+    /// ever (`examples/trapped.rs`: 0.07–0.36 l0/t0 for 8 t0); a grain merely rattling
+    /// beside a sleeper on the plate is slower than `sleep.speed` and leaves it asleep.
     /// A fixed disk reflects only the normal component, so only a sleeper opposite traps the
     /// grain; in an ordinary pocket of the sleeping surface (normals about 60° apart) the
     /// reflections turn the grain out of it, and gravity and the g·t_c floor keep its bounces
     /// about t_c apart.
-    fn pinned(&self, i: GrainId, j: GrainId, n: (f64, f64)) -> bool {
+    fn pinned(&self, i: GrainId, j: GrainId, n: (f64, f64), closing: f64) -> bool {
         let gap = self.params.sleep.contact_gap;
         let g = &self.state.grains.grains[i];
-        if g.y - g.radius < gap && n.1 > 0.0 {
+        if g.y - g.radius < gap && (n.1 > 0.0 || closing > self.params.sleep.speed) {
             return true;
         }
         let mut found = false;
@@ -346,7 +350,9 @@ impl Simulation {
         // open, the grain would meet them ever faster (a sleeper resting on a grain that was
         // woken beneath it). Waking the sleeper lets the gap open as in an awake bed.
         let recent = p.contacts.tc_elastic(now, &[gi.t_last_collision]);
-        if closing > p.sleep.wake_speed || (p.pinned_wake && recent && self.pinned(i, j, n)) {
+        if closing > p.sleep.wake_speed
+            || (p.pinned_wake && recent && self.pinned(i, j, n, closing))
+        {
             if p.sleep.criterion == SleepCriterion::Displacement {
                 // The waker's rest spell restarts with the sleeper's: two still grains that
                 // woke each other then come to rest together and freeze in one sync point,
