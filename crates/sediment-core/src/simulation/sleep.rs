@@ -60,14 +60,10 @@ impl Simulation {
         if still {
             self.count_still_syncs();
         }
-        let sleepers: Vec<GrainId> = (0..self.state.grains.len())
-            .filter(|&i| self.state.grains.grains[i].asleep)
-            .collect();
-        let any_asleep = !sleepers.is_empty();
-        let mut moving = Vec::new();
-        let mut candidates = Vec::new();
+        let (mut sleepers, mut moving, mut candidates) = (Vec::new(), Vec::new(), Vec::new());
         for (i, g) in self.state.grains.grains.iter_mut().enumerate() {
             if g.asleep {
+                sleepers.push(i);
                 continue;
             }
             let v2 = g.vx * g.vx + g.vy * g.vy;
@@ -81,16 +77,17 @@ impl Simulation {
             // Only a grain moving as fast as a waking impact wakes what it touches: a
             // woken grain settling its last gap must not wake the next, and so on through
             // the bed.
-            if v2 > wake2 && any_asleep {
+            if v2 > wake2 {
                 moving.push(i);
             }
             if g.rest_syncs >= rule.sync_points {
                 candidates.push(i);
             }
         }
+        let any_asleep = !sleepers.is_empty();
         if sleepers.len() < moving.len() {
             // The same sleepers wake either way; scan around the fewer (a saltating bed
-            // has a few sleepers under many fast grains).
+            // has a few sleepers under many fast grains, and none costs no scan at all).
             self.wake_if_touched(&sleepers, wake2);
         } else {
             for i in moving {

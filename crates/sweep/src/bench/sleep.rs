@@ -11,15 +11,13 @@
 //! velocity floor (`collision.elastic_speed`).
 
 use super::accuracy::measure::thread_cpu_seconds;
+use super::speed_target::{self, T_C};
 use crate::analyze::stats;
 use anyhow::{Context, Result};
 use rayon::prelude::*;
-use sediment_core::scenario::SleepCriterion;
-use sediment_core::{perf, Profile, Scenario, Simulation};
+use sediment_core::scenario::{DragLawChoice, SleepCriterion};
+use sediment_core::{Profile, Scenario, Simulation};
 use serde::Serialize;
-
-/// The TC time of the shipped overnight sweeps.
-const T_C: f64 = 1e-5;
 
 /// The seven points: (profile, u*).
 const POINTS: [(Profile, f64); 7] = [
@@ -226,12 +224,9 @@ fn scenario(
     criterion: SleepCriterion,
     args: &SleepArgs,
 ) -> Scenario {
-    let mut s = perf::standard_scene(profile, u);
-    s.collision.t_c = T_C;
+    let mut s = speed_target::scene(profile, DragLawChoice::Auto, u);
     s.run.seed = seed;
     s.run.t_end = t_end;
-    s.observe.pdf = None;
-    s.observe.profiles = None;
     s.sleep.enabled = false;
     if on {
         switch_on(&mut s, criterion, args);

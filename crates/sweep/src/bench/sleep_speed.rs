@@ -118,6 +118,7 @@ fn row(
     on: &dyn Fn(&mut Scenario),
 ) -> Result<SpeedRow> {
     let (mut off_w, mut on_w) = (Windows::default(), Windows::default());
+    let drag_law = format!("{:?}", scene(profile, law, u, 1).drag_law()).to_lowercase();
     for seed in 1..=plan.seeds {
         let off_s = scene(profile, law, u, seed);
         let mut on_s = off_s.clone();
@@ -133,11 +134,10 @@ fn row(
             window(&mut sims[1], plan, &mut on_w)?;
         }
     }
-    let s = scene(profile, law, u, 1);
     let (off, on) = (median(&off_w.cpu_per_t0), median(&on_w.cpu_per_t0));
     Ok(SpeedRow {
         profile: profile.name().to_string(),
-        drag_law: format!("{:?}", s.drag_law()).to_lowercase(),
+        drag_law,
         u_star: u,
         cpu_per_t0_off: off,
         cpu_per_t0_on: on,
