@@ -94,7 +94,7 @@ fn tiny_sweep_runs_end_to_end() {
 }
 
 fn check_job_layout(path: &std::path::Path) {
-    let f = hdf5::File::open(path).unwrap();
+    let f = open_h5_copy(path);
     // Every object the one schema requires, under its declared name.
     for g in sweep::store::schema::JOB_FILE {
         let group = if g.path.is_empty() {
@@ -146,7 +146,7 @@ fn check_job_layout(path: &std::path::Path) {
 }
 
 fn check_summary_layout(path: &std::path::Path) {
-    let f = hdf5::File::open(path).unwrap();
+    let f = open_h5_copy(path);
     let n = 8;
     for ds in [
         "u_star",
@@ -217,7 +217,7 @@ fn sweep_with_the_stop_rule_records_why_each_job_ended() {
     for j in &e.jobs {
         let path = SweepDir::new(&out).job_h5(&j.id);
         check_job_layout(&path);
-        let f = hdf5::File::open(&path).unwrap();
+        let f = open_h5_copy(&path);
         let stop = f.group("stop").unwrap();
         let reason = read_str_attr(&stop, "reason");
         let t_stop = stop.attr("t_stop").unwrap().read_scalar::<f64>().unwrap();
@@ -275,7 +275,7 @@ fn sweep_with_the_stop_rule_records_why_each_job_ended() {
         "{table}"
     );
     assert!(table.contains("2/2") && table.contains("0/2"), "{table}");
-    let f = hdf5::File::open(out.join("summary.h5")).unwrap();
+    let f = open_h5_copy(&out.join("summary.h5"));
     let reasons = f
         .dataset("jobs/stop_reason")
         .unwrap()
@@ -335,7 +335,7 @@ fn aggregate_recovers_a_known_law_from_synthetic_jobs() {
         .unwrap();
     }
     let printed = ok(sweep().arg("aggregate").arg(&out));
-    let f = hdf5::File::open(out.join("summary.h5")).unwrap();
+    let f = open_h5_copy(&out.join("summary.h5"));
     let g = f
         .group("fits/log/quadratic")
         .unwrap_or_else(|_| panic!("no quadratic fit:\n{printed}"));

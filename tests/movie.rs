@@ -268,7 +268,7 @@ fn bad_input_names_the_option_and_leaves_no_output() {
     // layout) is refused by name before anything is written.
     let old = d.join("old.h5");
     std::fs::copy(&job, &old).unwrap();
-    hdf5::File::open_rw(&old).unwrap().unlink("stop").unwrap();
+    edit_h5(&old, |f| f.unlink("stop").unwrap());
     let msg = refused(
         &d,
         &[old.to_str().unwrap()],

@@ -130,3 +130,38 @@ pub fn job_files(dir: &Path) -> Vec<PathBuf> {
         .map(|f| dir.join("jobs").join(f))
         .collect()
 }
+
+/// Opens, for reading, a private copy of the HDF5 file at `path`.
+///
+/// Why a copy: HDF5 opens files without close-on-exec, so a `sweep` child that a test
+/// running in parallel spawns while this process holds the file inherits the descriptor
+/// and its lock for the child's whole life; a later `sweep` that opens the file then fails
+/// with "unable to lock file, errno = 11" (the movie test's flake in CI). A copy has its own
+/// inode: whatever a child inherits from it never locks the file under test.
+pub fn open_h5_copy(path: &Path) -> hdf5::File {
+    hdf5::File::open(private_copy(path)).unwrap()
+}
+
+/// Edits the HDF5 file at `path` in place through `edit`, on a private copy that then
+/// replaces the file with a fresh inode (see [`open_h5_copy`] for why).
+pub fn edit_h5(path: &Path, edit: impl FnOnce(&hdf5::File)) {
+    let copy = private_copy(path);
+    let file = hdf5::File::open_rw(&copy).unwrap();
+    edit(&file);
+    file.close().unwrap();
+    std::fs::remove_file(path).unwrap();
+    std::fs::copy(&copy, path).unwrap();
+}
+
+/// A copy of `path` in this process's own directory of copies, under a fresh name.
+fn private_copy(path: &Path) -> PathBuf {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static NEXT: AtomicUsize = AtomicUsize::new(0);
+    let dir = std::env::temp_dir()
+        .join("sweep-cli-tests")
+        .join(format!("h5-copies-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let copy = dir.join(format!("{}.h5", NEXT.fetch_add(1, Ordering::Relaxed)));
+    std::fs::copy(path, &copy).unwrap();
+    copy
+}
