@@ -493,3 +493,98 @@ fn a_grain_thrown_up_from_the_plate_under_a_sleeping_bed_sleeps_again() {
         assert_eq!(asleep(&sim), sim.n_grains(), "grain {k}'s throw");
     }
 }
+
+/// Watches every wake: a grain that was asleep at the previous event and is awake now was
+/// woken by that event, and its position is still the one it slept at (its clock stopped
+/// there); no sleeper may rest (within `sleep.contact_gap`, centre higher) on it.
+struct WakeWatch {
+    was_asleep: Vec<bool>,
+    woken: u64,
+    on_woken: Vec<(usize, usize)>,
+}
+
+impl WakeWatch {
+    fn look(&mut self, sim: &Simulation) {
+        let (g, s) = (&sim.grains().grains, sim.scenario());
+        for w in 0..g.len() {
+            if !(self.was_asleep[w] && !g[w].asleep) {
+                continue;
+            }
+            self.woken += 1;
+            for (k, a) in g.iter().enumerate() {
+                let mut dx = (a.x - g[w].x).rem_euclid(s.domain.width);
+                if dx > 0.5 * s.domain.width {
+                    dx -= s.domain.width;
+                }
+                let gap = dx.hypot(a.y - g[w].y) - a.radius - g[w].radius;
+                if a.asleep && a.y > g[w].y && gap < s.sleep.contact_gap {
+                    self.on_woken.push((k, w));
+                }
+            }
+        }
+        self.was_asleep = g.iter().map(|a| a.asleep).collect();
+    }
+}
+
+impl sediment_core::EventHandler for WakeWatch {
+    fn before_event(
+        &mut self,
+        sim: &Simulation,
+        _: f64,
+        _: Option<sediment_core::PhysicalEvent>,
+    ) -> std::ops::ControlFlow<()> {
+        self.look(sim);
+        std::ops::ControlFlow::Continue(())
+    }
+}
+
+/// Under the displacement criterion, a sleeper woken under the sleeping bed wakes the load
+/// above it, up the bed, so that no sleeper is left resting on a grain that wakes: squeezed between the plate and the
+/// sleepers on it, such a column rattled at up to 3·10⁷ events per t0 a grain (the
+/// parabolic bed at u* = 0.05, seed 4, `examples/awake.rs`). With an impact waking one
+/// level only, the sleepers on the woken grains stay asleep and this fails.
+#[test]
+fn a_sleeper_woken_under_the_bed_wakes_what_rests_on_it() {
+    let mut s = still_bed(4.0);
+    s.sleep.criterion = sediment_core::scenario::SleepCriterion::Displacement;
+    let mut settle = Simulation::new(&s).unwrap();
+    settle.run_to_end().unwrap();
+    assert_eq!(asleep(&settle), settle.n_grains());
+    let base = serde_json::to_value(settle.checkpoint()).unwrap();
+    let plate: Vec<usize> = (0..settle.n_grains())
+        .filter(|&i| {
+            let g = &settle.grains().grains[i];
+            g.y - g.radius < 1e-3
+        })
+        .collect();
+    assert!(plate.len() > 5, "{} grains on the plate", plate.len());
+    for k in plate {
+        let mut cp = base.clone();
+        let state = &mut cp["state"];
+        state["scenario"]["run"]["t_end"] = 5.0.into();
+        state["finished"] = false.into();
+        let g = &mut state["grains"]["grains"][k];
+        g["vy"] = 2.0.into();
+        g["asleep"] = false.into();
+        let mut sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
+        let mut watch = WakeWatch {
+            was_asleep: sim.grains().grains.iter().map(|a| a.asleep).collect(),
+            woken: 0,
+            on_woken: Vec::new(),
+        };
+        while !sim.is_finished() {
+            sim.step_with(&mut watch).unwrap();
+        }
+        assert!(
+            watch.woken > 1,
+            "grain {k}'s throw at 2 l0/t0 woke {}",
+            watch.woken
+        );
+        assert!(
+            watch.on_woken.is_empty(),
+            "grain {k}'s throw: {} wakes; (sleeper, woken grain below) {:?}",
+            watch.woken,
+            watch.on_woken
+        );
+    }
+}

@@ -90,17 +90,19 @@ impl Simulation {
             // has a few sleepers under many fast grains, and none costs no scan at all).
             self.wake_if_touched(&sleepers, wake2);
         } else {
+            let mut woken = Vec::new();
             for i in moving {
-                self.wake_touching(i);
+                self.wake_touching(i, &mut woken);
             }
         }
         let balance = rule.criterion == SleepCriterion::Balance;
         if balance && any_asleep {
             // A sleeper whose supports woke, or that the drag would now push out of its
             // pocket, wakes (index order; the next sync point re-tests what it leaned on).
+            let mut woken = Vec::new();
             for j in 0..self.state.grains.len() {
                 if self.state.grains.grains[j].asleep && !self.holds(j) {
-                    self.wake(j);
+                    self.wake(j, &mut woken);
                 }
             }
         }
@@ -163,12 +165,9 @@ impl Simulation {
     /// [`Self::hit_sleeper`]; measured: without this rule a still bed under the
     /// displacement criterion wakes and re-sleeps without end).
     fn rests_on_sleepers(&self, i: GrainId) -> bool {
-        let gap = self.params.sleep.contact_gap;
-        let y = self.state.grains.grains[i].y;
         let mut awake_below = false;
         self.scratch.cells.for_each_neighbour(i, |j| {
-            let gj = &self.state.grains.grains[j];
-            awake_below |= j != i && !gj.asleep && gj.y < y && self.surface_gap(i, j) < gap;
+            awake_below |= !self.state.grains.grains[j].asleep && self.rests_on(i, j);
         });
         !awake_below
     }
@@ -243,8 +242,52 @@ impl Simulation {
         self.state.counters.falls_asleep += 1;
     }
 
-    /// Wakes sleeper `j` at rest at the current time; its old queue entries go stale.
-    fn wake(&mut self, j: GrainId) {
+    /// Wakes sleeper `j` at rest at the current time and appends it to `woken`; under the
+    /// displacement criterion, then also every sleeper resting on a grain it wakes, up the
+    /// bed ([`Self::rests_on`]), so that, as when falling asleep
+    /// ([`Self::rests_on_sleepers`]), no sleeper rests on an awake grain. Why: a sleeper
+    /// left resting on a woken grain is the pinned case of [`Self::hit_sleeper`] one layer
+    /// up. Measured on the parabolic bed that never fell asleep (u* = 0.05, seed 4,
+    /// `examples/awake.rs`): a grain driven round a cavity by the fluid woke the cavity's
+    /// walls one level deep, and the woken column, squeezed between the plate and the
+    /// sleepers still resting on it, rattled at up to 3·10⁷ events per t0 a grain until it
+    /// slept again a t0 later, to be woken again (with the load woken: 10⁶ events per t0 in
+    /// all). The speed and balance criteria let a grain sleep on an awake one and keep the
+    /// one-level wake.
+    fn wake(&mut self, j: GrainId, woken: &mut Vec<GrainId>) {
+        let mut next = woken.len();
+        self.wake_one(j);
+        woken.push(j);
+        if self.params.sleep.criterion != SleepCriterion::Displacement {
+            return;
+        }
+        while next < woken.len() {
+            let w = woken[next];
+            next += 1;
+            let mut above = Vec::new();
+            self.scratch.cells.for_each_neighbour(w, |k| {
+                if self.state.grains.grains[k].asleep && self.rests_on(k, w) {
+                    above.push(k);
+                }
+            });
+            for k in above {
+                if self.state.grains.grains[k].asleep {
+                    self.wake_one(k);
+                    woken.push(k);
+                }
+            }
+        }
+    }
+
+    /// True if grain `k` rests on grain `w`: they touch (within `sleep.contact_gap`) and `w`
+    /// is the lower. The one definition of "below" for falling asleep and for waking.
+    fn rests_on(&self, k: GrainId, w: GrainId) -> bool {
+        let g = &self.state.grains.grains;
+        k != w && g[w].y < g[k].y && self.surface_gap(k, w) < self.params.sleep.contact_gap
+    }
+
+    /// Wakes sleeper `j` alone; its old queue entries go stale.
+    fn wake_one(&mut self, j: GrainId) {
         let now = self.state.t_now;
         let g = &mut self.state.grains.grains[j];
         debug_assert!(g.asleep);
@@ -256,7 +299,8 @@ impl Simulation {
     }
 
     /// Wakes every sleeper of `sleepers` that an awake grain faster than √`wake2` touches
-    /// (within `sleep.contact_gap`): what [`Self::wake_touching`] over those grains does.
+    /// (within `sleep.contact_gap`), and their load: what [`Self::wake_touching`] over
+    /// those grains does.
     fn wake_if_touched(&mut self, sleepers: &[GrainId], wake2: f64) {
         let gap = self.params.sleep.contact_gap;
         let grains = &self.state.grains.grains;
@@ -274,13 +318,17 @@ impl Simulation {
                 hit
             })
             .collect();
+        let mut woken = Vec::new();
         for j in touched {
-            self.wake(j);
+            if self.state.grains.grains[j].asleep {
+                self.wake(j, &mut woken);
+            }
         }
     }
 
-    /// Wakes every sleeper touching grain `i` (one level: no cascade) and returns them.
-    fn wake_touching(&mut self, i: GrainId) -> Vec<GrainId> {
+    /// Wakes every sleeper touching grain `i` (no cascade sideways; the load above each
+    /// wakes with it, [`Self::wake`]) and appends them to `woken`.
+    fn wake_touching(&mut self, i: GrainId, woken: &mut Vec<GrainId>) {
         let gap = self.params.sleep.contact_gap;
         let mut touching = Vec::new();
         self.scratch.cells.for_each_neighbour(i, |j| {
@@ -288,10 +336,11 @@ impl Simulation {
                 touching.push(j);
             }
         });
-        for &j in &touching {
-            self.wake(j);
+        for j in touching {
+            if self.state.grains.grains[j].asleep {
+                self.wake(j, woken);
+            }
         }
-        touching
     }
 
     /// True if grain `i`, meeting sleeper `j` along the unit normal `n` (from `i` to `j`) at
@@ -357,10 +406,12 @@ impl Simulation {
                 // side by side on the plate, through the pinned rule).
                 self.state.grains.grains[i].rest_syncs = 0;
             }
-            self.wake(j);
-            let woken = self.wake_touching(j);
+            let mut woken = Vec::new();
+            self.wake(j, &mut woken);
+            self.wake_touching(j, &mut woken);
             self.pair_collision(i, j);
-            for k in woken {
+            // `j` first: the collision predicted it.
+            for &k in &woken[1..] {
                 self.predict(k);
             }
             return;
