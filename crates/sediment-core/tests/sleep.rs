@@ -507,7 +507,7 @@ impl WakeWatch {
     fn look(&mut self, sim: &Simulation) {
         let (g, s) = (&sim.grains().grains, sim.scenario());
         for w in 0..g.len() {
-            if !(self.was_asleep[w] && !g[w].asleep) {
+            if !self.was_asleep[w] || g[w].asleep {
                 continue;
             }
             self.woken += 1;
