@@ -133,7 +133,8 @@
 //! rebuild there predicts everything afresh). A flying grain meets a sleeper in one of two
 //! ways:
 //! - **impact faster than `sleep.wake_speed`** (normal closing speed): the sleeper and the
-//!   sleepers touching it wake (v = 0, one level, no cascade) and the collision is the
+//!   sleepers touching it wake (v = 0, one level sideways; under the stillness criterion
+//!   also the load resting on each woken grain, up the bed, below) and the collision is the
 //!   ordinary one;
 //! - **softer**: the grain bounces off the sleeper as off a wall, with the TC rule on its own
 //!   clock, and leaves at no less than g·t_c (as on the plate, else a grain resting on a
@@ -175,7 +176,13 @@
 //! 0.01 l0) of where its rest spell began, and sleeps after `sleep.sync_points` of them
 //! (set it to the window: 100 is 1 t0 at Δt_d = 0.01) if it touches the plate or a sleeper
 //! and nothing awake touches it from below. Grains fall asleep from the plate up within a
-//! sync point (in order of height), so a still cluster freezes at once; a grain that wakes
+//! sync point (in order of height), so a still cluster freezes at once; and whatever wakes
+//! a sleeper (an impact, a fast neighbour at a sync point) wakes the sleepers resting on
+//! it too, up the bed, so no sleeper ever rests on an awake grain. Woken one level only,
+//! a column under the sleepers still resting on it is squeezed between them and the plate
+//! and rattles at up to 3·10⁷ events per t0 a grain: the parabolic bed that never fell
+//! asleep (u* = 0.05, seed 4), where a grain that the fluid drives round a cavity of the
+//! bed kept waking the cavity's walls (`examples/awake.rs`); a grain that wakes
 //! a sleeper restarts its own rest spell too, so two still grains that woke each other come
 //! to rest together (without that, two grains side by side on the plate woke each other in
 //! turn for ever through the squeezed rule). A creeping grain, however slow, leaves its
