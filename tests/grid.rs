@@ -165,3 +165,24 @@ fn every_shipped_definition_expands() {
         );
     }
 }
+
+#[test]
+fn the_moving_parabolic_sweep_is_the_full_sweeps_jobs_from_threshold_up() {
+    // Its description promises the same jobs (ids, seeds, settings) as sweeps/parabolic.json
+    // at u* >= 0.1, so its results are that sweep's and `--extend` completes it.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps");
+    let keys = |e: &definition::Expanded, from: f64| -> Vec<(String, String)> {
+        let mut k: Vec<_> = e
+            .jobs
+            .iter()
+            .filter(|j| j.u_star >= from)
+            .map(|j| (j.id.clone(), j.params_hash.clone()))
+            .collect();
+        k.sort();
+        k
+    };
+    let full = definition::read_definition(&dir.join("parabolic.json")).unwrap();
+    let moving = definition::read_definition(&dir.join("parabolic-moving.json")).unwrap();
+    assert_eq!(moving.jobs.len(), 80);
+    assert_eq!(keys(&moving, 0.0), keys(&full, 0.1));
+}
