@@ -99,6 +99,10 @@ pub fn scenes(long: bool) -> Vec<StressScene> {
             sleeping_thick_bed(if long { 1e-8 } else { 1e-6 }, len(0.5, 1.0)),
         ),
         scene(
+            "30 layers asleep by stillness, r=0",
+            still_thick_bed(if long { 1e-8 } else { 1e-6 }, len(0.5, 1.0)),
+        ),
+        scene(
             "log u*=60 (top wall)",
             top_wall(Profile::Log, 60.0, len(2.0, 20.0)),
         ),
@@ -276,6 +280,16 @@ fn sleeping_thick_bed(t_c: f64, t_end: f64) -> Scenario {
     s.sleep.enabled = true;
     s.collision.restitution = 0.0;
     s.collision.t_c = t_c;
+    s
+}
+
+/// The same under the stillness criterion, whose wakes also wake the load above the woken
+/// grains; a 0.1 t0 window (10 sync points) so that grains fall asleep, and are woken,
+/// within the short form.
+fn still_thick_bed(t_c: f64, t_end: f64) -> Scenario {
+    let mut s = sleeping_thick_bed(t_c, t_end);
+    s.sleep.criterion = crate::scenario::SleepCriterion::Displacement;
+    s.sleep.sync_points = 10;
     s
 }
 

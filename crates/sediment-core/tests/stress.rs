@@ -46,6 +46,20 @@ fn thick_bed_asleep_under_a_saltating_layer_holds_together() {
 }
 
 #[test]
+fn thick_bed_asleep_by_stillness_holds_together_through_its_wakes() {
+    let name = "30 layers asleep by stillness, r=0";
+    let r = check(name, false);
+    assert!(r.energy_ledger.bed != 0.0, "sleepers took part: {r:?}");
+    // The scene sends grains to sleep and wakes them (with the load above them) in its
+    // short form, so the checks above covered those paths.
+    let scene = stress::scene_named(name, false).unwrap();
+    let mut sim = sediment_core::Simulation::new(&scene.scenario).unwrap();
+    sim.run_to_end().unwrap();
+    let c = sim.counters();
+    assert!(c.falls_asleep > 0 && c.wakes > 0, "{c:?}");
+}
+
+#[test]
 fn far_into_the_top_wall_regime_grains_stay_in_the_box() {
     check("log u*=60 (top wall)", false);
     check("parabolic u*=6 (top wall)", false);
@@ -91,11 +105,24 @@ fn stress_long_forms() {
 
 #[test]
 fn every_short_scene_holds_with_balance_sleeping_on() {
-    use sediment_core::scenario::SleepCriterion;
+    every_short_scene_holds_with(sediment_core::scenario::SleepCriterion::Balance);
+}
+
+#[test]
+fn every_short_scene_holds_with_stillness_sleeping_on() {
+    every_short_scene_holds_with(sediment_core::scenario::SleepCriterion::Displacement);
+}
+
+/// Every short scene with sleeping on under `criterion` (a 0.1 t0 window for the
+/// stillness criterion, so that grains fall asleep within the short forms).
+fn every_short_scene_holds_with(criterion: sediment_core::scenario::SleepCriterion) {
     let mut slept = 0;
     for mut scene in stress::scenes(false) {
         scene.scenario.sleep.enabled = true;
-        scene.scenario.sleep.criterion = SleepCriterion::Balance;
+        scene.scenario.sleep.criterion = criterion;
+        if criterion == sediment_core::scenario::SleepCriterion::Displacement {
+            scene.scenario.sleep.sync_points = 10;
+        }
         let report = stress::run(&scene).unwrap_or_else(|e| panic!("{e}"));
         assert!(report.events > 0, "{}: nothing happened", scene.name);
         slept += (report.energy_ledger.bed != 0.0) as usize;
