@@ -455,14 +455,11 @@ fn with_the_displacement_criterion_a_still_bed_sleeps_and_checkpoints_restore_bi
     );
 }
 
-/// `examples/trapped.rs` as a test: every grain of the plate layer of the sleeping still
-/// bed, thrown up at 1 l0/t0, comes to rest and sleeps again within 4 t0. Before the pinned
-/// rule caught a sleeper beside a grain on the plate, one of them (a grain wedged between
-/// the plate and a sleeper, every contact inside t_c and so elastic) bounced on at
-/// 0.07–0.36 l0/t0 for ever.
-#[test]
-fn a_grain_thrown_up_from_the_plate_under_a_sleeping_bed_sleeps_again() {
-    let mut settle = Simulation::new(&still_bed(4.0)).unwrap();
+/// The bed `s` settled until every grain sleeps (t = 4), then, for each grain of its plate
+/// layer in turn, the same sleeping bed with that grain woken and thrown at (`vx`, `vy`),
+/// to run until `t_end`: (grain, simulation) pairs, restored from the edited checkpoint.
+fn plate_grains_thrown(s: &Scenario, vx: f64, vy: f64, t_end: f64) -> Vec<(usize, Simulation)> {
+    let mut settle = Simulation::new(s).unwrap();
     settle.run_to_end().unwrap();
     assert_eq!(asleep(&settle), settle.n_grains());
     let base = serde_json::to_value(settle.checkpoint()).unwrap();
@@ -473,16 +470,33 @@ fn a_grain_thrown_up_from_the_plate_under_a_sleeping_bed_sleeps_again() {
         })
         .collect();
     assert!(plate.len() > 5, "{} grains on the plate", plate.len());
-    for k in plate {
-        let mut cp = base.clone();
-        let state = &mut cp["state"];
-        state["scenario"]["run"]["t_end"] = 8.0.into();
-        state["finished"] = false.into();
-        let g = &mut state["grains"]["grains"][k];
-        g["vx"] = 0.001.into();
-        g["vy"] = 1.0.into();
-        g["asleep"] = false.into();
-        let mut sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
+    plate
+        .into_iter()
+        .map(|k| {
+            let mut cp = base.clone();
+            let state = &mut cp["state"];
+            state["scenario"]["run"]["t_end"] = t_end.into();
+            state["finished"] = false.into();
+            let g = &mut state["grains"]["grains"][k];
+            g["vx"] = vx.into();
+            g["vy"] = vy.into();
+            g["asleep"] = false.into();
+            (
+                k,
+                Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap(),
+            )
+        })
+        .collect()
+}
+
+/// `examples/trapped.rs` as a test: every grain of the plate layer of the sleeping still
+/// bed, thrown up at 1 l0/t0, comes to rest and sleeps again within 4 t0. Before the pinned
+/// rule caught a sleeper beside a grain on the plate, one of them (a grain wedged between
+/// the plate and a sleeper, every contact inside t_c and so elastic) bounced on at
+/// 0.07–0.36 l0/t0 for ever.
+#[test]
+fn a_grain_thrown_up_from_the_plate_under_a_sleeping_bed_sleeps_again() {
+    for (k, mut sim) in plate_grains_thrown(&still_bed(4.0), 0.001, 1.0, 8.0) {
         run_checked(&mut sim);
         let g = &sim.grains().grains[k];
         assert!(
@@ -539,34 +553,15 @@ impl sediment_core::EventHandler for WakeWatch {
 }
 
 /// Under the displacement criterion, a sleeper woken under the sleeping bed wakes the load
-/// above it, up the bed, so that no sleeper is left resting on a grain that wakes: squeezed between the plate and the
-/// sleepers on it, such a column rattled at up to 3·10⁷ events per t0 a grain (the
+/// above it, up the bed, so that no sleeper is left resting on a grain that wakes:
+/// squeezed between the plate and the sleepers on it, such a column rattled at up to 3·10⁷ events per t0 a grain (the
 /// parabolic bed at u* = 0.05, seed 4, `examples/awake.rs`). With an impact waking one
 /// level only, the sleepers on the woken grains stay asleep and this fails.
 #[test]
 fn a_sleeper_woken_under_the_bed_wakes_what_rests_on_it() {
     let mut s = still_bed(4.0);
     s.sleep.criterion = sediment_core::scenario::SleepCriterion::Displacement;
-    let mut settle = Simulation::new(&s).unwrap();
-    settle.run_to_end().unwrap();
-    assert_eq!(asleep(&settle), settle.n_grains());
-    let base = serde_json::to_value(settle.checkpoint()).unwrap();
-    let plate: Vec<usize> = (0..settle.n_grains())
-        .filter(|&i| {
-            let g = &settle.grains().grains[i];
-            g.y - g.radius < 1e-3
-        })
-        .collect();
-    assert!(plate.len() > 5, "{} grains on the plate", plate.len());
-    for k in plate {
-        let mut cp = base.clone();
-        let state = &mut cp["state"];
-        state["scenario"]["run"]["t_end"] = 5.0.into();
-        state["finished"] = false.into();
-        let g = &mut state["grains"]["grains"][k];
-        g["vy"] = 2.0.into();
-        g["asleep"] = false.into();
-        let mut sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
+    for (k, mut sim) in plate_grains_thrown(&s, 0.0, 2.0, 5.0) {
         let mut watch = WakeWatch {
             was_asleep: sim.grains().grains.iter().map(|a| a.asleep).collect(),
             woken: 0,
