@@ -47,10 +47,10 @@ pub fn table(points: &[(f64, Vec<&JobRecord>)]) -> RegimesTable {
         .collect();
     let u: Vec<f64> = points.iter().map(|p| p.0).collect();
     let onset: Vec<f64> = t
-        .q_saltation_mean
+        .q_creep_mean
         .iter()
-        .zip(&t.q_creep_mean)
-        .map(|(s, c)| s - c)
+        .zip(&t.q_saltation_mean)
+        .map(|(&c, &s)| onset_difference(c, s))
         .collect();
     let all: Vec<f64> = t
         .saltation_fraction
@@ -59,11 +59,25 @@ pub fn table(points: &[(f64, Vec<&JobRecord>)]) -> RegimesTable {
         .collect();
     t.saltation_onset_u_star = first_crossing(&u, &onset);
     t.all_saltating_u_star = first_crossing(&u, &all);
-    t.saltation_onset_u_star_err = seed_error(points, |r| r.q_saltation_sat - r.q_creep_sat);
+    t.saltation_onset_u_star_err = seed_error(points, |r| {
+        onset_difference(r.q_creep_sat, r.q_saltation_sat)
+    });
     t.all_saltating_u_star_err = seed_error(points, |r| {
         fraction(r.q_creep_sat, r.q_saltation_sat) - ALL_SALTATING_FRACTION
     });
     t
+}
+
+/// q_saltation − q_creep, the difference whose crossing is the saltation onset; NaN where
+/// the flux is not positive, as for [`fraction`]: a bed at rest (both 0) has no split, and
+/// its 0 − 0 must not read as "saltation has caught up" (it did, at the resting points
+/// between a drifting u* = 0.05 and the threshold of a parabolic run).
+fn onset_difference(creep: f64, saltation: f64) -> f64 {
+    if creep + saltation > 0.0 {
+        saltation - creep
+    } else {
+        f64::NAN
+    }
 }
 
 /// q_saltation / (q_creep + q_saltation); NaN where the flux is not positive.
@@ -152,6 +166,25 @@ mod tests {
         assert_eq!(first_crossing(&u, &[-5.0, -3.0, 1.0, 2.0]), 3.5);
         // The first crossing counts, not a later one.
         assert_eq!(first_crossing(&u, &[-1.0, 1.0, -1.0, 1.0]), 1.5);
+    }
+
+    #[test]
+    fn a_bed_at_rest_is_no_saltation_onset() {
+        // A drifting bed (creep only), three resting points (no flux at all), then a
+        // creeping bed that saltates from u* = 1.5 on: the onset is between 1 and 1.5.
+        let (c, s) = (
+            [1e-6, 0.0, 0.0, 0.0, 1.0, 2.0],
+            [0.0, 0.0, 0.0, 0.0, 0.5, 4.0],
+        );
+        let u = [0.05, 0.06, 0.07, 0.08, 1.0, 1.5];
+        let d: Vec<f64> = c
+            .iter()
+            .zip(&s)
+            .map(|(&c, &s)| onset_difference(c, s))
+            .collect();
+        assert!(d[1..4].iter().all(|x| x.is_nan()));
+        let onset = first_crossing(&u, &d);
+        assert!(onset > 1.0 && onset < 1.5, "{onset}");
     }
 
     #[test]
