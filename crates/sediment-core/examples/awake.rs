@@ -61,14 +61,10 @@ fn main() {
         }
         let mut near = Vec::new();
         for (j, h) in sim.grains().grains.iter().enumerate() {
-            let mut dx = (h.x - g.x).rem_euclid(s.domain.width);
-            if dx > s.domain.width / 2.0 {
-                dx -= s.domain.width;
-            }
-            let gap = (dx * dx + (h.y - g.y).powi(2)).sqrt() - g.radius - h.radius;
+            let gap = sediment_core::collision::surface_gap(g, h, s.domain.width);
             if j != i && gap < 0.05 {
                 let z = if h.asleep { "z" } else { "" };
-                near.push(format!("{j}{z}@({dx:.3},{:.3}) gap {gap:.2e}", h.y - g.y));
+                near.push(format!("{j}{z} gap {gap:.2e}, {:+.3} higher", h.y - g.y));
             }
         }
         println!(

@@ -63,6 +63,15 @@ pub(crate) fn kinetic(vx: f64, vy: f64) -> f64 {
     0.5 * (vx * vx + vy * vy)
 }
 
+/// Gap between the surfaces of grains `a` and `b` at their stored positions (l0), through
+/// the nearest periodic image in a box of width `l`; negative when they overlap.
+#[inline]
+pub fn surface_gap(a: &Grain, b: &Grain, l: f64) -> f64 {
+    let dx = min_image(b.x - a.x, l);
+    let dy = b.y - a.y;
+    (dx * dx + dy * dy).sqrt() - a.radius - b.radius
+}
+
 /// Nearest periodic image of a horizontal separation in a box of width `l`.
 #[inline]
 pub(crate) fn min_image(dx: f64, l: f64) -> f64 {

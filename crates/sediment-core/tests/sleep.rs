@@ -526,11 +526,7 @@ impl WakeWatch {
             }
             self.woken += 1;
             for (k, a) in g.iter().enumerate() {
-                let mut dx = (a.x - g[w].x).rem_euclid(s.domain.width);
-                if dx > 0.5 * s.domain.width {
-                    dx -= s.domain.width;
-                }
-                let gap = dx.hypot(a.y - g[w].y) - a.radius - g[w].radius;
+                let gap = sediment_core::collision::surface_gap(a, &g[w], s.domain.width);
                 if a.asleep && a.y > g[w].y && gap < s.sleep.contact_gap {
                     self.on_woken.push((k, w));
                 }
@@ -554,9 +550,10 @@ impl sediment_core::EventHandler for WakeWatch {
 
 /// Under the displacement criterion, a sleeper woken under the sleeping bed wakes the load
 /// above it, up the bed, so that no sleeper is left resting on a grain that wakes:
-/// squeezed between the plate and the sleepers on it, such a column rattled at up to 3·10⁷ events per t0 a grain (the
-/// parabolic bed at u* = 0.05, seed 4, `examples/awake.rs`). With an impact waking one
-/// level only, the sleepers on the woken grains stay asleep and this fails.
+/// squeezed between the plate and the sleepers on it, such a column rattled at up to
+/// 3·10⁷ events per t0 a grain (the parabolic bed at u* = 0.05, seed 4,
+/// `examples/awake.rs`). With an impact waking one level only, the sleepers on the woken
+/// grains stay asleep and this fails.
 #[test]
 fn a_sleeper_woken_under_the_bed_wakes_what_rests_on_it() {
     let mut s = still_bed(4.0);

@@ -226,10 +226,8 @@ impl Simulation {
 
     /// Gap between the surfaces of `i` and `j` at their own clocks' positions (l0).
     fn surface_gap(&self, i: GrainId, j: GrainId) -> f64 {
-        let (a, b) = (&self.state.grains.grains[i], &self.state.grains.grains[j]);
-        let dx = min_image(b.x - a.x, self.params.width);
-        let dy = b.y - a.y;
-        (dx * dx + dy * dy).sqrt() - a.radius - b.radius
+        let g = &self.state.grains.grains;
+        crate::collision::surface_gap(&g[i], &g[j], self.params.width)
     }
 
     fn fall_asleep(&mut self, i: GrainId) {
