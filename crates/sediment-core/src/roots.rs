@@ -10,6 +10,10 @@
 /// Largest degree handled (the parabola-against-disk contact is a quartic).
 pub const MAX_DEGREE: usize = 4;
 
+/// Steps of conservative advancement before [`Poly::first_fall_to_zero`] falls back to
+/// bracketing: quadratic convergence needs 3–6 from a simple root.
+const ADVANCE_STEPS: usize = 24;
+
 /// A polynomial Σ c\[k\] t^k of degree ≤ [`MAX_DEGREE`] (higher coefficients zero).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Poly {
@@ -64,6 +68,106 @@ impl Poly {
     /// or the start of that piece if p is already ≤ 0 there. None if p never falls to ≤ 0.
     /// Read p as a gap function: this is the first moment two surfaces close.
     pub fn first_fall_to_zero(&self, lo: f64, hi: f64) -> Option<f64> {
+        self.advance_to_first_fall(lo, hi)
+            .unwrap_or_else(|| self.bracket_first_fall(lo, hi))
+    }
+
+    /// [`Self::first_fall_to_zero`] by conservative advancement. From a point `a`, the
+    /// quadratic p(a) + p′(a) s + ½ m s², with m the least value of p″ on [a, hi], lies
+    /// below p on [a, hi] (Taylor), so where p(a) > 0 its first positive root is a step
+    /// that cannot pass p's first root, and the steps converge on it quadratically from the
+    /// positive side; if the bound has no root before `hi`, neither has p. Where p(a) ≤ 0
+    /// and p rises (a grain just bounced off, overlapped by round-off), a concave bound's
+    /// second root cannot pass p's return to zero either (p′ > 0 up to the bound's first
+    /// root, so p cannot turn before it). Several times cheaper than bracketing every
+    /// monotone piece, which is what a grain resting on a sleeper pays at every bounce
+    /// (BENCHMARKS.md, "Sleeping grains"). `None` where it does not apply (p ≤ 0 and not
+    /// rising under a concave bound) or did not converge in [`ADVANCE_STEPS`] (a graze,
+    /// where p′ vanishes at the root): the caller brackets instead.
+    fn advance_to_first_fall(&self, lo: f64, hi: f64) -> Option<Option<f64>> {
+        let d1 = self.derivative();
+        let d2 = d1.derivative();
+        let (mut a, mut fa) = (lo, self.eval(lo));
+        for _ in 0..ADVANCE_STEPS {
+            let m = d2.least_on(a, hi);
+            let slope = d1.eval(a);
+            let disc = slope * slope - 2.0 * m * fa;
+            if fa <= 0.0 && !(slope > 0.0 && m < 0.0 && disc >= 0.0) {
+                return None;
+            }
+            if disc < 0.0 {
+                return Some(None);
+            }
+            // The bound's root ahead (its second where p(a) ≤ 0), in the form without
+            // cancellation.
+            let step = if slope <= 0.0 {
+                2.0 * fa / (disc.sqrt() - slope)
+            } else if m < 0.0 {
+                (slope + disc.sqrt()) / -m
+            } else {
+                return Some(None);
+            };
+            if step.is_nan() {
+                return None;
+            }
+            let next = a + step;
+            if next > hi {
+                return Some(None);
+            }
+            let f_next = self.eval(next);
+            if f_next <= 0.0 {
+                // At the root to round-off (the bound is exact there, up to round-off in
+                // m and in p): the answer is the last point before it where p > 0.
+                return self.last_positive_before(a, next, fa, f_next).map(Some);
+            }
+            if next - a <= 2.0 * f64::EPSILON * next {
+                return Some(Some(next));
+            }
+            (a, fa) = (next, f_next);
+        }
+        None
+    }
+
+    /// The root of p in (a, b], p(b) = `fb` ≤ 0, where b is at the root up to round-off
+    /// and p(a) = `fa`: a Newton step back from b, then a few ulps down, and a bracket
+    /// (if p(a) > 0) only if neither lands where p > 0. The end on the positive side, as
+    /// [`Self::bracketed_root`]; `None` if p(a) ≤ 0 and no point was found.
+    fn last_positive_before(&self, a: f64, b: f64, fa: f64, fb: f64) -> Option<f64> {
+        let mut t = b;
+        if fb < 0.0 {
+            let back = b - fb / self.derivative().eval(b);
+            if back > a && back < b {
+                t = back;
+            }
+        }
+        for _ in 0..4 {
+            if t <= a {
+                break;
+            }
+            if self.eval(t) > 0.0 {
+                return Some(t);
+            }
+            t = t.next_down();
+        }
+        (fa > 0.0).then(|| self.bracketed_root(a, t.max(a), fa))
+    }
+
+    /// The least value of p (degree ≤ 2) on [a, b].
+    fn least_on(&self, a: f64, b: f64) -> f64 {
+        debug_assert!(self.degree() <= 2);
+        let mut least = self.eval(a).min(self.eval(b));
+        let (c1, c2) = (self.c[1], self.c[2]);
+        if c2 > 0.0 {
+            let vertex = -c1 / (2.0 * c2);
+            if vertex > a && vertex < b {
+                least = least.min(self.eval(vertex));
+            }
+        }
+        least
+    }
+
+    /// [`Self::first_fall_to_zero`] by bracketing each monotone piece in turn.
+    fn bracket_first_fall(&self, lo: f64, hi: f64) -> Option<f64> {
         let mut breaks = [0.0; MAX_DEGREE + 1];
         let n = self.monotone_pieces(lo, hi, &mut breaks);
         let (mut a, mut fa) = (lo, self.eval(lo));
@@ -230,6 +334,98 @@ mod tests {
         assert_eq!(p.first_fall_to_zero(4.9, 10.0), None);
         assert_eq!(p.first_fall_to_zero(5.5, 10.0), None);
         assert_eq!(p.first_fall_to_zero(0.0, 0.5), None);
+    }
+
+    /// |r(t)|² − σ² for a parabola r(t) = r + v t − ½ g t² ŷ against a fixed disk.
+    fn gap_quartic(r: (f64, f64), v: (f64, f64), g: f64, sigma: f64) -> Poly {
+        let b = r.0 * v.0 + r.1 * v.1;
+        Poly {
+            c: [
+                r.0 * r.0 + r.1 * r.1 - sigma * sigma,
+                2.0 * b,
+                v.0 * v.0 + v.1 * v.1 - g * r.1,
+                -g * v.1,
+                0.25 * g * g,
+            ],
+        }
+    }
+
+    #[test]
+    fn advancement_finds_the_first_root_that_bracketing_finds() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(13);
+        let (mut converged, mut roots, mut tried) = ([0; 2], 0, [0; 2]);
+        for k in 0..20_000 {
+            let p = if k % 2 == 0 {
+                let mut c = [0.0f64; MAX_DEGREE + 1];
+                for ck in &mut c {
+                    *ck = rng.random_range(-1.0..1.0);
+                }
+                c[0] = c[0].abs();
+                Poly { c }
+            } else {
+                // Grains near a sleeper: the gap functions the engine solves.
+                let r = (rng.random_range(-1.2..1.2), rng.random_range(-1.2..1.2));
+                let v = (rng.random_range(-0.5..0.5), rng.random_range(-0.5..0.5));
+                gap_quartic(r, v, 12.0, 0.55)
+            };
+            let p = if k % 10 == 1 {
+                // Just bounced off the top of the sleeper, overlapped by round-off.
+                let angle: f64 = rng.random_range(0.3..2.8);
+                let (nx, ny) = (angle.cos(), angle.sin());
+                let (r, speed) = (0.55 * (1.0 - 1e-15), rng.random_range(1e-5..0.3));
+                gap_quartic((r * nx, r * ny), (speed * nx, speed * ny), 12.0, 0.55)
+            } else {
+                p
+            };
+            let hi = rng.random_range(0.001..2.0);
+            // Starts with p > 0, and bounces (p ≤ 0, rising).
+            let kind = usize::from(p.eval(0.0) <= 0.0);
+            let applies = kind == 0 || k % 10 == 1;
+            tried[kind] += usize::from(applies);
+            let bracketed = p.bracket_first_fall(0.0, hi);
+            let Some(advanced) = p.advance_to_first_fall(0.0, hi) else {
+                continue;
+            };
+            converged[kind] += usize::from(applies);
+            match (advanced, bracketed) {
+                (Some(a), Some(b)) => {
+                    roots += 1;
+                    assert!(p.eval(a) >= 0.0, "{p:?}: p({a}) < 0");
+                    assert!((a - b).abs() <= 1e-9 * b.max(1e-3), "{p:?}: {a} vs {b}");
+                }
+                (None, None) => {}
+                // Only a graze (a double root within round-off) may be seen by one only.
+                (Some(t), None) | (None, Some(t)) => {
+                    let scale: f64 = p.c.iter().map(|c| c.abs()).sum();
+                    assert!(p.eval(t).abs() <= 1e-12 * scale, "{p:?}: {t}");
+                }
+            }
+        }
+        assert!(roots > 2000, "only {roots} roots compared");
+        // Every start with p > 0 converges but for grazes, and so does every bounce.
+        for kind in 0..2 {
+            let (c, t) = (converged[kind], tried[kind]);
+            assert!(t > 500 && c * 100 >= t * 99, "{kind}: {c} of {t} converged");
+        }
+    }
+
+    #[test]
+    fn a_grain_leaving_a_sleeper_slowly_returns_at_twice_its_rise_time() {
+        // On top of the sleeper (gap 0), leaving at v = g t_c: back at 2 v / g to round-off.
+        // Touching by round-off on either side: the return is found by advancement.
+        for (v, gap) in [1.2e-4, 1e-2, 0.3]
+            .into_iter()
+            .flat_map(|v| [(v, 1e-20), (v, -1e-20)])
+        {
+            let p = gap_quartic((0.0, 0.55), (0.0, v), 12.0, 0.55);
+            let p = Poly {
+                c: [gap, p.c[1], p.c[2], p.c[3], p.c[4]],
+            };
+            let t = p.advance_to_first_fall(0.0, 1.0).unwrap().unwrap();
+            assert!((t - 2.0 * v / 12.0).abs() <= 1e-9 * t, "{v}: {t}");
+            assert_eq!(p.first_fall_to_zero(0.0, 1.0), Some(t));
+        }
     }
 
     #[test]
