@@ -83,7 +83,8 @@ pub fn pair_contact_time(
 /// first τ in [0, horizon] at which the gap closes, or `None`. (rx, ry) is the grain's
 /// centre minus the sleeper's (nearest image), (vx, vy) its velocity, `sigma` the contact
 /// distance. The relative motion is a parabola, so |r(τ)|² − σ² is a quartic; its first
-/// fall to zero is found by bracketing ([`Poly::first_fall_to_zero`]). Overlapped and
+/// fall to zero is found by conservative advancement, bracketing where that does not
+/// converge ([`Poly::first_fall_to_zero`]). Overlapped and
 /// approaching gives `Some(0.0)`; overlapped and receding looks for the return.
 #[inline]
 pub fn static_contact_time(
@@ -101,8 +102,8 @@ pub fn static_contact_time(
         return Some(0.0);
     }
     // Out of reach before the horizon: the common case, and no quartic needed.
-    let reach = (vx.abs() + vy.abs()) * horizon + 0.5 * gravity * horizon * horizon;
-    if c > 0.0 && (rx * rx + ry * ry).sqrt() - sigma > reach {
+    let reach = sigma + (vx.abs() + vy.abs()) * horizon + 0.5 * gravity * horizon * horizon;
+    if c > 0.0 && rx * rx + ry * ry > reach * reach {
         return None;
     }
     let quartic = Poly {

@@ -1,11 +1,13 @@
-//! Real roots of low-degree polynomials inside an interval, by recursive bracketing.
+//! Real roots of low-degree polynomials inside an interval.
 //!
-//! Owns one robust method: the roots of p′ split [lo, hi] into pieces on which p is
-//! monotone, so each piece holds at most one root and a sign change brackets it; a
-//! safeguarded Newton iteration then narrows the bracket to round-off. p′ is treated the
-//! same way, down to a linear polynomial. Closed forms for cubics and quartics lose digits
-//! near double roots, which is exactly where grazing contacts live; bracketing does not.
-//! It knows nothing about grains.
+//! Owns two methods. Bracketing, the robust one: the roots of p′ split [lo, hi] into
+//! pieces on which p is monotone, so each piece holds at most one root and a sign change
+//! brackets it; a safeguarded Newton iteration then narrows the bracket to round-off. p′
+//! is treated the same way, down to a linear polynomial. Closed forms for cubics and
+//! quartics lose digits near double roots, which is exactly where grazing contacts live;
+//! bracketing does not. Conservative advancement, the fast one for the first fall to zero:
+//! a quadratic lower bound of p steps onto its first root from the positive side, falling
+//! back to bracketing where it does not converge. It knows nothing about grains.
 
 /// Largest degree handled (the parabola-against-disk contact is a quartic).
 pub const MAX_DEGREE: usize = 4;
