@@ -413,6 +413,31 @@ mod tests {
     }
 
     #[test]
+    fn a_graze_is_found_or_missed_as_bracketing_finds_or_misses_it() {
+        // (t − 1)² (t − 3)(t − 4) ± δ on [0, 2.5]: a near-touch at t = 1, clear of zero
+        // (δ > 0) or dipping through it for ±√(−δ/6) (δ < 0), where p′ nearly vanishes at
+        // the root and advancement slows down.
+        for delta in [1e-12, -1e-12, -1e-6] {
+            let mut p = from_roots(&[1.0, 1.0, 3.0, 4.0]);
+            p.c[0] += delta;
+            let (got, bracketed) = (
+                p.first_fall_to_zero(0.0, 2.5),
+                p.bracket_first_fall(0.0, 2.5),
+            );
+            match got {
+                None => assert!(delta > 0.0 && bracketed.is_none()),
+                Some(t) => {
+                    // Within the root's conditioning (|p′| ≈ 5·10⁻³ there for δ = −10⁻⁶).
+                    let b = bracketed.unwrap();
+                    assert!((t - b).abs() < 1e-11 && p.eval(t) >= 0.0, "{t} vs {b}");
+                    let dip = (-delta / 6.0).sqrt();
+                    assert!((t - (1.0 - dip)).abs() < 1e-3 * dip, "δ = {delta}: {t}");
+                }
+            }
+        }
+    }
+
+    #[test]
     fn a_grain_leaving_a_sleeper_slowly_returns_at_twice_its_rise_time() {
         // On top of the sleeper (gap 0), leaving at v = g t_c: back at 2 v / g to round-off.
         // Touching by round-off on either side: the return is found by advancement.
