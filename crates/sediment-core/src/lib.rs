@@ -218,9 +218,14 @@
 //! the protocol*). Those bursts, and the slow drift of the resting bed between
 //! them, fall with the TC time (a tenth of t_c leaves 1–2 grains of 372 moving 0.01 l0 in
 //! 10 t0 instead of 42–113), so what the criterion removes is mostly the regularisation's
-//! (BENCHMARKS.md, *Stillness, continued*). Where the bed creeps it costs 5–65 % more CPU
-//! at the same number of events: a grain beside a sleeper is predicted against it with a
-//! quartic, not a quadratic. That is why the shortcut is **off by default**.
+//! (BENCHMARKS.md, *Stillness, continued*). A grain beside a sleeper is predicted against
+//! it with a quartic, not a quadratic; solved by conservative advancement
+//! ([`roots::Poly::first_fall_to_zero`]) it no longer makes the creeping points dearer per
+//! event (speed table: log u* = 1.5 1.06×, was 1.44×), but where a moving bed keeps
+//! falling asleep and waking (parabolic u* = 0.1: 1.36× at 23 % more events) the churn
+//! costs more than the sleep saves in the first t0. That, and a flux at the threshold that
+//! the shortcut may halve (parabolic u* = 0.1, 10 seeds: 0.59 ± 0.25 against 1.17 ± 0.38),
+//! are why the shortcut is **off by default** (BENCHMARKS.md, *A cheaper sleeper contact*).
 //!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
 //! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
