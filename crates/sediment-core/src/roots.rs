@@ -149,7 +149,7 @@ impl Poly {
             if self.eval(t) > 0.0 {
                 return Some(t);
             }
-            t = t.next_down();
+            t = next_down(t);
         }
         (fa > 0.0).then(|| self.bracketed_root(a, t.max(a), fa))
     }
@@ -244,6 +244,19 @@ impl Poly {
             t = next;
         }
         a
+    }
+}
+
+/// The largest f64 below finite `t` (`f64::next_down`, stable only since Rust 1.86, above
+/// this crate's MSRV).
+fn next_down(t: f64) -> f64 {
+    let bits = t.to_bits();
+    if t > 0.0 {
+        f64::from_bits(bits - 1)
+    } else if t == 0.0 {
+        -f64::from_bits(1)
+    } else {
+        f64::from_bits(bits + 1)
     }
 }
 
@@ -410,6 +423,16 @@ mod tests {
             let (c, t) = (converged[kind], tried[kind]);
             assert!(t > 500 && c * 100 >= t * 99, "{kind}: {c} of {t} converged");
         }
+    }
+
+    #[test]
+    fn next_down_is_the_float_below() {
+        for t in [1.0, 3.7e-300, -2.5, f64::MIN_POSITIVE] {
+            let d = next_down(t);
+            // Below t, and adjacent: same sign, so one step of the bit pattern.
+            assert!(d < t && d.to_bits().abs_diff(t.to_bits()) == 1, "{t}: {d}");
+        }
+        assert_eq!(next_down(0.0), -f64::from_bits(1));
     }
 
     #[test]
