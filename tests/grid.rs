@@ -186,3 +186,25 @@ fn the_moving_parabolic_sweep_is_the_full_sweeps_jobs_from_threshold_up() {
     assert_eq!(moving.jobs.len(), 80);
     assert_eq!(keys(&moving, 0.0), keys(&full, 0.1));
 }
+
+#[test]
+fn the_threshold_reference_holds_the_parabolic_sweeps_threshold_jobs() {
+    // sweeps/bench-sleep-threshold-off.json promises the parabolic sweep's u* = 0.1 jobs as
+    // its first five (BENCHMARKS.md, *A cheaper sleeper contact*), so its results extend
+    // those. The scheme-on ensemble is independent: engine seeds derive from the settings.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps");
+    let read = |name: &str| definition::read_definition(&dir.join(name)).unwrap();
+    let (moving, off) = (
+        read("parabolic-moving.json"),
+        read("bench-sleep-threshold-off.json"),
+    );
+    let first_five = |e: &definition::Expanded| -> Vec<(String, String)> {
+        e.jobs
+            .iter()
+            .filter(|j| j.u_star == 0.1 && j.seed_index < 5)
+            .map(|j| (j.id.clone(), j.params_hash.clone()))
+            .collect()
+    };
+    assert_eq!(off.jobs.len(), 10);
+    assert_eq!(first_five(&off), first_five(&moving));
+}
