@@ -224,8 +224,9 @@
 //! event (speed table: log u* = 1.5 1.06×, was 1.44×), but where a moving bed keeps
 //! falling asleep and waking (parabolic u* = 0.1: 1.36× at 23 % more events) the churn
 //! costs more than the sleep saves in the first t0. That, and a flux at the threshold that
-//! the shortcut may halve (parabolic u* = 0.1, 10 seeds: 0.59 ± 0.25 against 1.17 ± 0.38),
-//! are why the shortcut is **off by default** (BENCHMARKS.md, *A cheaper sleeper contact*).
+//! the shortcut may halve (parabolic u* = 0.1, 10 seeds: 0.59 ± 0.25 against 1.17 ± 0.38;
+//! with `sleep.wake_speed = 0.1` 0.83 ± 0.26, for 2.2× fewer events instead of 3.4×), are
+//! why the shortcut is **off by default** (BENCHMARKS.md, *A cheaper sleeper contact*).
 //!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
 //! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
