@@ -92,6 +92,10 @@ impl Poly {
         let (mut a, mut fa) = (lo, self.eval(lo));
         for _ in 0..ADVANCE_STEPS {
             let m = d2.least_on(a, hi);
+            if !m.is_finite() {
+                // An unbounded horizon gives no bound to step with.
+                return None;
+            }
             let slope = d1.eval(a);
             let disc = slope * slope - 2.0 * m * fa;
             if fa <= 0.0 && !(slope > 0.0 && m < 0.0 && disc >= 0.0) {
@@ -154,9 +158,13 @@ impl Poly {
         (fa > 0.0).then(|| self.bracketed_root(a, t.max(a), fa))
     }
 
-    /// The least value of p (degree ≤ 2) on [a, b].
+    /// The least value of p (degree ≤ 2) on [a, b]; −∞ if an end is not finite (Horner's
+    /// rule at ∞ gives NaN where a higher coefficient is zero, and no bound is needed there).
     fn least_on(&self, a: f64, b: f64) -> f64 {
         debug_assert!(self.degree() <= 2);
+        if !(a.is_finite() && b.is_finite()) {
+            return f64::NEG_INFINITY;
+        }
         let mut least = self.eval(a).min(self.eval(b));
         let (c1, c2) = (self.c[1], self.c[2]);
         if c2 > 0.0 {
@@ -423,6 +431,19 @@ mod tests {
             let (c, t) = (converged[kind], tried[kind]);
             assert!(t > 500 && c * 100 >= t * 99, "{kind}: {c} of {t} converged");
         }
+    }
+
+    #[test]
+    fn an_unbounded_horizon_is_left_to_bracketing() {
+        // The engine's horizons are finite; an infinite one gives advancement no bound
+        // (p″ = 1 − t is unbounded below here, and Horner's rule at ∞ reads NaN, which a
+        // bound once took for 1 and so missed the root at 3.492).
+        let cubic = Poly {
+            c: [1.0, 0.0, 0.5, -1.0 / 6.0, 0.0],
+        };
+        assert_eq!(cubic.advance_to_first_fall(0.0, f64::INFINITY), None);
+        let t = cubic.first_fall_to_zero(0.0, 1e3).unwrap();
+        assert!((t - 3.492_033_301_171_8).abs() < 1e-12, "{t}");
     }
 
     #[test]
