@@ -225,7 +225,7 @@
 //! falling asleep and waking (parabolic u* = 0.1: 1.36× at 23 % more events) the churn
 //! costs more than the sleep saves in the first t0. That, and a flux at the threshold that
 //! the shortcut may halve (parabolic u* = 0.1, 10 seeds: 0.59 ± 0.25 against 1.17 ± 0.38;
-//! with `sleep.wake_speed = 0.1` 0.83 ± 0.26, for 2.3× fewer events instead of 3.4×), are
+//! with `sleep.wake_speed = 0.1` 0.83 ± 0.26, for 2.0× fewer events instead of 3.4×), are
 //! why the shortcut is **off by default** (BENCHMARKS.md, *A cheaper sleeper contact*).
 //!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
