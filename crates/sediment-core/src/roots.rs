@@ -124,7 +124,9 @@ impl Poly {
             if f_next <= 0.0 {
                 // At the root to round-off (the bound is exact there, up to round-off in
                 // m and in p): the answer is the last point before it where p > 0.
-                return self.last_positive_before(a, next, fa, f_next).map(Some);
+                return self
+                    .last_positive_before(&d1, a, next, fa, f_next)
+                    .map(Some);
             }
             if next - a <= 2.0 * f64::EPSILON * next {
                 return Some(Some(next));
@@ -135,13 +137,13 @@ impl Poly {
     }
 
     /// The root of p in (a, b], p(b) = `fb` ≤ 0, where b is at the root up to round-off
-    /// and p(a) = `fa`: a Newton step back from b, then a few ulps down, and a bracket
-    /// (if p(a) > 0) only if neither lands where p > 0. The end on the positive side, as
-    /// [`Self::bracketed_root`]; `None` if p(a) ≤ 0 and no point was found.
-    fn last_positive_before(&self, a: f64, b: f64, fa: f64, fb: f64) -> Option<f64> {
+    /// and p(a) = `fa`: a Newton step back from b (`d1` = p′), then a few ulps down, and a
+    /// bracket (if p(a) > 0) only if neither lands where p > 0. The end on the positive
+    /// side, as [`Self::bracketed_root`]; `None` if p(a) ≤ 0 and no point was found.
+    fn last_positive_before(&self, d1: &Poly, a: f64, b: f64, fa: f64, fb: f64) -> Option<f64> {
         let mut t = b;
         if fb < 0.0 {
-            let back = b - fb / self.derivative().eval(b);
+            let back = b - fb / d1.eval(b);
             if back > a && back < b {
                 t = back;
             }

@@ -284,13 +284,22 @@ fn sleeping_thick_bed(t_c: f64, t_end: f64) -> Scenario {
 }
 
 /// The same under the stillness criterion, whose wakes also wake the load above the woken
-/// grains; a 0.1 t0 window (10 sync points) so that grains fall asleep, and are woken,
-/// within the short form.
+/// grains.
 fn still_thick_bed(t_c: f64, t_end: f64) -> Scenario {
     let mut s = sleeping_thick_bed(t_c, t_end);
-    s.sleep.criterion = crate::scenario::SleepCriterion::Displacement;
-    s.sleep.sync_points = 10;
+    sleep_on(&mut s, crate::scenario::SleepCriterion::Displacement);
     s
+}
+
+/// Sleeping on under `criterion`, as the stress suite runs it: for the stillness criterion
+/// a 0.1 t0 window (10 sync points) instead of the shipped default, so that grains fall
+/// asleep, and are woken, within the short forms.
+pub fn sleep_on(s: &mut Scenario, criterion: crate::scenario::SleepCriterion) {
+    s.sleep.enabled = true;
+    s.sleep.criterion = criterion;
+    if criterion == crate::scenario::SleepCriterion::Displacement {
+        s.sleep.sync_points = 10;
+    }
 }
 
 fn top_wall(profile: Profile, u: f64, t_end: f64) -> Scenario {

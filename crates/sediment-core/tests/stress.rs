@@ -113,16 +113,11 @@ fn every_short_scene_holds_with_stillness_sleeping_on() {
     every_short_scene_holds_with(sediment_core::scenario::SleepCriterion::Displacement);
 }
 
-/// Every short scene with sleeping on under `criterion` (a 0.1 t0 window for the
-/// stillness criterion, so that grains fall asleep within the short forms).
+/// Every short scene with sleeping on under `criterion` ([`stress::sleep_on`]).
 fn every_short_scene_holds_with(criterion: sediment_core::scenario::SleepCriterion) {
     let mut slept = 0;
     for mut scene in stress::scenes(false) {
-        scene.scenario.sleep.enabled = true;
-        scene.scenario.sleep.criterion = criterion;
-        if criterion == sediment_core::scenario::SleepCriterion::Displacement {
-            scene.scenario.sleep.sync_points = 10;
-        }
+        stress::sleep_on(&mut scene.scenario, criterion);
         let report = stress::run(&scene).unwrap_or_else(|e| panic!("{e}"));
         assert!(report.events > 0, "{}: nothing happened", scene.name);
         slept += (report.energy_ledger.bed != 0.0) as usize;
