@@ -454,6 +454,15 @@ pub struct Sleep {
     /// its default, so scenarios without it keep their job ids.
     #[serde(skip_serializing_if = "Sleep::is_default_displacement")]
     pub displacement: f64,
+    /// Whether a grain may sleep only amid stillness: every awake grain it touches (within
+    /// `contact_gap`) must itself have been at rest for `sync_points` sync points. Off, a
+    /// grain beside a moving one sleeps, and the moving grain, on an immovable disk where
+    /// it had lain on one that fell with it, chatters on it as on the plate (measured at
+    /// parabolic u* = 0.1: 2.3× the events of an awake grain touching no sleeper; BENCHMARKS.md,
+    /// *Sleeping amid stillness*). Left out of the scenario's JSON when off, so scenarios
+    /// without it keep their job ids.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub still_contacts: bool,
 }
 
 impl Sleep {
@@ -528,6 +537,7 @@ impl Default for Sleep {
             contact_gap: 0.01,
             criterion: SleepCriterion::Speed,
             displacement: Sleep::DEFAULT_DISPLACEMENT,
+            still_contacts: false,
         }
     }
 }

@@ -582,3 +582,74 @@ fn a_sleeper_woken_under_the_bed_wakes_what_rests_on_it() {
         );
     }
 }
+
+/// Counts the grains that fell asleep beside an awake grain not at rest for a whole window
+/// (`sleep.sync_points` sync points): what `sleep.still_contacts` forbids. Grains fall
+/// asleep only at sync points, so a grain asleep now and awake at the previous event fell
+/// asleep at that sync point, and its neighbours' rest spells are as the pass left them.
+struct SleepBesideMotion {
+    was_asleep: Vec<bool>,
+    slept: u64,
+    beside_motion: u64,
+}
+
+impl sediment_core::EventHandler for SleepBesideMotion {
+    fn before_event(
+        &mut self,
+        sim: &Simulation,
+        _: f64,
+        _: Option<sediment_core::PhysicalEvent>,
+    ) -> std::ops::ControlFlow<()> {
+        let (g, s) = (&sim.grains().grains, sim.scenario());
+        for k in 0..g.len() {
+            if self.was_asleep[k] || !g[k].asleep {
+                continue;
+            }
+            self.slept += 1;
+            let moving = g.iter().any(|a| {
+                !a.asleep
+                    && a.rest_syncs < s.sleep.sync_points
+                    && sediment_core::collision::surface_gap(a, &g[k], s.domain.width)
+                        < s.sleep.contact_gap
+            });
+            self.beside_motion += moving as u64;
+        }
+        self.was_asleep = g.iter().map(|a| a.asleep).collect();
+        std::ops::ControlFlow::Continue(())
+    }
+}
+
+/// Runs the creeping grain of [`grain_in_a_pocket_still`] (a push its pocket cannot hold)
+/// with `sleep.still_contacts` as given: (sleeps, sleeps beside motion, most asleep at once).
+fn creeping_grain_sleeps(still_contacts: bool) -> (u64, u64, usize) {
+    let mut sim = grain_in_a_pocket_still(7.2);
+    let mut cp = serde_json::to_value(sim.checkpoint()).unwrap();
+    cp["state"]["scenario"]["sleep"]["still_contacts"] = still_contacts.into();
+    sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
+    let mut watch = SleepBesideMotion {
+        was_asleep: vec![false; sim.n_grains()],
+        slept: 0,
+        beside_motion: 0,
+    };
+    let mut most_asleep = 0;
+    while !sim.is_finished() {
+        sim.step_with(&mut watch).unwrap();
+        most_asleep = most_asleep.max(asleep(&sim));
+    }
+    (watch.slept, watch.beside_motion, most_asleep)
+}
+
+#[test]
+fn amid_stillness_only_no_grain_falls_asleep_beside_a_moving_one() {
+    let (slept, beside, most) = creeping_grain_sleeps(false);
+    assert!(
+        beside > 0,
+        "without the rule the row sleeps under the creeping grain: {slept} sleeps, {most} at most"
+    );
+    let (slept, beside, most) = creeping_grain_sleeps(true);
+    assert_eq!(beside, 0, "{slept} sleeps");
+    assert!(
+        most >= 12,
+        "the row away from the creeping grain still sleeps: {most} at most, {slept} sleeps"
+    );
+}

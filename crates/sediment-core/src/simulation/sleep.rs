@@ -121,6 +121,7 @@ impl Simulation {
                 && self.supported(i)
                 && (!balance || self.holds(i))
                 && (!still || self.rests_on_sleepers(i))
+                && (!rule.still_contacts || self.amid_stillness(i))
             {
                 self.fall_asleep(i);
             }
@@ -170,6 +171,18 @@ impl Simulation {
             awake_below |= !self.state.grains.grains[j].asleep && self.rests_on(i, j);
         });
         !awake_below
+    }
+
+    /// True if every awake grain touching `i` (within `sleep.contact_gap`) has been at rest
+    /// for a whole window (`sleep.still_contacts`).
+    fn amid_stillness(&self, i: GrainId) -> bool {
+        let (gap, window) = (self.params.sleep.contact_gap, self.params.sleep.sync_points);
+        let mut still = true;
+        self.scratch.cells.for_each_neighbour(i, |j| {
+            let g = &self.state.grains.grains[j];
+            still &= g.asleep || g.rest_syncs >= window || self.surface_gap(i, j) >= gap;
+        });
+        still
     }
 
     /// True if grain `i` touches the plate or a sleeper (within `sleep.contact_gap`).
