@@ -57,4 +57,42 @@ fn bench_sleep_rejects_bad_flags_naming_them() {
     assert!(err.contains("--displacement must be > 0"), "{err}");
     let err = fails(sweep().args(["bench", "sleep", "--only", "log:7"]));
     assert!(err.contains("--only log:7"), "{err}");
+    let err = fails(sweep().args(["bench", "sleep", "--speed-table", "--only", "log:7"]));
+    assert!(
+        err.contains("--only log:7: not one of the points (log:1, log:1.5"),
+        "{err}"
+    );
+    let err = fails(sweep().args(["bench", "sleep", "--wake-speed", "0"]));
+    assert!(err.contains("--wake-speed must be > 0"), "{err}");
+}
+
+#[test]
+fn bench_sleep_speed_table_runs_only_the_named_point_under_both_drag_laws() {
+    let out = ok(sweep().args([
+        "bench",
+        "sleep",
+        "--speed-table",
+        "--quick",
+        "--only",
+        "log:10",
+        "--criterion",
+        "displacement",
+        "--wake-speed",
+        "0.2",
+        "--still-contacts",
+        "--json",
+    ]));
+    let v: Value = serde_json::from_str(&out).expect("one JSON object");
+    assert_eq!(number(&v, "wake_speed"), 0.2);
+    assert_eq!(v["still_contacts"], true);
+    let rows = v["speed_table"].as_array().expect("speed_table");
+    let laws: Vec<&str> = rows
+        .iter()
+        .map(|r| r["drag_law"].as_str().unwrap())
+        .collect();
+    assert_eq!(laws, ["quadratic", "linear"], "{v}");
+    for r in rows {
+        assert_eq!(number(r, "u_star"), 10.0);
+        assert!(number(r, "on_over_off") > 0.0, "{r}");
+    }
 }

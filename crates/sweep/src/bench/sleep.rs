@@ -56,9 +56,18 @@ pub struct SleepArgs {
     /// How far a still grain may wander (sleep.displacement, l0; `displacement` only), > 0.
     #[arg(long)]
     pub displacement: Option<f64>,
-    /// Run only these points, as PROFILE:U (e.g. `--only parabolic:0.05`); repeatable.
+    /// Run only these points, as PROFILE:U (e.g. `--only parabolic:0.05`); repeatable. With
+    /// `--speed-table`, `log:1` names the point under both drag laws.
     #[arg(long, value_name = "PROFILE:U")]
     pub only: Vec<String>,
+    /// Wake speed of the scheme under test (sleep.wake_speed, l0/t0), > 0 [default: the
+    /// scenario's].
+    #[arg(long)]
+    pub wake_speed: Option<f64>,
+    /// Sleep only amid stillness (sleep.still_contacts): every awake grain a sleeper-to-be
+    /// touches must have been at rest for a whole window.
+    #[arg(long)]
+    pub still_contacts: bool,
     /// Velocity floor of the scheme under test (collision.elastic_speed, l0/t0), >= 0.
     #[arg(long, default_value_t = 0.0)]
     pub elastic_speed: f64,
@@ -206,6 +215,8 @@ pub fn run(args: &SleepArgs) -> Result<()> {
             "criterion": format!("{criterion:?}").to_lowercase(),
             "elastic_speed": args.elastic_speed,
             "sync_points": sync_points(criterion, args),
+            "wake_speed": wake_speed(args),
+            "still_contacts": args.still_contacts,
             "points": points,
         });
         println!("{}", serde_json::to_string_pretty(&out)?);
@@ -244,6 +255,12 @@ fn check_scheme(args: &SleepArgs) -> Result<()> {
     if let Some(n) = args.sync_points {
         anyhow::ensure!(n >= 1, "--sync-points must be >= 1 (got {n})");
     }
+    if let Some(w) = args.wake_speed {
+        anyhow::ensure!(
+            w.is_finite() && w > 0.0,
+            "--wake-speed must be > 0 (got {w})"
+        );
+    }
     if let Some(d) = args.displacement {
         anyhow::ensure!(
             d.is_finite() && d > 0.0,
@@ -262,6 +279,8 @@ fn switch_on(s: &mut Scenario, criterion: SleepCriterion, args: &SleepArgs) {
     if let Some(d) = args.displacement {
         s.sleep.displacement = d;
     }
+    s.sleep.wake_speed = wake_speed(args);
+    s.sleep.still_contacts = args.still_contacts;
 }
 
 /// `--speed-table`: the scheme's cost at the speed table's points.
@@ -273,7 +292,7 @@ fn speed_table(args: &SleepArgs, criterion: SleepCriterion) -> Result<()> {
         ..plan
     };
     anyhow::ensure!(plan.seeds >= 1, "--seeds must be >= 1 (got {})", plan.seeds);
-    let rows = sleep_speed::measure(plan, args.threads, &|s: &mut Scenario| {
+    let rows = sleep_speed::measure(plan, args.threads, &args.only, &|s: &mut Scenario| {
         switch_on(s, criterion, args)
     })?;
     if args.json {
@@ -283,6 +302,8 @@ fn speed_table(args: &SleepArgs, criterion: SleepCriterion) -> Result<()> {
             "criterion": format!("{criterion:?}").to_lowercase(),
             "elastic_speed": args.elastic_speed,
             "sync_points": sync_points(criterion, args),
+            "wake_speed": wake_speed(args),
+            "still_contacts": args.still_contacts,
             "plan": plan,
             "speed_table": rows,
         });
@@ -304,26 +325,45 @@ fn sync_points(criterion: SleepCriterion, args: &SleepArgs) -> u32 {
     args.sync_points.unwrap_or(window)
 }
 
+/// The `sleep.wake_speed` the scheme-on runs use: `--wake-speed`, else the scenario's.
+fn wake_speed(args: &SleepArgs) -> f64 {
+    let default = sediment_core::scenario::Sleep::default().wake_speed;
+    args.wake_speed.unwrap_or(default)
+}
+
 /// Indices into [`POINTS`] named by `--only` (all of them without it).
 fn chosen_points(only: &[String]) -> Result<Vec<usize>> {
+    let names: Vec<String> = POINTS.iter().map(|&(p, u)| point_name(p, u)).collect();
+    choose(only, &names)
+}
+
+/// `--only`'s name of a point: `PROFILE:U`.
+pub(super) fn point_name(profile: Profile, u: f64) -> String {
+    format!("{}:{u}", profile.name())
+}
+
+/// Indices into `names` that `--only` names (all of them without it); an entry that names
+/// none is an error listing the names.
+pub(super) fn choose(only: &[String], names: &[String]) -> Result<Vec<usize>> {
     if only.is_empty() {
-        return Ok((0..POINTS.len()).collect());
+        return Ok((0..names.len()).collect());
     }
-    let known = || {
-        POINTS
-            .iter()
-            .map(|(p, u)| format!("{}:{u}", p.name()))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    only.iter()
-        .map(|o| {
-            POINTS
-                .iter()
-                .position(|(p, u)| format!("{}:{u}", p.name()) == *o)
-                .with_context(|| format!("--only {o}: not one of the points ({})", known()))
-        })
-        .collect()
+    let mut known: Vec<&str> = Vec::new();
+    for n in names {
+        if !known.contains(&n.as_str()) {
+            known.push(n);
+        }
+    }
+    for o in only {
+        anyhow::ensure!(
+            names.contains(o),
+            "--only {o}: not one of the points ({})",
+            known.join(", ")
+        );
+    }
+    Ok((0..names.len())
+        .filter(|&k| only.contains(&names[k]))
+        .collect())
 }
 
 fn run_one(s: &Scenario) -> Result<RunFigures> {

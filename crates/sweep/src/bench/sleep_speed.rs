@@ -66,6 +66,13 @@ pub struct SpeedRow {
     pub cpu_per_t0_on: f64,
     /// `cpu_per_t0_on / cpu_per_t0_off`: above 1.05 is more than 5 % dearer.
     pub on_over_off: f64,
+    /// Per seed, the median CPU s per t0 of its scheme-on windows over that of its
+    /// scheme-off ones. Where the scheme changes the trajectory (a grain that slept once),
+    /// the two runs part within a t0 and each seed's ratio is one draw of a bed's
+    /// fluctuating cost: their scatter, not the machine, sets how well `on_over_off` is known.
+    pub seed_ratios: Vec<f64>,
+    /// Standard error of the mean of `seed_ratios` (NaN with one seed).
+    pub seed_ratio_sem: f64,
     /// Events per t0 over all windows, scheme off.
     pub events_per_t0_off: f64,
     /// The same, scheme on.
@@ -85,16 +92,26 @@ struct Windows {
     grains: usize,
 }
 
-/// Measures every point of the speed table, `threads` points at a time. `on` turns the
-/// scheme under test on in a scenario (it is given the scheme-off scenario).
+/// Measures the points of the speed table that `only` names (all without it, as
+/// [`super::sleep::choose`]), `threads` points at a time. `on` turns the scheme under test
+/// on in a scenario (it is given the scheme-off scenario).
 pub fn measure(
     plan: Plan,
     threads: usize,
+    only: &[String],
     on: &(dyn Fn(&mut Scenario) + Sync),
 ) -> Result<Vec<SpeedRow>> {
-    let points: Vec<(Profile, DragLawChoice, f64)> = GRID
+    let all: Vec<(Profile, DragLawChoice, f64)> = GRID
         .iter()
         .flat_map(|&(p, law, us)| us.iter().map(move |&u| (p, law, u)))
+        .collect();
+    let names: Vec<String> = all
+        .iter()
+        .map(|&(p, _, u)| super::sleep::point_name(p, u))
+        .collect();
+    let points: Vec<_> = super::sleep::choose(only, &names)?
+        .into_iter()
+        .map(|k| all[k])
         .collect();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads.max(1))
@@ -119,7 +136,9 @@ fn row(
 ) -> Result<SpeedRow> {
     let (mut off_w, mut on_w) = (Windows::default(), Windows::default());
     let drag_law = format!("{:?}", scene(profile, law, u, 1).drag_law()).to_lowercase();
+    let mut seed_ratios = Vec::new();
     for seed in 1..=plan.seeds {
+        let first = off_w.cpu_per_t0.len();
         let off_s = scene(profile, law, u, seed);
         let mut on_s = off_s.clone();
         on(&mut on_s);
@@ -133,6 +152,7 @@ fn row(
             window(&mut sims[0], plan, &mut off_w)?;
             window(&mut sims[1], plan, &mut on_w)?;
         }
+        seed_ratios.push(median(&on_w.cpu_per_t0[first..]) / median(&off_w.cpu_per_t0[first..]));
     }
     let (off, on) = (median(&off_w.cpu_per_t0), median(&on_w.cpu_per_t0));
     Ok(SpeedRow {
@@ -142,6 +162,8 @@ fn row(
         cpu_per_t0_off: off,
         cpu_per_t0_on: on,
         on_over_off: on / off,
+        seed_ratio_sem: sem(&seed_ratios),
+        seed_ratios,
         events_per_t0_off: off_w.events as f64 / off_w.t0,
         events_per_t0_on: on_w.events as f64 / on_w.t0,
         asleep_fraction: on_w.sleeper_syncs as f64
@@ -175,6 +197,14 @@ fn window(sim: &mut Simulation, plan: Plan, w: &mut Windows) -> Result<()> {
     Ok(())
 }
 
+/// Standard error of the mean of `v` (NaN for fewer than two values).
+fn sem(v: &[f64]) -> f64 {
+    let n = v.len() as f64;
+    let mean = v.iter().sum::<f64>() / n;
+    let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
+    (var / n).sqrt()
+}
+
 fn median(v: &[f64]) -> f64 {
     let mut s = v.to_vec();
     s.sort_by(f64::total_cmp);
@@ -199,18 +229,30 @@ pub fn print(rows: &[SpeedRow], plan: Plan) {
         plan.window_t0
     );
     println!(
-        "{:>10} {:>9} {:>6} {:>10} {:>10} {:>8} {:>11} {:>11} {:>7}",
-        "profile", "drag", "u*", "CPU off", "CPU on", "on/off", "events off", "events on", "asleep"
+        "{:>10} {:>9} {:>6} {:>10} {:>10} {:>8} {:>13} {:>11} {:>11} {:>7}",
+        "profile",
+        "drag",
+        "u*",
+        "CPU off",
+        "CPU on",
+        "on/off",
+        "seeds' ± s.e.",
+        "events off",
+        "events on",
+        "asleep"
     );
     for r in rows {
+        let mean = r.seed_ratios.iter().sum::<f64>() / r.seed_ratios.len() as f64;
         println!(
-            "{:>10} {:>9} {:>6} {:>10.4} {:>10.4} {:>8.3} {:>11.3e} {:>11.3e} {:>7.2}",
+            "{:>10} {:>9} {:>6} {:>10.4} {:>10.4} {:>8.3} {:>6.3} ± {:<5.3} {:>11.3e} {:>11.3e} {:>7.2}",
             r.profile,
             r.drag_law,
             r.u_star,
             r.cpu_per_t0_off,
             r.cpu_per_t0_on,
             r.on_over_off,
+            mean,
+            r.seed_ratio_sem,
             r.events_per_t0_off,
             r.events_per_t0_on,
             r.asleep_fraction
@@ -240,7 +282,7 @@ mod tests {
     #[test]
     fn a_row_measures_both_settings_and_the_scheme_on_one_sleeps() {
         let plan = Plan {
-            seeds: 1,
+            seeds: 2,
             warmup_t0: 0.3,
             windows: 3,
             window_cpu: 0.0,
@@ -265,6 +307,18 @@ mod tests {
         }
         assert!((r.on_over_off - r.cpu_per_t0_on / r.cpu_per_t0_off).abs() < 1e-12);
         assert!(r.asleep_fraction > 0.0 && r.asleep_fraction < 1.0, "{r:?}");
+        assert_eq!(r.seed_ratios.len(), 2, "{r:?}");
+        assert!(r.seed_ratios.iter().all(|&x| x.is_finite() && x > 0.0));
+        assert!(
+            r.seed_ratio_sem.is_finite() && r.seed_ratio_sem >= 0.0,
+            "{r:?}"
+        );
+    }
+
+    #[test]
+    fn standard_error_of_the_mean() {
+        assert!((sem(&[1.0, 2.0, 3.0]) - (1.0f64 / 3.0).sqrt()).abs() < 1e-15);
+        assert!(sem(&[1.0]).is_nan());
     }
 
     #[test]
