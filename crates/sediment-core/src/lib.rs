@@ -191,6 +191,17 @@
 //! grain still for the whole window that the next rearrangement would have moved is frozen
 //! out of it (a frozen grain feels no drag), which BENCHMARKS.md measures at threshold.
 //!
+//! **Sleeping amid stillness** (`sleep.still_contacts`, off by default). A sleeper is
+//! immovable, so an awake grain resting on one is pulled onto it by the whole of g, where
+//! on an awake grain falling with it it was not: it chatters on it as on the plate, near
+//! 1/(2 t_c) (parabolic u* = 0.1, `examples/churn.rs`: 6.1·10⁴ events per t0 for an awake
+//! grain touching a sleeper against 2.7·10⁴ for one touching none). Where a bed moves, its
+//! sleepers border moving grains, and that border costs what the sleepers save. With
+//! `still_contacts` a grain may also sleep only if every awake grain it touches has been at
+//! rest for a whole window (`sync_points`): no grain falls asleep beside a moving one
+//! (`tests/sleep.rs`), fewer sleeps end in a wake, and the border is between still grains.
+//! Its cost and its bias at the threshold are in BENCHMARKS.md, *Sleeping amid stillness*.
+//!
 //! **Velocity floor** (`collision.elastic_speed`, default 0 = off; DynamO's ElasticV): a
 //! contact closing slower than it is elastic, so a resting contact chatters at the floor's
 //! speed rather than at g·t_c. It is the rule of [`collision`], independent of sleeping.
@@ -222,11 +233,13 @@
 //! it with a quartic, not a quadratic; solved by conservative advancement
 //! ([`roots::Poly::first_fall_to_zero`]) it no longer makes the creeping points dearer per
 //! event (speed table: log u* = 1.5 1.06×, was 1.44×), but where a moving bed keeps
-//! falling asleep and waking (parabolic u* = 0.1: 1.36× at 23 % more events) the churn
-//! costs more than the sleep saves in the first t0. That, and a flux at the threshold that
-//! the shortcut may halve (parabolic u* = 0.1, 10 seeds: 0.59 ± 0.25 against 1.17 ± 0.38;
-//! with `sleep.wake_speed = 0.1` 0.83 ± 0.26, for 2.0× fewer events instead of 3.4×), are
-//! why the shortcut is **off by default** (BENCHMARKS.md, *A cheaper sleeper contact*).
+//! falling asleep and waking, the border of its sleepers costs what they save (above,
+//! *Sleeping amid stillness*; parabolic u* = 0.1 in the first t0s: 1.04–1.28× ± 0.1 over
+//! 8 seeds for four variants). That, and a flux at the threshold that the shortcut may
+//! lower (parabolic u* = 0.1, 10 seeds: 0.59 ± 0.25 against 1.17 ± 0.38; with
+//! `sleep.wake_speed = 0.1` 0.83 ± 0.26, and also `still_contacts` 0.91 ± 0.32, for 2.0×
+//! and 2.2× fewer events instead of 3.4×), are why the shortcut is **off by default**
+//! (BENCHMARKS.md, *A cheaper sleeper contact* and *Sleeping amid stillness*).
 //!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
 //! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
