@@ -105,7 +105,9 @@ fn main() {
                     if !g.asleep {
                         band_awake[b] += 1;
                         let near = sim.grains().grains.iter().any(|h| {
-                            h.asleep && sediment_core::collision::surface_gap(g, h, s.domain.width) < 0.01
+                            h.asleep
+                                && sediment_core::collision::surface_gap(g, h, s.domain.width)
+                                    < 0.01
                         });
                         let e = &mut touch[near as usize];
                         e.0 += tally.0[i];
