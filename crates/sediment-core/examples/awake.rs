@@ -11,30 +11,11 @@
 //! sweep prepare sweeps/bench-sleep-parabolic.json --out /tmp/bsp   # then take a job's scenario
 //! target/release/examples/awake job.json 13
 //! ```
-use sediment_core::{EventHandler, PhysicalEvent, Scenario, Simulation};
-use std::ops::ControlFlow;
+use sediment_core::{Scenario, Simulation};
 
-/// Events per grain since the last report.
-struct PerGrain(Vec<u64>);
-
-impl EventHandler for PerGrain {
-    fn before_event(
-        &mut self,
-        _: &Simulation,
-        _: f64,
-        e: Option<PhysicalEvent>,
-    ) -> ControlFlow<()> {
-        match e {
-            Some(PhysicalEvent::Pair(a, b)) => {
-                self.0[a] += 1;
-                self.0[b] += 1;
-            }
-            Some(PhysicalEvent::Plate(a)) | Some(PhysicalEvent::Surface(a)) => self.0[a] += 1,
-            None => {}
-        }
-        ControlFlow::Continue(())
-    }
-}
+#[path = "support/per_grain.rs"]
+mod per_grain;
+use per_grain::PerGrain;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();

@@ -14,44 +14,20 @@
 //! target/release/examples/churn parabolic 0.1 2 8 off
 //! ```
 use sediment_core::scenario::SleepCriterion;
-use sediment_core::{EventHandler, PhysicalEvent, Profile, Scenario, Simulation};
-use std::ops::ControlFlow;
+use sediment_core::Simulation;
 
-struct PerGrain(Vec<u64>);
-
-impl EventHandler for PerGrain {
-    fn before_event(
-        &mut self,
-        _: &Simulation,
-        _: f64,
-        e: Option<PhysicalEvent>,
-    ) -> ControlFlow<()> {
-        match e {
-            Some(PhysicalEvent::Pair(a, b)) => {
-                self.0[a] += 1;
-                self.0[b] += 1;
-            }
-            Some(PhysicalEvent::Plate(a)) | Some(PhysicalEvent::Surface(a)) => self.0[a] += 1,
-            None => {}
-        }
-        ControlFlow::Continue(())
-    }
-}
+#[path = "support/per_grain.rs"]
+mod per_grain;
+#[path = "support/scene_args.rs"]
+mod scene_args;
+use per_grain::PerGrain;
+use scene_args::standard_scene_from;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
-    let profile = if a[1] == "log" {
-        Profile::Log
-    } else {
-        Profile::Parabolic
-    };
-    let u: f64 = a[2].parse().unwrap();
     let seed: u64 = a[3].parse().unwrap();
     let t_end: f64 = a[4].parse().unwrap();
-    let mut s = Scenario::default();
-    s.fluid.profile = profile;
-    s.fluid.u_star = u;
-    s.collision.t_c = 1e-5;
+    let mut s = standard_scene_from(&a[1], &a[2]);
     s.observe.pdf = None;
     s.observe.profiles = None;
     s.run.seed = seed;

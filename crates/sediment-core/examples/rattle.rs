@@ -16,9 +16,13 @@
 //! cargo build --release -p sediment-core --example rattle
 //! target/release/examples/rattle log 1.25 8 4
 //! ```
-use sediment_core::{perf, Profile, Simulation};
+use sediment_core::Simulation;
 use sediment_core::{EventHandler, PhysicalEvent};
 use std::ops::ControlFlow;
+
+#[path = "support/scene_args.rs"]
+mod scene_args;
+use scene_args::standard_scene_from;
 
 struct Tally {
     by_height: [u64; 16],
@@ -83,16 +87,9 @@ fn thread_cpu() -> f64 {
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
-    let profile = if a[1] == "log" {
-        Profile::Log
-    } else {
-        Profile::Parabolic
-    };
-    let u: f64 = a[2].parse().unwrap();
     let warm: f64 = a[3].parse().unwrap();
     let win: f64 = a[4].parse().unwrap();
-    let mut s = perf::standard_scene(profile, u);
-    s.collision.t_c = 1e-5;
+    let mut s = standard_scene_from(&a[1], &a[2]);
     s.run.t_end = warm + win;
     let mut json = serde_json::to_value(&s).unwrap();
     for kv in &a[5..] {
@@ -134,8 +131,8 @@ fn main() {
     let plate = (c1.plate_contacts - c0.plate_contacts) as f64 / win;
     let asleep = sim.grains().grains.iter().filter(|g| g.asleep).count();
     println!(
-        "{} u*={u} {:?}: cpu/t0 {cpu:.3} pairs/t0 {pairs:.3e} tc {tc:.3e} plate/t0 {plate:.3e} q_win {:.4} asleep_end {asleep}",
-        a[1], &a[5..], tally.q_sum / tally.q_n as f64
+        "{} u*={} {:?}: cpu/t0 {cpu:.3} pairs/t0 {pairs:.3e} tc {tc:.3e} plate/t0 {plate:.3e} q_win {:.4} asleep_end {asleep}",
+        a[1], a[2], &a[5..], tally.q_sum / tally.q_n as f64
     );
     let tot: u64 = tally.by_height.iter().sum();
     let f: Vec<String> = tally

@@ -538,14 +538,17 @@ impl WakeWatch {
     }
 }
 
-impl sediment_core::EventHandler for WakeWatch {
+/// An event handler that calls `look` with the simulation before every event.
+struct BeforeEach<F>(F);
+
+impl<F: FnMut(&Simulation)> sediment_core::EventHandler for BeforeEach<F> {
     fn before_event(
         &mut self,
         sim: &Simulation,
         _: f64,
         _: Option<sediment_core::PhysicalEvent>,
     ) -> std::ops::ControlFlow<()> {
-        self.look(sim);
+        (self.0)(sim);
         std::ops::ControlFlow::Continue(())
     }
 }
@@ -567,7 +570,8 @@ fn a_sleeper_woken_under_the_bed_wakes_what_rests_on_it() {
             on_woken: Vec::new(),
         };
         while !sim.is_finished() {
-            sim.step_with(&mut watch).unwrap();
+            sim.step_with(&mut BeforeEach(|sim: &Simulation| watch.look(sim)))
+                .unwrap();
         }
         assert!(
             watch.woken > 1,
@@ -593,13 +597,8 @@ struct SleepBesideMotion {
     beside_motion: u64,
 }
 
-impl sediment_core::EventHandler for SleepBesideMotion {
-    fn before_event(
-        &mut self,
-        sim: &Simulation,
-        _: f64,
-        _: Option<sediment_core::PhysicalEvent>,
-    ) -> std::ops::ControlFlow<()> {
+impl SleepBesideMotion {
+    fn look(&mut self, sim: &Simulation) {
         let (g, s) = (&sim.grains().grains, sim.scenario());
         for k in 0..g.len() {
             if self.was_asleep[k] || !g[k].asleep {
@@ -615,7 +614,6 @@ impl sediment_core::EventHandler for SleepBesideMotion {
             self.beside_motion += moving as u64;
         }
         self.was_asleep = g.iter().map(|a| a.asleep).collect();
-        std::ops::ControlFlow::Continue(())
     }
 }
 
@@ -633,7 +631,8 @@ fn creeping_grain_sleeps(still_contacts: bool) -> (u64, u64, usize) {
     };
     let mut most_asleep = 0;
     while !sim.is_finished() {
-        sim.step_with(&mut watch).unwrap();
+        sim.step_with(&mut BeforeEach(|sim: &Simulation| watch.look(sim)))
+            .unwrap();
         most_asleep = most_asleep.max(asleep(&sim));
     }
     (watch.slept, watch.beside_motion, most_asleep)
