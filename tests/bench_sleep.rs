@@ -64,6 +64,8 @@ fn bench_sleep_rejects_bad_flags_naming_them() {
     );
     let err = fails(sweep().args(["bench", "sleep", "--wake-speed", "0"]));
     assert!(err.contains("--wake-speed must be > 0"), "{err}");
+    let err = fails(sweep().args(["bench", "sleep", "--bounce-speed=-1"]));
+    assert!(err.contains("--bounce-speed must be >= 0"), "{err}");
 }
 
 #[test]
@@ -80,11 +82,14 @@ fn bench_sleep_speed_table_runs_only_the_named_point_under_both_drag_laws() {
         "--wake-speed",
         "0.2",
         "--still-contacts",
+        "--bounce-speed",
+        "0.01",
         "--json",
     ]));
     let v: Value = serde_json::from_str(&out).expect("one JSON object");
     assert_eq!(number(&v, "wake_speed"), 0.2);
     assert_eq!(v["still_contacts"], true);
+    assert_eq!(number(&v, "bounce_speed"), 0.01);
     let rows = v["speed_table"].as_array().expect("speed_table");
     let laws: Vec<&str> = rows
         .iter()

@@ -103,6 +103,9 @@ pub(crate) struct Contacts {
     pub t_c: f64,
     /// Normal closing speed (l0/t0) below which a contact is elastic (0: never).
     pub elastic_speed: f64,
+    /// Least speed (l0/t0) at which a grain leaves a sleeper, if above g·t_c
+    /// (`sleep.bounce_speed`; 0: g·t_c, as off the plate).
+    pub sleeper_floor: f64,
     /// Gravity g (l0/t0²).
     pub gravity: f64,
     /// Box width L (l0), periodic in x.
@@ -314,7 +317,8 @@ impl Contacts {
     /// **Rule** of a soft contact with a sleeper at `now`: grain `g` bounces off it as off a
     /// wall along the normal `n` (from [`Self::sleeper_normal`], with its `closing` speed),
     /// with the TC choice on its own clock (`tc`: its last contact was less than t_c ago),
-    /// and leaves at no less than the floor speed. Its TC clock is stamped.
+    /// and leaves at no less than the floor speed or `sleeper_floor`, whichever is larger.
+    /// Its TC clock is stamped.
     #[inline]
     pub fn sleeper_rule(
         &self,
@@ -331,7 +335,7 @@ impl Contacts {
         } else {
             -closing
         };
-        let away = rebound.max(self.floor_speed());
+        let away = rebound.max(self.floor_speed()).max(self.sleeper_floor);
         let (tx, ty) = (-ky, kx);
         let tangential = (1.0 + e.tangential) * (g.vx * tx + g.vy * ty);
         let (vx0, e0) = (g.vx, kinetic(g.vx, g.vy));

@@ -463,6 +463,15 @@ pub struct Sleep {
     /// without it keep their job ids.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub still_contacts: bool,
+    /// Least speed (l0/t0) at which a grain leaves a sleeper after a soft contact, >= 0;
+    /// below g·t_c (0 included) the floor is g·t_c, as off the plate. A grain resting on
+    /// a sleeper bounces on it with period 2·(this)/g, so at the TC floor it chatters near
+    /// 1/(2 t_c) (the border cost of *Sleeping amid stillness*, BENCHMARKS.md); a floor of
+    /// 0.01 makes its hops 4·10⁻⁶ l0 high and 40× rarer at t_c = 1e-5. It changes only
+    /// contacts with sleepers, and its bias is measured there. Left out of the scenario's
+    /// JSON at 0, so scenarios without it keep their job ids.
+    #[serde(skip_serializing_if = "Sleep::is_tc_floor")]
+    pub bounce_speed: f64,
 }
 
 impl Sleep {
@@ -471,6 +480,10 @@ impl Sleep {
 
     fn is_default_displacement(d: &f64) -> bool {
         *d == Self::DEFAULT_DISPLACEMENT
+    }
+
+    fn is_tc_floor(v: &f64) -> bool {
+        *v == 0.0
     }
 }
 
@@ -538,6 +551,7 @@ impl Default for Sleep {
             criterion: SleepCriterion::Speed,
             displacement: Sleep::DEFAULT_DISPLACEMENT,
             still_contacts: false,
+            bounce_speed: 0.0,
         }
     }
 }
@@ -843,6 +857,9 @@ impl Scenario {
         positive("sleep.wake_speed", s.wake_speed)?;
         positive("sleep.contact_gap", s.contact_gap)?;
         positive("sleep.displacement", s.displacement)?;
+        if !(s.bounce_speed.is_finite() && s.bounce_speed >= 0.0) {
+            return Err(err("sleep.bounce_speed", s.bounce_speed, ">= 0".into()));
+        }
         Ok(())
     }
 
@@ -1092,6 +1109,14 @@ mod tests {
             "collision.restitution"
         );
         assert_eq!(field_of(|s| s.collision.t_c = 0.0), "collision.t_c");
+        assert_eq!(
+            field_of(|s| s.sleep.bounce_speed = -0.01),
+            "sleep.bounce_speed"
+        );
+        assert_eq!(
+            field_of(|s| s.sleep.bounce_speed = f64::NAN),
+            "sleep.bounce_speed"
+        );
         assert_eq!(field_of(|s| s.drag.interval = -0.01), "drag.interval");
         assert_eq!(field_of(|s| s.run.t_end = 0.0), "run.t_end");
         assert_eq!(

@@ -652,3 +652,52 @@ fn amid_stillness_only_no_grain_falls_asleep_beside_a_moving_one() {
         "the row away from the creeping grain still sleeps: {most} at most, {slept} sleeps"
     );
 }
+
+/// The grain of [`projectile_over_sleeping_bed`] dropped softly (no impact wakes the bed)
+/// and kept awake (`sleep.speed` 10⁻¹²), with `sleep.bounce_speed` as given: its bounces on
+/// the sleepers per t0 once it has come to rest on them (t = 8–10), and how far its height
+/// ranged meanwhile.
+fn resting_on_sleepers(bounce_speed: f64) -> (f64, f64) {
+    let sim = projectile_over_sleeping_bed(0.0);
+    let mut cp = serde_json::to_value(sim.checkpoint()).unwrap();
+    let sleep = &mut cp["state"]["scenario"]["sleep"];
+    sleep["wake_speed"] = 100.0.into();
+    sleep["speed"] = 1e-12.into();
+    sleep["bounce_speed"] = bounce_speed.into();
+    let mut sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
+    let top = (0..sim.n_grains())
+        .find(|&i| !sim.grains().grains[i].asleep)
+        .unwrap();
+    while sim.time() < 8.0 {
+        sim.step().unwrap();
+    }
+    let b0 = sim.counters().sleeper_bounces;
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    while !sim.is_finished() {
+        sim.step().unwrap();
+        let y = sim.grains().grains[top].y;
+        (lo, hi) = (lo.min(y), hi.max(y));
+    }
+    assert_eq!(asleep(&sim), sim.n_grains() - 1, "the bed stayed asleep");
+    let bounces = (sim.counters().sleeper_bounces - b0) as f64 / (sim.time() - 8.0);
+    (bounces, hi - lo)
+}
+
+#[test]
+fn a_bounce_floor_off_sleepers_makes_a_resting_grain_chatter_less_and_still_rest() {
+    let s = still_bed(1.0);
+    let (g, v) = (s.gravity, 0.01);
+    let (tc_floor, _) = resting_on_sleepers(0.0);
+    let (floor, range) = resting_on_sleepers(v);
+    // A bounce off a fixed surface returns in 2v/g: the rate falls by v / (g·t_c) (8.3
+    // here), whatever the number of sleepers the grain rests on.
+    let expected = v / (g * s.collision.t_c);
+    let ratio = tc_floor / floor;
+    assert!(
+        (ratio / expected - 1.0).abs() < 0.3,
+        "{tc_floor:.0} against {floor:.0} bounces per t0: {ratio:.2}x, expected {expected:.2}x"
+    );
+    // It rests: its hops are v²/2g high (4·10⁻⁶ l0), a few contacts' worth at most.
+    let hop = v * v / (2.0 * g);
+    assert!(range < 5.0 * hop, "height ranged {range:e} l0, hop {hop:e}");
+}

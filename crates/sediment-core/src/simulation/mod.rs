@@ -166,6 +166,7 @@ impl Params {
                 },
                 t_c: s.collision.t_c,
                 elastic_speed: s.collision.elastic_speed,
+                sleeper_floor: s.sleep.bounce_speed,
                 gravity: s.gravity,
                 width: s.domain.width,
                 height: s.domain.height,

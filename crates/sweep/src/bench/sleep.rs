@@ -68,6 +68,10 @@ pub struct SleepArgs {
     /// touches must have been at rest for a whole window.
     #[arg(long)]
     pub still_contacts: bool,
+    /// Least speed a grain leaves a sleeper at (sleep.bounce_speed, l0/t0), >= 0 [default:
+    /// the scenario's, g·t_c].
+    #[arg(long)]
+    pub bounce_speed: Option<f64>,
     /// Velocity floor of the scheme under test (collision.elastic_speed, l0/t0), >= 0.
     #[arg(long, default_value_t = 0.0)]
     pub elastic_speed: f64,
@@ -217,6 +221,7 @@ pub fn run(args: &SleepArgs) -> Result<()> {
             "sync_points": sync_points(criterion, args),
             "wake_speed": wake_speed(args),
             "still_contacts": args.still_contacts,
+            "bounce_speed": args.bounce_speed.unwrap_or_default(),
             "points": points,
         });
         println!("{}", serde_json::to_string_pretty(&out)?);
@@ -261,6 +266,12 @@ fn check_scheme(args: &SleepArgs) -> Result<()> {
             "--wake-speed must be > 0 (got {w})"
         );
     }
+    if let Some(b) = args.bounce_speed {
+        anyhow::ensure!(
+            b.is_finite() && b >= 0.0,
+            "--bounce-speed must be >= 0 (got {b})"
+        );
+    }
     if let Some(d) = args.displacement {
         anyhow::ensure!(
             d.is_finite() && d > 0.0,
@@ -281,6 +292,9 @@ fn switch_on(s: &mut Scenario, criterion: SleepCriterion, args: &SleepArgs) {
     }
     s.sleep.wake_speed = wake_speed(args);
     s.sleep.still_contacts = args.still_contacts;
+    if let Some(b) = args.bounce_speed {
+        s.sleep.bounce_speed = b;
+    }
 }
 
 /// `--speed-table`: the scheme's cost at the speed table's points.
@@ -304,6 +318,7 @@ fn speed_table(args: &SleepArgs, criterion: SleepCriterion) -> Result<()> {
             "sync_points": sync_points(criterion, args),
             "wake_speed": wake_speed(args),
             "still_contacts": args.still_contacts,
+            "bounce_speed": args.bounce_speed.unwrap_or_default(),
             "plan": plan,
             "speed_table": rows,
         });
