@@ -202,6 +202,16 @@
 //! (`tests/sleep.rs`), fewer sleeps end in a wake, and the border is between still grains.
 //! Its cost and its bias at the threshold are in BENCHMARKS.md, *Sleeping amid stillness*.
 //!
+//! **Bounce floor off sleepers** (`sleep.bounce_speed`, default 0: g·t_c, as off the
+//! plate). The border's chatter is the TC floor itself: a grain resting on a sleeper
+//! leaves it at g·t_c and returns every 2 t_c. Leaving at no less than v, it returns every
+//! 2v/g and hops v²/2g (4·10⁻⁶ l0 at v = 0.01); only contacts with sleepers change, so the
+//! bias is confined to grains resting on the frozen bed. At the parabolic threshold (with
+//! `still_contacts` and wake 0.1, 10 seeds) v = 0.01 takes the saving from 2.2× to 3.0×
+//! fewer events, the flowing beds costing what they cost with no sleeping at all, and the
+//! flux 0.70 ± 0.29 against 1.17 ± 0.38 off (z −0.97; BENCHMARKS.md, *Sleeping amid
+//! stillness*).
+//!
 //! **Velocity floor** (`collision.elastic_speed`, default 0 = off; DynamO's ElasticV): a
 //! contact closing slower than it is elastic, so a resting contact chatters at the floor's
 //! speed rather than at g·t_c. It is the rule of [`collision`], independent of sleeping.
@@ -237,8 +247,9 @@
 //! *Sleeping amid stillness*; parabolic u* = 0.1 in the first t0s: 1.04–1.28× ± 0.1 over
 //! 8 seeds for four variants). That, and a flux at the threshold that the shortcut may
 //! lower (parabolic u* = 0.1, 10 seeds: 0.59 ± 0.25 against 1.17 ± 0.38; with
-//! `sleep.wake_speed = 0.1` 0.83 ± 0.26, and also `still_contacts` 0.91 ± 0.32, for 2.0×
-//! and 2.2× fewer events instead of 3.4×), are why the shortcut is **off by default**
+//! `sleep.wake_speed = 0.1` 0.83 ± 0.26, and also `still_contacts` 0.91 ± 0.32, with
+//! `bounce_speed = 0.01` too 0.70 ± 0.29, for 2.0×, 2.2× and 3.0× fewer events instead of
+//! 3.4×; none reaches the 10× asked there), are why the shortcut is **off by default**
 //! (BENCHMARKS.md, *A cheaper sleeper contact* and *Sleeping amid stillness*).
 //!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
