@@ -113,11 +113,33 @@ fn every_short_scene_holds_with_stillness_sleeping_on() {
     every_short_scene_holds_with(sediment_core::scenario::SleepCriterion::Displacement);
 }
 
+/// The sleeping border's rules: grains sleep only amid stillness and leave sleepers at no
+/// less than 0.01 l0/t0, far above g·t_c in most scenes.
+#[test]
+fn every_short_scene_holds_with_stillness_sleeping_amid_stillness_and_a_bounce_floor() {
+    every_short_scene_holds_with_tuned(
+        sediment_core::scenario::SleepCriterion::Displacement,
+        |s| {
+            s.sleep.still_contacts = true;
+            s.sleep.bounce_speed = 0.01;
+        },
+    );
+}
+
 /// Every short scene with sleeping on under `criterion` ([`stress::sleep_on`]).
 fn every_short_scene_holds_with(criterion: sediment_core::scenario::SleepCriterion) {
+    every_short_scene_holds_with_tuned(criterion, |_| {});
+}
+
+/// [`every_short_scene_holds_with`], the sleeping settings then changed by `tune`.
+fn every_short_scene_holds_with_tuned(
+    criterion: sediment_core::scenario::SleepCriterion,
+    tune: impl Fn(&mut sediment_core::Scenario),
+) {
     let mut slept = 0;
     for mut scene in stress::scenes(false) {
         stress::sleep_on(&mut scene.scenario, criterion);
+        tune(&mut scene.scenario);
         let report = stress::run(&scene).unwrap_or_else(|e| panic!("{e}"));
         assert!(report.events > 0, "{}: nothing happened", scene.name);
         slept += (report.energy_ledger.bed != 0.0) as usize;
