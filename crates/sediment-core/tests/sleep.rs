@@ -405,10 +405,15 @@ fn with_the_balance_criterion_a_resting_bed_sleeps_an_impact_wakes_it_and_moment
 /// [`grain_in_a_pocket_scenario`] with the displacement criterion over 50 sync points
 /// (0.5 t0).
 fn grain_in_a_pocket_still(drag: f64) -> Simulation {
+    Simulation::new(&grain_in_a_pocket_still_scenario(drag)).unwrap()
+}
+
+/// The scenario of [`grain_in_a_pocket_still`].
+fn grain_in_a_pocket_still_scenario(drag: f64) -> Scenario {
     use sediment_core::scenario::SleepCriterion;
     let mut s = grain_in_a_pocket_scenario(SleepCriterion::Displacement, drag);
     s.sleep.sync_points = 50;
-    Simulation::new(&s).unwrap()
+    s
 }
 
 #[test]
@@ -620,10 +625,9 @@ impl SleepBesideMotion {
 /// Runs the creeping grain of [`grain_in_a_pocket_still`] (a push its pocket cannot hold)
 /// with `sleep.still_contacts` as given: (sleeps, sleeps beside motion, most asleep at once).
 fn creeping_grain_sleeps(still_contacts: bool) -> (u64, u64, usize) {
-    let mut sim = grain_in_a_pocket_still(7.2);
-    let mut cp = serde_json::to_value(sim.checkpoint()).unwrap();
-    cp["state"]["scenario"]["sleep"]["still_contacts"] = still_contacts.into();
-    sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
+    let mut s = grain_in_a_pocket_still_scenario(7.2);
+    s.sleep.still_contacts = still_contacts;
+    let mut sim = Simulation::new(&s).unwrap();
     let mut watch = SleepBesideMotion {
         was_asleep: vec![false; sim.n_grains()],
         slept: 0,

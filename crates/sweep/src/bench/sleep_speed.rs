@@ -11,6 +11,7 @@
 
 use super::accuracy::measure::thread_cpu_seconds;
 use super::speed_target::{self, GRID};
+use crate::analyze::stats;
 use anyhow::{Context, Result};
 use rayon::prelude::*;
 use sediment_core::scenario::DragLawChoice;
@@ -71,7 +72,9 @@ pub struct SpeedRow {
     /// the two runs part within a t0 and each seed's ratio is one draw of a bed's
     /// fluctuating cost: their scatter, not the machine, sets how well `on_over_off` is known.
     pub seed_ratios: Vec<f64>,
-    /// Standard error of the mean of `seed_ratios` (NaN with one seed).
+    /// Mean of `seed_ratios`.
+    pub seed_ratio_mean: f64,
+    /// Standard error of `seed_ratio_mean` from the seeds' scatter (NaN with one seed).
     pub seed_ratio_sem: f64,
     /// Events per t0 over all windows, scheme off.
     pub events_per_t0_off: f64,
@@ -155,6 +158,7 @@ fn row(
         seed_ratios.push(median(&on_w.cpu_per_t0[first..]) / median(&off_w.cpu_per_t0[first..]));
     }
     let (off, on) = (median(&off_w.cpu_per_t0), median(&on_w.cpu_per_t0));
+    let per_seed = stats::mean_sem(&seed_ratios);
     Ok(SpeedRow {
         profile: profile.name().to_string(),
         drag_law,
@@ -162,7 +166,8 @@ fn row(
         cpu_per_t0_off: off,
         cpu_per_t0_on: on,
         on_over_off: on / off,
-        seed_ratio_sem: sem(&seed_ratios),
+        seed_ratio_mean: per_seed.mean,
+        seed_ratio_sem: per_seed.sem,
         seed_ratios,
         events_per_t0_off: off_w.events as f64 / off_w.t0,
         events_per_t0_on: on_w.events as f64 / on_w.t0,
@@ -195,14 +200,6 @@ fn window(sim: &mut Simulation, plan: Plan, w: &mut Windows) -> Result<()> {
     w.syncs += c.rebuilds - c0.rebuilds;
     w.grains = sim.n_grains();
     Ok(())
-}
-
-/// Standard error of the mean of `v` (NaN for fewer than two values).
-fn sem(v: &[f64]) -> f64 {
-    let n = v.len() as f64;
-    let mean = v.iter().sum::<f64>() / n;
-    let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
-    (var / n).sqrt()
 }
 
 fn median(v: &[f64]) -> f64 {
@@ -242,7 +239,6 @@ pub fn print(rows: &[SpeedRow], plan: Plan) {
         "asleep"
     );
     for r in rows {
-        let mean = r.seed_ratios.iter().sum::<f64>() / r.seed_ratios.len() as f64;
         println!(
             "{:>10} {:>9} {:>6} {:>10.4} {:>10.4} {:>8.3} {:>6.3} ± {:<5.3} {:>11.3e} {:>11.3e} {:>7.2}",
             r.profile,
@@ -251,7 +247,7 @@ pub fn print(rows: &[SpeedRow], plan: Plan) {
             r.cpu_per_t0_off,
             r.cpu_per_t0_on,
             r.on_over_off,
-            mean,
+            r.seed_ratio_mean,
             r.seed_ratio_sem,
             r.events_per_t0_off,
             r.events_per_t0_on,
@@ -316,9 +312,11 @@ mod tests {
     }
 
     #[test]
-    fn standard_error_of_the_mean() {
-        assert!((sem(&[1.0, 2.0, 3.0]) - (1.0f64 / 3.0).sqrt()).abs() < 1e-15);
-        assert!(sem(&[1.0]).is_nan());
+    fn the_seeds_ratios_are_summarised_by_the_shared_mean_and_standard_error() {
+        let m = stats::mean_sem(&[1.0, 2.0, 3.0]);
+        assert_eq!(m.mean, 2.0);
+        assert!((m.sem - (1.0f64 / 3.0).sqrt()).abs() < 1e-15);
+        assert!(stats::mean_sem(&[1.0]).sem.is_nan(), "one seed: no error");
     }
 
     #[test]
