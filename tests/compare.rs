@@ -1,7 +1,8 @@
 //! `sweep compare REF DIR`: a sweep compared with itself run again agrees exactly (z = 0,
 //! PDF p = 1, the same events: the engine is deterministic); one whose physics differs
-//! (doubled gravity) is flagged; sweeps without a common point, or without job files,
-//! give a one-line error.
+//! (doubled gravity) is flagged; a reference whose job files are gone is read from its
+//! summary.h5 and gives the same z for every statistic a summary keeps; sweeps without a
+//! common point, or with neither job files nor a summary, give a one-line error.
 
 #[path = "support.rs"]
 mod support;
@@ -62,6 +63,52 @@ fn a_rerun_agrees_exactly_and_stronger_gravity_is_flagged() {
     let table = ok(sweep().arg("compare").arg(&a).arg(&c));
     assert!(table.contains(" !"), "flagged lines are marked:\n{table}");
     assert!(table.contains("1 of 1 points flagged"), "{table}");
+}
+
+/// A committed overnight sweep keeps only its summary.h5: compared against it, a test sweep
+/// gets the z of q_sat, q_creep, q_saltation and the transient its job files would give,
+/// and neither a PDF test nor an event ratio (a summary keeps neither).
+#[test]
+fn a_reference_without_job_files_is_read_from_its_summary() {
+    let d = scratch("compare-summary");
+    let def = |name: &str| tiny_def(name, 6.0, &[6.0], &[], 4);
+    let a = run_sweep(&d, "a", &def("a"));
+    let heavy = def("heavy").replace(r#""base": {"#, r#""base": {"gravity": 2.0, "#);
+    let c = run_sweep(&d, "heavy", &heavy);
+    ok(sweep().arg("aggregate").arg(&a));
+    let from_jobs = compare_json(&a, &c);
+
+    std::fs::remove_dir_all(a.join("jobs")).unwrap();
+    let from_summary = compare_json(&a, &c);
+    assert_eq!(
+        from_summary["reference_source"], "summary.h5",
+        "{from_summary}"
+    );
+    assert_eq!(from_jobs["reference_source"], "job files", "{from_jobs}");
+    let (pj, ps) = (&from_jobs["points"][0], &from_summary["points"][0]);
+    for name in ["q_sat", "q_creep", "q_saltation", "transient"] {
+        let (zj, zs) = (
+            scalar(pj, name)["z"].as_f64(),
+            scalar(ps, name)["z"].as_f64(),
+        );
+        let close = match (zj, zs) {
+            (Some(x), Some(y)) => (x - y).abs() <= 1e-9 * x.abs().max(1.0),
+            (x, y) => x == y,
+        };
+        assert!(
+            close,
+            "{name}: {zj:?} from job files, {zs:?} from summary.h5"
+        );
+    }
+    assert!(
+        scalar(ps, "q_sat")["z"].as_f64().unwrap().abs() > 2.0,
+        "{ps}"
+    );
+    assert!(ps["pdf"].is_null() && ps["events_ratio"].is_null(), "{ps}");
+    assert!(ps["wall_ratio"].as_f64().unwrap() > 0.0, "{ps}");
+    let table = ok(sweep().arg("compare").arg(&a).arg(&c));
+    assert!(table.contains("(read from its summary.h5)"), "{table}");
+    assert!(table.contains("events not recorded"), "{table}");
 }
 
 #[test]

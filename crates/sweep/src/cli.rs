@@ -160,7 +160,9 @@ pub struct DirArgs {
     after_help = "At every (ensemble, u*) point both sweeps have: q_sat, q_creep, q_saltation and the \
 transient length as z = (test - ref) / combined standard error over seeds (|z| > 2 flagged), the \
 velocity PDF by a permutation test on the seeds' PDFs (p < 0.05 flagged), and the cost as events \
-and wall seconds per job. Both directories need their job files.
+and wall seconds per job. The test sweep needs its job files; a reference without any (a committed \
+overnight sweep keeps only summary.h5) is read from its summary.h5, which gives every z but no PDF \
+test and no event ratio.
 
 Example:
   sweep run sweeps/bench-floor-v01-log.json && sweep compare results/log results/bench-floor-v01-log"

@@ -17,17 +17,23 @@
 //! - **cost**: the ratio of the mean events per job (deterministic) and of the mean wall
 //!   seconds per job (as measured, so it depends on what else the machine ran).
 //!
-//! It reads job files (each seed's record); it writes nothing.
+//! It reads the test sweep's job files (each seed's record) and the reference's, or, when
+//! the reference has none left (a committed overnight sweep keeps only its `summary.h5`),
+//! the reference's summary: its per-job q_sat and transient length, its ensembles' q_creep
+//! and q_saltation moments and its wall seconds. From a summary there is no PDF test (it
+//! keeps only the ensemble PDF) and no event ratio (it keeps no event counts). It writes
+//! nothing.
 
 use super::aggregate::{self, grouped};
 use super::stats::{self, MeanSem};
 use crate::results::sweep_dir::SweepDir;
-use crate::store::JobRecord;
-use anyhow::bail;
+use crate::store::{self, JobRecord, Summary};
+use anyhow::{bail, Context};
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
+use std::collections::BTreeMap;
 
 /// |z| beyond which a scalar difference is flagged.
 pub const Z_FLAG: f64 = 2.0;
@@ -86,9 +92,11 @@ pub struct PointComparison {
     pub u_star: f64,
     /// The scalar statistics.
     pub scalars: Vec<Difference>,
-    /// The PDF test (None: the two sweeps bin velocities differently, or too few seeds).
+    /// The PDF test (None: the two sweeps bin velocities differently, too few seeds, or
+    /// a reference read from its summary).
     pub pdf: Option<PdfTest>,
-    /// Mean events per job, test / reference.
+    /// Mean events per job, test / reference (NaN, `null` in JSON, for a reference read
+    /// from its summary).
     pub events_ratio: f64,
     /// Mean wall seconds per job, test / reference.
     pub wall_ratio: f64,
@@ -109,23 +117,57 @@ pub struct Comparison {
     pub reference: String,
     /// Test sweep's name.
     pub test: String,
+    /// Where the reference's seeds were read: `job files` or `summary.h5`.
+    pub reference_source: &'static str,
     /// The points.
     pub points: Vec<PointComparison>,
 }
 
-/// Compares the finished jobs of `test` with those of `reference`.
+/// The scalar statistics compared, in table order.
+const SCALARS: [&str; 4] = ["q_sat", "q_creep", "q_saltation", "transient"];
+
+/// One sweep at one point, as the comparison uses it: each of [`SCALARS`]' moments over
+/// the seeds, the seeds' own PDFs where it has them, and its mean cost per job.
+struct Side {
+    scalars: [Moments; 4],
+    pdf: Option<SeedPdfs>,
+    /// Mean events per job (NaN: not recorded).
+    events: f64,
+    /// Mean wall seconds per job.
+    wall: f64,
+}
+
+/// The seeds' PDFs over common bin edges.
+struct SeedPdfs {
+    edges: Vec<f64>,
+    seeds: Vec<Vec<f64>>,
+}
+
+/// A sweep's points: per ensemble label, (u*, side) in ascending u*.
+type Points = BTreeMap<String, Vec<(f64, Side)>>;
+
+/// Compares the finished jobs of `test` with those of `reference` (or, when `reference`
+/// has no finished job files, with its summary.h5).
 pub fn run(reference: &SweepDir, test: &SweepDir) -> anyhow::Result<Comparison> {
-    let (ref_def, ref_records) = aggregate::finished_records(reference)?;
-    let (test_def, test_records) = aggregate::finished_records(test)?;
-    let ref_points = grouped(&ref_records);
+    let (test_name, test_points) = from_job_files(test)?;
+    let (ref_name, ref_points, reference_source) = match from_job_files(reference) {
+        Ok((name, points)) => (name, points, "job files"),
+        Err(_) if reference.summary().exists() => {
+            let path = reference.summary();
+            let sm = store::read_summary(&path)
+                .with_context(|| format!("reading the reference's {}", path.display()))?;
+            (sm.sweep_name.clone(), from_summary(&sm), "summary.h5")
+        }
+        Err(e) => return Err(e),
+    };
     let mut points = Vec::new();
-    for (label, test_points) in grouped(&test_records) {
-        let Some(ref_at) = ref_points.get(&label) else {
+    for (label, test_at) in &test_points {
+        let Some(ref_at) = ref_points.get(label) else {
             continue;
         };
-        for (u, test_rs) in &test_points {
-            if let Some((_, ref_rs)) = ref_at.iter().find(|(v, _)| v.to_bits() == u.to_bits()) {
-                points.push(compare_point(&label, *u, ref_rs, test_rs));
+        for (u, t) in test_at {
+            if let Some((_, r)) = ref_at.iter().find(|(v, _)| v.to_bits() == u.to_bits()) {
+                points.push(compare_point(label, *u, r, t));
             }
         }
     }
@@ -137,69 +179,124 @@ pub fn run(reference: &SweepDir, test: &SweepDir) -> anyhow::Result<Comparison> 
         );
     }
     Ok(Comparison {
-        reference: ref_def.def.name,
-        test: test_def.def.name,
+        reference: ref_name,
+        test: test_name,
+        reference_source,
         points,
     })
 }
 
-fn compare_point(
-    label: &str,
-    u_star: f64,
-    ref_rs: &[&JobRecord],
-    test_rs: &[&JobRecord],
-) -> PointComparison {
-    type Pick = fn(&JobRecord) -> f64;
-    let scalars: [(&'static str, Pick); 4] = [
-        ("q_sat", |r| r.q_sat),
-        ("q_creep", |r| r.q_creep_sat),
-        ("q_saltation", |r| r.q_saltation_sat),
-        ("transient", |r| r.transient_length),
-    ];
-    let scalars = scalars
-        .iter()
-        .map(|&(name, pick)| difference(name, &finite(ref_rs, pick), &finite(test_rs, pick)))
+/// A sweep's points from its finished job files.
+fn from_job_files(dir: &SweepDir) -> anyhow::Result<(String, Points)> {
+    let (def, records) = aggregate::finished_records(dir)?;
+    let points = grouped(&records)
+        .into_iter()
+        .map(|(label, at)| {
+            let sides = at.iter().map(|(u, rs)| (*u, side_of_records(rs))).collect();
+            (label, sides)
+        })
         .collect();
-    let same_bins = ref_rs
+    Ok((def.def.name, points))
+}
+
+fn side_of_records(rs: &[&JobRecord]) -> Side {
+    type Pick = fn(&JobRecord) -> f64;
+    let picks: [Pick; 4] = [
+        |r| r.q_sat,
+        |r| r.q_creep_sat,
+        |r| r.q_saltation_sat,
+        |r| r.transient_length,
+    ];
+    let same_bins = rs.iter().all(|r| r.pdf_edges == rs[0].pdf_edges);
+    let pdf = same_bins.then(|| SeedPdfs {
+        edges: rs[0].pdf_edges.clone(),
+        seeds: rs.iter().map(|r| r.pdf.clone()).collect(),
+    });
+    let mean_of = |pick: Pick| stats::mean(&rs.iter().map(|r| pick(r)).collect::<Vec<_>>());
+    Side {
+        scalars: picks.map(|pick| moments(&finite(rs.iter().map(|r| pick(r))))),
+        pdf,
+        events: mean_of(|r| r.meta.events as f64),
+        wall: mean_of(|r| r.meta.wall_seconds),
+    }
+}
+
+/// A sweep's points from its summary.h5: q_sat and the transient length from the per-job
+/// columns (the same moments as from the job files), q_creep and q_saltation from the
+/// ensembles' moments (their seed count taken as q_sat's), no PDFs, no event counts.
+fn from_summary(sm: &Summary) -> Points {
+    let jobs = &sm.jobs;
+    let mut points = Points::new();
+    for e in &sm.ensembles {
+        let at = e.u_star.iter().enumerate().map(|(i, &u)| {
+            let here: Vec<usize> = (0..jobs.job_id.len())
+                .filter(|&k| jobs.ensemble[k] == e.label && jobs.u_star[k].to_bits() == u.to_bits())
+                .collect();
+            let column = |c: &[f64]| moments(&finite(here.iter().map(|&k| c[k])));
+            let q_sat = column(&jobs.q_sat);
+            let ensemble_moments = |mean: &[f64], sem: &[f64]| Moments {
+                n: q_sat.n,
+                mean: mean.get(i).copied().unwrap_or(f64::NAN),
+                sem: sem.get(i).copied().unwrap_or(f64::NAN),
+            };
+            let r = &e.regimes;
+            let side = Side {
+                scalars: [
+                    q_sat,
+                    ensemble_moments(&r.q_creep_mean, &r.q_creep_sem),
+                    ensemble_moments(&r.q_saltation_mean, &r.q_saltation_sem),
+                    column(&jobs.transient_length),
+                ],
+                pdf: None,
+                events: f64::NAN,
+                wall: stats::mean(
+                    &here
+                        .iter()
+                        .map(|&k| jobs.wall_seconds[k])
+                        .collect::<Vec<_>>(),
+                ),
+            };
+            (u, side)
+        });
+        points.insert(e.label.clone(), at.collect());
+    }
+    points
+}
+
+fn compare_point(label: &str, u_star: f64, reference: &Side, test: &Side) -> PointComparison {
+    let scalars = SCALARS
         .iter()
-        .chain(test_rs)
-        .all(|r| r.pdf_edges == ref_rs[0].pdf_edges);
-    let pdf = if same_bins {
-        let seeds = |rs: &[&JobRecord]| rs.iter().map(|r| r.pdf.clone()).collect::<Vec<_>>();
-        let widths: Vec<f64> = ref_rs[0]
-            .pdf_edges
-            .windows(2)
-            .map(|w| w[1] - w[0])
-            .collect();
-        pdf_test(&seeds(ref_rs), &seeds(test_rs), &widths)
-    } else {
-        None
+        .zip(reference.scalars.iter().zip(&test.scalars))
+        .map(|(name, (a, b))| difference_of(name, *a, *b))
+        .collect();
+    let pdf = match (&reference.pdf, &test.pdf) {
+        (Some(a), Some(b)) if a.edges == b.edges => {
+            let widths: Vec<f64> = a.edges.windows(2).map(|w| w[1] - w[0]).collect();
+            pdf_test(&a.seeds, &b.seeds, &widths)
+        }
+        _ => None,
     };
-    let mean_of = |rs: &[&JobRecord], pick: fn(&JobRecord) -> f64| {
-        stats::mean(&rs.iter().map(|r| pick(r)).collect::<Vec<_>>())
-    };
-    let events = |r: &JobRecord| r.meta.events as f64;
-    let wall = |r: &JobRecord| r.meta.wall_seconds;
     PointComparison {
         ensemble: label.to_string(),
         u_star,
         scalars,
         pdf,
-        events_ratio: mean_of(test_rs, events) / mean_of(ref_rs, events),
-        wall_ratio: mean_of(test_rs, wall) / mean_of(ref_rs, wall),
+        events_ratio: test.events / reference.events,
+        wall_ratio: test.wall / reference.wall,
     }
 }
 
-fn finite(rs: &[&JobRecord], pick: fn(&JobRecord) -> f64) -> Vec<f64> {
-    rs.iter()
-        .map(|r| pick(r))
-        .filter(|v| v.is_finite())
-        .collect()
+fn finite(values: impl Iterator<Item = f64>) -> Vec<f64> {
+    values.filter(|v| v.is_finite()).collect()
 }
 
 /// The z-score of `test` against `reference` (seed values of one statistic).
 pub fn difference(name: &'static str, reference: &[f64], test: &[f64]) -> Difference {
-    let (a, b) = (moments(reference), moments(test));
+    difference_of(name, moments(reference), moments(test))
+}
+
+/// The z-score of one statistic from the two sides' moments.
+fn difference_of(name: &'static str, a: Moments, b: Moments) -> Difference {
     let delta = b.mean - a.mean;
     let sigma = (a.sem.powi(2) + b.sem.powi(2)).sqrt();
     let z = if delta == 0.0 { 0.0 } else { delta / sigma };
@@ -320,7 +417,10 @@ fn combinations(n: usize, k: usize, start: usize, cur: &mut Vec<usize>, out: &mu
 
 /// The comparison as a table: one block per point, flagged lines marked `!`.
 pub fn table(c: &Comparison) -> String {
-    let mut s = format!("{} against the reference {}\n", c.test, c.reference);
+    let mut s = format!(
+        "{} against the reference {} (read from its {})\n",
+        c.test, c.reference, c.reference_source
+    );
     s.push_str(&format!(
         "{:<12} {:>6}  {:<12} {:>24} {:>24} {:>8}\n",
         "ensemble", "u*", "statistic", "reference", "test", "z"
@@ -349,13 +449,18 @@ pub fn table(c: &Comparison) -> String {
                 ));
             }
             None => s.push_str(&format!(
-                "{:<12} {:>6}  {:<12} not compared (different bins or fewer than 2 seeds)\n",
+                "{:<12} {:>6}  {:<12} not compared (different bins, fewer than 2 seeds, or a reference without job files)\n",
                 p.ensemble, p.u_star, "pdf"
             )),
         }
+        let events = if p.events_ratio.is_nan() {
+            "events not recorded".to_string()
+        } else {
+            format!("events {:.3}×", p.events_ratio)
+        };
         s.push_str(&format!(
-            "{:<12} {:>6}  {:<12} events {:.3}×, wall {:.3}× the reference's per job\n",
-            p.ensemble, p.u_star, "cost", p.events_ratio, p.wall_ratio
+            "{:<12} {:>6}  {:<12} {events}, wall {:.3}× the reference's per job\n",
+            p.ensemble, p.u_star, "cost", p.wall_ratio
         ));
         flagged += usize::from(p.flagged());
     }
