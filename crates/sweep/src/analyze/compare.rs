@@ -147,19 +147,19 @@ struct SeedPdfs {
 type Points = BTreeMap<String, Vec<(f64, Side)>>;
 
 /// Compares the finished jobs of `test` with those of `reference` (or, when `reference`
-/// has no finished job files, with its summary.h5).
+/// has no job files but a summary.h5, with that).
 pub fn run(reference: &SweepDir, test: &SweepDir) -> anyhow::Result<Comparison> {
     let (test_name, test_points) = from_job_files(test)?;
-    let (ref_name, ref_points, reference_source) = match from_job_files(reference) {
-        Ok((name, points)) => (name, points, "job files"),
-        Err(_) if reference.summary().exists() => {
+    let (ref_name, ref_points, reference_source) =
+        if has_job_files(reference) || !reference.summary().exists() {
+            let (name, points) = from_job_files(reference)?;
+            (name, points, "job files")
+        } else {
             let path = reference.summary();
             let sm = store::read_summary(&path)
                 .with_context(|| format!("reading the reference's {}", path.display()))?;
             (sm.sweep_name.clone(), from_summary(&sm), "summary.h5")
-        }
-        Err(e) => return Err(e),
-    };
+        };
     let mut points = Vec::new();
     for (label, test_at) in &test_points {
         let Some(ref_at) = ref_points.get(label) else {
@@ -183,6 +183,16 @@ pub fn run(reference: &SweepDir, test: &SweepDir) -> anyhow::Result<Comparison> 
         test: test_name,
         reference_source,
         points,
+    })
+}
+
+/// Whether `dir/jobs` holds any job file (a damaged one included: that is an error to
+/// report, not a reason to read the summary instead).
+fn has_job_files(dir: &SweepDir) -> bool {
+    std::fs::read_dir(dir.jobs_dir()).is_ok_and(|entries| {
+        entries
+            .flatten()
+            .any(|e| e.path().extension().is_some_and(|x| x == "h5"))
     })
 }
 
