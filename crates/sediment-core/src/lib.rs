@@ -252,6 +252,17 @@
 //! 3.4×; none reaches the 10× asked there), are why the shortcut is **off by default**
 //! (BENCHMARKS.md, *A cheaper sleeper contact* and *Sleeping amid stillness*).
 //!
+//! **Every rule on, at the overnight sweeps' settings** (stillness, wake 0.1,
+//! `still_contacts`, `bounce_speed = 0.01`; 100 t0, 5 seeds, against sleeping off;
+//! BENCHMARKS.md, *The candidate setting at the protocol*): 72×, 15× and 97× less
+//! CPU a job at log u* = 1, 1.25 and parabolic 0.05, 3.0× fewer events at parabolic 0.1,
+//! 0.96–1.09× where the bed moves (log 1.5, 2, parabolic 0.2); every flux statistic and the
+//! velocity PDF within 1.6σ where the bed moves; flagged where it rests: q_sat at
+//! parabolic 0.05 (z = −3.39: the scheme-off bed's drift of 2·10⁻⁴ … 10⁻³) and the transient
+//! at log 1 (z = −3.69: MSER's cut on the rattling bed's last excursion against the frozen
+//! bed's settling). Both are the TC rattle's, which grows with t_c and which a bed 10×
+//! cheaper cannot keep, since it skips at least nine tenths of that rattle.
+//!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
 //! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
 //! [`scenario::Observe`]: the flux q(t) = (1/L) Σ ū_x, ū_x each grain's mean v_x over the
