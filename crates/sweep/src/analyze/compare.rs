@@ -211,6 +211,7 @@ fn from_job_files(dir: &SweepDir) -> anyhow::Result<(String, Points)> {
 
 fn side_of_records(rs: &[&JobRecord]) -> Side {
     type Pick = fn(&JobRecord) -> f64;
+    // In SCALARS' order.
     let picks: [Pick; 4] = [
         |r| r.q_sat,
         |r| r.q_creep_sat,
@@ -251,6 +252,7 @@ fn from_summary(sm: &Summary) -> Points {
             };
             let r = &e.regimes;
             let side = Side {
+                // In SCALARS' order.
                 scalars: [
                     q_sat,
                     ensemble_moments(&r.q_creep_mean, &r.q_creep_sem),
