@@ -103,8 +103,8 @@ pub(crate) struct Contacts {
     pub t_c: f64,
     /// Normal closing speed (l0/t0) below which a contact is elastic (0: never).
     pub elastic_speed: f64,
-    /// Least speed (l0/t0) at which a grain leaves a sleeper, if above g·t_c
-    /// (`sleep.bounce_speed`; 0: g·t_c, as off the plate).
+    /// Least speed (l0/t0) at which a grain leaves a sleeper: the larger of
+    /// `sleep.bounce_speed` and the plate's floor g·t_c ([`Contacts::with_sleeper_floor`]).
     pub sleeper_floor: f64,
     /// Gravity g (l0/t0²).
     pub gravity: f64,
@@ -215,6 +215,16 @@ impl Contacts {
         self.gravity * self.t_c
     }
 
+    /// These contacts with [`Self::sleeper_floor`] set from `sleep.bounce_speed`: never
+    /// below the floor speed, so a bounce off a sleeper needs one `max`, not two.
+    pub fn with_sleeper_floor(self, bounce_speed: f64) -> Self {
+        let sleeper_floor = bounce_speed.max(self.floor_speed());
+        Contacts {
+            sleeper_floor,
+            ..self
+        }
+    }
+
     // ----- grain–grain pair -----
 
     /// **Rule** of a pair contact at `now`, both grains streamed to `now`: MODEL.md's
@@ -317,8 +327,8 @@ impl Contacts {
     /// **Rule** of a soft contact with a sleeper at `now`: grain `g` bounces off it as off a
     /// wall along the normal `n` (from [`Self::sleeper_normal`], with its `closing` speed),
     /// with the TC choice on its own clock (`tc`: its last contact was less than t_c ago),
-    /// and leaves at no less than the floor speed or `sleeper_floor`, whichever is larger.
-    /// Its TC clock is stamped.
+    /// and leaves at no less than `sleeper_floor` (at least the floor speed). Its TC clock
+    /// is stamped.
     #[inline]
     pub fn sleeper_rule(
         &self,
@@ -335,7 +345,7 @@ impl Contacts {
         } else {
             -closing
         };
-        let away = rebound.max(self.floor_speed()).max(self.sleeper_floor);
+        let away = rebound.max(self.sleeper_floor);
         let (tx, ty) = (-ky, kx);
         let tangential = (1.0 + e.tangential) * (g.vx * tx + g.vy * ty);
         let (vx0, e0) = (g.vx, kinetic(g.vx, g.vy));

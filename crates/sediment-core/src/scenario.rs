@@ -857,9 +857,7 @@ impl Scenario {
         positive("sleep.wake_speed", s.wake_speed)?;
         positive("sleep.contact_gap", s.contact_gap)?;
         positive("sleep.displacement", s.displacement)?;
-        if !(s.bounce_speed.is_finite() && s.bounce_speed >= 0.0) {
-            return Err(err("sleep.bounce_speed", s.bounce_speed, ">= 0".into()));
-        }
+        non_negative("sleep.bounce_speed", s.bounce_speed)?;
         Ok(())
     }
 
