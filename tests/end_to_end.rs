@@ -326,6 +326,7 @@ fn aggregate_recovers_a_known_law_from_synthetic_jobs() {
             wall_seconds: 0.0,
             events: 0,
             resumed_from: 0.0,
+            prior_wall_seconds: 0.0,
         };
         sweep::store::write_job(
             &dir.job_h5(&j.id),

@@ -190,7 +190,7 @@ fn the_moving_parabolic_sweep_is_the_full_sweeps_jobs_from_threshold_up() {
 #[test]
 fn the_threshold_reference_holds_the_parabolic_sweeps_threshold_jobs() {
     // sweeps/bench-sleep-threshold-off.json promises the parabolic sweep's u* = 0.1 jobs as
-    // its first five (BENCHMARKS.md, *A cheaper sleeper contact*), so its results extend
+    // its first five (docs/notes/sleeping.md, *A cheaper sleeper contact*), so its results extend
     // those. The scheme-on ensemble is independent: engine seeds derive from the settings.
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps");
     let read = |name: &str| definition::read_definition(&dir.join(name)).unwrap();
@@ -207,4 +207,90 @@ fn the_threshold_reference_holds_the_parabolic_sweeps_threshold_jobs() {
     };
     assert_eq!(off.jobs.len(), 10);
     assert_eq!(first_five(&off), first_five(&moving));
+}
+
+/// Every leaf of a JSON object as (dotted path, value).
+fn leaves(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, serde_json::Value)>) {
+    match v {
+        serde_json::Value::Object(m) => {
+            for (k, x) in m {
+                let path = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                leaves(&path, x, out);
+            }
+        }
+        _ => out.push((prefix.to_string(), v.clone())),
+    }
+}
+
+#[test]
+fn no_shipped_definition_spells_out_what_its_numerics_preset_holds() {
+    // The preset is the one home of the shipped numerics (t_c today): a definition that
+    // copies a value the preset holds would keep it when the preset changes.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps");
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension() != Some("json".as_ref()) {
+            continue;
+        }
+        let e = definition::read_definition(&path).unwrap();
+        let mut held = Vec::new();
+        leaves("", &e.def.numerics.overrides(), &mut held);
+        let mut written = Vec::new();
+        leaves(
+            "",
+            &serde_json::Value::Object(e.def.base.clone()),
+            &mut written,
+        );
+        for grid in e.def.profiles.values() {
+            leaves(
+                "",
+                &serde_json::Value::Object(grid.base.clone()),
+                &mut written,
+            );
+        }
+        for (p, v) in &written {
+            assert!(
+                !held.iter().any(|(hp, hv)| hp == p && hv == v),
+                "{}: `{p}` = {v} is what the `{}` numerics preset holds: leave it to the preset",
+                path.display(),
+                e.def.numerics
+            );
+        }
+    }
+}
+
+#[test]
+fn a_value_left_to_the_preset_gives_the_jobs_and_fingerprint_of_one_spelled_out() {
+    let spelled = r#"{"name": "p", "seed": 1, "seeds": 2,
+        "base": {"collision": {"t_c": 1e-5}, "run": {"t_end": 3}},
+        "profiles": {"log": {"u_star": [1, 2]}}}"#;
+    let left = r#"{"name": "p", "seed": 1, "seeds": 2, "numerics": "production",
+        "base": {"run": {"t_end": 3}},
+        "profiles": {"log": {"u_star": [1, 2]}}}"#;
+    let (a, b) = (
+        definition::parse(spelled).unwrap(),
+        definition::parse(left).unwrap(),
+    );
+    assert_eq!(a.fingerprint, b.fingerprint);
+    assert_eq!(ids(spelled), ids(left));
+    assert!(b.jobs.iter().all(|j| j.scenario.collision.t_c == 1e-5));
+    // The model preset is MODEL.md's t_c, and another preset is another sweep.
+    let model = left.replace("production", "model");
+    let c = definition::parse(&model).unwrap();
+    assert!(c.jobs.iter().all(|j| j.scenario.collision.t_c == 1e-6));
+    assert_ne!(c.fingerprint, b.fingerprint);
+    let job_ids =
+        |e: &definition::Expanded| -> Vec<String> { e.jobs.iter().map(|j| j.id.clone()).collect() };
+    assert!(job_ids(&c).iter().all(|id| !job_ids(&b).contains(id)));
+    // An explicit field wins over the preset.
+    let explicit = left.replace(
+        r#""run": {"t_end": 3}"#,
+        r#""run": {"t_end": 3}, "collision": {"t_c": 1e-4}"#,
+    );
+    let d = definition::parse(&explicit).unwrap();
+    assert!(d.jobs.iter().all(|j| j.scenario.collision.t_c == 1e-4));
 }

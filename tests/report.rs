@@ -1,8 +1,9 @@
 //! `sweep report DIR`: the page parses as HTML, holds every figure of `sweep plot` and
 //! every fitted law of the summary with its parameters, errors, χ²_red and range, refers
 //! to nothing outside itself, and renders in a real headless browser (Debian's Chromium,
-//! where it is installed: `scripts/test.sh` installs it; the browser part skips with a
-//! message otherwise). Bad input (no summary, another sweep's summary, a report that
+//! where it is installed: `scripts/test.sh` installs it and sets `SEDIMENT_REQUIRE_BROWSER`,
+//! so there a missing browser fails; elsewhere the browser part skips with a message on
+//! stderr). Bad input (no summary, another sweep's summary, a report that
 //! cannot be written) gives a one-line error and leaves no half-written page.
 
 #[path = "support.rs"]
@@ -189,14 +190,22 @@ fn the_report_holds_every_figure_and_fit_and_nothing_from_outside() {
 }
 
 /// Renders the page in headless Chromium: its DOM after load holds the sections and the
-/// figures, and a screenshot is a non-blank image. Skips, saying so, without Chromium.
+/// figures, and a screenshot is a non-blank image. Without Chromium: fails where
+/// `SEDIMENT_REQUIRE_BROWSER` is set (`scripts/test.sh`, which installs it), else skips,
+/// saying so on stderr (the harness shows a passing test's stderr with `--nocapture` only,
+/// but never swallows a failure).
 fn browser_renders(page: &Path, scratch: &Path) {
     let Some(chromium) = ["/usr/bin/chromium", "/usr/bin/chromium-browser"]
         .iter()
         .map(PathBuf::from)
         .find(|p| p.is_file())
     else {
-        println!(
+        assert!(
+            std::env::var_os("SEDIMENT_REQUIRE_BROWSER").is_none(),
+            "no /usr/bin/chromium, and SEDIMENT_REQUIRE_BROWSER is set: scripts/test.sh \
+             installs it with apt; the browser check may not be skipped here"
+        );
+        eprintln!(
             "SKIPPED browser check: no /usr/bin/chromium (scripts/test.sh installs it with apt)"
         );
         return;
@@ -319,7 +328,7 @@ fn read_only_directory_is_refused(dir: &Path) {
     if std::fs::write(&probe, b"").is_ok() {
         std::fs::remove_file(&probe).unwrap();
         set(0o755);
-        println!("SKIPPED read-only directory case: permission bits are not enforced (root)");
+        eprintln!("SKIPPED read-only directory case: permission bits are not enforced (root)");
         return;
     }
     let e = fails(sweep().arg("report").arg(dir));

@@ -10,7 +10,7 @@
 //!
 //! ```text
 //! cargo build --release -p sediment-core --example churn
-//! target/release/examples/churn parabolic 0.1 2 8          # BENCHMARKS.md, Sleeping amid stillness
+//! target/release/examples/churn parabolic 0.1 2 8          # docs/notes/sleeping.md, Sleeping amid stillness
 //! target/release/examples/churn parabolic 0.1 2 8 off
 //! ```
 use sediment_core::scenario::SleepCriterion;

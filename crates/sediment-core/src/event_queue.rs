@@ -71,7 +71,7 @@ struct Node {
 /// children, which sit together in one 64-byte group. Walking up from a leaf reads one
 /// group per level, log₄ N levels (7 at N = 10 000), each a match of two pairs that run in
 /// parallel and a final. Against the binary tree (14 levels, each depending on the last)
-/// this made the N = 10 000 gas faster (BENCHMARKS.md, "Engine speed").
+/// this made the N = 10 000 gas faster (docs/notes/gas-speed.md).
 #[derive(Debug, Clone)]
 pub struct EventQueue {
     events: Vec<Event>,

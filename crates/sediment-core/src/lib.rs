@@ -50,7 +50,7 @@
 //! is always the system's next event (checked against brute force in the tests). Nothing
 //! is predicted beyond the next sync point, where the rebuild predicts every grain afresh:
 //! a pair that provably cannot touch before it (or before the grain's best candidate) is
-//! dropped before its square root (what that saves: BENCHMARKS.md, "Where the gas's time
+//! dropped before its square root (what that saves: docs/notes/gas-speed.md, "Where the gas's time
 //! goes").
 //!
 //! **Contacts** ([`collision`]): every contact of the model (a pair of grains, the plate,
@@ -200,7 +200,7 @@
 //! `still_contacts` a grain may also sleep only if every awake grain it touches has been at
 //! rest for a whole window (`sync_points`): no grain falls asleep beside a moving one
 //! (`tests/sleep.rs`), fewer sleeps end in a wake, and the border is between still grains.
-//! Its cost and its bias at the threshold are in BENCHMARKS.md, *Sleeping amid stillness*.
+//! Its cost and its bias at the threshold are in docs/notes/sleeping.md, *Sleeping amid stillness*.
 //!
 //! **Bounce floor off sleepers** (`sleep.bounce_speed`, default 0: g·t_c, as off the
 //! plate). The border's chatter is the TC floor itself: a grain resting on a sleeper
@@ -209,7 +209,7 @@
 //! bias is confined to grains resting on the frozen bed. At the parabolic threshold (with
 //! `still_contacts` and wake 0.1, 10 seeds) v = 0.01 takes the saving from 2.2× to 3.0×
 //! fewer events, the flowing beds costing what they cost with no sleeping at all, and the
-//! flux 0.70 ± 0.29 against 1.17 ± 0.38 off (z −0.97; BENCHMARKS.md, *Sleeping amid
+//! flux 0.70 ± 0.29 against 1.17 ± 0.38 off (z −0.97; docs/notes/sleeping.md, *Sleeping amid
 //! stillness*).
 //!
 //! **Velocity floor** (`collision.elastic_speed`, default 0 = off; DynamO's ElasticV): a
@@ -235,11 +235,11 @@
 //! threshold (slow creep, intermittent rearrangements) is lost, which moves the apparent
 //! threshold. The stillness criterion, measured with the exact flux observer at the log
 //! sweep's settings, keeps q_sat within 1.3σ at the resting points at 38–43× fewer events
-//! but removes the rare bursts of creep that make q_sat there (BENCHMARKS.md, *Stillness at
+//! but removes the rare bursts of creep that make q_sat there (docs/notes/sleeping.md, *Stillness at
 //! the issue's protocol*). Those bursts, and the slow drift of the resting bed between
 //! them, fall with the TC time (a tenth of t_c leaves 1–2 grains of 372 moving 0.01 l0 in
 //! 10 t0 instead of 42–113), so what the criterion removes is mostly the regularisation's
-//! (BENCHMARKS.md, *Stillness, continued*). A grain beside a sleeper is predicted against
+//! (docs/notes/sleeping.md, *Stillness, continued*). A grain beside a sleeper is predicted against
 //! it with a quartic, not a quadratic; solved by conservative advancement
 //! ([`roots::Poly::first_fall_to_zero`]) it no longer makes the creeping points dearer per
 //! event (speed table: log u* = 1.5 1.06×, was 1.44×), but where a moving bed keeps
@@ -250,7 +250,7 @@
 //! `sleep.wake_speed = 0.1` 0.83 ± 0.26, and also `still_contacts` 0.91 ± 0.32, with
 //! `bounce_speed = 0.01` too 0.70 ± 0.29, for 2.0×, 2.2× and 3.0× fewer events instead of
 //! 3.4×; none reaches the 10× asked there), are why the shortcut is **off by default**
-//! (BENCHMARKS.md, *A cheaper sleeper contact* and *Sleeping amid stillness*).
+//! (docs/notes/sleeping.md, *A cheaper sleeper contact* and *Sleeping amid stillness*).
 //!
 //! **Every rule on, at the overnight sweeps' settings** (stillness, wake 0.1,
 //! `still_contacts`, `bounce_speed = 0.01`; 100 t0, 5 seeds, against sleeping off;
@@ -315,6 +315,14 @@
 //!   creep), and the steady values over q's steady part add up to q_sat. The criterion
 //!   follows the grain-scale definitions of reptation and saltation by hop height (Durán,
 //!   Claudin & Andreotti 2011; Durán, Andreotti & Claudin 2012); literature in [`regimes`].
+//! - **Hops from the bed** ([`hops`], MODEL.md's reading; the split above is the stricter
+//!   contact-free one): the same samples split again. The bed is the plate, the sleepers
+//!   and every grain that touched the bed less than `bed_contact_time` (0.1 t0) ago; a hop
+//!   runs from one bed contact to the next at least that much later, collisions with
+//!   airborne grains and top-wall reflections do not end it, and it is saltation if its
+//!   apex rises more than `saltation_height` mean diameters above its take-off height.
+//!   Creep is rest, motion in the bed and low hops. Deferred booking as above, so the
+//!   identity holds for this split too ([`HopSplit`]).
 //! - **Velocity-PDF split**: the flux of grains faster than the steady PDF's interior
 //!   minimum (NaN where it has none); **top-wall hits** per t0.
 //! - **Segregation**: mean centre heights of the large and the small grains and the index
@@ -323,7 +331,8 @@
 //!
 //! [`Simulation::regimes_now`] gives, at the current sync point, the bed surface and each
 //! grain's class as far as it is known then ([`RegimeNow`]: rest, creep, saltation, or in
-//! flight with its apex so far), for rendering a run. What the observers cost is measured
+//! flight with its apex so far; and [`HopNow`]: in the bed, hop, saltation), for rendering
+//! a run. What the observers cost is measured
 //! in BENCHMARKS.md ("Regimes and segregation").
 //!
 //! ## Adaptive run length ([`stopping`])
@@ -365,7 +374,7 @@
 //! | `stop` | off; on: `target_rel_err` 0.02, `abs_err` 10⁻³ l0²/t0, `min_steady` 50 t0, `check_interval` 1 t0 | off leaves every run as it was. The floor takes over where 2 % of q_sat is below 10⁻³ (q_sat < 0.05: creep at most). Above threshold the steady part, not the 2 % target, sets the stop: a short steady part carries the slow relaxation after the transient into q_sat, and 50 t0 is where that bias fell to about the noise (BENCHMARKS.md, "Adaptive run length"). A check costs microseconds, so 1 t0 keeps the overshoot small |
 //! | `observe.pdf` bins | 80 over −2.125 … 17.875 l0/t0 (a bin centred on 0) | out-of-range samples are counted, not dropped silently; put a bin centre, not an edge, at 0 ([`scenario::PdfConfig`]) |
 //! | `sleep.enabled` | `false` | freezes sub-threshold creep slower than `sleep.speed`; see BENCHMARKS.md |
-//! | `sleep.criterion` | `speed` | `displacement` (stillness over a window) freezes a still bed completely (log u* = 1, 8–12 t0: 11 → 0.002 CPU s/t0; at the log sweep's settings 38–43× fewer events at u* = 1 and 1.25 and q_sat 0 against 0.0006 ± 0.0005 and 0.014 ± 0.011 off, within 1.3σ) but also the rare bursts of creep that make q_sat there (none in 10 sleeping runs, three in 10 off), and saves nothing at u* = 1.5; `balance` (static equilibrium) kept q_sat within noise at the seven near-threshold points but measured 1.0–1.7× dearer than no sleeping there (BENCHMARKS.md, `sweep bench sleep`); left out of the scenario JSON at its default, so job ids are unchanged |
+//! | `sleep.criterion` | `speed` | `displacement` (stillness over a window) freezes a still bed completely (log u* = 1, 8–12 t0: 11 → 0.002 CPU s/t0; at the log sweep's settings 38–43× fewer events at u* = 1 and 1.25 and q_sat 0 against 0.0006 ± 0.0005 and 0.014 ± 0.011 off, within 1.3σ) but also the rare bursts of creep that make q_sat there (none in 10 sleeping runs, three in 10 off), and saves nothing at u* = 1.5; `balance` (static equilibrium) kept q_sat within noise at the seven near-threshold points but measured 1.0–1.7× dearer than no sleeping there (docs/notes/sleeping.md, *Static equilibrium and the velocity floor*); left out of the scenario JSON at its default, so job ids are unchanged |
 //! | `sleep.displacement` | 0.01 l0 | 2 % of a small grain's diameter: far above TC rattling (≈ g·t_c² per bounce), far below a creeping grain's travel over a 1 t0 window at the slowest creep resolved (0.01 l0/t0); `displacement` criterion only, left out of the scenario JSON at its default |
 //! | `collision.elastic_speed` | 0 (off) | at the log sweep's settings (5 seeds × 100 t0 against `results/log`, `sweep compare`): 0.03 keeps q_sat, q_creep, q_saltation and the transient within 1σ at u* = 1–2 and saves 3–8× in events, but moves the resting grains' velocity PDF (the sign of their rattle) at u* = 1 and 1.25; 0.1 saves 5–24× and biases q_sat there (−30 % at u* = 1, ×6.7 at 1.25). Off until a value passes at every near-threshold point (BENCHMARKS.md, *The velocity floor at the issue's protocol*); left out of the scenario JSON when 0 |
 //! | `sleep.speed`, `sleep.sync_points` | 0.05 l0/t0, 5 | well above TC rattling (≈ g·t_c) and far below hopping; 0.05 t0 at rest at Δt_d = 0.01 |
@@ -375,6 +384,15 @@
 //! | `observe.regimes.rest_speed` | 0.05 l0/t0 | the sleeping shortcut's notion of rest: 10 t0 to move one small diameter, while a one-diameter hop starts at √(2 g d) ≈ 3.5 and TC rattling is ≈ g·t_c |
 //! | `observe.regimes.surface_fraction` | ½ | the issue's half-density surface; a parameter because the surface of a sheared, dilating bed is not sharp |
 //! | `observe.regimes.saltation_height` | 1 mean diameter | reptation hops are of order one diameter (Durán et al. 2011); higher flights are saltation in MODEL.md's restricted sense |
+//!
+//! ## Numerics presets
+//! The numerical choices MODEL.md leaves to the method (t_c, the velocity floor, Δt_d and
+//! the splitting, sleeping) are bundled as a named [`Numerics`] preset, each value in one
+//! place ([`numerics`]). [`Scenario::default()`] carries [`Numerics::Model`] (MODEL.md's
+//! t_c = 10⁻⁶, no shortcut): the converged reference. The `sweep` runner applies
+//! [`Numerics::Production`] (t_c = 10⁻⁵ today) unless a definition or `sweep single
+//! --numerics` names another, and an explicit field always wins over the preset. What the
+//! production preset's choices cost and move is measured in BENCHMARKS.md (*The TC time t_c*).
 //!
 //! ## Known cost: resting contacts under the TC model
 //! Inelastic grains resting on each other (and on the elastic plate) under gravity collide
@@ -418,7 +436,9 @@ pub mod event_queue;
 pub mod flight;
 pub mod fluid;
 pub mod grain;
+pub mod hops;
 pub mod inspect;
+pub mod numerics;
 pub mod observe;
 pub mod output;
 #[cfg(feature = "harness")]
@@ -434,9 +454,11 @@ pub mod stopping;
 pub mod stress;
 pub mod surface;
 
+pub use hops::HopNow;
+pub use numerics::Numerics;
 pub use output::{
-    Counters, EnergySeries, FluxSeries, HeightProfiles, RegimeSeries, RunOutput, SegregationSeries,
-    SteadyState, StopReason, StopRecord, VelocityPdf,
+    Counters, EnergySeries, FluxSeries, HeightProfiles, HopSplit, RegimeSeries, RunOutput,
+    SegregationSeries, SteadyState, StopReason, StopRecord, VelocityPdf,
 };
 pub use regimes::{GrainClass, RegimeNow, RegimeSnapshot};
 pub use scenario::{Profile, Scenario, ScenarioError};

@@ -116,6 +116,39 @@ pub struct RegimeSeries {
     pub flights_open_at_end: u64,
     /// The criterion in words, with its parameters.
     pub criterion: String,
+    /// The same samples split by the hop criterion ([`crate::hops`]).
+    #[serde(default)]
+    pub hop: HopSplit,
+}
+
+/// The flux split by hops from the bed ([`crate::hops`]), one value per flux sample:
+/// q = `q_creep` + `q_saltation` at every sample, as for the contact-free flights.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct HopSplit {
+    /// Flux of resting grains, grains moving in the bed and low hops (l0²/t0).
+    pub q_creep: Vec<f64>,
+    /// Flux of grains in hops that rise more than `saltation_height` above their take-off.
+    pub q_saltation: Vec<f64>,
+    /// Fraction of the grains moving in the bed (not at rest, not airborne).
+    pub frac_bed: Vec<f64>,
+    /// Fraction of the grains in low hops.
+    pub frac_low: Vec<f64>,
+    /// Fraction of the grains in saltation.
+    pub frac_saltation: Vec<f64>,
+    /// Mean of `q_creep` over q's steady part (NaN without one).
+    pub q_creep_sat: f64,
+    /// Its batch-means standard error.
+    pub q_creep_sat_stderr: f64,
+    /// Mean of `q_saltation` over q's steady part; the two add up to q_sat.
+    pub q_saltation_sat: f64,
+    /// Its batch-means standard error.
+    pub q_saltation_sat_stderr: f64,
+    /// Low hops over the run (open ones at the end included).
+    pub hops_low: u64,
+    /// Saltation hops over the run (open ones at the end included).
+    pub hops_saltation: u64,
+    /// The criterion in words, with its parameters.
+    pub criterion: String,
 }
 
 /// Size segregation over time ([`crate::segregation`]).

@@ -3,10 +3,12 @@
 //!
 //! Owns the per-grain flight bookkeeping, the per-sample split of q and the
 //! [`RegimeSnapshot`] of the current instant. The bed surface comes from [`crate::surface`];
-//! the event loop tells this observer about contacts ([`Contact`]) and sync points, and
-//! nothing here changes the dynamics.
+//! the hop split (MODEL.md's reading: a hop ends on the bed, not at any contact) from
+//! [`crate::hops`], which this observer feeds the same contacts and samples; the event loop
+//! tells this observer about contacts ([`Contact`]) and sync points, and nothing here
+//! changes the dynamics.
 //!
-//! ## The criterion
+//! ## The criterion (contact-free flights)
 //! At each sample a grain is
 //! - **rest** if its speed |v| is below `observe.regimes.rest_speed` (default 0.05 l0/t0,
 //!   the speed the sleeping shortcut also calls rest: a grain that slow needs 10 t0 to move
@@ -61,8 +63,9 @@
 //! in the same sense: trajectories several diameters high in a 32-diameter deep box.
 
 use crate::flight::vertical_at;
-use crate::grain::{Grain, GrainId, GrainSet};
-use crate::output::RegimeSeries;
+use crate::grain::{GrainId, GrainSet};
+use crate::hops::{highest_until, BedRule, HopNow, HopTracker};
+use crate::output::{HopSplit, RegimeSeries};
 use crate::scenario::{RegimesConfig, SteadyConfig};
 use crate::segregation::mean_diameter;
 use crate::steady;
@@ -128,6 +131,8 @@ pub struct RegimeSnapshot {
     pub saltation_level: f64,
     /// One entry per grain, by grain id.
     pub grains: Vec<RegimeNow>,
+    /// The same grains under the hop criterion ([`crate::hops`]), by grain id.
+    pub hops: Vec<HopNow>,
 }
 
 /// One grain's open flight.
@@ -173,21 +178,10 @@ pub(crate) struct RegimesAccumulator {
     t: Vec<f64>,
     flights_creep: u64,
     flights_saltation: u64,
-}
-
-/// Highest centre height of grain `g` along its parabola from its own clock to `t`.
-fn highest_until(g: &Grain, t: f64, gravity: f64) -> f64 {
-    let (y_end, _) = vertical_at(g, t, gravity);
-    let top = g.y.max(y_end);
-    if g.asleep || gravity <= 0.0 || g.vy <= 0.0 {
-        return top;
-    }
-    let t_top = g.vy / gravity;
-    if t_top < t - g.t {
-        top.max(g.y + 0.5 * g.vy * t_top)
-    } else {
-        top
-    }
+    /// The hop split ([`crate::hops`]), from the first sample on. Absent in checkpoints
+    /// written before it existed: such a run resumes without a hop split (empty series).
+    #[serde(default)]
+    hops: Option<HopTracker>,
 }
 
 impl RegimesAccumulator {
@@ -218,6 +212,7 @@ impl RegimesAccumulator {
             t: Vec::new(),
             flights_creep: 0,
             flights_saltation: 0,
+            hops: None,
         }
     }
 
@@ -237,6 +232,11 @@ impl RegimesAccumulator {
             rise: self.cfg.saltation_height * d_mean,
         };
         self.geometry = Some(geo);
+        let bed = BedRule {
+            contact_time: self.cfg.bed_contact_time,
+            speed: self.cfg.bed_speed,
+        };
+        self.hops = Some(HopTracker::new(grains, t, bed, geo.rise, self.gravity));
         self.flights = grains
             .grains
             .iter()
@@ -268,14 +268,20 @@ impl RegimesAccumulator {
         let y_s = self.surface(grains, t, geo.slabs);
         let rest2 = self.cfg.rest_speed * self.cfg.rest_speed;
         let (mut sum_rest, mut n_rest) = (0.0, 0);
+        let mut rest = Vec::with_capacity(grains.len());
         for ((g, f), &u) in grains.grains.iter().zip(&mut self.flights).zip(u) {
             let (_, vy) = vertical_at(g, t, self.gravity);
-            if g.vx * g.vx + vy * vy < rest2 {
+            let at_rest = g.vx * g.vx + vy * vy < rest2;
+            if at_rest {
                 sum_rest += u;
                 n_rest += 1;
             } else {
                 f.pending.push((k as u32, u));
             }
+            rest.push(at_rest);
+        }
+        if let Some(h) = &mut self.hops {
+            h.sample(k, t, grains, &rest, u);
         }
         self.t.push(t);
         self.sum_creep.push(sum_rest);
@@ -292,6 +298,13 @@ impl RegimesAccumulator {
     pub(crate) fn contact(&mut self, grains: &GrainSet, c: Contact, t: f64) {
         if self.geometry.is_none() {
             return;
+        }
+        if let Some(h) = &mut self.hops {
+            match c {
+                Contact::Pair(i, j) => h.pair(grains, i, j, t),
+                Contact::Sleeper(i, _) | Contact::Plate(i) => h.bed(grains, i, t),
+                Contact::TopWall(i) => h.air(grains, i, t),
+            }
         }
         match c {
             Contact::Pair(i, j) | Contact::Sleeper(i, j) => {
@@ -313,6 +326,9 @@ impl RegimesAccumulator {
     pub(crate) fn before_sync(&mut self, grains: &GrainSet, t: f64) {
         for (g, f) in grains.grains.iter().zip(&mut self.flights) {
             f.apex = f.apex.max(highest_until(g, t, self.gravity));
+        }
+        if let Some(h) = &mut self.hops {
+            h.before_sync(grains, t);
         }
     }
 
@@ -411,6 +427,37 @@ impl RegimesAccumulator {
             flights_creep: fc,
             flights_open_at_end: open,
             criterion: self.criterion(),
+            hop: self.hop_split(&frac, &steady_of),
+        }
+    }
+
+    /// The hop split's series and steady values, booked up to the last sample.
+    fn hop_split(
+        &self,
+        frac: &dyn Fn(&[u32]) -> Vec<f64>,
+        steady_of: &dyn Fn(&[f64]) -> (f64, f64),
+    ) -> HopSplit {
+        let (Some(h), Some(&t_last)) = (&self.hops, self.t.last()) else {
+            return HopSplit::default();
+        };
+        let sums = h.finish(t_last);
+        let q = |s: &[f64]| s.iter().map(|x| x / self.width).collect::<Vec<f64>>();
+        let (q_creep, q_saltation) = (q(&sums.creep), q(&sums.saltation));
+        let (q_creep_sat, q_creep_sat_stderr) = steady_of(&q_creep);
+        let (q_saltation_sat, q_saltation_sat_stderr) = steady_of(&q_saltation);
+        HopSplit {
+            frac_bed: frac(&sums.n_bed),
+            frac_low: frac(&sums.n_low),
+            frac_saltation: frac(&sums.n_saltation),
+            q_creep,
+            q_saltation,
+            q_creep_sat,
+            q_creep_sat_stderr,
+            q_saltation_sat,
+            q_saltation_sat_stderr,
+            hops_low: sums.hops_low,
+            hops_saltation: sums.hops_saltation,
+            criterion: h.criterion(self.cfg.saltation_height),
         }
     }
 
@@ -455,6 +502,11 @@ impl RegimesAccumulator {
             bed_surface: y_s,
             saltation_level: level,
             grains: classes,
+            hops: self
+                .hops
+                .as_ref()
+                .map(|h| h.now(grains, t))
+                .unwrap_or_default(),
         })
     }
 }
@@ -482,6 +534,7 @@ fn book(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::grain::Grain;
 
     const G: f64 = 12.0;
     const D: f64 = 0.5;

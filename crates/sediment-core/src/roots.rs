@@ -83,7 +83,7 @@ impl Poly {
     /// second root cannot pass p's return to zero either (p′ > 0 up to the bound's first
     /// root, so p cannot turn before it). Several times cheaper than bracketing every
     /// monotone piece, which is what a grain resting on a sleeper pays at every bounce
-    /// (BENCHMARKS.md, "Sleeping grains"). `None` where it does not apply (p ≤ 0 and not
+    /// (docs/notes/sleeping.md, "A cheaper sleeper contact"). `None` where it does not apply (p ≤ 0 and not
     /// rising under a concave bound) or did not converge in [`ADVANCE_STEPS`] (a graze,
     /// where p′ vanishes at the root): the caller brackets instead.
     fn advance_to_first_fall(&self, lo: f64, hi: f64) -> Option<Option<f64>> {

@@ -390,8 +390,41 @@ pub struct RegimesConfig {
     /// value, in (0, 1).
     pub surface_fraction: f64,
     /// A flight is saltation if its apex (centre height) lies more than this many mean
-    /// diameters above the bed surface, > 0.
+    /// diameters above the bed surface, > 0; a hop ([`crate::hops`]) if its apex lies that
+    /// much above its take-off height.
     pub saltation_height: f64,
+    /// A grain is in the bed while its last bed contact is less than this long ago (t0, >
+    /// 0): the hop criterion's line between lasting contact and flight ([`crate::hops`]).
+    /// Left out of the scenario's JSON at its default, so scenarios without it keep their
+    /// job ids.
+    #[serde(skip_serializing_if = "RegimesConfig::is_default_bed_contact_time")]
+    pub bed_contact_time: f64,
+    /// A grain faster than this (l0/t0) is not part of the bed, however recently it
+    /// touched it, > 0 ([`crate::hops`]). Left out of the scenario's JSON at its default,
+    /// so scenarios without it keep their job ids.
+    #[serde(skip_serializing_if = "RegimesConfig::is_default_bed_speed")]
+    pub bed_speed: f64,
+}
+
+impl RegimesConfig {
+    /// Default of [`RegimesConfig::bed_contact_time`] (t0): a free flight that short rises
+    /// at most g·τ²/8 = 0.015 l0 (3 % of a small diameter), a hop one small diameter high
+    /// lasts 2√(2d/g) = 0.58 t0, and a grain resting or rolling touches the grains under
+    /// it far more often (a resting bed about every t_c).
+    pub const DEFAULT_BED_CONTACT_TIME: f64 = 0.1;
+
+    fn is_default_bed_contact_time(t: &f64) -> bool {
+        *t == Self::DEFAULT_BED_CONTACT_TIME
+    }
+
+    /// Default of [`RegimesConfig::bed_speed`] (l0/t0): launched straight up, a grain that
+    /// fast rises v²/2g = 0.04 l0 (8 % of a small diameter), and a creeping grain at that
+    /// speed rolls two diameters per t0.
+    pub const DEFAULT_BED_SPEED: f64 = 1.0;
+
+    fn is_default_bed_speed(v: &f64) -> bool {
+        *v == Self::DEFAULT_BED_SPEED
+    }
 }
 
 /// Bins of the velocity PDF.
@@ -401,7 +434,7 @@ pub struct RegimesConfig {
 /// residual speed of a few 0.01 l0/t0 of either sign (the half drag kick, the rattle), and
 /// a sleeping one at exactly 0, so with an edge at 0 the resting peak splits between two
 /// bins by that sign (measured: 24–35 % below 0 in a rattling bed, none in a sleeping one;
-/// BENCHMARKS.md, *Stillness*) and two runs of one resting bed differ in their PDF.
+/// docs/notes/sleeping.md, *Stillness, continued*) and two runs of one resting bed differ in their PDF.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PdfConfig {
@@ -458,15 +491,15 @@ pub struct Sleep {
     /// `contact_gap`) must itself have been at rest for `sync_points` sync points. Off, a
     /// grain beside a moving one sleeps, and the moving grain, on an immovable disk where
     /// it had lain on one that fell with it, chatters on it as on the plate (measured at
-    /// parabolic u* = 0.1: 2.3× the events of an awake grain touching no sleeper; BENCHMARKS.md,
-    /// *Sleeping amid stillness*). Left out of the scenario's JSON when off, so scenarios
+    /// parabolic u* = 0.1: 2.3× the events of an awake grain touching no sleeper;
+    /// docs/notes/sleeping.md, *Sleeping amid stillness*). Left out of the scenario's JSON when off, so scenarios
     /// without it keep their job ids.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub still_contacts: bool,
     /// Least speed (l0/t0) at which a grain leaves a sleeper after a soft contact, >= 0;
     /// below g·t_c (0 included) the floor is g·t_c, as off the plate. A grain resting on
     /// a sleeper bounces on it with period 2·(this)/g, so at the TC floor it chatters near
-    /// 1/(2 t_c) (the border cost of *Sleeping amid stillness*, BENCHMARKS.md); a floor of
+    /// 1/(2 t_c) (the border cost of *Sleeping amid stillness*, docs/notes/sleeping.md); a floor of
     /// 0.01 makes its hops 4·10⁻⁶ l0 high and 40× rarer at t_c = 1e-5. It changes only
     /// contacts with sleepers, and its bias is measured there. Left out of the scenario's
     /// JSON at 0, so scenarios without it keep their job ids.
@@ -658,6 +691,8 @@ impl Default for RegimesConfig {
             rest_speed: 0.05,
             surface_fraction: 0.5,
             saltation_height: 1.0,
+            bed_contact_time: RegimesConfig::DEFAULT_BED_CONTACT_TIME,
+            bed_speed: RegimesConfig::DEFAULT_BED_SPEED,
         }
     }
 }
@@ -1019,6 +1054,8 @@ impl Scenario {
                 ));
             }
             positive("observe.regimes.saltation_height", r.saltation_height)?;
+            positive("observe.regimes.bed_contact_time", r.bed_contact_time)?;
+            positive("observe.regimes.bed_speed", r.bed_speed)?;
         }
         Ok(())
     }

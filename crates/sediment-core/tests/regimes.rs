@@ -78,6 +78,46 @@ fn creep_and_saltation_flux_add_up_to_q_at_every_sample() {
 }
 
 #[test]
+fn the_hop_split_adds_up_to_q_at_every_sample_and_sees_more_saltation_than_free_flights() {
+    // The same run read by hops from the bed: every grain sample booked once, to one class.
+    let mut s = common::small_bed(8.0);
+    s.fluid.u_star = 8.0;
+    let out = run(&s);
+    let q = &out.flux.as_ref().unwrap().q;
+    let r = out.regimes.as_ref().unwrap();
+    let h = &r.hop;
+    assert_eq!(h.q_creep.len(), q.len());
+    let scale = q.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+    for (k, &qk) in q.iter().enumerate() {
+        let sum = h.q_creep[k] + h.q_saltation[k];
+        assert!(
+            (sum - qk).abs() <= 1e-13 * scale,
+            "sample {k}: {sum} vs {qk}"
+        );
+        let f = r.frac_rest[k] + h.frac_bed[k] + h.frac_low[k] + h.frac_saltation[k];
+        assert!((f - 1.0).abs() < 1e-12, "sample {k}: fractions sum to {f}");
+    }
+    let st = out.steady.as_ref().unwrap();
+    let sat = h.q_creep_sat + h.q_saltation_sat;
+    assert!(
+        (sat - st.q_sat).abs() <= 1e-12 * st.q_sat.abs(),
+        "{sat} vs {}",
+        st.q_sat
+    );
+    // A mid-air collision ends a free flight but not a hop, and a hop's take-off lies at
+    // or below the bed surface plus a grain: at u* = 8 hops carry at least the flux of
+    // contact-free flights, and some of it.
+    assert!(h.hops_saltation > 0 && h.q_saltation_sat > 0.0);
+    assert!(
+        h.q_saltation_sat >= r.q_saltation_sat,
+        "hop {} < free flight {}",
+        h.q_saltation_sat,
+        r.q_saltation_sat
+    );
+    assert!(h.criterion.starts_with("hop:"), "{}", h.criterion);
+}
+
+#[test]
 fn bed_surface_of_a_lattice_lies_where_the_top_row_chords_fill_half_the_interior() {
     let (d, width, rows) = (0.5, 8.0, 6);
     let grains = lattice_rows(rows, d, width);
@@ -212,6 +252,12 @@ fn a_grain_launched_high_above_a_resting_bed_is_saltation_in_its_flight() {
     let now = sim.regimes_now().unwrap();
     assert_eq!(now.grains[last], RegimeNow::Saltation);
     assert!(now.grains[..last].iter().all(|&c| c == RegimeNow::Rest));
+    // By hops: the row rattles on the plate (in the bed), the launched grain is airborne
+    // and 1.5 l0 above its take-off.
+    assert_eq!(now.hops[last], sediment_core::HopNow::Saltation);
+    assert!(now.hops[..last]
+        .iter()
+        .all(|&c| c == sediment_core::HopNow::Bed));
     assert!((now.bed_surface - y_top).abs() < 0.5 * d);
     sim.run_to_end().unwrap();
     let out = sim.finish();
@@ -225,6 +271,15 @@ fn a_grain_launched_high_above_a_resting_bed_is_saltation_in_its_flight() {
         }
     }
     assert!(r.flights_saltation >= 1);
+    for (k, &t) in r.t.iter().enumerate() {
+        if t > 0.0 && t < 0.95 {
+            assert!(
+                (r.hop.q_saltation[k] - 2.0 / width).abs() < 1e-12,
+                "t = {t}"
+            );
+        }
+    }
+    assert!(r.hop.hops_saltation >= 1);
     // (After landing the single row on the elastic plate (v → −v) throws it up again: no
     // claim about later samples.)
 }
@@ -277,7 +332,7 @@ fn the_observers_change_nothing_else_and_checkpoint_bit_identically() {
 #[test]
 fn bad_regimes_parameters_name_the_field_and_range() {
     type Spoil = fn(&mut Scenario);
-    let cases: [(Spoil, &str); 3] = [
+    let cases: [(Spoil, &str); 4] = [
         (
             |s| s.observe.regimes.as_mut().unwrap().rest_speed = 0.0,
             "observe.regimes.rest_speed",
@@ -289,6 +344,10 @@ fn bad_regimes_parameters_name_the_field_and_range() {
         (
             |s| s.observe.regimes.as_mut().unwrap().saltation_height = f64::NAN,
             "observe.regimes.saltation_height",
+        ),
+        (
+            |s| s.observe.regimes.as_mut().unwrap().bed_contact_time = -0.1,
+            "observe.regimes.bed_contact_time",
         ),
     ];
     for (spoil, field) in cases {

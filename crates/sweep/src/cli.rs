@@ -5,6 +5,7 @@
 //! library modules. Nothing here computes results.
 
 use crate::analyze::{aggregate, compare};
+use crate::define::cost;
 use crate::define::{
     self,
     definition::{self, Expanded},
@@ -20,7 +21,7 @@ use crate::results::status;
 use crate::results::sweep_dir::{self, Prepared, SweepDir};
 use anyhow::{bail, Context};
 use clap::{Args, Parser, Subcommand};
-use sediment_core::Profile;
+use sediment_core::{Numerics, Profile};
 use std::path::{Path, PathBuf};
 
 /// The built-in quick sweep (`sweep run` without a file).
@@ -183,7 +184,11 @@ pub struct CompareArgs {
   sweep single --profile log --u-star 20 --seed 1 --t-end 100 --out run.h5
   sweep single --scenario my.json --set box.width=16 --set drag.scheme=lie --out run.h5")]
 pub struct SingleArgs {
-    /// Scenario file (JSON, any subset of the fields); applied first.
+    /// Numerics preset applied over the engine defaults before anything else: `production`
+    /// (what the shipped sweeps run) or `model` (MODEL.md's t_c = 1e-6, no shortcut).
+    #[arg(long, value_parser = parse_numerics, default_value = "production")]
+    pub numerics: Numerics,
+    /// Scenario file (JSON, any subset of the fields); applied over the preset.
     #[arg(long)]
     pub scenario: Option<PathBuf>,
     /// Fluid profile.
@@ -262,6 +267,16 @@ pub struct MovieArgs {
 fn parse_profile(s: &str) -> Result<Profile, String> {
     serde_json::from_value(serde_json::Value::String(s.to_string()))
         .map_err(|_| format!("unknown profile {s:?}; allowed: log, parabolic"))
+}
+
+fn parse_numerics(s: &str) -> Result<Numerics, String> {
+    Numerics::from_name(s).ok_or_else(|| {
+        let names: Vec<&str> = Numerics::ALL.iter().map(|n| n.name()).collect();
+        format!(
+            "unknown numerics preset {s:?}; allowed: {}",
+            names.join(", ")
+        )
+    })
 }
 
 /// Runs the parsed command; returns what to print on stdout.
@@ -388,6 +403,16 @@ fn finish_run(dir: &SweepDir, r: &runner::RunReport) -> anyhow::Result<()> {
         r.failed.len(),
         dir.root.display()
     ));
+    if r.finished > 0 {
+        output::line(&format!(
+            "time: {} wall (projected {}); {} finished now took {} of job time (projected {})",
+            cost::human(r.wall_seconds),
+            cost::human(r.projected_wall),
+            cost::count(r.finished, "job"),
+            cost::human(r.measured_seconds),
+            cost::human(r.projected_finished)
+        ));
+    }
     if !r.interrupted.is_empty() || r.not_started > 0 {
         bail!(
             "interrupted by a signal: {} running jobs checkpointed, {} not started; the same `sweep run` (or `sweep status {}`) resumes them",
@@ -461,6 +486,7 @@ fn cmd_plot(a: &DirArgs) -> anyhow::Result<()> {
 
 fn cmd_single(a: &SingleArgs) -> anyhow::Result<()> {
     let overrides = Overrides {
+        numerics: a.numerics,
         file: a.scenario.clone(),
         profile: a.profile,
         u_star: a.u_star,

@@ -1,7 +1,7 @@
 //! `sweep bench sleep`: what skipping the bed's idle work saves and what it moves, at the
 //! seven near-threshold points of issue #11 (log, quadratic drag: u* = 1, 1.25, 1.5, 2;
-//! parabolic, linear drag: u* = 0.05, 0.1, 0.2), scheme off and on, at the shipped settings
-//! (t_c = 1e-5, Δt_d = 0.01, Strang).
+//! parabolic, linear drag: u* = 0.05, 0.1, 0.2), scheme off and on, at the shipped numerics
+//! (the production preset, [`speed_target::SHIPPED`]).
 //!
 //! Owns the points, the run plan and the report (a table, or the issue's JSON). Each run
 //! goes from the initial bed to `t_end`; its cost is the CPU seconds of the thread that ran
@@ -11,7 +11,7 @@
 //! velocity floor (`collision.elastic_speed`).
 
 use super::accuracy::measure::thread_cpu_seconds;
-use super::speed_target::{self, T_C};
+use super::speed_target::{self, shipped_t_c};
 use crate::analyze::stats;
 use anyhow::{Context, Result};
 use rayon::prelude::*;
@@ -215,7 +215,7 @@ pub fn run(args: &SleepArgs) -> Result<()> {
             "default_on": default_on,
             "seeds": seeds,
             "t_end": t_end,
-            "t_c": T_C,
+            "t_c": shipped_t_c(),
             "criterion": format!("{criterion:?}").to_lowercase(),
             "elastic_speed": args.elastic_speed,
             "sync_points": sync_points(criterion, args),
@@ -312,7 +312,7 @@ fn speed_table(args: &SleepArgs, criterion: SleepCriterion) -> Result<()> {
     if args.json {
         let out = serde_json::json!({
             "default_on": Scenario::default().sleep.enabled,
-            "t_c": T_C,
+            "t_c": shipped_t_c(),
             "criterion": format!("{criterion:?}").to_lowercase(),
             "elastic_speed": args.elastic_speed,
             "sync_points": sync_points(criterion, args),
@@ -443,8 +443,9 @@ fn summarise(profile: Profile, u: f64, k: usize, all: &[(usize, bool, RunFigures
 
 fn print_table(points: &[SleepPoint], seeds: u64, t_end: f64, default_on: bool) {
     println!(
-        "\nSkipping idle work: standard scene, t_c = {T_C:e}, {seeds} seeds x {t_end} t0 from the \
-         initial bed (default on: {default_on})"
+        "\nSkipping idle work: standard scene, t_c = {:e}, {seeds} seeds x {t_end} t0 from the \
+         initial bed (default on: {default_on})",
+        shipped_t_c()
     );
     println!(
         "{:>10} {:>6} {:>10} {:>10} {:>7} {:>12} {:>12} {:>7} {:>7}",

@@ -218,7 +218,7 @@ pub fn print(rows: &[SpeedRow], plan: Plan) {
     println!(
         "\nSpeed table with the scheme under test: standard scene, t_c = {:e}, {} seed(s), \
          {} t0 warm-up, {} windows of >= {} CPU s and >= {} t0 each, median CPU s per t0",
-        speed_target::T_C,
+        speed_target::shipped_t_c(),
         plan.seeds,
         plan.warmup_t0,
         plan.windows,

@@ -1,8 +1,8 @@
 //! The speed target of issue #4, measured per u*: one core must simulate the standard scene
 //! in under 0.02 s per t0 (20× faster than a soft-sphere DEM's 0.4 s) at every u* of both
-//! profiles and of the log profile with the linear law, at the settings the overnight
-//! sweeps ship (t_c = 1e-5, Δt_d = 0.01, Strang), with the quiescent-bed shortcut off (the
-//! default) and on.
+//! profiles and of the log profile with the linear law, at the numerics the overnight
+//! sweeps ship (the production preset, [`SHIPPED`]), with the quiescent-bed shortcut off
+//! (the default) and on.
 //!
 //! Owns the u* grid and the measurement; part of `sweep bench speed`. Costs are CPU seconds
 //! of the measuring thread over a window after a warm-up from the initial bed, so another
@@ -12,14 +12,19 @@ use super::accuracy::measure::thread_cpu_seconds;
 use anyhow::Result;
 use sediment_core::perf;
 use sediment_core::scenario::DragLawChoice;
-use sediment_core::{Profile, Scenario, Simulation};
+use sediment_core::{Numerics, Profile, Scenario, Simulation};
 use serde::Serialize;
 
 /// Seconds of one core per simulated t0 that the target allows.
 pub const TARGET_SECONDS_PER_T0: f64 = 0.02;
 
-/// The TC time of the shipped overnight sweeps (sweeps/log.json, sweeps/parabolic.json).
-pub const T_C: f64 = 1e-5;
+/// The numerics the shipped sweeps run, which every benchmark of `sweep bench` measures.
+pub const SHIPPED: Numerics = Numerics::Production;
+
+/// The TC time of [`SHIPPED`] (t0), for the benchmarks' headers.
+pub fn shipped_t_c() -> f64 {
+    SHIPPED.scenario().collision.t_c
+}
 
 /// (profile, drag law, u* values): the shipped sweeps' ranges, thinned.
 pub const GRID: [(Profile, DragLawChoice, &[f64]); 3] = [
@@ -120,13 +125,13 @@ fn point(
     })
 }
 
-/// A point's scene: the standard scene with the point's drag law at the shipped TC time,
+/// A point's scene: the standard scene with the point's drag law at the shipped numerics,
 /// without the PDF and the profiles (what the overnight sweeps' jobs cost, less their
 /// histograms).
 pub fn scene(profile: Profile, law: DragLawChoice, u: f64) -> Scenario {
     let mut s = perf::standard_scene(profile, u);
     s.drag.law = law;
-    s.collision.t_c = T_C;
+    SHIPPED.apply(&mut s);
     s.observe.pdf = None;
     s.observe.profiles = None;
     s
@@ -135,8 +140,9 @@ pub fn scene(profile: Profile, law: DragLawChoice, u: f64) -> Scenario {
 /// Prints the table.
 pub fn print(points: &[TargetPoint]) {
     crate::output::line(&format!(
-        "\nSpeed target: < {TARGET_SECONDS_PER_T0} CPU s per t0, standard scene, t_c = {T_C:e}, \
-         Δt_d = 0.01, Strang (one core)"
+        "\nSpeed target: < {TARGET_SECONDS_PER_T0} CPU s per t0, standard scene, {SHIPPED} \
+         numerics (t_c = {:e}), Δt_d = 0.01, Strang (one core)",
+        shipped_t_c()
     ));
     crate::output::line(&format!(
         "{:>10} {:>9} {:>6} {:>6} {:>10} {:>12} {:>8} {:>6}",

@@ -63,22 +63,7 @@ pub fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// Merges `patch` into `target`: objects merge key by key, anything else replaces.
-pub fn deep_merge(target: &mut Value, patch: &Value) {
-    match (target, patch) {
-        (Value::Object(t), Value::Object(p)) => {
-            for (k, v) in p {
-                match t.get_mut(k) {
-                    Some(slot) if slot.is_object() && v.is_object() => deep_merge(slot, v),
-                    _ => {
-                        t.insert(k.clone(), v.clone());
-                    }
-                }
-            }
-        }
-        (t, p) => *t = p.clone(),
-    }
-}
+pub use sediment_core::numerics::deep_merge;
 
 /// Sets the value at a dotted path (`fluid.u_star`), creating objects where the path
 /// passes through a missing key or `null` (so `observe.pdf.bins` works when `pdf` is off).

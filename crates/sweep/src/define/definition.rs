@@ -19,7 +19,7 @@ use crate::define::canonical::{
 use crate::define::scenario::scenario_from_value;
 use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha20Rng;
-use sediment_core::{Profile, Scenario};
+use sediment_core::{Numerics, Profile, Scenario};
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 use std::collections::{BTreeMap, BTreeSet};
@@ -52,6 +52,10 @@ pub struct SweepDef {
     /// Wall seconds between checkpoints of a running job (default 180).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub checkpoint_seconds: Option<f64>,
+    /// The numerics preset every job starts from (default `production`); `base`, the
+    /// profiles' `base` and `vary` go over it.
+    #[serde(default)]
+    pub numerics: Numerics,
     /// Scenario overrides shared by every job (any engine field, nested as in a scenario).
     #[serde(default)]
     pub base: Map<String, Value>,
@@ -281,10 +285,27 @@ pub fn read_definition(path: &std::path::Path) -> Result<Expanded, DefError> {
 }
 
 /// The fingerprint of a definition.
+///
+/// The preset enters through what it sets: `base` is fingerprinted as the jobs see it, the
+/// preset's fields with `base` merged over them ([`effective_base`]). So a value spelled out
+/// in `base` or left to the preset that holds it gives the same fingerprint, and a preset
+/// whose values change changes every fingerprint that uses it.
 pub fn fingerprint(def: &SweepDef) -> String {
     let mut v = serde_json::to_value(def).expect("a definition always serialises");
     remove_path(&mut v, "checkpoint_seconds");
+    remove_path(&mut v, "numerics");
+    v["base"] = Value::Object(effective_base(def));
     sha256_hex(&to_canonical(&v))
+}
+
+/// The preset's fields with the definition's `base` merged over them.
+pub fn effective_base(def: &SweepDef) -> Map<String, Value> {
+    let mut v = def.numerics.overrides();
+    deep_merge(&mut v, &Value::Object(def.base.clone()));
+    match v {
+        Value::Object(m) => m,
+        _ => unreachable!("a preset's overrides are an object"),
+    }
 }
 
 /// Validates a definition and expands it into jobs, deterministically: profiles in name
@@ -292,7 +313,7 @@ pub fn fingerprint(def: &SweepDef) -> String {
 /// in list order, last key fastest), then seed index.
 pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
     check_header(&def)?;
-    let base = scenario_value_with(&def.base, "base")?;
+    let base = scenario_value_with(&effective_base(&def), "base")?;
     let combos = vary_combinations(&def.vary)?;
     let mut jobs = Vec::new();
     for (name, grid) in &def.profiles {
@@ -761,14 +782,15 @@ mod tests {
 
     #[test]
     fn fit_ranges_leave_the_fingerprint_of_definitions_without_them_unchanged() {
-        // The fingerprint of DEF as computed before `fits` existed: resuming a directory
-        // prepared then must still find its definition unchanged.
+        // The fingerprint of DEF as computed before `fits` existed, with `base` as the jobs
+        // see it (the production preset's t_c under it): resuming a directory prepared
+        // with it must still find its definition unchanged.
         let plain = parse(DEF).unwrap();
         assert_eq!(
             plain.fingerprint,
             sha256_hex(&to_canonical(&serde_json::json!({
                 "name": "t", "seed": 7, "seeds": 2,
-                "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}},
+                "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}, "collision": {"t_c": 1e-5}},
                 "profiles": {"log": {"u_star": [2.0, 4.0], "base": {}}, "parabolic": {"u_star": [0.5], "base": {}}},
                 "vary": {}
             })))

@@ -1,12 +1,14 @@
 //! What a sweep is, before anything runs: the definition format (`sweeps/*.json`), its
-//! expansion into jobs, each job's identity (id, engine seed, parameter hash) and the
-//! canonical JSON every hash is computed over.
+//! expansion into jobs, each job's identity (id, engine seed, parameter hash), the
+//! canonical JSON every hash is computed over, and what each job is projected to cost
+//! ([`cost`]).
 //!
 //! Data flow: `define` → [`crate::execute`] (runs the jobs) → [`crate::store`] (job files)
 //! → [`crate::analyze`] (summary) → [`crate::figures`]. Nothing here touches a results
 //! directory or HDF5.
 
 pub mod canonical;
+pub mod cost;
 pub mod definition;
 pub mod scenario;
 

@@ -43,6 +43,8 @@ pub struct JobRun {
     pub events: u64,
     /// Simulated time at which this session started (0 unless resumed).
     pub resumed_from: f64,
+    /// Wall seconds of the earlier sessions (0 unless resumed).
+    pub prior_wall_seconds: f64,
 }
 
 /// Why a job did not finish.
@@ -131,6 +133,7 @@ pub fn run(spec: &JobSpec, on_tick: &mut dyn FnMut(Tick)) -> Result<JobRun, JobE
         wall_seconds: prior_wall + start.elapsed().as_secs_f64(),
         events,
         resumed_from,
+        prior_wall_seconds: prior_wall,
     })
 }
 

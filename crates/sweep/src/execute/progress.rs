@@ -3,13 +3,14 @@
 //! lines otherwise.
 //!
 //! Owns everything printed while jobs run. It is fed by the runner (job started,
-//! finished, failed) and by the jobs' tick callbacks; it never decides anything.
+//! finished, failed) and by the jobs' tick callbacks; it never decides anything. The ETA
+//! is the cost model's ([`crate::define::cost`]): every job's projection, scaled by the
+//! measured ratio over the jobs finished and the simulated time of the running ones.
 
+use crate::define::cost::{self, Eta, Standing};
 use crate::execute::job::Tick;
 use crate::output;
-use indicatif::{
-    HumanDuration, MultiProgress, ProgressBar, ProgressDrawTarget, ProgressState, ProgressStyle,
-};
+use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::collections::BTreeMap;
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -19,15 +20,44 @@ use std::time::{Duration, Instant};
 /// Interval between heartbeat lines in plain mode.
 const HEARTBEAT: Duration = Duration::from_secs(30);
 
+/// What the ETA knows of one job to run: its projection and where it ended.
+#[derive(Debug, Clone, Copy)]
+pub struct Planned {
+    /// Projected job seconds of the whole job ([`cost::projected`]).
+    pub projected: f64,
+    /// The job's `run.t_end` (t0).
+    pub t_end: f64,
+    /// Simulated time it resumes from (t0), 0 for a fresh job.
+    pub t_start: f64,
+}
+
+impl Planned {
+    /// The projected job seconds of the part of the job this run does.
+    pub fn share(&self) -> f64 {
+        self.projected * (1.0 - self.t_start / self.t_end).max(0.0)
+    }
+}
+
 /// Shared progress state of a sweep run.
 pub struct Progress {
     mode: Mode,
     started: Instant,
     total: u64,
+    threads: usize,
     done: AtomicU64,
     events: AtomicU64,
     running: Mutex<BTreeMap<usize, Running>>,
+    plan: Vec<Planned>,
+    /// Per planned job: job seconds of this session once it ended (failed: `None` too,
+    /// and left out of the ETA).
+    ended: Mutex<Vec<Option<Ended>>>,
     last_heartbeat: Mutex<Instant>,
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Ended {
+    Done { seconds: f64 },
+    Failed,
 }
 
 enum Mode {
@@ -43,16 +73,7 @@ struct Running {
     tick: Option<Tick>,
     base_events: Option<u64>,
     bar: Option<ProgressBar>,
-}
-
-/// The overall ETA; unknown ("?") until a first job has finished, where indicatif would
-/// show a misleading "0s".
-fn eta(state: &ProgressState, w: &mut dyn std::fmt::Write) {
-    let _ = if state.pos() == 0 {
-        write!(w, "?")
-    } else {
-        write!(w, "{:#}", HumanDuration(state.eta()))
-    };
+    started: Instant,
 }
 
 /// Whether stdout is a terminal (bars) or not (plain lines).
@@ -61,17 +82,17 @@ pub fn interactive() -> bool {
 }
 
 impl Progress {
-    /// Progress for `total` jobs to run now.
-    pub fn new(total: usize, interactive: bool) -> Self {
+    /// Progress for the jobs of `plan`, to run now on `threads` workers.
+    pub fn new(plan: Vec<Planned>, threads: usize, interactive: bool) -> Self {
+        let total = plan.len();
         let mode = if interactive {
             let multi = MultiProgress::with_draw_target(ProgressDrawTarget::stdout());
             let overall = multi.add(ProgressBar::new(total as u64));
             overall.set_style(
                 ProgressStyle::with_template(
-                    "{elapsed_precise} [{bar:30.cyan/blue}] {pos}/{len} jobs  ETA {eta}  {msg}",
+                    "{elapsed_precise} [{bar:30.cyan/blue}] {pos}/{len} jobs  {msg}",
                 )
                 .expect("template is valid")
-                .with_key("eta", eta)
                 .progress_chars("=> "),
             );
             overall.enable_steady_tick(Duration::from_millis(500));
@@ -83,11 +104,57 @@ impl Progress {
             mode,
             started: Instant::now(),
             total: total as u64,
+            threads,
             done: AtomicU64::new(0),
             events: AtomicU64::new(0),
             running: Mutex::new(BTreeMap::new()),
+            ended: Mutex::new(vec![None; total]),
+            plan,
             last_heartbeat: Mutex::new(Instant::now()),
         }
+    }
+
+    /// The cost model's remaining wall time of the jobs of this run.
+    fn eta(&self) -> String {
+        let ended = self.ended.lock().expect("progress lock").clone();
+        let running = self.running.lock().expect("progress lock");
+        let mut jobs = Vec::with_capacity(self.plan.len());
+        let mut longest: f64 = 0.0;
+        for (k, p) in self.plan.iter().enumerate() {
+            // This session's share of the job: from where it resumed to its end.
+            let (proj, span) = (p.share(), p.t_end - p.t_start);
+            let standing = match ended[k] {
+                Some(Ended::Done { seconds }) => Standing::Done { seconds },
+                Some(Ended::Failed) => continue,
+                None => match running.get(&k).and_then(|r| r.tick.map(|t| (r, t))) {
+                    Some((r, t)) => Standing::Partial {
+                        t: t.sim_time - p.t_start,
+                        seconds: r.started.elapsed().as_secs_f64(),
+                    },
+                    None => Standing::Pending,
+                },
+            };
+            let left = match standing {
+                Standing::Done { .. } => 0.0,
+                Standing::Partial { t, .. } => proj * (1.0 - t / span).max(0.0),
+                Standing::Pending => proj,
+            };
+            longest = longest.max(left);
+            jobs.push((proj, span, standing));
+        }
+        drop(running);
+        let eta = Eta::new(&jobs);
+        if eta.correction == 1.0 && self.done.load(Ordering::Relaxed) == 0 {
+            // Nothing measured yet: the table alone.
+            return format!(
+                "ETA ~{} (projected)",
+                cost::human(eta.wall_seconds(self.threads, longest))
+            );
+        }
+        format!(
+            "ETA {}",
+            cost::human(eta.wall_seconds(self.threads, longest))
+        )
     }
 
     /// Prints a line above the bars (or plainly).
@@ -127,6 +194,7 @@ impl Progress {
             tick: None,
             base_events: None,
             bar,
+            started: Instant::now(),
         };
         self.running
             .lock()
@@ -160,7 +228,7 @@ impl Progress {
     fn refresh(&self) {
         match &self.mode {
             Mode::Bars { overall, .. } => {
-                overall.set_message(format!("{:.3e} events/s", self.rate()))
+                overall.set_message(format!("{}  {:.3e} events/s", self.eta(), self.rate()))
             }
             Mode::Plain => self.heartbeat(),
         }
@@ -172,6 +240,7 @@ impl Progress {
             return;
         }
         *last = Instant::now();
+        let eta = self.eta();
         let running = self.running.lock().expect("progress lock");
         let jobs: Vec<String> = running
             .values()
@@ -181,7 +250,7 @@ impl Progress {
             })
             .collect();
         output::line(&format!(
-            "[{}/{}] {:.0} s elapsed, {:.3e} events/s; running: {}",
+            "[{}/{}] {:.0} s elapsed, {eta}, {:.3e} events/s; running: {}",
             self.done.load(Ordering::Relaxed),
             self.total,
             self.started.elapsed().as_secs_f64(),
@@ -190,7 +259,10 @@ impl Progress {
         ));
     }
 
-    fn remove(&self, index: usize) {
+    fn remove(&self, index: usize, ended: Ended) {
+        if let Some(e) = self.ended.lock().expect("progress lock").get_mut(index) {
+            *e = Some(ended);
+        }
         if let Some(r) = self.running.lock().expect("progress lock").remove(&index) {
             if let Some(bar) = r.bar {
                 bar.finish_and_clear();
@@ -208,7 +280,13 @@ impl Progress {
         events: u64,
         note: Option<&str>,
     ) {
-        self.remove(index);
+        let seconds = self
+            .running
+            .lock()
+            .expect("progress lock")
+            .get(&index)
+            .map_or(wall_seconds, |r| r.started.elapsed().as_secs_f64());
+        self.remove(index, Ended::Done { seconds });
         let n = self.done.fetch_add(1, Ordering::Relaxed) + 1;
         if let Mode::Bars { overall, .. } = &self.mode {
             overall.inc(1);
@@ -222,7 +300,7 @@ impl Progress {
 
     /// A job failed.
     pub fn job_failed(&self, index: usize, label: &str, reason: &str) {
-        self.remove(index);
+        self.remove(index, Ended::Failed);
         let n = self.done.fetch_add(1, Ordering::Relaxed) + 1;
         if let Mode::Bars { overall, .. } = &self.mode {
             overall.inc(1);

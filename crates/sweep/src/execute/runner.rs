@@ -6,10 +6,11 @@
 //! Owns the order of those steps and the failure record (`<id>.failed.json`). It does
 //! not parse definitions or draw progress itself.
 
+use crate::define::cost;
 use crate::define::definition::SweepJob;
 use crate::execute::interrupt;
 use crate::execute::job::{self, JobError, JobRun, JobSpec};
-use crate::execute::progress::Progress;
+use crate::execute::progress::{Planned, Progress};
 use crate::results::atomic;
 use crate::results::lock::DirLock;
 use crate::results::status::{self, JobState};
@@ -53,6 +54,17 @@ pub struct RunReport {
     pub interrupted: Vec<(String, f64)>,
     /// Not started because a signal came first.
     pub not_started: usize,
+    /// The cost model's projection of the jobs to run now (job seconds, the part left of
+    /// resumed ones).
+    pub projected_seconds: f64,
+    /// Its wall time on the run's threads.
+    pub projected_wall: f64,
+    /// Job seconds the jobs finished now took in this run.
+    pub measured_seconds: f64,
+    /// The projection of those same jobs.
+    pub projected_finished: f64,
+    /// Wall seconds of this run.
+    pub wall_seconds: f64,
 }
 
 enum Message {
@@ -73,8 +85,22 @@ pub fn run_jobs(
         total: jobs.len(),
         ..RunReport::default()
     };
-    let todo = triage(dir, jobs, &mut report)?;
-    let progress = Progress::new(todo.len(), opts.interactive);
+    let (todo, plan) = triage(dir, jobs, &mut report)?;
+    report.projected_seconds = plan.iter().map(Planned::share).sum();
+    report.projected_wall = projected_wall(&plan, opts.threads);
+    let plan_copy = plan.clone();
+    let progress = Progress::new(plan, opts.threads, opts.interactive);
+    if !todo.is_empty() {
+        progress.println(&format!(
+            "projected: {} of job time for {} to run, about {} wall on {} (cost model, \
+             docs/sweep.md)",
+            cost::human(report.projected_seconds),
+            cost::count(todo.len(), "job"),
+            cost::human(report.projected_wall),
+            cost::count(opts.threads, "thread")
+        ));
+    }
+    let started = std::time::Instant::now();
     for p in &report.moved_aside {
         progress.println(&format!(
             "invalid job file moved aside to {}; rerunning it",
@@ -92,7 +118,7 @@ pub fn run_jobs(
         .build()?;
     let (tx, rx) = mpsc::channel::<Message>();
     std::thread::scope(|scope| {
-        let writer = scope.spawn(|| write_results(dir, &todo, rx, &progress, lock));
+        let writer = scope.spawn(|| write_results(dir, &todo, &plan_copy, rx, &progress, lock));
         pool.install(|| {
             todo.par_iter()
                 .enumerate()
@@ -108,27 +134,39 @@ pub fn run_jobs(
         });
         let ended = writer.join().expect("writer thread panicked");
         report.finished = ended.finished;
+        report.measured_seconds = ended.measured_seconds;
+        report.projected_finished = ended.projected_finished;
         report.resumed = ended.resumed;
         report.failed = ended.failed;
         report.interrupted = ended.interrupted;
     });
     report.not_started =
         todo.len() - report.finished - report.failed.len() - report.interrupted.len();
+    report.wall_seconds = started.elapsed().as_secs_f64();
     progress.finish();
     Ok(report)
 }
 
+/// Wall seconds the cost model projects for `plan` on `threads` workers, before anything
+/// is measured.
+fn projected_wall(plan: &[Planned], threads: usize) -> f64 {
+    let total: f64 = plan.iter().map(Planned::share).sum();
+    let longest = plan.iter().map(Planned::share).fold(0.0, f64::max);
+    (total / threads.max(1) as f64).max(longest)
+}
+
 /// Decides what to run; removes leftovers of killed processes (of these jobs only).
+/// Also returns each job's cost plan (projection, `t_end`, the time it resumes from).
 fn triage<'a>(
     dir: &SweepDir,
     jobs: &'a [SweepJob],
     report: &mut RunReport,
-) -> anyhow::Result<Vec<&'a SweepJob>> {
+) -> anyhow::Result<(Vec<&'a SweepJob>, Vec<Planned>)> {
     std::fs::create_dir_all(dir.jobs_dir())?;
     let ids: std::collections::BTreeSet<&str> = jobs.iter().map(|j| j.id.as_str()).collect();
     let owned = |name: &str| name.split_once('.').is_some_and(|(id, _)| ids.contains(id));
     atomic::cleanup_temps(&dir.jobs_dir(), owned)?;
-    let mut todo = Vec::new();
+    let (mut todo, mut plan) = (Vec::new(), Vec::new());
     for j in jobs {
         let st = status::job_status(dir, j);
         let h5 = dir.job_h5(&j.id);
@@ -144,9 +182,18 @@ fn triage<'a>(
             }
             _ => {}
         }
+        plan.push(Planned {
+            projected: st.projected_seconds,
+            t_end: st.t_end,
+            t_start: if st.state == JobState::Interrupted {
+                st.t_reached
+            } else {
+                0.0
+            },
+        });
         todo.push(j);
     }
-    Ok(todo)
+    Ok((todo, plan))
 }
 
 fn remove_if_exists(p: &std::path::Path) -> std::io::Result<()> {
@@ -195,6 +242,8 @@ fn panic_text(p: &Box<dyn std::any::Any + Send>) -> String {
 #[derive(Default)]
 struct Ended {
     finished: usize,
+    measured_seconds: f64,
+    projected_finished: f64,
     resumed: usize,
     failed: Vec<(String, String)>,
     interrupted: Vec<(String, f64)>,
@@ -204,6 +253,7 @@ struct Ended {
 fn write_results(
     dir: &SweepDir,
     todo: &[&SweepJob],
+    plan: &[Planned],
     rx: mpsc::Receiver<Message>,
     progress: &Progress,
     lock: &DirLock,
@@ -229,6 +279,8 @@ fn write_results(
         match outcome {
             Ok(run) => {
                 ended.finished += 1;
+                ended.measured_seconds += run.wall_seconds - run.prior_wall_seconds;
+                ended.projected_finished += plan[k].share();
                 ended.resumed += usize::from(run.resumed_from > 0.0);
                 let note = stop_note(&run);
                 progress.job_done(k, &j.label(), run.wall_seconds, run.events, note.as_deref());

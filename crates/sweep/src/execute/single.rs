@@ -1,19 +1,19 @@
 //! `sweep single`: one scenario, run to its end, written in the job-file layout.
 //!
-//! Owns building a scenario from the command line (`--scenario` file, the named flags,
-//! then every `--set path=value` in order, values parsed as JSON with a fallback to a
-//! string). Running and writing reuse [`crate::execute::job`] and [`crate::store`]; the checkpoint
+//! Owns building a scenario from the command line (the `--numerics` preset over the
+//! defaults, then the `--scenario` file, the named flags, then every `--set path=value` in
+//! order, values parsed as JSON with a fallback to a string). Running and writing reuse [`crate::execute::job`] and [`crate::store`]; the checkpoint
 //! lives beside the output (`<out>.ckpt.json`), so an interrupted `single` resumes too.
 
 use crate::define::canonical::{deep_merge, set_path};
 use crate::define::definition::{self, SweepJob};
 use crate::define::scenario::scenario_from_value;
 use crate::execute::job::{self, JobSpec};
-use crate::execute::progress::Progress;
+use crate::execute::progress::{Planned, Progress};
 use crate::execute::runner;
 use crate::store;
 use anyhow::{bail, Context};
-use sediment_core::{Profile, Scenario};
+use sediment_core::{Numerics, Profile, Scenario};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -34,6 +34,8 @@ pub struct SingleConfig {
 /// Scenario overrides from the command line.
 #[derive(Debug, Clone, Default)]
 pub struct Overrides {
+    /// `--numerics`: the preset applied over the defaults, before everything else.
+    pub numerics: Numerics,
     /// `--scenario FILE` contents.
     pub file: Option<PathBuf>,
     /// `--profile`.
@@ -51,7 +53,7 @@ pub struct Overrides {
 /// Builds and validates the scenario. Every error is one line naming the field (and for
 /// a number, the engine's allowed range).
 pub fn build_scenario(o: &Overrides) -> anyhow::Result<Scenario> {
-    let mut v = serde_json::to_value(Scenario::default()).expect("default serialises");
+    let mut v = serde_json::to_value(o.numerics.scenario()).expect("a scenario serialises");
     if let Some(path) = &o.file {
         let text = std::fs::read_to_string(path)
             .with_context(|| format!("cannot read {}", path.display()))?;
@@ -155,7 +157,12 @@ pub fn run(cfg: &SingleConfig) -> anyhow::Result<String> {
         ckpt_path: ckpt_path(&cfg.out),
         checkpoint_seconds: cfg.checkpoint_seconds,
     };
-    let progress = Progress::new(1, cfg.interactive);
+    let plan = Planned {
+        projected: crate::define::cost::projected(&job),
+        t_end: job.scenario.run.t_end,
+        t_start: 0.0,
+    };
+    let progress = Progress::new(vec![plan], 1, cfg.interactive);
     progress.job_started(0, &job.label());
     let run = job::run(&spec, &mut |t| progress.job_tick(0, t))?;
     store::write_job(&cfg.out, &runner::job_meta(&job, &run), &run.output)?;

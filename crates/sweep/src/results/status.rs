@@ -4,8 +4,10 @@
 //! a Slurm task running it), failed (a `.failed.json`, or a job file that does not
 //! validate), pending (nothing yet).
 //!
-//! Owns the scan and its two renderings (table, JSON). It does not change any file.
+//! Owns the scan and its two renderings (table, JSON), with the sweep's remaining time from
+//! the cost model ([`crate::define::cost`]). It does not change any file.
 
+use crate::define::cost::{self, Eta, Standing};
 use crate::define::definition::SweepJob;
 use crate::results::sweep_dir::SweepDir;
 use crate::store;
@@ -60,6 +62,16 @@ pub struct JobStatus {
     /// Why it failed, where an interrupted job stands, or how a done job with the adaptive
     /// stop rule ended (`None` for a done fixed-length job).
     pub reason: Option<String>,
+    /// Simulated time reached (t0): `t_end` when done, the checkpoint's when running or
+    /// interrupted, 0 otherwise.
+    pub t_reached: f64,
+    /// The job's `run.t_end` (t0).
+    pub t_end: f64,
+    /// Job seconds spent so far: the job file's when done, the checkpoint's when running
+    /// or interrupted, 0 otherwise.
+    pub job_seconds: f64,
+    /// The cost model's projection of the whole job (job seconds, [`cost::projected`]).
+    pub projected_seconds: f64,
 }
 
 /// Header of a checkpoint file that status reads (the checkpoint itself is skipped).
@@ -69,6 +81,8 @@ struct CheckpointHead {
     t_end: f64,
     #[serde(default)]
     params_hash: String,
+    #[serde(default)]
+    wall_seconds: f64,
 }
 
 #[derive(serde::Deserialize)]
@@ -92,6 +106,10 @@ pub fn from_summary(jobs: &[SweepJob], done_ids: &[String]) -> Vec<JobStatus> {
                 JobState::Pending
             },
             reason: None,
+            t_reached: 0.0,
+            t_end: j.scenario.run.t_end,
+            job_seconds: 0.0,
+            projected_seconds: cost::projected(j),
         })
         .collect()
 }
@@ -112,24 +130,51 @@ pub fn scan(dir: &SweepDir, jobs: &[SweepJob]) -> Vec<JobStatus> {
 
 /// The state of one job.
 pub fn job_status(dir: &SweepDir, job: &SweepJob) -> JobStatus {
-    let (state, reason) = state_of(dir, job);
+    let found = state_of(dir, job);
     JobStatus {
         index: job.index,
         id: job.id.clone(),
         profile: job.profile.name().to_string(),
         u_star: job.u_star,
         seed_index: job.seed_index,
-        state,
-        reason,
+        state: found.state,
+        reason: found.reason,
+        t_reached: found.t_reached,
+        t_end: job.scenario.run.t_end,
+        job_seconds: found.job_seconds,
+        projected_seconds: cost::projected(job),
     }
 }
 
-fn state_of(dir: &SweepDir, job: &SweepJob) -> (JobState, Option<String>) {
+/// What the files say of one job.
+struct Found {
+    state: JobState,
+    reason: Option<String>,
+    t_reached: f64,
+    job_seconds: f64,
+}
+
+impl Found {
+    fn new(state: JobState, reason: Option<String>) -> Found {
+        Found {
+            state,
+            reason,
+            t_reached: 0.0,
+            job_seconds: 0.0,
+        }
+    }
+}
+
+fn state_of(dir: &SweepDir, job: &SweepJob) -> Found {
     let h5 = dir.job_h5(&job.id);
     if h5.exists() {
         return match store::validate_job(&h5, &job.params_hash) {
-            Ok(()) => (JobState::Done, done_reason(&h5)),
-            Err(e) => (
+            Ok(()) => Found {
+                t_reached: job.scenario.run.t_end,
+                job_seconds: store::read_job_seconds(&h5).unwrap_or(0.0),
+                ..Found::new(JobState::Done, done_reason(&h5))
+            },
+            Err(e) => Found::new(
                 JobState::Failed,
                 Some(format!(
                     "invalid job file ({e}); `sweep run` moves it aside and reruns it"
@@ -141,16 +186,23 @@ fn state_of(dir: &SweepDir, job: &SweepJob) -> (JobState, Option<String>) {
         let reason = serde_json::from_str::<FailedFile>(&text)
             .map(|f| f.reason)
             .unwrap_or_else(|e| format!("unreadable failure record: {e}"));
-        return (JobState::Failed, Some(reason));
+        return Found::new(JobState::Failed, Some(reason));
     }
     let ckpt = dir.job_ckpt(&job.id);
     if let Ok(text) = std::fs::read_to_string(&ckpt) {
-        return (
-            JobState::Interrupted,
-            Some(checkpoint_reason(&ckpt, &text, job)),
-        );
+        let head = serde_json::from_str::<CheckpointHead>(&text)
+            .ok()
+            .filter(|h| h.params_hash == job.params_hash);
+        return Found {
+            t_reached: head.as_ref().map_or(0.0, |h| h.sim_time),
+            job_seconds: head.as_ref().map_or(0.0, |h| h.wall_seconds),
+            ..Found::new(
+                JobState::Interrupted,
+                Some(checkpoint_reason(&ckpt, &text, job)),
+            )
+        };
     }
-    (JobState::Pending, None)
+    Found::new(JobState::Pending, None)
 }
 
 /// How a done job ended, if the adaptive rule could have shortened it.
@@ -197,9 +249,73 @@ pub fn counts(statuses: &[JobStatus]) -> BTreeMap<&'static str, usize> {
     c
 }
 
-/// The `--json` rendering: `{"jobs": [...], "counts": {...}}`.
+/// The sweep's remaining time from the cost model, corrected by what its jobs measured.
+pub fn eta(statuses: &[JobStatus]) -> Eta {
+    let jobs: Vec<(f64, f64, Standing)> = statuses
+        .iter()
+        .map(|s| {
+            let standing = match s.state {
+                JobState::Done => Standing::Done {
+                    seconds: s.job_seconds,
+                },
+                _ if s.t_reached > 0.0 => Standing::Partial {
+                    t: s.t_reached,
+                    seconds: s.job_seconds,
+                },
+                _ => Standing::Pending,
+            };
+            (s.projected_seconds, s.t_end, standing)
+        })
+        .collect();
+    Eta::new(&jobs)
+}
+
+/// Threads a sweep would run on here: every core, as `sweep run` defaults to.
+fn threads_here() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// The `--json` rendering: `{"jobs": [...], "counts": {...}, "eta": {...}}`.
 pub fn to_json(statuses: &[JobStatus]) -> String {
-    serde_json::json!({"jobs": statuses, "counts": counts(statuses)}).to_string()
+    let e = eta(statuses);
+    serde_json::json!({
+        "jobs": statuses,
+        "counts": counts(statuses),
+        "eta": {
+            "projected_job_seconds": e.projected_total,
+            "correction": e.correction,
+            "remaining_job_seconds": e.remaining,
+            "threads": threads_here(),
+            "remaining_wall_seconds": e.wall_seconds(threads_here(), longest_left(statuses)),
+        },
+    })
+    .to_string()
+}
+
+/// The projection of the longest job not done (job seconds, uncorrected).
+fn longest_left(statuses: &[JobStatus]) -> f64 {
+    statuses
+        .iter()
+        .filter(|s| s.state != JobState::Done)
+        .map(|s| s.projected_seconds * (1.0 - s.t_reached / s.t_end).max(0.0))
+        .fold(0.0, f64::max)
+}
+
+/// One line: projected, spent and remaining time of the sweep.
+pub fn eta_line(statuses: &[JobStatus]) -> String {
+    let e = eta(statuses);
+    let spent: f64 = statuses.iter().map(|s| s.job_seconds).sum();
+    let threads = threads_here();
+    format!(
+        "time: projected {} of job time in all (cost model); spent {}; left about {} \
+         of job time, {} wall on {} (projections × {:.2}, the measured ratio)",
+        cost::human(e.projected_total),
+        cost::human(spent),
+        cost::human(e.remaining),
+        cost::human(e.wall_seconds(threads, longest_left(statuses))),
+        cost::count(threads, "thread"),
+        e.correction
+    )
 }
 
 /// The table rendering.
@@ -225,5 +341,7 @@ pub fn to_table(statuses: &[JobStatus]) -> String {
         "{} jobs: {} done, {} running, {} interrupted, {} failed, {} pending\n",
         c["total"], c["done"], c["running"], c["interrupted"], c["failed"], c["pending"]
     ));
+    out.push_str(&eta_line(statuses));
+    out.push('\n');
     out
 }

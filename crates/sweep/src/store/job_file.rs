@@ -12,7 +12,7 @@ use super::{
 };
 use crate::results::atomic;
 use hdf5::File;
-use sediment_core::{RegimeSeries, RunOutput, SegregationSeries, StopReason, StopRecord};
+use sediment_core::{HopSplit, RegimeSeries, RunOutput, SegregationSeries, StopReason, StopRecord};
 use std::path::Path;
 
 /// Identity and bookkeeping of a job, stored as root attributes.
@@ -172,6 +172,14 @@ fn write_regimes(file: &File, out: &RunOutput) -> hdf5::Result<()> {
         q_pdf_fast_sat: f64::NAN,
         top_hits_per_t0: f64::NAN,
         criterion: "off (observe.regimes = null)".into(),
+        hop: HopSplit {
+            q_creep_sat: f64::NAN,
+            q_creep_sat_stderr: f64::NAN,
+            q_saltation_sat: f64::NAN,
+            q_saltation_sat_stderr: f64::NAN,
+            criterion: "off (observe.regimes = null)".into(),
+            ..HopSplit::default()
+        },
         ..RegimeSeries::default()
     };
     let r = out.regimes.as_ref().unwrap_or(&off);
@@ -195,7 +203,28 @@ fn write_regimes(file: &File, out: &RunOutput) -> hdf5::Result<()> {
     put_f64(&g, &s::REGIMES_PDF_MIN_VELOCITY, r.pdf_min_velocity)?;
     put_f64(&g, &s::REGIMES_Q_PDF_FAST_SAT, r.q_pdf_fast_sat)?;
     put_f64(&g, &s::REGIMES_TOP_HITS_PER_T0, r.top_hits_per_t0)?;
-    put_str(&g, &s::REGIMES_CRITERION, &r.criterion)
+    put_str(&g, &s::REGIMES_CRITERION, &r.criterion)?;
+    write_hops(&g, &r.hop)
+}
+
+/// The hop split, beside the contact-free flights' in `regimes`.
+fn write_hops(g: &hdf5::Group, h: &HopSplit) -> hdf5::Result<()> {
+    put_f64s(g, &s::REGIMES_HOP_Q_CREEP, &h.q_creep)?;
+    put_f64s(g, &s::REGIMES_HOP_Q_SALTATION, &h.q_saltation)?;
+    put_f64s(g, &s::REGIMES_HOP_FRAC_BED, &h.frac_bed)?;
+    put_f64s(g, &s::REGIMES_HOP_FRAC_LOW, &h.frac_low)?;
+    put_f64s(g, &s::REGIMES_HOP_FRAC_SALTATION, &h.frac_saltation)?;
+    put_f64(g, &s::REGIMES_HOP_Q_CREEP_SAT, h.q_creep_sat)?;
+    put_f64(g, &s::REGIMES_HOP_Q_CREEP_SAT_STDERR, h.q_creep_sat_stderr)?;
+    put_f64(g, &s::REGIMES_HOP_Q_SALTATION_SAT, h.q_saltation_sat)?;
+    put_f64(
+        g,
+        &s::REGIMES_HOP_Q_SALTATION_SAT_STDERR,
+        h.q_saltation_sat_stderr,
+    )?;
+    put_u64(g, &s::REGIMES_HOPS_LOW, h.hops_low)?;
+    put_u64(g, &s::REGIMES_HOPS_SALTATION, h.hops_saltation)?;
+    put_str(g, &s::REGIMES_HOP_CRITERION, &h.criterion)
 }
 
 fn write_segregation(file: &File, out: &RunOutput) -> hdf5::Result<()> {
@@ -277,6 +306,14 @@ fn read_stop(file: &File) -> hdf5::Result<StopRecord> {
 pub fn read_job_stop(path: &Path) -> Result<StopRecord, StoreError> {
     File::open(path)
         .and_then(|f| read_stop(&f))
+        .map_err(h5(path))
+}
+
+/// Reads a job file's `wall_seconds`: the job seconds it took, resumed sessions included
+/// (the cost model's measurement).
+pub fn read_job_seconds(path: &Path) -> Result<f64, StoreError> {
+    File::open(path)
+        .and_then(|f| get_f64(&f, &s::WALL_SECONDS))
         .map_err(h5(path))
 }
 

@@ -17,7 +17,9 @@ pub mod job_file;
 pub mod schema;
 pub mod summary;
 
-pub use job_file::{read_job, read_job_stop, validate_job, write_job, JobMeta, JobRecord};
+pub use job_file::{
+    read_job, read_job_seconds, read_job_stop, validate_job, write_job, JobMeta, JobRecord,
+};
 pub use summary::{
     group_name, read_summary, write_summary, EnsembleTable, FitRecord, RegimesTable, Summary,
     SummaryJobs,

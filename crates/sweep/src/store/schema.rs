@@ -78,6 +78,15 @@ const fn req(name: &'static str, kind: Kind) -> Object {
     }
 }
 
+/// An object only some files have (see [`Object::required`]).
+const fn opt(name: &'static str, kind: Kind) -> Object {
+    Object {
+        name,
+        kind,
+        required: false,
+    }
+}
+
 /// One group: its path from the root (`""` is the root) and what it contains.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct GroupSchema {
@@ -91,7 +100,7 @@ pub struct GroupSchema {
 
 /// Objects of a job file (`jobs/<id>.h5`, also what `sweep single` writes).
 pub mod job {
-    use super::{req, GroupSchema, Kind::*, Object};
+    use super::{opt, req, GroupSchema, Kind::*, Object};
 
     /// Stable job id (16 hex digits).
     pub const JOB_ID: Object = req("job_id", Str);
@@ -243,6 +252,33 @@ pub mod job {
     pub const REGIMES_TOP_HITS_PER_T0: Object = req("top_hits_per_t0", F64);
     /// The classification criterion in words.
     pub const REGIMES_CRITERION: Object = req("criterion", Str);
+    // The hop split (sediment_core::hops), beside the contact-free flights'. Optional
+    // because job files written before it (engine 0.x of 2026-12-21) lack it and still
+    // validate: runs of hours in flight then keep their results.
+    /// Hop split: flux of resting grains, motion in the bed and low hops, per sample.
+    pub const REGIMES_HOP_Q_CREEP: Object = opt("hop_q_creep", F64s);
+    /// Hop split: flux of saltation hops, per sample.
+    pub const REGIMES_HOP_Q_SALTATION: Object = opt("hop_q_saltation", F64s);
+    /// Hop split: fraction of the grains moving in the bed.
+    pub const REGIMES_HOP_FRAC_BED: Object = opt("hop_frac_bed", F64s);
+    /// Hop split: fraction of the grains in low hops.
+    pub const REGIMES_HOP_FRAC_LOW: Object = opt("hop_frac_low", F64s);
+    /// Hop split: fraction of the grains in saltation hops.
+    pub const REGIMES_HOP_FRAC_SALTATION: Object = opt("hop_frac_saltation", F64s);
+    /// Hop split: steady creep flux.
+    pub const REGIMES_HOP_Q_CREEP_SAT: Object = opt("hop_q_creep_sat", F64);
+    /// Its batch-means standard error.
+    pub const REGIMES_HOP_Q_CREEP_SAT_STDERR: Object = opt("hop_q_creep_sat_stderr", F64);
+    /// Hop split: steady saltation flux.
+    pub const REGIMES_HOP_Q_SALTATION_SAT: Object = opt("hop_q_saltation_sat", F64);
+    /// Its batch-means standard error.
+    pub const REGIMES_HOP_Q_SALTATION_SAT_STDERR: Object = opt("hop_q_saltation_sat_stderr", F64);
+    /// Low hops over the run.
+    pub const REGIMES_HOPS_LOW: Object = opt("hops_low", U64);
+    /// Saltation hops over the run.
+    pub const REGIMES_HOPS_SALTATION: Object = opt("hops_saltation", U64);
+    /// The hop criterion in words.
+    pub const REGIMES_HOP_CRITERION: Object = opt("hop_criterion", Str);
     /// `regimes`: rest / creep / saltation and the flux split (empty when off).
     pub const REGIMES: GroupSchema = GroupSchema {
         path: "regimes",
@@ -255,6 +291,11 @@ pub mod job {
             REGIMES_FRAC_SALTATION,
             REGIMES_BED_SURFACE,
             REGIMES_TOP_HITS,
+            REGIMES_HOP_Q_CREEP,
+            REGIMES_HOP_Q_SALTATION,
+            REGIMES_HOP_FRAC_BED,
+            REGIMES_HOP_FRAC_LOW,
+            REGIMES_HOP_FRAC_SALTATION,
         ],
         attrs: &[
             REGIMES_Q_CREEP_SAT,
@@ -265,6 +306,13 @@ pub mod job {
             REGIMES_Q_PDF_FAST_SAT,
             REGIMES_TOP_HITS_PER_T0,
             REGIMES_CRITERION,
+            REGIMES_HOP_Q_CREEP_SAT,
+            REGIMES_HOP_Q_CREEP_SAT_STDERR,
+            REGIMES_HOP_Q_SALTATION_SAT,
+            REGIMES_HOP_Q_SALTATION_SAT_STDERR,
+            REGIMES_HOPS_LOW,
+            REGIMES_HOPS_SALTATION,
+            REGIMES_HOP_CRITERION,
         ],
     };
 

@@ -1,0 +1,589 @@
+//! Hops from the bed: the regime split that follows a grain from the bed it leaves to the
+//! bed it lands on, whatever it meets in the air (MODEL.md, *Regimes and the flux split*).
+//!
+//! Owns each grain's bed state and open hop, and the per-sample split of q into the flux of
+//! the bed (resting and creeping grains, and low hops) and of saltation. Part of the regimes
+//! observer ([`crate::regimes`], which feeds it contacts, samples and sync points and owns
+//! the rest threshold); nothing here changes the dynamics.
+//!
+//! ## The criterion
+//! - **The bed** is the plate, every sleeper, and every grain *in the bed*: one whose last
+//!   *bed contact* was less than `bed_contact_time` ago (default 0.1 t0) and which is slower
+//!   than `bed_speed` (default 1 l0/t0) at that instant. A grain resting or creeping
+//!   touches the grains under it many times in that time (a resting bed every t_c, a
+//!   rolling grain at each bump); a grain that has not touched the bed for that long is
+//!   *airborne*: it has left the bed. The speed bound keeps the bed the resting and
+//!   creeping grains once the whole bed is mobilised: without it, the grains of a dense
+//!   sheared layer, colliding with one another more often than `bed_contact_time`, would
+//!   keep each other "in the bed" without any of them touching what rests (measured at log
+//!   u* = 10–30, 30 t0: saltation 2.4–7 % of q without the bound).
+//! - **A bed contact** of a grain is a contact with the plate, with a sleeper, or with a
+//!   grain that is in the bed at the instant of contact (both classes are read before the
+//!   contact changes anything). A collision between two airborne grains and a reflection
+//!   from the top wall are not bed contacts.
+//! - **A hop** runs from one bed contact of a grain to its next, when the two are at least
+//!   `bed_contact_time` apart (the grain was airborne in between); it is **saltation** if its
+//!   apex (highest centre height, exact from the parabolas between velocity changes) rises
+//!   more than `saltation_height` mean diameters above its *take-off height*, the grain's
+//!   centre height at the bed contact that began it; otherwise it is a *low hop*
+//!   (reptation, creep in MODEL.md's sense).
+//! - **Each sample** of a grain is rest if the regimes observer calls it so (slower than
+//!   `rest_speed`), else it is booked to what the grain was doing: the interval between its
+//!   two bed contacts around the sample, so q = q_creep + q_saltation at every sample, with
+//!   creep = rest + motion in the bed + low hops.
+//!
+//! ```text
+//!  y  ═════════════════════════╤═══════════════ top wall: a reflection, not the bed
+//!  │                    mid-air ╲
+//!  │            ╭────────╳───────╲        apex − take-off > saltation_height · d_mean
+//!  │        ╭───╯   (airborne     ╲       → the hop is saltation, every sample in it
+//!  │  ●────╯         partner)      ●      landing: a bed contact ends the hop
+//!  │ ○○○○○○○○○○○○○○○○○○○○○○○○○○○○○○○○○○○  the bed: the plate, sleepers, and grains
+//!  └─ take-off: the last bed contact       with a bed contact < bed_contact_time ago
+//! ```
+//!
+//! **Why the take-off height and not y_s.** Once the whole bed is mobilised (sheet flow)
+//! most grains move below the bed surface y_s of the packing fraction, so "apex above y_s"
+//! calls almost nothing saltation whatever ends a hop; the take-off height is the local top
+//! of the bed the grain left, defined by the grains' state alone. A dense sheared layer
+//! whose grains collide more often than `bed_contact_time` stays in the bed (creep): what
+//! leaves it is what hops.
+//!
+//! **Edges.** A grain that meets a grain which left the bed less than `bed_contact_time`
+//! ago counts that as a bed contact. Hops still open at the end of the run are classified
+//! from the apex reached so far.
+
+use crate::flight::vertical_at;
+use crate::grain::{Grain, GrainId, GrainSet};
+use serde::{Deserialize, Serialize};
+
+/// One grain's state for the hop split.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct GrainHop {
+    /// Instant of its last bed contact (t0).
+    t_bed: f64,
+    /// Centre height at that contact (l0): the take-off height of a hop that begins there.
+    y_takeoff: f64,
+    /// Highest centre height since that contact, up to the last velocity change (l0).
+    apex: f64,
+    /// Samples taken while it moved since that contact: (sample index, flux velocity).
+    pending: Vec<(u32, f64)>,
+}
+
+/// What a grain is doing now under the hop criterion (for a movie).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HopNow {
+    /// In the bed (touched it less than `bed_contact_time` ago).
+    Bed,
+    /// Airborne, not (yet) higher than the saltation level above its take-off.
+    Hop,
+    /// Airborne and already higher than the saltation level: saltation whatever comes.
+    Saltation,
+}
+
+/// Per-sample sums of the hop split, as [`HopTracker::finish`] returns them.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct HopSums {
+    /// Σ flux velocity of resting grains, grains moving in the bed and low hops.
+    pub creep: Vec<f64>,
+    /// Σ flux velocity of saltating grains.
+    pub saltation: Vec<f64>,
+    /// Moving grains in the bed, per sample.
+    pub n_bed: Vec<u32>,
+    /// Grains in low hops, per sample.
+    pub n_low: Vec<u32>,
+    /// Grains in saltation, per sample.
+    pub n_saltation: Vec<u32>,
+    /// Hops over the run: low, saltation (open ones included).
+    pub hops_low: u64,
+    /// Hops classified as saltation.
+    pub hops_saltation: u64,
+}
+
+/// The hop split. Serialisable: part of a checkpoint.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub(crate) struct HopTracker {
+    bed_contact_time: f64,
+    /// Squared `bed_speed` ((l0/t0)²).
+    bed_speed2: f64,
+    /// Saltation threshold above the take-off height (l0).
+    rise: f64,
+    gravity: f64,
+    grains: Vec<GrainHop>,
+    creep: Vec<f64>,
+    saltation: Vec<f64>,
+    n_bed: Vec<u32>,
+    n_low: Vec<u32>,
+    n_saltation: Vec<u32>,
+    hops_low: u64,
+    hops_saltation: u64,
+}
+
+/// Highest centre height of grain `g` along its parabola from its own clock to `t`.
+pub(crate) fn highest_until(g: &Grain, t: f64, gravity: f64) -> f64 {
+    let (y_end, _) = vertical_at(g, t, gravity);
+    let top = g.y.max(y_end);
+    if g.asleep || gravity <= 0.0 || g.vy <= 0.0 {
+        return top;
+    }
+    let t_top = g.vy / gravity;
+    if t_top < t - g.t {
+        top.max(g.y + 0.5 * g.vy * t_top)
+    } else {
+        top
+    }
+}
+
+impl HopTracker {
+    /// Every grain in the bed at `t`, its take-off height where it is.
+    pub(crate) fn new(grains: &GrainSet, t: f64, bed: BedRule, rise: f64, gravity: f64) -> Self {
+        let grains = grains
+            .grains
+            .iter()
+            .map(|g| {
+                let y = vertical_at(g, t, gravity).0;
+                GrainHop {
+                    t_bed: t,
+                    y_takeoff: y,
+                    apex: y,
+                    pending: Vec::new(),
+                }
+            })
+            .collect();
+        HopTracker {
+            bed_contact_time: bed.contact_time,
+            bed_speed2: bed.speed * bed.speed,
+            rise,
+            gravity,
+            grains,
+            creep: Vec::new(),
+            saltation: Vec::new(),
+            n_bed: Vec::new(),
+            n_low: Vec::new(),
+            n_saltation: Vec::new(),
+            hops_low: 0,
+            hops_saltation: 0,
+        }
+    }
+
+    /// Whether grain `i` touched the bed less than `bed_contact_time` before `t`.
+    fn recent(&self, i: GrainId, t: f64) -> bool {
+        t - self.grains[i].t_bed < self.bed_contact_time
+    }
+
+    /// Whether grain `i` is in the bed at `t`: recently on it, and slower than `bed_speed`.
+    fn in_bed(&self, grains: &GrainSet, i: GrainId, t: f64) -> bool {
+        let g = &grains.grains[i];
+        let vy = vertical_at(g, t, self.gravity).1;
+        self.recent(i, t) && g.vx * g.vx + vy * vy < self.bed_speed2
+    }
+
+    /// Opens sample `k` at `t`: resting grains (`rest[i]`) are booked to creep now, moving
+    /// ones held until their bed interval ends. A sleeper is the bed: it has no contacts of
+    /// its own, so its bed contact is renewed here.
+    pub(crate) fn sample(&mut self, k: usize, t: f64, grains: &GrainSet, rest: &[bool], u: &[f64]) {
+        let mut sum_rest = 0.0;
+        for (((h, g), &r), &u) in self.grains.iter_mut().zip(&grains.grains).zip(rest).zip(u) {
+            if g.asleep {
+                (h.t_bed, h.y_takeoff, h.apex) = (t, g.y, g.y);
+            }
+            if r {
+                sum_rest += u;
+            } else {
+                h.pending.push((k as u32, u));
+            }
+        }
+        debug_assert_eq!(self.creep.len(), k);
+        self.creep.push(sum_rest);
+        self.saltation.push(0.0);
+        self.n_bed.push(0);
+        self.n_low.push(0);
+        self.n_saltation.push(0);
+    }
+
+    /// A pair contact of `i` and `j` at `t`, before their velocities change.
+    pub(crate) fn pair(&mut self, grains: &GrainSet, i: GrainId, j: GrainId, t: f64) {
+        let (bed_i, bed_j) = (self.in_bed(grains, i, t), self.in_bed(grains, j, t));
+        self.contact(grains, i, t, bed_j);
+        self.contact(grains, j, t, bed_i);
+    }
+
+    /// A contact of `i` with the bed itself (the plate or a sleeper) at `t`.
+    pub(crate) fn bed(&mut self, grains: &GrainSet, i: GrainId, t: f64) {
+        self.contact(grains, i, t, true);
+    }
+
+    /// A contact of `i` that is not with the bed (the top wall) at `t`: the parabola
+    /// changes, so the apex so far is taken.
+    pub(crate) fn air(&mut self, grains: &GrainSet, i: GrainId, t: f64) {
+        self.contact(grains, i, t, false);
+    }
+
+    fn contact(&mut self, grains: &GrainSet, i: GrainId, t: f64, with_bed: bool) {
+        let g = &grains.grains[i];
+        if !with_bed {
+            let h = &mut self.grains[i];
+            h.apex = h.apex.max(highest_until(g, t, self.gravity));
+            return;
+        }
+        let airborne = !self.recent(i, t);
+        let h = &mut self.grains[i];
+        if airborne || !h.pending.is_empty() {
+            let apex = h.apex.max(highest_until(g, t, self.gravity));
+            let class = Self::class(airborne, apex, h.y_takeoff, self.rise);
+            let mut pending = std::mem::take(&mut h.pending);
+            self.book(&pending, class);
+            // Handed back empty, so a grain's buffer is allocated once.
+            pending.clear();
+            self.grains[i].pending = pending;
+        }
+        // In a bed that rattles every t_c nearly every contact lands here with nothing
+        // held: three stores.
+        let y = vertical_at(g, t, self.gravity).0;
+        let h = &mut self.grains[i];
+        (h.t_bed, h.y_takeoff, h.apex) = (t, y, y);
+    }
+
+    fn class(airborne: bool, apex: f64, y_takeoff: f64, rise: f64) -> Class {
+        match (airborne, apex > y_takeoff + rise) {
+            (false, _) => Class::Bed,
+            (true, false) => Class::Low,
+            (true, true) => Class::Saltation,
+        }
+    }
+
+    fn book(&mut self, pending: &[(u32, f64)], class: Class) {
+        match class {
+            Class::Low => self.hops_low += 1,
+            Class::Saltation => self.hops_saltation += 1,
+            Class::Bed => {}
+        }
+        for &(k, u) in pending {
+            let k = k as usize;
+            match class {
+                Class::Saltation => {
+                    self.saltation[k] += u;
+                    self.n_saltation[k] += 1;
+                }
+                Class::Low => {
+                    self.creep[k] += u;
+                    self.n_low[k] += 1;
+                }
+                Class::Bed => {
+                    self.creep[k] += u;
+                    self.n_bed[k] += 1;
+                }
+            }
+        }
+    }
+
+    /// Every grain's parabola so far enters its apex (drag is about to kick at `t`).
+    pub(crate) fn before_sync(&mut self, grains: &GrainSet, t: f64) {
+        for (g, h) in grains.grains.iter().zip(&mut self.grains) {
+            h.apex = h.apex.max(highest_until(g, t, self.gravity));
+        }
+    }
+
+    /// The sums with every open interval booked as it stands at `t` (the run's end): a
+    /// grain airborne then is a hop classified from its apex so far.
+    pub(crate) fn finish(&self, t: f64) -> HopSums {
+        let mut done = self.clone();
+        for i in 0..done.grains.len() {
+            let h = &done.grains[i];
+            let airborne = t - h.t_bed >= done.bed_contact_time;
+            if !airborne && h.pending.is_empty() {
+                continue;
+            }
+            let class = Self::class(airborne, h.apex, h.y_takeoff, done.rise);
+            let pending = std::mem::take(&mut done.grains[i].pending);
+            done.book(&pending, class);
+        }
+        HopSums {
+            creep: done.creep,
+            saltation: done.saltation,
+            n_bed: done.n_bed,
+            n_low: done.n_low,
+            n_saltation: done.n_saltation,
+            hops_low: done.hops_low,
+            hops_saltation: done.hops_saltation,
+        }
+    }
+
+    /// What every grain is doing at `t`, a sync point (every grain's clock at `t`).
+    pub(crate) fn now(&self, grains: &GrainSet, t: f64) -> Vec<HopNow> {
+        grains
+            .grains
+            .iter()
+            .zip(&self.grains)
+            .enumerate()
+            .map(|(i, (g, h))| {
+                if self.recent(i, t) {
+                    HopNow::Bed
+                } else if h.apex.max(vertical_at(g, t, self.gravity).0) > h.y_takeoff + self.rise {
+                    HopNow::Saltation
+                } else {
+                    HopNow::Hop
+                }
+            })
+            .collect()
+    }
+
+    /// The criterion in words, with its parameters.
+    pub(crate) fn criterion(&self, saltation_height: f64) -> String {
+        format!(
+            "hop: a hop runs from a grain's bed contact (with the plate, a sleeper or a grain \
+             in the bed, i.e. one that touched the bed less than {} t0 before and is slower \
+             than {} l0/t0) to its next one at least {} t0 later; contacts with other grains \
+             and top-wall reflections do not end it; saltation if its apex rises more than {} \
+             mean diameters above its take-off height, else a low hop (creep); resting grains \
+             and motion in the bed are creep",
+            self.bed_contact_time,
+            self.bed_speed2.sqrt(),
+            self.bed_contact_time,
+            saltation_height
+        )
+    }
+}
+
+/// What makes a grain part of the bed (`observe.regimes.bed_contact_time`, `bed_speed`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct BedRule {
+    /// Longest time since its last bed contact (t0).
+    pub contact_time: f64,
+    /// Speed below which it can be part of the bed (l0/t0).
+    pub speed: f64,
+}
+
+/// What an interval between two bed contacts was.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Class {
+    Bed,
+    Low,
+    Saltation,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const G: f64 = 12.0;
+
+    /// Grains 0 and 1 are test grains on the bed top at y = 1, grain 2 is part of the
+    /// bed; all three asleep (the bed itself) until launched.
+    fn grains() -> GrainSet {
+        let mut gs = GrainSet {
+            grains: vec![
+                Grain::new(1.0, 1.0, 0.0, 0.0, 0.25, 0.0),
+                Grain::new(3.0, 1.0, 0.0, 0.0, 0.25, 0.0),
+                Grain::new(5.0, 0.75, 0.0, 0.0, 0.25, 0.0),
+            ],
+        };
+        for g in &mut gs.grains {
+            g.asleep = true;
+        }
+        gs
+    }
+
+    /// Sets grain `i` awake on a parabola launched at `t0` from height y0 with (vx, vy),
+    /// its clock at `t0` (the record of its last velocity change).
+    fn launch(gs: &mut GrainSet, i: usize, t0: f64, y0: f64, vx: f64, vy: f64) {
+        let g = &mut gs.grains[i];
+        (g.y, g.vx, g.vy, g.t, g.asleep) = (y0, vx, vy, t0, false);
+    }
+
+    const BED: BedRule = BedRule {
+        contact_time: 0.1,
+        speed: 1.0,
+    };
+
+    fn tracker(gs: &GrainSet) -> HopTracker {
+        // Saltation above 0.5 l0 over take-off.
+        HopTracker::new(gs, 0.0, BED, 0.5, G)
+    }
+
+    /// Samples k = `from` .. `to` (at t = 0.1 k) with the grains' flux velocity their v_x,
+    /// at rest where it is 0.
+    fn samples(h: &mut HopTracker, gs: &GrainSet, from: usize, to: usize) {
+        for k in from..to {
+            let rest: Vec<bool> = gs.grains.iter().map(|g| g.vx == 0.0).collect();
+            let u: Vec<f64> = gs.grains.iter().map(|g| g.vx).collect();
+            h.sample(k, k as f64 * 0.1, gs, &rest, &u);
+        }
+    }
+
+    #[test]
+    fn two_grains_colliding_in_the_air_make_one_hop_each() {
+        let mut gs = grains();
+        let mut h = tracker(&gs);
+        // Both leave the bed at t = 0 with v_y = 6 (apex 1.5 above take-off at t = 0.5).
+        launch(&mut gs, 0, 0.0, 1.0, 2.0, 6.0);
+        launch(&mut gs, 1, 0.0, 1.0, -2.0, 6.0);
+        h.bed(&gs, 0, 0.0);
+        h.bed(&gs, 1, 0.0);
+        samples(&mut h, &gs, 0, 3);
+        // They meet at t = 0.3, rising, 1.26 above take-off: both airborne, the contact
+        // is mid-air and ends neither hop; they swap v_x.
+        h.pair(&gs, 0, 1, 0.3);
+        let y = 1.0 + 6.0 * 0.3 - 0.5 * G * 0.09;
+        launch(&mut gs, 0, 0.3, y, -2.0, 6.0 - G * 0.3);
+        launch(&mut gs, 1, 0.3, y, 2.0, 6.0 - G * 0.3);
+        samples(&mut h, &gs, 3, 10);
+        // Both land at t = 1 on the plate-side bed (a bed contact each).
+        h.bed(&gs, 0, 1.0);
+        h.bed(&gs, 1, 1.0);
+        let s = h.finish(1.0);
+        assert_eq!((s.hops_saltation, s.hops_low), (2, 0));
+        for k in 0..10 {
+            assert_eq!(s.n_saltation[k], 2, "sample {k}");
+            assert_eq!(s.creep[k], 0.0, "sample {k}: grain 2 rests at v_x = 0");
+        }
+        // The flux identity: every sample's v_x is booked once.
+        assert_eq!(s.saltation[0], 0.0);
+        assert_eq!(s.saltation[5], 0.0, "±2 cancel");
+    }
+
+    #[test]
+    fn a_low_hop_is_creep_and_a_grain_in_lasting_contact_is_in_the_bed() {
+        let mut gs = grains();
+        let mut h = tracker(&gs);
+        // A hop of v_y = 2 rises 1/6 l0 (< 0.5) and lasts 1/3 t0: a low hop.
+        launch(&mut gs, 0, 0.0, 1.0, 1.0, 2.0);
+        h.bed(&gs, 0, 0.0);
+        samples(&mut h, &gs, 0, 3);
+        h.bed(&gs, 0, 1.0 / 3.0);
+        // Then it rolls along the bed, touching it every 0.05 t0 (< 0.1): in the bed.
+        launch(&mut gs, 0, 1.0 / 3.0, 1.0, 1.0, 0.0);
+        for k in 3..8 {
+            samples(&mut h, &gs, k, k + 1);
+            for t in [k as f64 * 0.1 + 0.05, k as f64 * 0.1 + 0.1] {
+                // On the sleeping bed (the engine's `Contact::Sleeper`).
+                h.bed(&gs, 0, t);
+            }
+        }
+        let s = h.finish(0.8);
+        assert_eq!((s.hops_low, s.hops_saltation), (1, 0));
+        assert_eq!(&s.n_low[..3], &[1, 1, 1]);
+        assert_eq!(&s.n_bed[3..8], &[1, 1, 1, 1, 1]);
+        assert!(s.saltation.iter().all(|&q| q == 0.0));
+        assert!(s.creep.iter().all(|&q| q == 1.0));
+    }
+
+    #[test]
+    fn a_top_wall_reflection_mid_hop_leaves_it_one_hop() {
+        let mut gs = grains();
+        let mut h = tracker(&gs);
+        launch(&mut gs, 0, 0.0, 1.0, 1.0, 6.0);
+        h.bed(&gs, 0, 0.0);
+        samples(&mut h, &gs, 0, 2);
+        // A wall at y = 2.0 reflects it at the instant it gets there, rising.
+        let t_w = (6.0 - (36.0f64 - 2.0 * G * 1.0).sqrt()) / G;
+        h.air(&gs, 0, t_w);
+        let vy = -(36.0f64 - 2.0 * G * 1.0).sqrt();
+        launch(&mut gs, 0, t_w, 2.0, 1.0, vy);
+        samples(&mut h, &gs, 2, 6);
+        h.bed(&gs, 0, 0.6);
+        samples(&mut h, &gs, 6, 7);
+        let s = h.finish(0.6);
+        assert_eq!(
+            (s.hops_saltation, s.hops_low),
+            (1, 0),
+            "one hop, 1.0 above take-off"
+        );
+        assert_eq!(&s.n_saltation[..6], &[1; 6]);
+        assert_eq!((s.n_saltation[6], s.n_bed[6]), (0, 1));
+    }
+
+    #[test]
+    fn a_hop_ends_on_a_creeping_grain_and_not_on_an_airborne_one() {
+        let mut gs = grains();
+        let mut h = tracker(&gs);
+        // Grain 1 creeps: it touches the bed (grain 2) often.
+        launch(&mut gs, 1, 0.0, 1.0, 0.5, 0.0);
+        // Grain 0 saltates from t = 0.
+        launch(&mut gs, 0, 0.0, 1.0, 3.0, 6.0);
+        h.bed(&gs, 0, 0.0);
+        for k in 0..9 {
+            samples(&mut h, &gs, k, k + 1);
+            for t in [k as f64 * 0.1 + 0.02, k as f64 * 0.1 + 0.07] {
+                // Each bounce off the bed gives it its record anew: level, at 0.5 l0/t0.
+                h.bed(&gs, 1, t);
+                launch(&mut gs, 1, t, 1.0, 0.5, 0.0);
+            }
+        }
+        // At t = 0.9 grain 0 lands on the creeping grain 1 (in the bed): its hop ends.
+        assert!(h.in_bed(&gs, 1, 0.9) && !h.in_bed(&gs, 0, 0.9));
+        h.pair(&gs, 0, 1, 0.9);
+        assert!(h.recent(0, 0.9) && h.recent(1, 0.9));
+        let s = h.finish(0.9);
+        assert_eq!((s.hops_saltation, s.hops_low), (1, 0));
+        assert!(s.n_saltation.iter().all(|&n| n == 1));
+        assert!(
+            s.n_bed.iter().all(|&n| n == 1),
+            "grain 1 stays creep: {:?}",
+            s.n_bed
+        );
+        // Had grain 1 been airborne (no contact for 0.1 t0), the contact would be mid-air.
+        let mut gs = grains();
+        launch(&mut gs, 0, 0.0, 1.0, 3.0, 6.0);
+        launch(&mut gs, 1, 0.0, 1.0, 0.5, 0.0);
+        let mut h2 = tracker(&gs);
+        h2.bed(&gs, 0, 0.0);
+        h2.bed(&gs, 1, 0.0);
+        h2.pair(&gs, 0, 1, 0.5);
+        assert!(!h2.recent(0, 0.5) && !h2.recent(1, 0.5));
+        assert_eq!(
+            h2.now(&gs, 0.5),
+            vec![HopNow::Saltation, HopNow::Hop, HopNow::Hop]
+        );
+    }
+
+    #[test]
+    fn a_fast_grain_is_not_the_bed_however_recently_it_touched_it() {
+        // Grain 1 skims the bed top at 3 l0/t0 with bed contacts every 0.05 t0; grain 0,
+        // airborne, meets it: a collision in a sheared layer, not a landing.
+        let mut gs = grains();
+        let mut h = tracker(&gs);
+        launch(&mut gs, 0, 0.0, 1.0, 1.0, 6.0);
+        launch(&mut gs, 1, 0.0, 1.0, 3.0, 0.0);
+        h.bed(&gs, 0, 0.0);
+        for k in 0..6 {
+            samples(&mut h, &gs, k, k + 1);
+            for t in [k as f64 * 0.1 + 0.02, k as f64 * 0.1 + 0.07] {
+                h.bed(&gs, 1, t);
+                launch(&mut gs, 1, t, 1.0, 3.0, 0.0);
+            }
+        }
+        assert!(h.recent(1, 0.6) && !h.in_bed(&gs, 1, 0.6));
+        h.pair(&gs, 0, 1, 0.6);
+        assert!(!h.recent(0, 0.6), "the hop of grain 0 goes on");
+        // Grain 1's own skimming is motion in the bed: bed contacts under 0.1 t0 apart.
+        let s = h.finish(0.6);
+        assert!(s.n_bed.iter().all(|&n| n == 1), "{:?}", s.n_bed);
+        assert_eq!(s.n_saltation[..6], [1; 6]);
+    }
+
+    #[test]
+    fn an_open_hop_at_the_end_is_classified_from_its_apex_so_far() {
+        let mut gs = grains();
+        let mut h = tracker(&gs);
+        launch(&mut gs, 0, 0.0, 1.0, 1.0, 6.0);
+        h.bed(&gs, 0, 0.0);
+        samples(&mut h, &gs, 0, 3);
+        h.before_sync(&gs, 0.3);
+        let s = h.finish(0.3);
+        assert_eq!(
+            (s.hops_saltation, s.hops_low),
+            (1, 0),
+            "1.26 above take-off at t = 0.3"
+        );
+        assert_eq!(&s.n_saltation[..3], &[1, 1, 1]);
+        // Cut at t = 0.1, only 0.54 up... still above 0.5; at 0.05, in the bed still.
+        let mut early = tracker(&gs);
+        early.bed(&gs, 0, 0.0);
+        samples(&mut early, &gs, 0, 1);
+        early.before_sync(&gs, 0.08);
+        let s = early.finish(0.08);
+        assert_eq!((s.hops_saltation, s.hops_low, s.n_bed[0]), (0, 0, 1));
+    }
+}

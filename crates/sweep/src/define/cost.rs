@@ -1,0 +1,275 @@
+//! The cost model: a job's projected CPU time before it runs, and a sweep's remaining time
+//! from those projections corrected by what its jobs have measured so far.
+//!
+//! Owns the measured cost table (CPU seconds per simulated t0 against profile and u*) and
+//! the arithmetic of projections and ETAs. It reads no file and prints nothing: the runner,
+//! the progress display and `sweep status` feed it jobs and measurements.
+//!
+//! **The prior.** [`LOG`] and [`PARABOLIC`] are the median job seconds per t0 (one thread
+//! per job, whole run from the fresh bed) of the standard scene (L = 32, six layers, N =
+//! 372) at the production numerics, from the committed overnight sweeps: `results/log`
+//! (2026-12-15, engine of `eeb7d5e`, 2 threads) and `results/parabolic-moving`
+//! (2026-12-20, engine of `73972b2`, 1 thread); parabolic u* = 0.05 from the scheme-off
+//! reference of BENCHMARKS.md's sleeping study (2217–3033 s a job, 3 jobs on 2 cores) and
+//! 0.06–0.08, never run to the end, interpolated. Between grid points the cost is
+//! interpolated in log u* and log cost; outside, the nearest end holds. A job is projected
+//! as table × t_end × N / 372 (the cost per grain is roughly constant at fixed u*).
+//!
+//! **The correction.** Other numerics (a smaller t_c, sleeping), other boxes and another
+//! machine move the cost by factors the table cannot know, so the ETA scales every
+//! projection by the ratio of measured to projected time over the work already done
+//! (finished jobs and the simulated time of running ones, [`Eta`]). The ratio is a single
+//! factor for the sweep: the per-u* shape stays the table's.
+
+use crate::define::definition::SweepJob;
+use sediment_core::scenario::InitialState;
+use sediment_core::{Profile, Scenario};
+
+/// Job seconds per t0 of the standard scene, log profile (quadratic drag): (u*, s/t0).
+pub const LOG: [(f64, f64); 17] = [
+    (1.0, 10.97),
+    (1.25, 7.86),
+    (1.5, 1.66),
+    (1.75, 1.15),
+    (2.0, 1.04),
+    (2.5, 0.78),
+    (3.0, 0.26),
+    (4.0, 0.098),
+    (5.0, 0.038),
+    (6.0, 0.019),
+    (8.0, 0.015),
+    (10.0, 0.014),
+    (12.0, 0.014),
+    (15.0, 0.015),
+    (20.0, 0.016),
+    (25.0, 0.018),
+    (30.0, 0.019),
+];
+
+/// Job seconds per t0 of the standard scene, parabolic profile (linear drag): (u*, s/t0).
+pub const PARABOLIC: [(f64, f64); 17] = [
+    (0.05, 25.0),
+    (0.1, 5.16),
+    (0.12, 1.38),
+    (0.15, 1.16),
+    (0.2, 0.67),
+    (0.3, 0.35),
+    (0.5, 0.15),
+    (0.75, 0.028),
+    (1.0, 0.015),
+    (1.25, 0.015),
+    (1.5, 0.013),
+    (1.75, 0.014),
+    (2.0, 0.014),
+    (2.5, 0.024),
+    (3.0, 0.031),
+    (4.0, 0.07),
+    (5.0, 0.10),
+];
+
+/// Grains of the standard scene, the table's N.
+const STANDARD_GRAINS: f64 = 372.0;
+
+/// The table's job seconds per t0 at `u_star`, interpolated in log–log.
+pub fn seconds_per_t0(profile: Profile, u_star: f64) -> f64 {
+    let table: &[(f64, f64)] = match profile {
+        Profile::Log => &LOG,
+        Profile::Parabolic => &PARABOLIC,
+    };
+    let (first, last) = (table[0], table[table.len() - 1]);
+    if u_star.is_nan() || u_star <= first.0 {
+        return first.1;
+    }
+    if u_star >= last.0 {
+        return last.1;
+    }
+    let k = table.partition_point(|&(u, _)| u <= u_star);
+    let ((u0, c0), (u1, c1)) = (table[k - 1], table[k]);
+    let f = (u_star / u0).ln() / (u1 / u0).ln();
+    (c0.ln() + f * (c1 / c0).ln()).exp()
+}
+
+/// Grains of a scenario's initial state, as the bed builder counts them.
+fn grains(s: &Scenario) -> f64 {
+    match &s.grains.init {
+        InitialState::Bed { layers, .. } => sediment_core::bed::bed_size(s, *layers) as f64,
+        InitialState::Lattice { n, .. } => f64::from(*n),
+        InitialState::Explicit { grains } => grains.len() as f64,
+    }
+}
+
+/// Projected job seconds of a whole scenario run from the fresh bed.
+pub fn projected_seconds(s: &Scenario) -> f64 {
+    seconds_per_t0(s.fluid.profile, s.fluid.u_star) * s.run.t_end * grains(s) / STANDARD_GRAINS
+}
+
+/// Projected job seconds of a sweep job.
+pub fn projected(job: &SweepJob) -> f64 {
+    projected_seconds(&job.scenario)
+}
+
+/// Where one job of a sweep stands, for the ETA.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Standing {
+    /// Finished: its measured job seconds.
+    Done { seconds: f64 },
+    /// Running or interrupted: simulated time reached of `t_end`, and job seconds so far.
+    Partial { t: f64, seconds: f64 },
+    /// Not started.
+    Pending,
+}
+
+/// The remaining time of a sweep: projections corrected by the measured work.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Eta {
+    /// Projected job seconds of the whole sweep (the table alone).
+    pub projected_total: f64,
+    /// Measured / projected over the work done so far (1 before anything is measured).
+    pub correction: f64,
+    /// Corrected job seconds still to run.
+    pub remaining: f64,
+}
+
+impl Eta {
+    /// From each job's projection (whole run) and standing, with its `t_end`.
+    pub fn new(jobs: &[(f64, f64, Standing)]) -> Eta {
+        let (mut measured, mut projected_done, mut total) = (0.0, 0.0, 0.0);
+        for &(proj, t_end, st) in jobs {
+            total += proj;
+            match st {
+                Standing::Done { seconds } => {
+                    measured += seconds;
+                    projected_done += proj;
+                }
+                Standing::Partial { t, seconds } if t > 0.0 => {
+                    measured += seconds;
+                    projected_done += proj * (t / t_end).min(1.0);
+                }
+                _ => {}
+            }
+        }
+        let correction = if measured > 0.0 && projected_done > 0.0 {
+            measured / projected_done
+        } else {
+            1.0
+        };
+        let remaining = jobs
+            .iter()
+            .map(|&(proj, t_end, st)| match st {
+                Standing::Done { .. } => 0.0,
+                Standing::Partial { t, .. } => proj * (1.0 - t / t_end).max(0.0),
+                Standing::Pending => proj,
+            })
+            .sum::<f64>()
+            * correction;
+        Eta {
+            projected_total: total,
+            correction,
+            remaining,
+        }
+    }
+
+    /// Wall seconds to finish on `threads` workers: the remaining work spread evenly, but
+    /// never less than the longest single job left (`longest`, corrected job seconds).
+    pub fn wall_seconds(&self, threads: usize, longest: f64) -> f64 {
+        (self.remaining / threads.max(1) as f64).max(longest * self.correction)
+    }
+}
+
+/// Seconds as `1 h 23 min`, `4 min 5 s` or `12 s`.
+pub fn human(seconds: f64) -> String {
+    if !seconds.is_finite() {
+        return "?".into();
+    }
+    let s = seconds.round() as u64;
+    match s {
+        0..=59 => format!("{s} s"),
+        60..=3599 => format!("{} min {} s", s / 60, s % 60),
+        _ => format!("{} h {} min", s / 3600, (s % 3600) / 60),
+    }
+}
+
+/// `1 job`, `3 jobs`.
+pub fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_is_read_at_its_points_and_interpolated_between_them() {
+        for (u, c) in LOG {
+            assert!((seconds_per_t0(Profile::Log, u) - c).abs() < 1e-12 * c);
+        }
+        for (u, c) in PARABOLIC {
+            assert!((seconds_per_t0(Profile::Parabolic, u) - c).abs() < 1e-12 * c);
+        }
+        // Geometric mean halfway in log u*: between 1 and 1.25 at √(1 · 1.25).
+        let mid = seconds_per_t0(Profile::Log, 1.25f64.sqrt());
+        assert!((mid - (10.97f64 * 7.86).sqrt()).abs() < 1e-9);
+        // Beyond the ends the nearest end holds.
+        assert_eq!(seconds_per_t0(Profile::Log, 0.5), 10.97);
+        assert_eq!(seconds_per_t0(Profile::Parabolic, 9.0), 0.10);
+    }
+
+    #[test]
+    fn the_standard_scene_is_projected_from_the_table_and_a_wider_box_costs_more() {
+        let mut s = Scenario::default();
+        s.fluid.u_star = 2.0;
+        s.run.t_end = 100.0;
+        assert_eq!(grains(&s), STANDARD_GRAINS);
+        assert!((projected_seconds(&s) - 104.0).abs() < 1e-9);
+        s.domain.width = 64.0;
+        let n = sediment_core::bed::bed_size(&s, 6) as f64;
+        assert!(n > 700.0);
+        assert!((projected_seconds(&s) - 104.0 * n / STANDARD_GRAINS).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_eta_scales_projections_by_the_measured_ratio() {
+        // Two done jobs measured at twice their projection, one halfway, one pending.
+        let jobs = [
+            (10.0, 100.0, Standing::Done { seconds: 20.0 }),
+            (10.0, 100.0, Standing::Done { seconds: 20.0 }),
+            (
+                40.0,
+                100.0,
+                Standing::Partial {
+                    t: 50.0,
+                    seconds: 40.0,
+                },
+            ),
+            (40.0, 100.0, Standing::Pending),
+        ];
+        let eta = Eta::new(&jobs);
+        assert_eq!(eta.projected_total, 100.0);
+        assert!((eta.correction - 2.0).abs() < 1e-12);
+        assert!((eta.remaining - 2.0 * (20.0 + 40.0)).abs() < 1e-9);
+        assert!((eta.wall_seconds(2, 40.0) - 80.0).abs() < 1e-9);
+        assert!(
+            (eta.wall_seconds(8, 40.0) - 80.0).abs() < 1e-9,
+            "the longest job bounds it"
+        );
+        // Nothing measured yet: the table as it is.
+        let fresh = Eta::new(&[(5.0, 1.0, Standing::Pending)]);
+        assert_eq!((fresh.correction, fresh.remaining), (1.0, 5.0));
+    }
+
+    #[test]
+    fn durations_read_as_a_person_would_say_them() {
+        assert_eq!(human(12.4), "12 s");
+        assert_eq!(human(245.0), "4 min 5 s");
+        assert_eq!(human(5000.0), "1 h 23 min");
+        assert_eq!(human(f64::NAN), "?");
+        assert_eq!(
+            (count(1, "job"), count(2, "job")),
+            ("1 job".into(), "2 jobs".into())
+        );
+    }
+}
