@@ -16,6 +16,17 @@ use sweep::store;
 /// committed (the `.gitignore` lets exactly these files through).
 const COMMITTED: [&str; 2] = ["log", "parabolic-moving"];
 
+/// Sweeps in progress across sessions: only their `sweep.json`, finished job files and
+/// checkpoints are let through, so the next session resumes them (they join COMMITTED,
+/// without their job files, when their summary is committed).
+const IN_PROGRESS: [&str; 5] = [
+    "reference-rest",
+    "reference-moving",
+    "front-sleep",
+    "front-sleep-floor",
+    "front-sleep-tc4",
+];
+
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
@@ -71,9 +82,46 @@ fn gitignore_lets_through_exactly_the_committed_results() {
         .collect();
     let_through.sort();
     let_through.dedup();
-    let mut committed: Vec<String> = COMMITTED.iter().map(|s| s.to_string()).collect();
+    let mut committed: Vec<String> = COMMITTED
+        .iter()
+        .chain(&IN_PROGRESS)
+        .map(|s| s.to_string())
+        .collect();
     committed.sort();
     assert_eq!(let_through, committed);
+    // An in-progress sweep lets through its definition and jobs, never a summary: a
+    // summary of it would be a result claimed before it is finished.
+    for name in IN_PROGRESS {
+        for line in text
+            .lines()
+            .filter(|l| l.starts_with(&format!("!results/{name}/")))
+        {
+            let rest = &line[format!("!results/{name}/").len()..];
+            assert!(
+                ["", "sweep.json", "jobs/", "jobs/*.h5", "jobs/*.ckpt.json"].contains(&rest),
+                ".gitignore lets through {line} of the sweep in progress {name}"
+            );
+        }
+    }
+}
+
+#[test]
+fn sweeps_in_progress_are_the_shipped_definitions_they_say() {
+    // Their committed job files resume only if the directory's definition is the shipped
+    // one: a definition changed since would be refused by the next `sweep run`.
+    for name in IN_PROGRESS {
+        let stored = root().join("results").join(name).join("sweep.json");
+        let Ok(text) = std::fs::read_to_string(&stored) else {
+            continue; // not started yet
+        };
+        let stored: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let shipped = read_definition(&root().join(format!("sweeps/{name}.json"))).unwrap();
+        assert_eq!(
+            stored["fingerprint"],
+            shipped.fingerprint.as_str(),
+            "results/{name}/sweep.json was prepared from another definition than sweeps/{name}.json"
+        );
+    }
 }
 
 #[test]

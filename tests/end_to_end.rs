@@ -59,6 +59,8 @@ fn tiny_sweep_runs_end_to_end() {
     for f in job_files(&out) {
         check_job_layout(&f);
     }
+    both_splits_add_up_to_the_mean_flux(&out.join("summary.h5"));
+    assert!(printed.contains("hops from the bed"), "{printed}");
 
     ok(sweep().arg("plot").arg(&out));
     let plots = files(&out.join("plots"));
@@ -91,6 +93,34 @@ fn tiny_sweep_runs_end_to_end() {
     );
     ok(sweep().arg("aggregate").arg(&out));
     ok(sweep().arg("plot").arg(&out));
+}
+
+/// Each flux split of the summary (contact-free flights, hops from the bed) adds up to the
+/// mean saturated flux at every u*: every job's steady creep and saltation fluxes sum to
+/// its q_sat, and the means run over the same seeds.
+fn both_splits_add_up_to_the_mean_flux(summary: &std::path::Path) {
+    let sm = sweep::store::read_summary(summary).unwrap();
+    for e in &sm.ensembles {
+        let (free, hop) = (&e.regimes.free, &e.regimes.hop);
+        assert_eq!(hop.q_creep_mean.len(), e.u_star.len(), "{}", e.label);
+        for i in 0..e.u_star.len() {
+            let q = e.q_mean[i];
+            if !q.is_finite() {
+                continue; // no seed reached a steady state there
+            }
+            for (c, s) in [
+                (free.q_creep_mean[i], free.q_saltation_mean[i]),
+                (hop.q_creep_mean[i], hop.q_saltation_mean[i]),
+            ] {
+                assert!(
+                    (c + s - q).abs() <= 1e-9 * q.abs().max(1e-12),
+                    "{} u* = {}: {c} + {s} vs q_mean {q}",
+                    e.label,
+                    e.u_star[i]
+                );
+            }
+        }
+    }
 }
 
 fn check_job_layout(path: &std::path::Path) {

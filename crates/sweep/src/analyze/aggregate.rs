@@ -399,20 +399,23 @@ pub fn pdf_range_warning(e: &EnsembleTable) -> String {
     )
 }
 
-/// The flux split per u* and the two u* it defines.
+/// The flux splits per u* (contact-free flights, and hops where the jobs have them) and
+/// the two u* each defines.
 fn regimes_lines(e: &EnsembleTable) -> String {
     let r = &e.regimes;
+    let (free, hop) = (&r.free, &r.hop);
     let mut out = format!(
-        "{:>8}  {:>12}  {:>12}  {:>9}  {:>11}  {:>9}\n",
-        "u*", "q_creep", "q_saltation", "salt frac", "segregation", "top hits"
+        "{:>8}  {:>12}  {:>12}  {:>9}  {:>13}  {:>11}  {:>9}\n",
+        "u*", "q_creep", "q_saltation", "salt frac", "hop salt frac", "segregation", "top hits"
     );
     for i in 0..e.u_star.len() {
         out.push_str(&format!(
-            "{:>8}  {:>12.4e}  {:>12.4e}  {:>9.3}  {:>11.3}  {:>9.3}\n",
+            "{:>8}  {:>12.4e}  {:>12.4e}  {:>9.3}  {:>13.3}  {:>11.3}  {:>9.3}\n",
             e.u_star[i],
-            r.q_creep_mean[i],
-            r.q_saltation_mean[i],
-            r.saltation_fraction[i],
+            free.q_creep_mean[i],
+            free.q_saltation_mean[i],
+            free.saltation_fraction[i],
+            hop.saltation_fraction.get(i).copied().unwrap_or(f64::NAN),
             r.segregation_mean[i],
             r.top_hits_mean[i]
         ));
@@ -425,9 +428,14 @@ fn regimes_lines(e: &EnsembleTable) -> String {
         }
     };
     out.push_str(&format!(
-        "saltation onset (q_saltation = q_creep): {}; 90 % saltation: {}\n",
-        at(r.saltation_onset_u_star, r.saltation_onset_u_star_err),
-        at(r.all_saltating_u_star, r.all_saltating_u_star_err)
+        "saltation onset (q_saltation = q_creep), contact-free flights: {}; 90 % saltation: {}\n",
+        at(free.saltation_onset_u_star, free.saltation_onset_u_star_err),
+        at(free.all_saltating_u_star, free.all_saltating_u_star_err)
+    ));
+    out.push_str(&format!(
+        "saltation onset, hops from the bed: {}; 90 % saltation: {}\n",
+        at(hop.saltation_onset_u_star, hop.saltation_onset_u_star_err),
+        at(hop.all_saltating_u_star, hop.all_saltating_u_star_err)
     ));
     out
 }

@@ -250,7 +250,7 @@ fn from_summary(sm: &Summary) -> Points {
                 mean: mean.get(i).copied().unwrap_or(f64::NAN),
                 sem: sem.get(i).copied().unwrap_or(f64::NAN),
             };
-            let r = &e.regimes;
+            let r = &e.regimes.free;
             let side = Side {
                 // In SCALARS' order.
                 scalars: [

@@ -1,7 +1,8 @@
-//! The flux split across u*: per u*, statistics over seeds of the steady creep and
-//! saltation fluxes, the segregation index and the top-wall hits; and the two u* the split
-//! defines — the saltation onset (q_saltation first equals q_creep) and the u* where
-//! 90 % of the flux is saltation.
+//! The flux splits across u*: per u*, statistics over seeds of the steady creep and
+//! saltation fluxes (the contact-free flights' split and the hop split, each the same way),
+//! the segregation index and the top-wall hits; and the two u* each split defines — the
+//! saltation onset (q_saltation first equals q_creep) and the u* where 90 % of the flux
+//! is saltation.
 //!
 //! Owns these statistics and the crossing rule. Mean and standard error per u* as for q
 //! ([`super::aggregate`]): with n ≥ 2 seeds the seeds' scatter over √n, with one seed its
@@ -16,21 +17,24 @@
 //! u*), NaN with fewer than two such crossings.
 
 use super::stats;
-use crate::store::{JobRecord, RegimesTable};
+use crate::store::{JobRecord, RegimesTable, SplitTable};
 
 /// Saltation fraction at which "all" the flux counts as saltation.
 pub const ALL_SALTATING_FRACTION: f64 = 0.9;
 
 /// The regimes table of one ensemble from its points (u* ascending, records per u*).
 pub fn table(points: &[(f64, Vec<&JobRecord>)]) -> RegimesTable {
-    let mut t = RegimesTable::default();
+    let mut t = RegimesTable {
+        free: split(points, |r| {
+            (
+                (r.q_creep_sat, r.q_creep_sat_stderr),
+                (r.q_saltation_sat, r.q_saltation_sat_stderr),
+            )
+        }),
+        hop: split(points, |r| (r.hop_q_creep_sat, r.hop_q_saltation_sat)),
+        ..RegimesTable::default()
+    };
     for (_, rs) in points {
-        let (m, s) = mean_sem(rs, |r| (r.q_creep_sat, r.q_creep_sat_stderr));
-        t.q_creep_mean.push(m);
-        t.q_creep_sem.push(s);
-        let (m, s) = mean_sem(rs, |r| (r.q_saltation_sat, r.q_saltation_sat_stderr));
-        t.q_saltation_mean.push(m);
-        t.q_saltation_sem.push(s);
         let (m, s) = mean_sem(rs, |r| {
             (r.segregation_index_sat, r.segregation_index_sat_stderr)
         });
@@ -38,6 +42,23 @@ pub fn table(points: &[(f64, Vec<&JobRecord>)]) -> RegimesTable {
         t.segregation_sem.push(s);
         t.top_hits_mean
             .push(stats::mean_finite(rs.iter().map(|r| r.top_hits_per_t0)));
+    }
+    t
+}
+
+/// One split across u*: `value` gives a job's steady (creep, saltation), each as (value,
+/// batch-means error).
+type SplitOf = fn(&JobRecord) -> ((f64, f64), (f64, f64));
+
+fn split(points: &[(f64, Vec<&JobRecord>)], value: SplitOf) -> SplitTable {
+    let mut t = SplitTable::default();
+    for (_, rs) in points {
+        let (m, s) = mean_sem(rs, |r| value(r).0);
+        t.q_creep_mean.push(m);
+        t.q_creep_sem.push(s);
+        let (m, s) = mean_sem(rs, |r| value(r).1);
+        t.q_saltation_mean.push(m);
+        t.q_saltation_sem.push(s);
     }
     t.saltation_fraction = t
         .q_creep_mean
@@ -60,10 +81,12 @@ pub fn table(points: &[(f64, Vec<&JobRecord>)]) -> RegimesTable {
     t.saltation_onset_u_star = first_crossing(&u, &onset);
     t.all_saltating_u_star = first_crossing(&u, &all);
     t.saltation_onset_u_star_err = seed_error(points, |r| {
-        onset_difference(r.q_creep_sat, r.q_saltation_sat)
+        let ((c, _), (s, _)) = value(r);
+        onset_difference(c, s)
     });
     t.all_saltating_u_star_err = seed_error(points, |r| {
-        fraction(r.q_creep_sat, r.q_saltation_sat) - ALL_SALTATING_FRACTION
+        let ((c, _), (s, _)) = value(r);
+        fraction(c, s) - ALL_SALTATING_FRACTION
     });
     t
 }

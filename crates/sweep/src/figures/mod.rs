@@ -273,7 +273,7 @@ fn marker_label(name: &str, u: f64, err: f64) -> String {
 
 /// The flux split, the saltation fraction and the segregation index against u*.
 fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>> {
-    let r = &e.regimes;
+    let (r, seg) = (&e.regimes.free, &e.regimes);
     let label = safe(&e.label);
     let zeros = vec![0.0; e.u_star.len()];
     let mut stems = Vec::new();
@@ -383,8 +383,8 @@ fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>>
                 "ensemble mean ± standard error".into(),
                 ErrorPoints {
                     x: &e.u_star,
-                    y: &r.segregation_mean,
-                    err: &r.segregation_sem,
+                    y: &seg.segregation_mean,
+                    err: &seg.segregation_sem,
                 },
             )],
             markers: Vec::new(),

@@ -77,6 +77,11 @@ pub struct JobRecord {
     pub q_saltation_sat: f64,
     /// Its standard error.
     pub q_saltation_sat_stderr: f64,
+    /// The hop split's steady creep flux, its error, the steady saltation flux and its error
+    /// (NaN: regimes off, no steady state, or a job file written before the hop split).
+    pub hop_q_creep_sat: (f64, f64),
+    /// See [`JobRecord::hop_q_creep_sat`].
+    pub hop_q_saltation_sat: (f64, f64),
     /// Steady top-wall hits per t0.
     pub top_hits_per_t0: f64,
     /// Steady segregation index (NaN: segregation off or no steady state).
@@ -368,7 +373,25 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
         let meta = read_meta(&file)?;
         let outside = get_u64(&pdf, &s::PDF_UNDERFLOW)? + get_u64(&pdf, &s::PDF_OVERFLOW)?;
         let grain_samples = get_u64(&pdf, &s::PDF_SAMPLES)? * meta.n_grains;
+        // Job files written before the hop split lack it (optional in the schema).
+        let optional = |o: &schema::Object| -> hdf5::Result<f64> {
+            if regimes.attr(o.name).is_err() {
+                return Ok(f64::NAN);
+            }
+            get_f64(&regimes, o)
+        };
+        let hop = |value: &schema::Object, err: &schema::Object| -> hdf5::Result<(f64, f64)> {
+            Ok((optional(value)?, optional(err)?))
+        };
         Ok(JobRecord {
+            hop_q_creep_sat: hop(
+                &s::REGIMES_HOP_Q_CREEP_SAT,
+                &s::REGIMES_HOP_Q_CREEP_SAT_STDERR,
+            )?,
+            hop_q_saltation_sat: hop(
+                &s::REGIMES_HOP_Q_SALTATION_SAT,
+                &s::REGIMES_HOP_Q_SALTATION_SAT_STDERR,
+            )?,
             q_creep_sat: get_f64(&regimes, &s::REGIMES_Q_CREEP_SAT)?,
             q_creep_sat_stderr: get_f64(&regimes, &s::REGIMES_Q_CREEP_SAT_STDERR)?,
             q_saltation_sat: get_f64(&regimes, &s::REGIMES_Q_SALTATION_SAT)?,

@@ -21,8 +21,8 @@ pub use job_file::{
     read_job, read_job_seconds, read_job_stop, validate_job, write_job, JobMeta, JobRecord,
 };
 pub use summary::{
-    group_name, read_summary, write_summary, EnsembleTable, FitRecord, RegimesTable, Summary,
-    SummaryJobs,
+    group_name, read_summary, write_summary, EnsembleTable, FitRecord, RegimesTable, SplitTable,
+    Summary, SummaryJobs,
 };
 
 use hdf5::types::{FloatSize, IntSize, TypeDescriptor, VarLenUnicode};
@@ -627,18 +627,31 @@ mod schema_tests {
                     n_mean: vec![3, 2],
                 },
                 regimes: RegimesTable {
-                    q_creep_mean: vec![0.4, 0.5],
-                    q_creep_sem: vec![0.01, 0.02],
-                    q_saltation_mean: vec![0.1, 1.0],
-                    q_saltation_sem: vec![0.01, 0.03],
-                    saltation_fraction: vec![0.2, 2.0 / 3.0],
+                    free: SplitTable {
+                        q_creep_mean: vec![0.4, 0.5],
+                        q_creep_sem: vec![0.01, 0.02],
+                        q_saltation_mean: vec![0.1, 1.0],
+                        q_saltation_sem: vec![0.01, 0.03],
+                        saltation_fraction: vec![0.2, 2.0 / 3.0],
+                        saltation_onset_u_star: 1.6,
+                        saltation_onset_u_star_err: 0.1,
+                        all_saltating_u_star: 2.5,
+                        all_saltating_u_star_err: 0.2,
+                    },
                     segregation_mean: vec![0.3, 0.9],
                     segregation_sem: vec![0.05, 0.07],
                     top_hits_mean: vec![0.0, 0.25],
-                    saltation_onset_u_star: 1.6,
-                    saltation_onset_u_star_err: 0.1,
-                    all_saltating_u_star: 2.5,
-                    all_saltating_u_star_err: 0.2,
+                    hop: SplitTable {
+                        q_creep_mean: vec![0.3, 0.2],
+                        q_creep_sem: vec![0.01, 0.02],
+                        q_saltation_mean: vec![0.2, 1.3],
+                        q_saltation_sem: vec![0.02, 0.05],
+                        saltation_fraction: vec![0.4, 1.3 / 1.5],
+                        saltation_onset_u_star: 1.2,
+                        saltation_onset_u_star_err: 0.05,
+                        all_saltating_u_star: 2.1,
+                        all_saltating_u_star_err: 0.3,
+                    },
                 },
             }],
             fits: vec![FitRecord {

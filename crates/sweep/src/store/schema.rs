@@ -415,7 +415,7 @@ pub const JOB_FILE: &[GroupSchema] = &[
 
 /// Objects of `summary.h5`.
 pub mod summary {
-    use super::{req, GroupSchema, Kind::*, Object};
+    use super::{opt, req, GroupSchema, Kind::*, Object};
 
     /// Sweep name.
     pub const SWEEP_NAME: Object = req("sweep_name", Str);
@@ -542,6 +542,76 @@ pub mod summary {
     pub const ENS_ALL_SALTATING_U_STAR: Object = req("all_saltating_u_star", F64);
     /// Its standard error from the seeds' own crossings (NaN: fewer than two).
     pub const ENS_ALL_SALTATING_U_STAR_ERR: Object = req("all_saltating_u_star_err", F64);
+    // The hop split across u* (job files' `regimes/hop_*`), beside the contact-free one.
+    // Optional: summaries aggregated before it (the committed overnight sweeps) lack it.
+    /// Hop split: mean steady creep flux per u*.
+    pub const ENS_HOP_Q_CREEP_MEAN: Object = opt("hop_q_creep_mean", F64s);
+    /// Its standard error.
+    pub const ENS_HOP_Q_CREEP_SEM: Object = opt("hop_q_creep_sem", F64s);
+    /// Hop split: mean steady saltation flux per u*.
+    pub const ENS_HOP_Q_SALTATION_MEAN: Object = opt("hop_q_saltation_mean", F64s);
+    /// Its standard error.
+    pub const ENS_HOP_Q_SALTATION_SEM: Object = opt("hop_q_saltation_sem", F64s);
+    /// Hop split: saltation share of the mean fluxes.
+    pub const ENS_HOP_SALTATION_FRACTION: Object = opt("hop_saltation_fraction", F64s);
+    /// Hop split: u* where saltation first carries as much flux as creep.
+    pub const ENS_HOP_SALTATION_ONSET_U_STAR: Object = opt("hop_saltation_onset_u_star", F64);
+    /// Its standard error from the seeds' own crossings.
+    pub const ENS_HOP_SALTATION_ONSET_U_STAR_ERR: Object =
+        opt("hop_saltation_onset_u_star_err", F64);
+    /// Hop split: u* where 90 % of the flux is first saltation.
+    pub const ENS_HOP_ALL_SALTATING_U_STAR: Object = opt("hop_all_saltating_u_star", F64);
+    /// Its standard error from the seeds' own crossings.
+    pub const ENS_HOP_ALL_SALTATING_U_STAR_ERR: Object = opt("hop_all_saltating_u_star_err", F64);
+    /// The objects of one flux split in `ensemble/<e>` (datasets, then attributes).
+    #[derive(Debug, Clone, Copy)]
+    pub struct SplitNames {
+        /// Mean steady creep flux per u*.
+        pub q_creep_mean: Object,
+        /// Its standard error.
+        pub q_creep_sem: Object,
+        /// Mean steady saltation flux per u*.
+        pub q_saltation_mean: Object,
+        /// Its standard error.
+        pub q_saltation_sem: Object,
+        /// Saltation share of the mean fluxes.
+        pub saltation_fraction: Object,
+        /// u* where saltation first carries as much flux as creep.
+        pub onset: Object,
+        /// Its standard error.
+        pub onset_err: Object,
+        /// u* where 90 % of the flux is first saltation.
+        pub all: Object,
+        /// Its standard error.
+        pub all_err: Object,
+    }
+
+    /// The contact-free flights' split.
+    pub const FREE_FLIGHT_SPLIT: SplitNames = SplitNames {
+        q_creep_mean: ENS_Q_CREEP_MEAN,
+        q_creep_sem: ENS_Q_CREEP_SEM,
+        q_saltation_mean: ENS_Q_SALTATION_MEAN,
+        q_saltation_sem: ENS_Q_SALTATION_SEM,
+        saltation_fraction: ENS_SALTATION_FRACTION,
+        onset: ENS_SALTATION_ONSET_U_STAR,
+        onset_err: ENS_SALTATION_ONSET_U_STAR_ERR,
+        all: ENS_ALL_SALTATING_U_STAR,
+        all_err: ENS_ALL_SALTATING_U_STAR_ERR,
+    };
+
+    /// The hop split.
+    pub const HOP_SPLIT: SplitNames = SplitNames {
+        q_creep_mean: ENS_HOP_Q_CREEP_MEAN,
+        q_creep_sem: ENS_HOP_Q_CREEP_SEM,
+        q_saltation_mean: ENS_HOP_Q_SALTATION_MEAN,
+        q_saltation_sem: ENS_HOP_Q_SALTATION_SEM,
+        saltation_fraction: ENS_HOP_SALTATION_FRACTION,
+        onset: ENS_HOP_SALTATION_ONSET_U_STAR,
+        onset_err: ENS_HOP_SALTATION_ONSET_U_STAR_ERR,
+        all: ENS_HOP_ALL_SALTATING_U_STAR,
+        all_err: ENS_HOP_ALL_SALTATING_U_STAR_ERR,
+    };
+
     /// `ensemble/<e>`: per u*, statistics over seeds.
     pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         path: "ensemble/<e>",
@@ -571,12 +641,21 @@ pub mod summary {
             ENS_SEGREGATION_MEAN,
             ENS_SEGREGATION_SEM,
             ENS_TOP_HITS_MEAN,
+            ENS_HOP_Q_CREEP_MEAN,
+            ENS_HOP_Q_CREEP_SEM,
+            ENS_HOP_Q_SALTATION_MEAN,
+            ENS_HOP_Q_SALTATION_SEM,
+            ENS_HOP_SALTATION_FRACTION,
         ],
         attrs: &[
             ENS_SALTATION_ONSET_U_STAR,
             ENS_SALTATION_ONSET_U_STAR_ERR,
             ENS_ALL_SALTATING_U_STAR,
             ENS_ALL_SALTATING_U_STAR_ERR,
+            ENS_HOP_SALTATION_ONSET_U_STAR,
+            ENS_HOP_SALTATION_ONSET_U_STAR_ERR,
+            ENS_HOP_ALL_SALTATING_U_STAR,
+            ENS_HOP_ALL_SALTATING_U_STAR_ERR,
         ],
     };
 

@@ -120,6 +120,21 @@ pub struct EnsembleTable {
 /// q: mean and standard error of the seeds' steady values), and the two u* of the split.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct RegimesTable {
+    /// The contact-free flights' split.
+    pub free: SplitTable,
+    /// The hop split (empty, NaN: a summary aggregated before it).
+    pub hop: SplitTable,
+    /// Mean steady segregation index.
+    pub segregation_mean: Vec<f64>,
+    /// Its standard error.
+    pub segregation_sem: Vec<f64>,
+    /// Mean steady top-wall hits per t0.
+    pub top_hits_mean: Vec<f64>,
+}
+
+/// One split of the flux across u*: creep and saltation per u* and the two u* it defines.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SplitTable {
     /// Mean steady creep flux.
     pub q_creep_mean: Vec<f64>,
     /// Its standard error.
@@ -130,13 +145,7 @@ pub struct RegimesTable {
     pub q_saltation_sem: Vec<f64>,
     /// q_saltation_mean / (q_creep_mean + q_saltation_mean).
     pub saltation_fraction: Vec<f64>,
-    /// Mean steady segregation index.
-    pub segregation_mean: Vec<f64>,
-    /// Its standard error.
-    pub segregation_sem: Vec<f64>,
-    /// Mean steady top-wall hits per t0.
-    pub top_hits_mean: Vec<f64>,
-    /// u* where q_saltation first equals q_creep (NaN: not reached).
+    /// u* where saltation first carries as much flux as creep (NaN: not reached).
     pub saltation_onset_u_star: f64,
     /// Its standard error from the seeds.
     pub saltation_onset_u_star_err: f64,
@@ -144,6 +153,22 @@ pub struct RegimesTable {
     pub all_saltating_u_star: f64,
     /// Its standard error from the seeds.
     pub all_saltating_u_star_err: f64,
+}
+
+impl Default for SplitTable {
+    fn default() -> Self {
+        SplitTable {
+            q_creep_mean: Vec::new(),
+            q_creep_sem: Vec::new(),
+            q_saltation_mean: Vec::new(),
+            q_saltation_sem: Vec::new(),
+            saltation_fraction: Vec::new(),
+            saltation_onset_u_star: f64::NAN,
+            saltation_onset_u_star_err: f64::NAN,
+            all_saltating_u_star: f64::NAN,
+            all_saltating_u_star_err: f64::NAN,
+        }
+    }
 }
 
 /// One fitted law (`fits/<e>/<law>`).
@@ -267,26 +292,42 @@ fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<()> {
     put_f64_matrix(&g, &s::ENS_FLUX_Q_MEAN, rows, f.cols, &f.q_mean)?;
     put_u64s(&g, &s::ENS_FLUX_N_MEAN, &f.n_mean)?;
     let r = &e.regimes;
-    put_f64s(&g, &s::ENS_Q_CREEP_MEAN, &r.q_creep_mean)?;
-    put_f64s(&g, &s::ENS_Q_CREEP_SEM, &r.q_creep_sem)?;
-    put_f64s(&g, &s::ENS_Q_SALTATION_MEAN, &r.q_saltation_mean)?;
-    put_f64s(&g, &s::ENS_Q_SALTATION_SEM, &r.q_saltation_sem)?;
-    put_f64s(&g, &s::ENS_SALTATION_FRACTION, &r.saltation_fraction)?;
     put_f64s(&g, &s::ENS_SEGREGATION_MEAN, &r.segregation_mean)?;
     put_f64s(&g, &s::ENS_SEGREGATION_SEM, &r.segregation_sem)?;
     put_f64s(&g, &s::ENS_TOP_HITS_MEAN, &r.top_hits_mean)?;
-    put_f64(&g, &s::ENS_SALTATION_ONSET_U_STAR, r.saltation_onset_u_star)?;
-    put_f64(
-        &g,
-        &s::ENS_SALTATION_ONSET_U_STAR_ERR,
-        r.saltation_onset_u_star_err,
-    )?;
-    put_f64(&g, &s::ENS_ALL_SALTATING_U_STAR, r.all_saltating_u_star)?;
-    put_f64(
-        &g,
-        &s::ENS_ALL_SALTATING_U_STAR_ERR,
-        r.all_saltating_u_star_err,
-    )
+    write_split(&g, &r.free, &s::FREE_FLIGHT_SPLIT)?;
+    write_split(&g, &r.hop, &s::HOP_SPLIT)
+}
+
+fn write_split(g: &Group, t: &SplitTable, n: &s::SplitNames) -> hdf5::Result<()> {
+    put_f64s(g, &n.q_creep_mean, &t.q_creep_mean)?;
+    put_f64s(g, &n.q_creep_sem, &t.q_creep_sem)?;
+    put_f64s(g, &n.q_saltation_mean, &t.q_saltation_mean)?;
+    put_f64s(g, &n.q_saltation_sem, &t.q_saltation_sem)?;
+    put_f64s(g, &n.saltation_fraction, &t.saltation_fraction)?;
+    put_f64(g, &n.onset, t.saltation_onset_u_star)?;
+    put_f64(g, &n.onset_err, t.saltation_onset_u_star_err)?;
+    put_f64(g, &n.all, t.all_saltating_u_star)?;
+    put_f64(g, &n.all_err, t.all_saltating_u_star_err)
+}
+
+/// One split of an ensemble group; the default (empty, NaN) where it is optional and the
+/// summary predates it.
+fn read_split(g: &Group, n: &s::SplitNames) -> hdf5::Result<SplitTable> {
+    if !n.q_creep_mean.required && g.dataset(n.q_creep_mean.name).is_err() {
+        return Ok(SplitTable::default());
+    }
+    Ok(SplitTable {
+        q_creep_mean: get_f64s(g, &n.q_creep_mean)?,
+        q_creep_sem: get_f64s(g, &n.q_creep_sem)?,
+        q_saltation_mean: get_f64s(g, &n.q_saltation_mean)?,
+        q_saltation_sem: get_f64s(g, &n.q_saltation_sem)?,
+        saltation_fraction: get_f64s(g, &n.saltation_fraction)?,
+        saltation_onset_u_star: get_f64(g, &n.onset)?,
+        saltation_onset_u_star_err: get_f64(g, &n.onset_err)?,
+        all_saltating_u_star: get_f64(g, &n.all)?,
+        all_saltating_u_star_err: get_f64(g, &n.all_err)?,
+    })
 }
 
 fn write_fit(parent: &Group, f: &FitRecord) -> hdf5::Result<()> {
@@ -389,18 +430,11 @@ fn read_ensemble(g: &Group, label: &str) -> hdf5::Result<EnsembleTable> {
             n_mean: get_u64s(g, &s::ENS_FLUX_N_MEAN)?,
         },
         regimes: RegimesTable {
-            q_creep_mean: get_f64s(g, &s::ENS_Q_CREEP_MEAN)?,
-            q_creep_sem: get_f64s(g, &s::ENS_Q_CREEP_SEM)?,
-            q_saltation_mean: get_f64s(g, &s::ENS_Q_SALTATION_MEAN)?,
-            q_saltation_sem: get_f64s(g, &s::ENS_Q_SALTATION_SEM)?,
-            saltation_fraction: get_f64s(g, &s::ENS_SALTATION_FRACTION)?,
+            free: read_split(g, &s::FREE_FLIGHT_SPLIT)?,
+            hop: read_split(g, &s::HOP_SPLIT)?,
             segregation_mean: get_f64s(g, &s::ENS_SEGREGATION_MEAN)?,
             segregation_sem: get_f64s(g, &s::ENS_SEGREGATION_SEM)?,
             top_hits_mean: get_f64s(g, &s::ENS_TOP_HITS_MEAN)?,
-            saltation_onset_u_star: get_f64(g, &s::ENS_SALTATION_ONSET_U_STAR)?,
-            saltation_onset_u_star_err: get_f64(g, &s::ENS_SALTATION_ONSET_U_STAR_ERR)?,
-            all_saltating_u_star: get_f64(g, &s::ENS_ALL_SALTATING_U_STAR)?,
-            all_saltating_u_star_err: get_f64(g, &s::ENS_ALL_SALTATING_U_STAR_ERR)?,
         },
     })
 }
