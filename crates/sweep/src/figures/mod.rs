@@ -264,8 +264,11 @@ fn flux_time_all(out: &Path, e: &EnsembleTable) -> anyhow::Result<PathBuf> {
 fn marker_label(name: &str, u: f64, err: f64) -> String {
     if !u.is_finite() {
         format!("{name}: not reached")
-    } else if err.is_finite() {
+    } else if err.is_finite() && err >= 0.01 {
         format!("{name}: u* = {u:.3} ± {err:.2}")
+    } else if err.is_finite() {
+        // Two decimals would print a small error as 0.00.
+        format!("{name}: u* = {u:.4} ± {err:.1e}")
     } else {
         format!("{name}: u* = {u:.3}")
     }
@@ -284,38 +287,66 @@ fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>>
         stems.push(stem);
         Ok(())
     };
+    let hop = Some(&e.regimes.hop).filter(|h| h.q_creep_mean.len() == e.u_star.len());
+    let mut flux_sets = vec![(
+        "q (all)".into(),
+        ErrorPoints {
+            x: &e.u_star,
+            y: &e.q_mean,
+            err: &e.q_sem,
+        },
+    )];
+    let mut fraction_sets = Vec::new();
+    let mut markers = Vec::new();
+    for (name, split) in
+        std::iter::once(("contact-free flights", r)).chain(hop.map(|h| ("hops", h)))
+    {
+        flux_sets.push((
+            format!("q_creep, {name}"),
+            ErrorPoints {
+                x: &e.u_star,
+                y: &split.q_creep_mean,
+                err: &split.q_creep_sem,
+            },
+        ));
+        flux_sets.push((
+            format!("q_saltation, {name}"),
+            ErrorPoints {
+                x: &e.u_star,
+                y: &split.q_saltation_mean,
+                err: &split.q_saltation_sem,
+            },
+        ));
+        fraction_sets.push((
+            name.to_string(),
+            ErrorPoints {
+                x: &e.u_star,
+                y: &split.saltation_fraction,
+                err: &zeros,
+            },
+        ));
+        for (what, u, err) in [
+            (
+                "onset",
+                split.saltation_onset_u_star,
+                split.saltation_onset_u_star_err,
+            ),
+            (
+                "90 %",
+                split.all_saltating_u_star,
+                split.all_saltating_u_star_err,
+            ),
+        ] {
+            markers.push((marker_label(&format!("{what}, {name}"), u, err), u));
+        }
+    }
     draw_one(
         "split",
         format!("flux split: creep and saltation, {}", e.label),
         draw::PointSets {
             x_label: "u*",
             y_label: "mean saturated flux",
-            sets: vec![
-                (
-                    "q (all)".into(),
-                    ErrorPoints {
-                        x: &e.u_star,
-                        y: &e.q_mean,
-                        err: &e.q_sem,
-                    },
-                ),
-                (
-                    "q_creep".into(),
-                    ErrorPoints {
-                        x: &e.u_star,
-                        y: &r.q_creep_mean,
-                        err: &r.q_creep_sem,
-                    },
-                ),
-                (
-                    "q_saltation".into(),
-                    ErrorPoints {
-                        x: &e.u_star,
-                        y: &r.q_saltation_mean,
-                        err: &r.q_saltation_sem,
-                    },
-                ),
-            ],
+            sets: flux_sets,
             markers: Vec::new(),
             log_x: true,
             log_y: true,
@@ -324,51 +355,32 @@ fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>>
     draw_one(
         "saltation_fraction",
         {
-            // Markers the grid does not reach are not drawn: the title says so.
-            let missing: Vec<&str> = [
-                ("onset", r.saltation_onset_u_star),
-                ("90 %", r.all_saltating_u_star),
-            ]
-            .iter()
-            .filter(|m| !m.1.is_finite())
-            .map(|m| m.0)
-            .collect();
+            // Markers the grid does not reach are not drawn: the title says so, per split.
+            let missing: Vec<String> = fraction_sets
+                .iter()
+                .map(|(name, _)| {
+                    let of: Vec<&str> = markers
+                        .iter()
+                        .filter(|m| !m.1.is_finite() && m.0.contains(&format!(", {name}:")))
+                        .map(|m| m.0.split(',').next().unwrap_or(""))
+                        .collect();
+                    (name, of)
+                })
+                .filter(|(_, of)| !of.is_empty())
+                .map(|(name, of)| format!("{}: {} not reached", name, of.join(", ")))
+                .collect();
             let note = if missing.is_empty() {
                 String::new()
             } else {
-                format!(" ({} not reached)", missing.join(", "))
+                format!(" ({})", missing.join("; "))
             };
-            format!("saltation fraction q_saltation / q, {}{note}", e.label)
+            format!("q_saltation / q, {}{note}", e.label)
         },
         draw::PointSets {
             x_label: "u*",
             y_label: "q_saltation / q",
-            sets: vec![(
-                "ensemble means".into(),
-                ErrorPoints {
-                    x: &e.u_star,
-                    y: &r.saltation_fraction,
-                    err: &zeros,
-                },
-            )],
-            markers: vec![
-                (
-                    marker_label(
-                        "onset (q_saltation = q_creep)",
-                        r.saltation_onset_u_star,
-                        r.saltation_onset_u_star_err,
-                    ),
-                    r.saltation_onset_u_star,
-                ),
-                (
-                    marker_label(
-                        "90 % saltation",
-                        r.all_saltating_u_star,
-                        r.all_saltating_u_star_err,
-                    ),
-                    r.all_saltating_u_star,
-                ),
-            ],
+            sets: fraction_sets,
+            markers,
             log_x: true,
             log_y: false,
         },
