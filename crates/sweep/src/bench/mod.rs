@@ -11,6 +11,7 @@
 //! flags when there is none) and the dispatch.
 
 pub mod accuracy;
+mod points;
 pub mod sleep;
 pub mod sleep_speed;
 pub mod speed;

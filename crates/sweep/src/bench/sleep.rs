@@ -11,6 +11,7 @@
 //! velocity floor (`collision.elastic_speed`).
 
 use super::accuracy::measure::thread_cpu_seconds;
+use super::points::{choose, point_name};
 use super::speed_target::{self, shipped_t_c};
 use crate::analyze::stats;
 use anyhow::{Context, Result};
@@ -224,7 +225,7 @@ pub fn run(args: &SleepArgs) -> Result<()> {
             "bounce_speed": args.bounce_speed.unwrap_or_default(),
             "points": points,
         });
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        crate::output::json_pretty(&out);
     } else {
         print_table(&points, seeds, t_end, default_on);
     }
@@ -322,7 +323,7 @@ fn speed_table(args: &SleepArgs, criterion: SleepCriterion) -> Result<()> {
             "plan": plan,
             "speed_table": rows,
         });
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        crate::output::json_pretty(&out);
     } else {
         sleep_speed::print(&rows, plan);
     }
@@ -350,35 +351,6 @@ fn wake_speed(args: &SleepArgs) -> f64 {
 fn chosen_points(only: &[String]) -> Result<Vec<usize>> {
     let names: Vec<String> = POINTS.iter().map(|&(p, u)| point_name(p, u)).collect();
     choose(only, &names)
-}
-
-/// `--only`'s name of a point: `PROFILE:U`.
-pub(super) fn point_name(profile: Profile, u: f64) -> String {
-    format!("{}:{u}", profile.name())
-}
-
-/// Indices into `names` that `--only` names (all of them without it); an entry that names
-/// none is an error listing the names.
-pub(super) fn choose(only: &[String], names: &[String]) -> Result<Vec<usize>> {
-    if only.is_empty() {
-        return Ok((0..names.len()).collect());
-    }
-    let mut known: Vec<&str> = Vec::new();
-    for n in names {
-        if !known.contains(&n.as_str()) {
-            known.push(n);
-        }
-    }
-    for o in only {
-        anyhow::ensure!(
-            names.contains(o),
-            "--only {o}: not one of the points ({})",
-            known.join(", ")
-        );
-    }
-    Ok((0..names.len())
-        .filter(|&k| only.contains(&names[k]))
-        .collect())
 }
 
 fn run_one(s: &Scenario) -> Result<RunFigures> {
@@ -442,17 +414,17 @@ fn summarise(profile: Profile, u: f64, k: usize, all: &[(usize, bool, RunFigures
 }
 
 fn print_table(points: &[SleepPoint], seeds: u64, t_end: f64, default_on: bool) {
-    println!(
+    crate::output::line(&format!(
         "\nSkipping idle work: standard scene, t_c = {:e}, {seeds} seeds x {t_end} t0 from the \
          initial bed (default on: {default_on})",
         shipped_t_c()
-    );
-    println!(
+    ));
+    crate::output::line(&format!(
         "{:>10} {:>6} {:>10} {:>10} {:>7} {:>12} {:>12} {:>7} {:>7}",
         "profile", "u*", "CPU off", "CPU on", "saved", "q off", "q on", "bias σ", "asleep"
-    );
+    ));
     for p in points {
-        println!(
+        crate::output::line(&format!(
             "{:>10} {:>6} {:>10.3} {:>10.3} {:>6.2}x {:>6.3}±{:<5.3} {:>6.3}±{:<5.3} {:>7.2} {:>7.2}",
             p.profile,
             p.u_star,
@@ -465,6 +437,6 @@ fn print_table(points: &[SleepPoint], seeds: u64, t_end: f64, default_on: bool) 
             p.q_on_sem,
             p.bias_sigmas,
             p.asleep_fraction
-        );
+        ));
     }
 }

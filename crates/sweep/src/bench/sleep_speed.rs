@@ -10,6 +10,7 @@
 //! point's cost is the median over its windows (all seeds) of CPU seconds per t0.
 
 use super::accuracy::measure::thread_cpu_seconds;
+use super::points;
 use super::speed_target::{self, GRID};
 use crate::analyze::stats;
 use anyhow::{Context, Result};
@@ -96,7 +97,7 @@ struct Windows {
 }
 
 /// Measures the points of the speed table that `only` names (all without it, as
-/// [`super::sleep::choose`]), `threads` points at a time. `on` turns the scheme under test
+/// [`super::points::choose`]), `threads` points at a time. `on` turns the scheme under test
 /// on in a scenario (it is given the scheme-off scenario).
 pub fn measure(
     plan: Plan,
@@ -110,9 +111,9 @@ pub fn measure(
         .collect();
     let names: Vec<String> = all
         .iter()
-        .map(|&(p, _, u)| super::sleep::point_name(p, u))
+        .map(|&(p, _, u)| points::point_name(p, u))
         .collect();
-    let points: Vec<_> = super::sleep::choose(only, &names)?
+    let points: Vec<_> = points::choose(only, &names)?
         .into_iter()
         .map(|k| all[k])
         .collect();
@@ -215,7 +216,7 @@ fn median(v: &[f64]) -> f64 {
 
 /// Prints the table and the verdict against the 5 % bound.
 pub fn print(rows: &[SpeedRow], plan: Plan) {
-    println!(
+    crate::output::line(&format!(
         "\nSpeed table with the scheme under test: standard scene, t_c = {:e}, {} seed(s), \
          {} t0 warm-up, {} windows of >= {} CPU s and >= {} t0 each, median CPU s per t0",
         speed_target::shipped_t_c(),
@@ -224,8 +225,8 @@ pub fn print(rows: &[SpeedRow], plan: Plan) {
         plan.windows,
         plan.window_cpu,
         plan.window_t0
-    );
-    println!(
+    ));
+    crate::output::line(&format!(
         "{:>10} {:>9} {:>6} {:>10} {:>10} {:>8} {:>13} {:>11} {:>11} {:>7}",
         "profile",
         "drag",
@@ -237,9 +238,9 @@ pub fn print(rows: &[SpeedRow], plan: Plan) {
         "events off",
         "events on",
         "asleep"
-    );
+    ));
     for r in rows {
-        println!(
+        crate::output::line(&format!(
             "{:>10} {:>9} {:>6} {:>10.4} {:>10.4} {:>8.3} {:>6.3} ± {:<5.3} {:>11.3e} {:>11.3e} {:>7.2}",
             r.profile,
             r.drag_law,
@@ -252,19 +253,19 @@ pub fn print(rows: &[SpeedRow], plan: Plan) {
             r.events_per_t0_off,
             r.events_per_t0_on,
             r.asleep_fraction
-        );
+        ));
     }
     if let Some(worst) = rows
         .iter()
         .max_by(|a, b| a.on_over_off.total_cmp(&b.on_over_off))
     {
-        println!(
+        crate::output::line(&format!(
             "dearest with the scheme on: {} {} u* = {}, {:+.1} % (issue #11 allows +5 %)",
             worst.profile,
             worst.drag_law,
             worst.u_star,
             100.0 * (worst.on_over_off - 1.0)
-        );
+        ));
     }
 }
 
