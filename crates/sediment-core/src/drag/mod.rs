@@ -19,8 +19,6 @@ pub mod correlations;
 
 pub use correlations::CdModel;
 
-use crate::scenario::{DragLaw, Scenario};
-
 /// A drag law with its coefficient resolved.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Drag {
@@ -48,27 +46,6 @@ pub enum Drag {
 }
 
 impl Drag {
-    /// The resolved law of a validated scenario.
-    pub fn from_scenario(s: &Scenario) -> Self {
-        match s.drag_law() {
-            DragLaw::Linear => Drag::Linear {
-                gamma: s.drag.gamma,
-            },
-            DragLaw::Quadratic => Drag::Quadratic {
-                cd_rho: s.drag.cd_rho,
-            },
-            DragLaw::Empirical => Drag::Empirical {
-                model: s
-                    .drag
-                    .resolved_cd_model()
-                    .expect("a validated scenario names a known correlation"),
-                density_ratio: s.drag.resolved_density_ratio(),
-                viscosity: s.drag.resolved_viscosity(),
-            },
-            DragLaw::None => Drag::None,
-        }
-    }
-
     /// Relaxes velocity (vx, vy) of a grain of diameter `d` towards (u_f, 0) over `dt`.
     #[inline]
     pub fn kick(&self, vx: &mut f64, vy: &mut f64, u_f: f64, d: f64, dt: f64) {
