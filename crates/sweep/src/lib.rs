@@ -7,7 +7,7 @@
 //! The modules follow the data flow:
 //! - [`define`]: the sweep definition, its expansion into jobs, job identity, canonical JSON;
 //! - [`execute`]: running one job or many (checkpoints, thread pool, writer thread, progress);
-//! - [`results`]: the results directory (paths, `sweep.json`, job states, atomic files);
+//! - [`results`]: the results directory (paths, `sweep.json`, job states, one run at a time);
 //! - [`store`]: the only module that touches HDF5 — the one schema of job files and
 //!   `summary.h5`, and their writing, validation and reading;
 //! - [`analyze`]: statistics, ensembles over seeds (`sweep aggregate`), flux-law fits;
@@ -16,11 +16,13 @@
 //! - [`report`]: `sweep report`, one self-contained HTML page of the summary and figures;
 //! - [`slurm`], [`bench`], [`cli`]: the Slurm glue, the engine benchmarks, the command line;
 //! - [`output`]: the one stdout sink of every command (text or JSON; quiet on a closed pipe).
+//! - [`atomic`]: how every file is created (temporary name, fsync, rename).
 //!
 //! Stable entry points for other front ends (the Slurm glue): [`results::sweep_dir::prepare`],
 //! [`results::sweep_dir::load`], [`results::status::scan`], and `sweep run-job DIR --index I`.
 
 pub mod analyze;
+pub mod atomic;
 pub mod bench;
 pub mod cli;
 pub mod define;

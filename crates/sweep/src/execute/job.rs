@@ -6,8 +6,8 @@
 //! bit-exact). It does not write job files (the writer thread does, through
 //! [`crate::store`]) and knows nothing of terminals: progress goes to a callback.
 
+use crate::atomic;
 use crate::execute::interrupt;
-use crate::results::atomic;
 use sediment_core::{Checkpoint, RunOutput, Scenario, SimError, Simulation};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};

@@ -6,12 +6,12 @@
 //! Owns the order of those steps and the failure record (`<id>.failed.json`). It does
 //! not parse definitions or draw progress itself.
 
+use crate::atomic;
 use crate::define::cost;
 use crate::define::definition::SweepJob;
 use crate::execute::interrupt;
 use crate::execute::job::{self, JobError, JobRun, JobSpec};
 use crate::execute::progress::{Planned, Progress};
-use crate::results::atomic;
 use crate::results::lock::DirLock;
 use crate::results::status::{self, JobState};
 use crate::results::sweep_dir::SweepDir;

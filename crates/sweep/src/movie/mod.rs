@@ -5,7 +5,7 @@
 //! frame, the q check), [`render`] (a frame to palette indices), [`text`] (glyphs),
 //! [`gif`] and [`xyz`] (the two output formats). This module validates the request, runs
 //! them and writes both outputs under temporary names, renamed only when everything
-//! succeeded ([`crate::results::atomic`]), so a failure leaves no output behind.
+//! succeeded ([`crate::atomic`]), so a failure leaves no output behind.
 
 pub mod gif;
 pub mod render;
@@ -13,8 +13,8 @@ pub mod replay;
 pub mod text;
 pub mod xyz;
 
+use crate::atomic;
 use crate::execute::runner::GIT_COMMIT;
-use crate::results::atomic;
 use render::{ColorMode, Layout, Renderer};
 use sediment_core::fluid::FluidProfile;
 use sediment_core::SimError;

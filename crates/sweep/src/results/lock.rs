@@ -13,7 +13,7 @@
 //! holder as jobs start and end) means something only while the lock is held: `sweep
 //! status` reads it then, and ignores it otherwise (a killed run leaves it behind).
 
-use crate::results::atomic;
+use crate::atomic;
 use crate::results::sweep_dir::SweepDir;
 use fs4::FileExt;
 use std::collections::BTreeSet;

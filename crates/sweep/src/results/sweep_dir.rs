@@ -8,8 +8,8 @@
 //! the jobs list is informative (for h5py / jq users and the Slurm glue): loading re-expands
 //! the definition and refuses a file whose jobs no longer match it.
 
+use crate::atomic;
 use crate::define::definition::{self, DefError, Expanded, SweepDef, SweepJob};
-use crate::results::atomic;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};

@@ -10,7 +10,7 @@ use super::{
     create_file, get_f64, get_f64_matrix, get_f64s, get_str, get_u64, h5, put_f64, put_f64_matrix,
     put_f64s, put_str, put_u64, schema_group, validate_layout, StoreError,
 };
-use crate::results::atomic;
+use crate::atomic;
 use hdf5::File;
 use sediment_core::{HopSplit, RegimeSeries, RunOutput, SegregationSeries, StopReason, StopRecord};
 use std::path::Path;

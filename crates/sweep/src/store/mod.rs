@@ -2,7 +2,7 @@
 //! ([`job_file`]), the summary file ([`summary`]), validation against the schema, and a
 //! canonical dump used to compare files.
 //!
-//! Every file is written through [`crate::results::atomic`] (temporary name, fsync,
+//! Every file is written through [`crate::atomic`] (temporary name, fsync,
 //! rename). Object time tracking is off (HDF5 would otherwise stamp every group and
 //! dataset with its creation time), so two writes of the same content give the same
 //! datasets and attributes; byte equality of whole files is not promised (HDF5 may lay out

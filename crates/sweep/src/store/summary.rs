@@ -11,7 +11,7 @@ use super::{
     put_f64_matrix, put_f64s, put_str, put_strs, put_u64, put_u64s, schema_group, validate_layout,
     StoreError,
 };
-use crate::results::atomic;
+use crate::atomic;
 use hdf5::{File, Group};
 use std::path::Path;
 

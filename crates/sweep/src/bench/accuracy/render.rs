@@ -186,7 +186,7 @@ pub fn write(r: &Report, json: &str, text: &str, dir: &Path) -> Result<Vec<Strin
     let mut written = Vec::new();
     for (name, body) in [("accuracy.json", json), ("accuracy.txt", text)] {
         let p = dir.join(name);
-        crate::results::atomic::write_bytes(&p, body.as_bytes())
+        crate::atomic::write_bytes(&p, body.as_bytes())
             .with_context(|| format!("writing {}", p.display()))?;
         written.push(p.display().to_string());
     }
