@@ -28,6 +28,7 @@ pub mod cli;
 pub mod define;
 pub mod execute;
 pub mod figures;
+pub mod laws;
 pub mod movie;
 pub mod output;
 pub mod report;

@@ -11,10 +11,11 @@
 //! no steady state (q_sat NaN) are left out of the means and counted in `n_seeds` only if
 //! they contributed.
 
-use crate::analyze::fit::{self, FitResult, Law};
+use crate::analyze::fit::{self, FitResult};
 use crate::analyze::regimes;
 use crate::analyze::stats;
 use crate::define::definition::{Expanded, FitRange, SweepJob};
+use crate::laws::Law;
 use crate::results::status::{self, JobState};
 use crate::results::sweep_dir::{self, SweepDir};
 use crate::store::summary::FluxSeriesTable;

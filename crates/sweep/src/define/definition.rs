@@ -12,11 +12,11 @@
 //! - fingerprint = sha256 of the canonical definition without `checkpoint_seconds` (how
 //!   often to checkpoint does not change any result).
 
-use crate::analyze::fit::Law;
 use crate::define::canonical::{
     deep_merge, remove_path, set_path, sha256, sha256_hex, to_canonical,
 };
 use crate::define::scenario::scenario_from_value;
+use crate::laws::Law;
 use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha20Rng;
 use sediment_core::{Numerics, Profile, Scenario};

@@ -21,7 +21,7 @@ pub mod draw;
 pub mod symlog;
 
 use crate::analyze::aggregate;
-use crate::analyze::fit::Law;
+use crate::laws::Law;
 use crate::results::status::{self, JobState};
 use crate::results::sweep_dir::{self, SweepDir};
 use crate::store::{self, EnsembleTable, FitRecord, Summary};

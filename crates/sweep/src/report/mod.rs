@@ -17,10 +17,10 @@
 pub mod html;
 
 use crate::analyze::aggregate::{self, range_text};
-use crate::analyze::fit::Law;
 use crate::atomic;
 use crate::define::definition::Expanded;
 use crate::figures;
+use crate::laws::Law;
 use crate::results::status::{self, JobState, JobStatus};
 use crate::results::sweep_dir::{self, SweepDir};
 use crate::store::columns::{self, Column, ColumnValues};
