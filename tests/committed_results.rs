@@ -19,8 +19,9 @@ const COMMITTED: [&str; 2] = ["log", "parabolic-moving"];
 /// Sweeps in progress across sessions: only their `sweep.json`, finished job files and
 /// checkpoints are let through, so the next session resumes them (they join COMMITTED,
 /// without their job files, when their summary is committed).
-const IN_PROGRESS: [&str; 5] = [
+const IN_PROGRESS: [&str; 6] = [
     "reference-rest",
+    "reference-rest-long",
     "reference-moving",
     "front-sleep",
     "front-sleep-floor",
