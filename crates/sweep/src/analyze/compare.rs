@@ -48,22 +48,11 @@ pub struct Difference {
     /// What is compared (`q_sat`, `q_creep`, `q_saltation`, `transient`).
     pub name: &'static str,
     /// Reference: seeds, mean, standard error.
-    pub reference: Moments,
+    pub reference: MeanSem,
     /// Test sweep: the same.
-    pub test: Moments,
+    pub test: MeanSem,
     /// (test − ref) / combined standard error (0 when both agree exactly).
     pub z: f64,
-}
-
-/// Seeds, mean and standard error of one statistic (serialisable [`MeanSem`]).
-#[derive(Debug, Clone, Copy, Serialize)]
-pub struct Moments {
-    /// Seeds with a finite value.
-    pub n: usize,
-    /// Their mean.
-    pub mean: f64,
-    /// Its standard error (NaN below two seeds).
-    pub sem: f64,
 }
 
 /// The PDF test at one point.
@@ -129,7 +118,7 @@ const SCALARS: [&str; 4] = ["q_sat", "q_creep", "q_saltation", "transient"];
 /// One sweep at one point, as the comparison uses it: each of [`SCALARS`]' moments over
 /// the seeds, the seeds' own PDFs where it has them, and its mean cost per job.
 struct Side {
-    scalars: [Moments; 4],
+    scalars: [MeanSem; 4],
     pdf: Option<SeedPdfs>,
     /// Mean events per job (NaN: not recorded).
     events: f64,
@@ -245,7 +234,7 @@ fn from_summary(sm: &Summary) -> Points {
                 .collect();
             let column = |c: &[f64]| moments(&finite(here.iter().map(|&k| c[k])));
             let q_sat = column(&jobs.q_sat);
-            let ensemble_moments = |mean: &[f64], sem: &[f64]| Moments {
+            let ensemble_moments = |mean: &[f64], sem: &[f64]| MeanSem {
                 n: q_sat.n,
                 mean: mean.get(i).copied().unwrap_or(f64::NAN),
                 sem: sem.get(i).copied().unwrap_or(f64::NAN),
@@ -308,7 +297,7 @@ pub fn difference(name: &'static str, reference: &[f64], test: &[f64]) -> Differ
 }
 
 /// The z-score of one statistic from the two sides' moments.
-fn difference_of(name: &'static str, a: Moments, b: Moments) -> Difference {
+fn difference_of(name: &'static str, a: MeanSem, b: MeanSem) -> Difference {
     let delta = b.mean - a.mean;
     let sigma = (a.sem.powi(2) + b.sem.powi(2)).sqrt();
     let z = if delta == 0.0 { 0.0 } else { delta / sigma };
@@ -320,9 +309,9 @@ fn difference_of(name: &'static str, a: Moments, b: Moments) -> Difference {
     }
 }
 
-fn moments(values: &[f64]) -> Moments {
+fn moments(values: &[f64]) -> MeanSem {
     let MeanSem { n, mean, sem } = stats::mean_sem(values);
-    Moments { n, mean, sem }
+    MeanSem { n, mean, sem }
 }
 
 /// The permutation test of two groups of per-seed PDFs (each a density over the same
@@ -437,7 +426,7 @@ pub fn table(c: &Comparison) -> String {
         "{:<12} {:>6}  {:<12} {:>24} {:>24} {:>8}\n",
         "ensemble", "u*", "statistic", "reference", "test", "z"
     ));
-    let pm = |m: &Moments| format!("{:.4e} ± {:.1e} ({})", m.mean, m.sem, m.n);
+    let pm = |m: &MeanSem| format!("{:.4e} ± {:.1e} ({})", m.mean, m.sem, m.n);
     let mut flagged = 0;
     for p in &c.points {
         for d in &p.scalars {

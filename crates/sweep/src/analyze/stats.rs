@@ -20,8 +20,9 @@ pub fn sample_variance(values: &[f64], mean: f64) -> f64 {
     values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (values.len() - 1) as f64
 }
 
-/// Mean and standard error of the mean of independent values.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Mean and standard error of the mean of independent values (also `sweep compare`'s
+/// moments and the accuracy benchmark's ensembles; serialised as `n`, `mean`, `sem`).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct MeanSem {
     /// Number of values.
     pub n: usize,

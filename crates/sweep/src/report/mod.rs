@@ -24,6 +24,7 @@ use crate::laws::Law;
 use crate::results::status::{self, JobState, JobStatus};
 use crate::results::sweep_dir::{self, SweepDir};
 use crate::store::columns::{self, Column, ColumnValues};
+use crate::store::schema::summary as s;
 use crate::store::{FitRecord, Summary};
 use anyhow::Context;
 use html::{esc, num, pm, Cell};
@@ -37,12 +38,12 @@ const JOBS_SHOWN_OPEN: usize = 60;
 /// Ensemble columns left out of the table: the u* key itself, the mean and its error
 /// (shown together as `q_mean ± sem`), and the plumbing of the q(t) figures.
 const HIDDEN_COLUMNS: [&str; 6] = [
-    "u_star",
-    "q_mean",
-    "q_sem",
-    "flux_first_seed",
-    "flux_n_first",
-    "flux_n_mean",
+    s::ENS_U_STAR.name,
+    s::ENS_Q_MEAN.name,
+    s::ENS_Q_SEM.name,
+    s::ENS_FLUX_FIRST_SEED.name,
+    s::ENS_FLUX_N_FIRST.name,
+    s::ENS_FLUX_N_MEAN.name,
 ];
 
 /// Writes `DIR/report.html` (and refreshes `DIR/plots/`, whose SVGs it inlines); returns
@@ -207,7 +208,10 @@ impl Page<'_> {
         for (e, cols) in self.summary.ensembles.iter().zip(self.ensemble_columns) {
             let shown: Vec<&Column> = cols
                 .iter()
-                .filter(|c| !(c.group == "ensemble" && HIDDEN_COLUMNS.contains(&c.name.as_str())))
+                .filter(|c| {
+                    !(c.group == s::ENSEMBLE_GROUP.top()
+                        && HIDDEN_COLUMNS.contains(&c.name.as_str()))
+                })
                 .collect();
             let titles: Vec<String> = shown.iter().map(|c| column_title(c)).collect();
             let mut header = vec!["u*", "q_mean ± sem"];
@@ -413,7 +417,7 @@ fn figure(b: &mut String, stem: &str, svg: &str) {
 
 /// `transient_mean`, or `regimes/fraction` for a column outside `ensemble/<e>`.
 fn column_title(c: &Column) -> String {
-    if c.group == "ensemble" {
+    if c.group == s::ENSEMBLE_GROUP.top() {
         c.name.clone()
     } else {
         format!("{}/{}", c.group, c.name)

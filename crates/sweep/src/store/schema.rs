@@ -98,6 +98,13 @@ pub struct GroupSchema {
     pub attrs: &'static [Object],
 }
 
+impl GroupSchema {
+    /// The first segment of its path: `ensemble` for `ensemble/<e>`, `""` for the root.
+    pub fn top(&self) -> &'static str {
+        self.path.split('/').next().unwrap_or("")
+    }
+}
+
 /// Objects of a job file (`jobs/<id>.h5`, also what `sweep single` writes).
 pub mod job {
     use super::{opt, req, GroupSchema, Kind::*, Object};

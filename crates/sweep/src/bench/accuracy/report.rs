@@ -6,7 +6,8 @@
 
 use super::measure::Measurements;
 use super::plan::{self, Budget, Knob, Mode, Numerics, RowSpec, SceneRun, Settings, Value, SCENES};
-use super::stats::{self, Comparison, Ensemble};
+use super::stats::{self, Comparison};
+use crate::analyze::stats::MeanSem;
 use anyhow::{bail, Context, Result};
 use sediment_core::scenario::KickScheme;
 use serde::Serialize;
@@ -107,7 +108,7 @@ pub struct Row {
     pub wall_seconds_per_sim_time: f64,
     /// Events per simulated t0.
     pub events_per_sim_time: f64,
-    /// Ensemble mean over seeds of the per-seed q_sat.
+    /// MeanSem mean over seeds of the per-seed q_sat.
     pub q_sat: f64,
     /// Its standard error from the seed scatter.
     pub q_sat_se: f64,
@@ -205,7 +206,7 @@ pub fn build(
             n_grains: ref_fig.n_grains,
             pdf_bins: sc.pdf,
             q_ref: ref_q.mean,
-            q_ref_se: ref_q.se,
+            q_ref_se: ref_q.sem,
             pdf_noise_floor: stats::l1(
                 &stats::mean_vector(&halves[0]),
                 &stats::mean_vector(&halves[1]),
@@ -227,7 +228,7 @@ pub fn build(
                 wall_seconds_per_sim_time: f.wall / sim_time,
                 events_per_sim_time: f.events as f64 / sim_time,
                 q_sat: q.mean,
-                q_sat_se: q.se,
+                q_sat_se: q.sem,
                 q_sat_bias_rel: c.bias_rel,
                 q_sat_stat_err_rel: c.stat_err_rel,
                 within_noise: c.within_noise,
@@ -392,14 +393,14 @@ fn convergence(rows: &[Row]) -> Vec<Convergence> {
             (Knob::DtDragStrang, KickScheme::Strang),
             (Knob::DtDragLie, KickScheme::Lie),
         ] {
-            let pts: Vec<(f64, Ensemble)> = rows
+            let pts: Vec<(f64, MeanSem)> = rows
                 .iter()
                 .filter(|r| r.scene == sc.name && r.knob == knob.name())
                 .map(|r| {
-                    let e = Ensemble {
+                    let e = MeanSem {
                         n: r.settings.seeds as usize,
                         mean: r.q_sat,
-                        se: r.q_sat_se,
+                        sem: r.q_sat_se,
                     };
                     (r.settings.dt_drag, e)
                 })

@@ -5,28 +5,12 @@
 //! Pure functions of numbers; no runs, no printing. Means and standard errors are the
 //! crate's one implementation, [`crate::analyze::stats`].
 
-use crate::analyze::stats;
-
-/// Mean over seeds of per-seed values and its standard error from the seed scatter.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Ensemble {
-    /// Number of seeds (>= 2 for a finite error).
-    pub n: usize,
-    /// Mean.
-    pub mean: f64,
-    /// Sample standard deviation / sqrt(n).
-    pub se: f64,
-}
+use crate::analyze::stats::{self, MeanSem};
 
 /// The ensemble of `values` (one per seed), by the crate's one mean and standard error
 /// ([`crate::analyze::stats::mean_sem`]).
-pub fn ensemble(values: &[f64]) -> Ensemble {
-    let m = stats::mean_sem(values);
-    Ensemble {
-        n: m.n,
-        mean: m.mean,
-        se: m.sem,
-    }
+pub fn ensemble(values: &[f64]) -> MeanSem {
+    stats::mean_sem(values)
 }
 
 /// Element-wise mean of equally long vectors (each seed's PDF weighs the same).
@@ -54,17 +38,17 @@ pub struct Comparison {
 }
 
 /// Compares `row` with `reference`; `same` when the row is the reference.
-pub fn compare(row: &Ensemble, reference: &Ensemble, same: bool) -> Comparison {
+pub fn compare(row: &MeanSem, reference: &MeanSem, same: bool) -> Comparison {
     let scale = reference.mean.abs();
     if same {
         return Comparison {
             bias_rel: 0.0,
-            stat_err_rel: reference.se / scale,
+            stat_err_rel: reference.sem / scale,
             within_noise: true,
         };
     }
     let bias_rel = (row.mean - reference.mean) / scale;
-    let stat_err_rel = row.se.hypot(reference.se) / scale;
+    let stat_err_rel = row.sem.hypot(reference.sem) / scale;
     Comparison {
         bias_rel,
         stat_err_rel,
@@ -76,7 +60,7 @@ pub fn compare(row: &Ensemble, reference: &Ensemble, same: bool) -> Comparison {
 /// Richardson: p = ln(|q(h1) − q(h2)| / |q(h2) − q(h3)|) / ln r. `points` are (h, ensemble)
 /// with h descending. Uses the coarsest triple whose two differences are both resolved (each
 /// beyond 2 standard errors) and of one sign; otherwise says why there is no order.
-pub fn observed_order(points: &[(f64, Ensemble)]) -> Result<f64, String> {
+pub fn observed_order(points: &[(f64, MeanSem)]) -> Result<f64, String> {
     if points.len() < 3 {
         return Err(format!("needs three drag intervals, has {}", points.len()));
     }
@@ -88,7 +72,7 @@ pub fn observed_order(points: &[(f64, Ensemble)]) -> Result<f64, String> {
             continue;
         }
         let (d1, d2) = (a.mean - b.mean, b.mean - c.mean);
-        let resolved = |d: f64, x: &Ensemble, y: &Ensemble| d.abs() > 2.0 * x.se.hypot(y.se);
+        let resolved = |d: f64, x: &MeanSem, y: &MeanSem| d.abs() > 2.0 * x.sem.hypot(y.sem);
         if !(resolved(d1, &a, &b) && resolved(d2, &b, &c)) {
             continue;
         }
@@ -118,11 +102,11 @@ pub fn pareto_front(points: &[(f64, f64)]) -> Vec<bool> {
 mod tests {
     use super::*;
 
-    fn exact(mean: f64) -> Ensemble {
-        Ensemble {
+    fn exact(mean: f64) -> MeanSem {
+        MeanSem {
             n: 5,
             mean,
-            se: 1e-6,
+            sem: 1e-6,
         }
     }
 
@@ -130,27 +114,27 @@ mod tests {
     fn ensemble_error_is_the_seed_scatter_over_root_n() {
         let e = ensemble(&[1.0, 2.0, 3.0, 4.0]);
         assert_eq!(e.mean, 2.5);
-        // sample variance 5/3, se = sqrt(5/3 / 4)
-        assert!((e.se - (5.0f64 / 12.0).sqrt()).abs() < 1e-12);
+        // sample variance 5/3, sem = sqrt(5/3 / 4)
+        assert!((e.sem - (5.0f64 / 12.0).sqrt()).abs() < 1e-12);
     }
 
     #[test]
     fn bias_within_two_combined_sigma_is_noise() {
-        let r = Ensemble {
+        let r = MeanSem {
             n: 5,
             mean: 100.0,
-            se: 0.6,
+            sem: 0.6,
         };
-        let row = Ensemble {
+        let row = MeanSem {
             n: 5,
             mean: 101.5,
-            se: 0.8,
+            sem: 0.8,
         };
         let c = compare(&row, &r, false);
         assert!((c.bias_rel - 0.015).abs() < 1e-12);
         assert!((c.stat_err_rel - 0.01).abs() < 1e-12);
         assert!(c.within_noise);
-        let far = Ensemble { mean: 103.0, ..row };
+        let far = MeanSem { mean: 103.0, ..row };
         assert!(!compare(&far, &r, false).within_noise);
         let same = compare(&r, &r, true);
         assert_eq!(same.bias_rel, 0.0);
@@ -168,7 +152,7 @@ mod tests {
     #[test]
     fn observed_order_recovers_first_and_second_order() {
         for p in [1.0, 2.0] {
-            let pts: Vec<(f64, Ensemble)> = [0.04, 0.02, 0.01, 0.005]
+            let pts: Vec<(f64, MeanSem)> = [0.04, 0.02, 0.01, 0.005]
                 .iter()
                 .map(|&h: &f64| (h, exact(100.0 + 300.0 * h.powf(p))))
                 .collect();
@@ -179,10 +163,10 @@ mod tests {
 
     #[test]
     fn observed_order_refuses_noise() {
-        let noisy = |m: f64| Ensemble {
+        let noisy = |m: f64| MeanSem {
             n: 5,
             mean: m,
-            se: 1.0,
+            sem: 1.0,
         };
         let pts = vec![
             (0.04, noisy(100.0)),
