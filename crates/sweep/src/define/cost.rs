@@ -16,14 +16,15 @@
 //! as table × t_end × N / 372 (the cost per grain is roughly constant at fixed u*).
 //!
 //! **The correction.** Other numerics (a smaller t_c, sleeping), other boxes and another
-//! machine move the cost by factors the table cannot know, so the ETA scales every
-//! projection by the ratio of measured to projected time over the work already done
-//! (finished jobs and the simulated time of running ones, [`Eta`]). The ratio is a single
-//! factor for the sweep: the per-u* shape stays the table's.
+//! machine move the cost by factors the table cannot know, so the ETA scales the
+//! projections by the ratio of measured to projected time over the work already done
+//! (finished jobs and the simulated time of running ones), per decade of projected cost
+//! per t0 ([`Eta::new`]).
 
 use crate::define::definition::SweepJob;
 use sediment_core::scenario::InitialState;
 use sediment_core::{Profile, Scenario};
+use std::collections::BTreeMap;
 
 /// Job seconds per t0 of the standard scene, log profile (quadratic drag): (u*, s/t0).
 pub const LOG: [(f64, f64); 17] = [
@@ -108,6 +109,17 @@ pub fn projected(job: &SweepJob) -> f64 {
     projected_seconds(&job.scenario)
 }
 
+/// The decade of a job's projected seconds per t0: jobs of one decade share a measured
+/// ratio in the ETA.
+fn class(projected: f64, t_end: f64) -> i32 {
+    let rate = projected / t_end;
+    if rate > 0.0 && rate.is_finite() {
+        rate.log10().floor() as i32
+    } else {
+        i32::MIN
+    }
+}
+
 /// Where one job of a sweep stands, for the ETA.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Standing {
@@ -124,7 +136,9 @@ pub enum Standing {
 pub struct Eta {
     /// Projected job seconds of the whole sweep (the table alone).
     pub projected_total: f64,
-    /// Measured / projected over the work done so far (1 before anything is measured).
+    /// The factor the projections of the work left were scaled by: measured / projected per
+    /// decade of cost ([`Eta::new`]), averaged over that work (1 before anything is
+    /// measured).
     pub correction: f64,
     /// Corrected job seconds still to run.
     pub remaining: f64,
@@ -132,40 +146,59 @@ pub struct Eta {
 
 impl Eta {
     /// From each job's projection (whole run) and standing, with its `t_end`.
+    ///
+    /// The measured ratio is taken per decade of projected seconds per t0 ([`class`]): a
+    /// shortcut that makes resting beds nearly free leaves moving ones as dear as they
+    /// were, and one ratio for the sweep would carry the first onto the second. A decade
+    /// with nothing measured yet takes the sweep's ratio, but never less than 1 (the table
+    /// as it is): the ETA errs long rather than short until that decade is measured.
     pub fn new(jobs: &[(f64, f64, Standing)]) -> Eta {
-        let (mut measured, mut projected_done, mut total) = (0.0, 0.0, 0.0);
+        let mut done: BTreeMap<i32, (f64, f64)> = BTreeMap::new();
+        let mut total = 0.0;
         for &(proj, t_end, st) in jobs {
             total += proj;
-            match st {
-                Standing::Done { seconds } => {
-                    measured += seconds;
-                    projected_done += proj;
-                }
-                Standing::Partial { t, seconds } if t > 0.0 => {
-                    measured += seconds;
-                    projected_done += proj * (t / t_end).min(1.0);
-                }
-                _ => {}
-            }
+            let (seconds, share) = match st {
+                Standing::Done { seconds } => (seconds, 1.0),
+                Standing::Partial { t, seconds } if t > 0.0 => (seconds, (t / t_end).min(1.0)),
+                _ => continue,
+            };
+            let d = done.entry(class(proj, t_end)).or_default();
+            d.0 += seconds;
+            d.1 += proj * share;
         }
-        let correction = if measured > 0.0 && projected_done > 0.0 {
+        let (measured, projected_done) = done
+            .values()
+            .fold((0.0, 0.0), |a, d| (a.0 + d.0, a.1 + d.1));
+        let sweep_ratio = if measured > 0.0 && projected_done > 0.0 {
             measured / projected_done
         } else {
             1.0
         };
-        let remaining = jobs
-            .iter()
-            .map(|&(proj, t_end, st)| match st {
+        let ratio = |c: i32| match done.get(&c) {
+            Some(&(m, p)) if m > 0.0 && p > 0.0 => m / p,
+            _ => sweep_ratio.max(1.0),
+        };
+        let (mut left, mut left_corrected) = (0.0, 0.0);
+        for &(proj, t_end, st) in jobs {
+            let l = match st {
                 Standing::Done { .. } => 0.0,
                 Standing::Partial { t, .. } => proj * (1.0 - t / t_end).max(0.0),
                 Standing::Pending => proj,
-            })
-            .sum::<f64>()
-            * correction;
+            };
+            left += l;
+            left_corrected += l * ratio(class(proj, t_end));
+        }
+        let correction = if measured == 0.0 {
+            1.0
+        } else if left > 0.0 {
+            left_corrected / left
+        } else {
+            sweep_ratio
+        };
         Eta {
             projected_total: total,
             correction,
-            remaining,
+            remaining: left_corrected,
         }
     }
 
@@ -259,6 +292,31 @@ mod tests {
         // Nothing measured yet: the table as it is.
         let fresh = Eta::new(&[(5.0, 1.0, Standing::Pending)]);
         assert_eq!((fresh.correction, fresh.remaining), (1.0, 5.0));
+    }
+
+    #[test]
+    fn a_decade_of_cost_learns_its_own_ratio_and_an_unmeasured_one_errs_long() {
+        // Resting beds (20 s/t0 in the table) measured ten times cheaper, as sleeping makes
+        // them; moving beds (1 s/t0) not measured yet, and one more resting bed to run.
+        let jobs = [
+            (2000.0, 100.0, Standing::Done { seconds: 200.0 }),
+            (2000.0, 100.0, Standing::Pending),
+            (100.0, 100.0, Standing::Pending),
+            (100.0, 100.0, Standing::Pending),
+        ];
+        let eta = Eta::new(&jobs);
+        // 2000 × 0.1 for the resting one, 2 × 100 × max(0.1, 1) for the moving ones.
+        assert!((eta.remaining - 400.0).abs() < 1e-9, "{}", eta.remaining);
+        assert!((eta.correction - 400.0 / 2200.0).abs() < 1e-12);
+        // Once a moving bed is measured (at 0.9 of its projection), its decade follows it.
+        let mut later = jobs;
+        later[2].2 = Standing::Done { seconds: 90.0 };
+        let eta = Eta::new(&later);
+        assert!(
+            (eta.remaining - (200.0 + 90.0)).abs() < 1e-9,
+            "{}",
+            eta.remaining
+        );
     }
 
     #[test]

@@ -308,7 +308,7 @@ pub fn eta_line(statuses: &[JobStatus]) -> String {
     let threads = threads_here();
     format!(
         "time: projected {} of job time in all (cost model); spent {}; left about {} \
-         of job time, {} wall on {} (projections × {:.2}, the measured ratio)",
+         of job time, {} wall on {} (projections × {:.2} on average, measured per decade of cost)",
         cost::human(e.projected_total),
         cost::human(spent),
         cost::human(e.remaining),
