@@ -174,9 +174,13 @@ impl HopTracker {
 
     /// Whether grain `i` is in the bed at `t`: recently on it, and slower than `bed_speed`.
     fn in_bed(&self, grains: &GrainSet, i: GrainId, t: f64) -> bool {
+        // On every pair contact, so the cheap test first.
+        if !self.recent(i, t) {
+            return false;
+        }
         let g = &grains.grains[i];
         let vy = vertical_at(g, t, self.gravity).1;
-        self.recent(i, t) && g.vx * g.vx + vy * vy < self.bed_speed2
+        g.vx * g.vx + vy * vy < self.bed_speed2
     }
 
     /// Opens sample `k` at `t`: resting grains (`rest[i]`) are booked to creep now, moving

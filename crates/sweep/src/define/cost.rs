@@ -142,6 +142,8 @@ pub struct Eta {
     pub correction: f64,
     /// Corrected job seconds still to run.
     pub remaining: f64,
+    /// Corrected job seconds still to run of the dearest job left.
+    pub longest: f64,
 }
 
 impl Eta {
@@ -178,15 +180,17 @@ impl Eta {
             Some(&(m, p)) if m > 0.0 && p > 0.0 => m / p,
             _ => sweep_ratio.max(1.0),
         };
-        let (mut left, mut left_corrected) = (0.0, 0.0);
+        let (mut left, mut left_corrected, mut longest) = (0.0, 0.0, 0.0f64);
         for &(proj, t_end, st) in jobs {
             let l = match st {
                 Standing::Done { .. } => 0.0,
                 Standing::Partial { t, .. } => proj * (1.0 - t / t_end).max(0.0),
                 Standing::Pending => proj,
             };
+            let corrected = l * ratio(class(proj, t_end));
             left += l;
-            left_corrected += l * ratio(class(proj, t_end));
+            left_corrected += corrected;
+            longest = longest.max(corrected);
         }
         let correction = if measured == 0.0 {
             1.0
@@ -199,13 +203,14 @@ impl Eta {
             projected_total: total,
             correction,
             remaining: left_corrected,
+            longest,
         }
     }
 
     /// Wall seconds to finish on `threads` workers: the remaining work spread evenly, but
-    /// never less than the longest single job left (`longest`, corrected job seconds).
-    pub fn wall_seconds(&self, threads: usize, longest: f64) -> f64 {
-        (self.remaining / threads.max(1) as f64).max(longest * self.correction)
+    /// never less than the dearest single job left.
+    pub fn wall_seconds(&self, threads: usize) -> f64 {
+        (self.remaining / threads.max(1) as f64).max(self.longest)
     }
 }
 
@@ -284,9 +289,9 @@ mod tests {
         assert_eq!(eta.projected_total, 100.0);
         assert!((eta.correction - 2.0).abs() < 1e-12);
         assert!((eta.remaining - 2.0 * (20.0 + 40.0)).abs() < 1e-9);
-        assert!((eta.wall_seconds(2, 40.0) - 80.0).abs() < 1e-9);
+        assert!((eta.wall_seconds(2) - 80.0).abs() < 1e-9);
         assert!(
-            (eta.wall_seconds(8, 40.0) - 80.0).abs() < 1e-9,
+            (eta.wall_seconds(8) - 80.0).abs() < 1e-9,
             "the longest job bounds it"
         );
         // Nothing measured yet: the table as it is.

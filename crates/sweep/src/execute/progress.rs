@@ -119,7 +119,6 @@ impl Progress {
         let ended = self.ended.lock().expect("progress lock").clone();
         let running = self.running.lock().expect("progress lock");
         let mut jobs = Vec::with_capacity(self.plan.len());
-        let mut longest: f64 = 0.0;
         for (k, p) in self.plan.iter().enumerate() {
             // This session's share of the job: from where it resumed to its end.
             let (proj, span) = (p.share(), p.t_end - p.t_start);
@@ -134,12 +133,6 @@ impl Progress {
                     None => Standing::Pending,
                 },
             };
-            let left = match standing {
-                Standing::Done { .. } => 0.0,
-                Standing::Partial { t, .. } => proj * (1.0 - t / span).max(0.0),
-                Standing::Pending => proj,
-            };
-            longest = longest.max(left);
             jobs.push((proj, span, standing));
         }
         drop(running);
@@ -148,13 +141,10 @@ impl Progress {
             // Nothing measured yet: the table alone.
             return format!(
                 "ETA ~{} (projected)",
-                cost::human(eta.wall_seconds(self.threads, longest))
+                cost::human(eta.wall_seconds(self.threads))
             );
         }
-        format!(
-            "ETA {}",
-            cost::human(eta.wall_seconds(self.threads, longest))
-        )
+        format!("ETA {}", cost::human(eta.wall_seconds(self.threads)))
     }
 
     /// Prints a line above the bars (or plainly).

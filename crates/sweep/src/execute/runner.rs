@@ -7,7 +7,7 @@
 //! not parse definitions or draw progress itself.
 
 use crate::atomic;
-use crate::define::cost;
+use crate::define::cost::{self, Eta, Standing};
 use crate::define::definition::SweepJob;
 use crate::execute::interrupt;
 use crate::execute::job::{self, JobError, JobRun, JobSpec};
@@ -150,9 +150,11 @@ pub fn run_jobs(
 /// Wall seconds the cost model projects for `plan` on `threads` workers, before anything
 /// is measured.
 fn projected_wall(plan: &[Planned], threads: usize) -> f64 {
-    let total: f64 = plan.iter().map(Planned::share).sum();
-    let longest = plan.iter().map(Planned::share).fold(0.0, f64::max);
-    (total / threads.max(1) as f64).max(longest)
+    let pending: Vec<_> = plan
+        .iter()
+        .map(|p| (p.share(), p.t_end - p.t_start, Standing::Pending))
+        .collect();
+    Eta::new(&pending).wall_seconds(threads)
 }
 
 /// Decides what to run; removes leftovers of killed processes (of these jobs only).

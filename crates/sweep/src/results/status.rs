@@ -286,19 +286,10 @@ pub fn to_json(statuses: &[JobStatus]) -> String {
             "correction": e.correction,
             "remaining_job_seconds": e.remaining,
             "threads": threads_here(),
-            "remaining_wall_seconds": e.wall_seconds(threads_here(), longest_left(statuses)),
+            "remaining_wall_seconds": e.wall_seconds(threads_here()),
         },
     })
     .to_string()
-}
-
-/// The projection of the longest job not done (job seconds, uncorrected).
-fn longest_left(statuses: &[JobStatus]) -> f64 {
-    statuses
-        .iter()
-        .filter(|s| s.state != JobState::Done)
-        .map(|s| s.projected_seconds * (1.0 - s.t_reached / s.t_end).max(0.0))
-        .fold(0.0, f64::max)
 }
 
 /// One line: projected, spent and remaining time of the sweep.
@@ -312,7 +303,7 @@ pub fn eta_line(statuses: &[JobStatus]) -> String {
         cost::human(e.projected_total),
         cost::human(spent),
         cost::human(e.remaining),
-        cost::human(e.wall_seconds(threads, longest_left(statuses))),
+        cost::human(e.wall_seconds(threads)),
         cost::count(threads, "thread"),
         e.correction
     )
