@@ -15,24 +15,21 @@ fn number(v: &Value, field: &str) -> f64 {
 #[test]
 fn bench_sleep_reports_the_issue_schema_for_one_point() {
     let out = ok(sweep().args([
-        "bench",
-        "sleep",
-        "--only",
-        "log:2",
-        "--seeds",
-        "2",
-        "--t-end",
-        "0.3",
-        "--criterion",
-        "displacement",
+        "bench", "sleep", "--only", "log:2", "--seeds", "2", "--t-end", "0.3", "--window", "10",
         "--json",
     ]));
     let v: Value = serde_json::from_str(&out).expect("one JSON object");
     assert_eq!(
         v["default_on"].as_bool(),
-        Some(sediment_core::Scenario::default().sleep.enabled)
+        Some(
+            sediment_core::Numerics::default()
+                .scenario()
+                .sleep
+                .enabled()
+        )
     );
-    assert_eq!(v["criterion"], "displacement");
+    assert_eq!(v["criterion"], "stillness");
+    assert_eq!(number(&v, "sync_points"), 10.0);
     let points = v["points"].as_array().expect("points");
     assert_eq!(points.len(), 1, "{v}");
     let p = &points[0];
@@ -64,6 +61,8 @@ fn bench_sleep_rejects_bad_flags_naming_them() {
     );
     let err = fails(sweep().args(["bench", "sleep", "--wake-speed", "0"]));
     assert!(err.contains("--wake-speed must be > 0"), "{err}");
+    let err = fails(sweep().args(["bench", "sleep", "--window", "0"]));
+    assert!(err.contains("--window must be >= 1"), "{err}");
     let err = fails(sweep().args(["bench", "sleep", "--bounce-speed=-1"]));
     assert!(err.contains("--bounce-speed must be >= 0"), "{err}");
 }
@@ -77,11 +76,8 @@ fn bench_sleep_speed_table_runs_only_the_named_point_under_both_drag_laws() {
         "--quick",
         "--only",
         "log:10",
-        "--criterion",
-        "displacement",
         "--wake-speed",
         "0.2",
-        "--still-contacts",
         "--bounce-speed",
         "0.01",
         "--json",

@@ -166,49 +166,6 @@ fn every_shipped_definition_expands() {
     }
 }
 
-#[test]
-fn the_moving_parabolic_sweep_is_the_full_sweeps_jobs_from_threshold_up() {
-    // Its description promises the same jobs (ids, seeds, settings) as sweeps/parabolic.json
-    // at u* >= 0.1, so its results are that sweep's and `--extend` completes it.
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps");
-    let keys = |e: &definition::Expanded, from: f64| -> Vec<(String, String)> {
-        let mut k: Vec<_> = e
-            .jobs
-            .iter()
-            .filter(|j| j.u_star >= from)
-            .map(|j| (j.id.clone(), j.params_hash.clone()))
-            .collect();
-        k.sort();
-        k
-    };
-    let full = definition::read_definition(&dir.join("parabolic.json")).unwrap();
-    let moving = definition::read_definition(&dir.join("parabolic-moving.json")).unwrap();
-    assert_eq!(moving.jobs.len(), 80);
-    assert_eq!(keys(&moving, 0.0), keys(&full, 0.1));
-}
-
-#[test]
-fn the_threshold_reference_holds_the_parabolic_sweeps_threshold_jobs() {
-    // sweeps/bench-sleep-threshold-off.json promises the parabolic sweep's u* = 0.1 jobs as
-    // its first five (docs/notes/sleeping.md, *A cheaper sleeper contact*), so its results extend
-    // those. The scheme-on ensemble is independent: engine seeds derive from the settings.
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps");
-    let read = |name: &str| definition::read_definition(&dir.join(name)).unwrap();
-    let (moving, off) = (
-        read("parabolic-moving.json"),
-        read("bench-sleep-threshold-off.json"),
-    );
-    let first_five = |e: &definition::Expanded| -> Vec<(String, String)> {
-        e.jobs
-            .iter()
-            .filter(|j| j.u_star == 0.1 && j.seed_index < 5)
-            .map(|j| (j.id.clone(), j.params_hash.clone()))
-            .collect()
-    };
-    assert_eq!(off.jobs.len(), 10);
-    assert_eq!(first_five(&off), first_five(&moving));
-}
-
 /// Every leaf of a JSON object as (dotted path, value).
 fn leaves(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, serde_json::Value)>) {
     match v {

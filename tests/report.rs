@@ -382,9 +382,11 @@ fn a_directory_without_job_files_is_reported_from_its_summary_alone() {
 
 #[test]
 fn a_pdf_range_that_misses_samples_is_reported_with_its_share() {
-    // Grains dragged at u* = 20 run faster than 0.5 l0/t0; the bed at u* = 1 does not.
+    // Grains dragged at u* = 20 run faster than 0.5 l0/t0; the bed at u* = 0.1, far below
+    // the threshold, does not (at u* = 1 and 0.5 a seed's top grains did, 2–4 % of the
+    // samples).
     let d = scratch("report-pdf-range");
-    let text = tiny_def("narrow", 2.0, &[1.0, 20.0], &[], 1).replace(
+    let text = tiny_def("narrow", 2.0, &[0.1, 20.0], &[], 1).replace(
         r#""v_min": -2, "v_max": 18"#,
         r#""v_min": -0.5, "v_max": 0.5"#,
     );
@@ -395,7 +397,7 @@ fn a_pdf_range_that_misses_samples_is_reported_with_its_share() {
         .find(|l| l.starts_with("warning: the PDF range [-0.5, 0.5]"))
         .unwrap_or_else(|| panic!("no PDF range warning in:\n{table}"));
     assert!(warning.contains("u* = 20 ("), "{warning}");
-    assert!(!warning.contains("u* = 1 ("), "{warning}");
+    assert!(!warning.contains("u* = 0.1 ("), "{warning}");
     let summary = sweep::store::read_summary(&out.join("summary.h5")).unwrap();
     let outside = &summary.ensembles[0].pdf_outside;
     assert!(outside[1] > 0.01 && outside[1] <= 1.0, "{outside:?}");

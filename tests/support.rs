@@ -24,7 +24,10 @@ pub fn scratch(name: &str) -> PathBuf {
 
 /// A tiny sweep: box width 6, two layers, short runs: well under a second per job.
 /// t_c = 1e-4 (not MODEL.md's 1e-6) keeps the TC model's event count of a resting bed
-/// small; tests that need a job lasting seconds put 1e-6 back (see [`TC_DEFAULT`]).
+/// small; tests that need a job lasting seconds put 1e-6 back (see [`TC_DEFAULT`]). Under
+/// the `bare` numerics (no shortcut): these tests check the runner, the store and the
+/// report on beds that rattle and move as the assertions expect; the production preset's
+/// shortcuts are exercised by the sleep tests, `sweep bench sleep`'s test and the committed sweeps.
 pub fn tiny_def(name: &str, t_end: f64, log_u: &[f64], parabolic_u: &[f64], seeds: u32) -> String {
     let mut profiles = Vec::new();
     if !log_u.is_empty() {
@@ -34,7 +37,7 @@ pub fn tiny_def(name: &str, t_end: f64, log_u: &[f64], parabolic_u: &[f64], seed
         profiles.push(format!(r#""parabolic": {{"u_star": {parabolic_u:?}}}"#));
     }
     format!(
-        r#"{{"name": "{name}", "seed": 42, "seeds": {seeds},
+        r#"{{"name": "{name}", "seed": 42, "seeds": {seeds}, "numerics": "bare",
   "base": {{"box": {{"width": 6, "height": 8}},
            "grains": {{"init": {{"kind": "bed", "layers": 2, "speed": 0.01}}}},
            "run": {{"t_end": {t_end}}},

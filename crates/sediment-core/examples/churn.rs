@@ -1,19 +1,22 @@
-//! Sleep/wake churn of the stillness criterion in a moving bed (issue #11).
+//! Sleep/wake churn of the stillness policy in a moving bed (issue #11).
 //!
-//! `churn PROFILE U SEED T_END [WAKE_SPEED|off] [still]` runs the speed table's scene
-//! (standard scene, t_c = 1e-5, Auto drag law) with `sleep.criterion = displacement` (1 t0
-//! window; `off`: no sleeping; `still`: `sleep.still_contacts`) and prints, every 0.5 t0,
-//! events per t0, sleepers, falls asleep and wakes; at the end, how long sleeps lasted
-//! before a wake, and, after t = 2, the events per awake grain by height band and for awake
-//! grains touching a sleeper or not (a pair event counts for both grains), and the events
-//! split by how long ago their grain was last woken.
+//! `churn PROFILE U SEED T_END [WAKE_SPEED|off]` runs the speed table's scene (standard
+//! scene, t_c = 1e-5, Auto drag law) under the stillness policy at its defaults (1 t0
+//! window, sleeping amid stillness, 0.01 l0/t0 bounce floor; `off`: no sleeping;
+//! WAKE_SPEED sets `sleep.wake.speed`) and prints, every 0.5 t0, events per t0, sleepers,
+//! falls asleep and wakes; at the end, how long sleeps lasted before a wake, and, after
+//! t = 2, the events per awake grain by height band and for awake grains touching a sleeper
+//! or not (a pair event counts for both grains), and the events split by how long ago their
+//! grain was last woken. The `still` switch of the runs in docs/notes/sleeping.md is gone:
+//! sleeping amid stillness is no longer optional, and their bounce floor was 0 where the
+//! policy's default is 0.01.
 //!
 //! ```text
 //! cargo build --release -p sediment-core --example churn
 //! target/release/examples/churn parabolic 0.1 2 8          # docs/notes/sleeping.md, Sleeping amid stillness
 //! target/release/examples/churn parabolic 0.1 2 8 off
 //! ```
-use sediment_core::scenario::SleepCriterion;
+use sediment_core::scenario::{Sleep, SleepPolicy};
 use sediment_core::Simulation;
 
 #[path = "support/per_grain.rs"]
@@ -32,14 +35,13 @@ fn main() {
     s.observe.profiles = None;
     s.run.seed = seed;
     s.run.t_end = t_end;
-    let on = a.get(5).map(|w| w != "off").unwrap_or(true);
-    s.sleep.enabled = on;
-    s.sleep.criterion = SleepCriterion::Displacement;
-    s.sleep.sync_points = 100;
-    if let Some(w) = a.get(5).and_then(|w| w.parse().ok()) {
-        s.sleep.wake_speed = w;
+    s.sleep = Sleep::stillness_default();
+    if a.get(5).is_some_and(|w| w == "off") {
+        s.sleep.policy = SleepPolicy::Off;
     }
-    s.sleep.still_contacts = a.get(6).is_some_and(|x| x == "still");
+    if let Some(w) = a.get(5).and_then(|w| w.parse().ok()) {
+        s.sleep.wake.speed = w;
+    }
     let mut sim = Simulation::new(&s).unwrap();
     let n = sim.n_grains();
     let mut tally = PerGrain(vec![0; n]);

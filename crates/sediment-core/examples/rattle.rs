@@ -9,7 +9,7 @@
 //! kicks. The observer's reading is the interval mean (the displacements again, up to the
 //! window's first interval); `observe.flux_velocity=instant` shows the old instant reading,
 //! which carries half a kick on a held bed. KEY=VALUE overrides any scenario field by its JSON path
-//! (`sleep.enabled=true`, `collision.elastic_speed=0.03`). The events of grains that stay
+//! (`'sleep.policy={"stillness":{}}'`, `collision.elastic_speed=0.03`). The events of grains that stay
 //! still bound what any scheme that leaves moving grains exact can save.
 //!
 //! ```text

@@ -3,13 +3,14 @@
 //! asleep.)
 //!
 //! `trapped [VY ...]` settles the still small bed of the stress suite (no fluid, sleeping
-//! on, t_c = 1e-4) until every grain sleeps (t = 4), then wakes each grain of the plate
+//! on as the suite runs it: the stillness policy over a 10-sync-point window, t_c = 1e-4)
+//! until every grain sleeps (t = 4), then wakes each grain of the plate
 //! layer in turn, throws it up at VY (default 1) l0/t0, runs to t = 12 and prints its speed
 //! once per t0 (`z` = asleep) and how many grains are awake at the end. A grain that
-//! settles falls asleep within a t0. Before the pinned rule caught a sleeper beside a fast
-//! grain on the plate, grain 4 (wedged between the plate and a sleeper) bounced on at
-//! 0.07–0.36 l0/t0 to the end, every contact inside t_c and so elastic; now every grain
-//! sleeps again (`tests/sleep.rs` checks it).
+//! settles falls asleep within a t0. A grain wedged between the plate and a sleeper, every
+//! contact inside t_c and so elastic, bounces on at 0.07–0.36 l0/t0 to the end unless the
+//! pinned rule wakes a sleeper beside a fast grain on the plate (grain 4, in the bed where
+//! the trap was found); with the rule every grain sleeps again (`tests/sleep.rs` checks it).
 //!
 //! ```text
 //! cargo build --release -p sediment-core --example trapped --features harness
@@ -25,7 +26,7 @@ fn main() {
     let speeds = if speeds.is_empty() { vec![1.0] } else { speeds };
     let mut s = sediment_core::stress::small_bed(4.0);
     s.fluid.u_star = 0.0;
-    s.sleep.enabled = true;
+    sediment_core::stress::sleep_on(&mut s);
     let mut settle = Simulation::new(&s).unwrap();
     settle.run_to_end().unwrap();
     let asleep = settle.grains().grains.iter().filter(|g| g.asleep).count();

@@ -104,7 +104,7 @@ pub(crate) struct Contacts {
     /// Normal closing speed (l0/t0) below which a contact is elastic (0: never).
     pub elastic_speed: f64,
     /// Least speed (l0/t0) at which a grain leaves a sleeper: the larger of
-    /// `sleep.bounce_speed` and the plate's floor g·t_c ([`Contacts::with_sleeper_floor`]).
+    /// the stillness policy's `bounce_speed` and the plate's floor g·t_c ([`Contacts::with_sleeper_floor`]).
     pub sleeper_floor: f64,
     /// Gravity g (l0/t0²).
     pub gravity: f64,
@@ -215,7 +215,7 @@ impl Contacts {
         self.gravity * self.t_c
     }
 
-    /// These contacts with [`Self::sleeper_floor`] set from `sleep.bounce_speed`: never
+    /// These contacts with [`Self::sleeper_floor`] set from the stillness policy's `bounce_speed`: never
     /// below the floor speed, so a bounce off a sleeper needs one `max`, not two.
     pub fn with_sleeper_floor(self, bounce_speed: f64) -> Self {
         let sleeper_floor = bounce_speed.max(self.floor_speed());
@@ -313,31 +313,30 @@ impl Contacts {
         )
     }
 
-    /// Unit normal from grain `gi` to sleeper `gj` and `gi`'s closing speed along it
-    /// (positive when approaching).
+    /// **Contact** of flying grain `gi` with sleeper `gj` at `now`: the unit normal from
+    /// `gi` to `gj`, `gi`'s closing speed along it (positive when approaching) and the TC
+    /// choice on `gi`'s own clock (its last contact was less than t_c ago), the sleeper
+    /// having none. The sleeping code reads it to decide whether the contact wakes the
+    /// sleeper; otherwise [`Self::sleeper_rule`] applies it.
     #[inline]
-    pub fn sleeper_normal(&self, gi: &Grain, gj: &Grain) -> ((f64, f64), f64) {
+    pub fn sleeper_contact(&self, now: f64, gi: &Grain, gj: &Grain) -> SleeperContact {
         let dx = min_image(gj.x - gi.x, self.width);
         let dy = gj.y - gi.y;
         let inv = 1.0 / (dx * dx + dy * dy).sqrt();
         let (kx, ky) = (dx * inv, dy * inv);
-        ((kx, ky), gi.vx * kx + gi.vy * ky)
+        SleeperContact {
+            normal: (kx, ky),
+            closing: gi.vx * kx + gi.vy * ky,
+            recent: self.tc_elastic(now, &[gi.t_last_collision]),
+        }
     }
 
     /// **Rule** of a soft contact with a sleeper at `now`: grain `g` bounces off it as off a
-    /// wall along the normal `n` (from [`Self::sleeper_normal`], with its `closing` speed),
-    /// with the TC choice on its own clock (`tc`: its last contact was less than t_c ago),
-    /// and leaves at no less than `sleeper_floor` (at least the floor speed). Its TC clock
-    /// is stamped.
+    /// wall along the contact's normal, with the contact's TC choice, and leaves at no less
+    /// than `sleeper_floor` (at least the floor speed). Its TC clock is stamped.
     #[inline]
-    pub fn sleeper_rule(
-        &self,
-        now: f64,
-        g: &mut Grain,
-        n: (f64, f64),
-        closing: f64,
-        tc: bool,
-    ) -> Outcome {
+    pub fn sleeper_rule(&self, now: f64, g: &mut Grain, c: &SleeperContact) -> Outcome {
+        let (n, closing, tc) = (c.normal, c.closing, c.recent);
         let e = self.restitution(tc || (closing > 0.0 && closing < self.elastic_speed));
         let (kx, ky) = n;
         let rebound = if closing > 0.0 {
@@ -358,6 +357,17 @@ impl Contacts {
             tc_elastic: tc,
         }
     }
+}
+
+/// A flying grain meeting a sleeper ([`Contacts::sleeper_contact`]).
+#[derive(Debug, Clone, Copy)]
+pub struct SleeperContact {
+    /// Unit normal from the grain to the sleeper.
+    pub normal: (f64, f64),
+    /// The grain's closing speed along it (l0/t0), positive when approaching.
+    pub closing: f64,
+    /// The TC choice: the grain's last contact was less than t_c ago.
+    pub recent: bool,
 }
 
 /// Two distinct grains of one slice, mutably.

@@ -31,7 +31,8 @@ pub struct Grain {
     /// event queue, an immovable disk to the others until woken.
     #[serde(default)]
     pub asleep: bool,
-    /// Consecutive sync points at which the grain was slower than `sleep.speed`.
+    /// Consecutive sync points at which the grain lay still (within the stillness policy's
+    /// `displacement` of where its rest spell began).
     #[serde(default)]
     pub rest_syncs: u32,
 }

@@ -122,146 +122,84 @@
 //! [`Simulation::restore`] rebuilds the scratch exactly as the uninterrupted run does, so
 //! a resumed run is bit-identical to one that never stopped (`tests/checkpoint.rs`).
 //!
-//! ## Sleeping grains: the quiescent-bed shortcut (`sleep`, off by default)
-//! A bed at rest costs events at rates near 1/t_c per contact and carries no flux. With
-//! `sleep.enabled`, at each sync point a grain whose speed stayed below `sleep.speed` for
-//! `sleep.sync_points` sync points and that touches (gap < `sleep.contact_gap`) the plate or
-//! a sleeper **falls asleep**: v = 0, no gravity, no drag kick, no queue entry. To the others
-//! a sleeper is an immovable disk: the contact time of a parabola with a fixed disk is the
-//! first fall to zero of a quartic, found by bracketing the roots of its derivatives
-//! ([`roots`], [`flight::static_contact_time`]), looked for up to the next sync point (the
-//! rebuild there predicts everything afresh). A flying grain meets a sleeper in one of two
-//! ways:
-//! - **impact faster than `sleep.wake_speed`** (normal closing speed): the sleeper and the
-//!   sleepers touching it wake (v = 0, one level sideways; under the stillness criterion
-//!   also the load resting on each woken grain, up the bed, below) and the collision is the
-//!   ordinary one;
-//! - **softer**: the grain bounces off the sleeper as off a wall, with the TC rule on its own
-//!   clock, and leaves at no less than g·t_c (as on the plate, else a grain resting on a
-//!   sleeper would be found in contact again at the same instant forever);
+//! ## Sleeping grains: the quiescent-bed shortcut (`sleep`, off in the model)
+//! A bed at rest costs events at rates near 1/t_c per contact and carries no flux. The
+//! shortcut is one policy and one wake rule ([`scenario::Sleep`]): `sleep.policy` is
+//! `"off"` (the default scenario's, the converged model's) or `{"stillness": {…}}`
+//! ([`scenario::Stillness`]); `sleep.wake` ([`scenario::WakeRule`]) says what wakes a
+//! sleeper. Which preset turns it on is in *Numerics presets* below.
+//!
+//! **Falling asleep (stillness).** At rest means still rather than slow. At each sync
+//! point a grain counts one more sync point at rest while it lies within `displacement`
+//! (0.01 l0) of where its rest spell began, and after `window` of them (100: 1 t0 at
+//! Δt_d = 0.01) it **falls asleep** if it touches (gap < `contact_gap`) the plate or a
+//! sleeper, nothing awake touches it from below, and every awake grain it touches has
+//! itself been at rest for a whole window (*amid stillness*). Grains fall asleep from the
+//! plate up within a sync point, so a still cluster freezes at once. A sleeper has v = 0,
+//! no gravity, no drag kick, no queue entry; to the others it is an immovable disk: the
+//! contact time of a parabola with a fixed disk is the first fall to zero of a quartic,
+//! solved by conservative advancement ([`roots::Poly::first_fall_to_zero`],
+//! [`flight::static_contact_time`]) up to the next sync point (the rebuild there predicts
+//! everything afresh). A creeping grain, however slow, leaves its spot and stays awake
+//! (`tests/sleep.rs`). What the policy cannot see is a creep slower than `displacement`
+//! per window and intermittent creep: a grain still for a whole window that the next
+//! rearrangement would have moved is frozen out of it (a frozen grain feels no drag).
+//!
+//! **Why each condition.** *Nothing awake below*: a sleeper resting on an awake grain is
+//! the pinned trap below, one layer up. *Amid stillness*: an awake grain resting on a
+//! sleeper is pulled onto it by the whole of g, where on a grain falling with it it was
+//! not, and chatters on it as on the plate near 1/(2 t_c) (parabolic u* = 0.1: 6.1·10⁴
+//! events per t0 for an awake grain touching a sleeper against 2.7·10⁴ for one touching
+//! none), so a grain beside a moving one does not sleep. *Bounce floor*
+//! (`bounce_speed`, 0.01 l0/t0): a grain leaving a sleeper does so at no less than this
+//! (and never below g·t_c, as off the plate), so one resting on the frozen bed returns
+//! every 2v/g and hops v²/2g = 4·10⁻⁶ l0 rather than chattering every 2 t_c; only contacts
+//! with sleepers change (docs/notes/sleeping.md, *Sleeping amid stillness*).
+//!
+//! **Contacts with a sleeper** ([`collision::Contacts::sleeper_contact`], whose TC choice
+//! is on the flying grain's clock alone):
+//! - **impact faster than `wake.speed`** (normal closing speed, 0.1 l0/t0): the sleeper,
+//!   the sleepers touching it, and the load resting on each woken grain, up the bed, wake
+//!   (v = 0), and the collision is the ordinary one. The waker's rest spell restarts too,
+//!   so two still grains that woke each other come to rest together;
+//! - **softer**: the grain bounces off the sleeper as off a wall, with the TC rule on its
+//!   own clock, and leaves at no less than the bounce floor;
 //! - **squeezed**: a softer contact less than t_c after the grain's last collision, while
 //!   it also touches the plate with the sleeper above it, or another sleeper opposite
 //!   (normals more than 143° apart), wakes the sleeper as an impact does. Two immovable
-//!   surfaces with no gap between them would otherwise trap the grain: the plate's
-//!   v → −v sends it straight back into the sleeper, and the cycle repeats along a path as
-//!   long as the gap (a sleeper left resting on a grain woken beneath it, found in the
-//!   30-layer stress scene; `tests/sleep.rs` keeps it out). A grain on the plate meeting a
-//!   sleeper beside or below it counts as squeezed too while it is faster than
-//!   `sleep.speed`: any path between the plate and a sleeper retraces itself, and with
-//!   every contact inside t_c a grain wedged there kept 0.07–0.36 l0/t0 for ever
-//!   (`examples/trapped.rs`; one parabolic bed of five never fell asleep); a grain merely
-//!   rattling beside a sleeper is slower and leaves it asleep.
+//!   surfaces with no gap between them would otherwise trap the grain: the plate's v → −v
+//!   sends it straight back into the sleeper, and the cycle repeats along a path as long
+//!   as the gap (found in the 30-layer stress scene; `tests/sleep.rs` keeps it out). A
+//!   grain on the plate meeting a sleeper beside or below it counts as squeezed too while
+//!   it is faster than 0.05 l0/t0: any path between the plate and a sleeper retraces
+//!   itself, and a grain wedged there kept 0.07–0.36 l0/t0 for ever; one merely rattling
+//!   beside a sleeper is slower and leaves it asleep.
 //!
-//! At sync points, a grain faster than `sleep.wake_speed` also wakes the sleepers it
-//! touches (the bed above them moves). This rule, not the sleep speed, is the threshold: a
-//! woken grain settling its last gap must not wake the next one and so on through the bed.
-//!
-//! **Static equilibrium** (`sleep.criterion = "balance"`; the default `"speed"` is the rule
-//! above alone). A slow grain that a fluid drags can be slow because it is creeping out of a
-//! pocket that cannot hold it, and freezing it freezes the creep. These disks are
-//! frictionless, so a grain at rest stays at rest only if its applied acceleration —
-//! gravity plus the drag at zero velocity at its height, taken twice for a margin — is
-//! balanced by non-negative normal forces along its contact normals with the plate and the
-//! sleepers it touches: −a must lie in the cone of those normals (in 2-D, in the cone of two
-//! of them). With this criterion a grain must also pass that test to fall asleep, and every
-//! sleeper is re-tested at every sync point (its supports may have woken, the load moved):
-//! one that fails wakes. So the frozen region grows from the plate up, and a grain under a
-//! drag its pocket cannot hold is never put to sleep (`tests/sleep.rs`). The load of the
-//! grains above is not in the test, and two resting grains that lean on each other cannot
-//! sleep (each is balanced only with the other, awake), so part of a resting bed stays
-//! awake.
-//!
-//! **Stillness** (`sleep.criterion = "displacement"`): at rest means still rather than slow.
-//! A grain counts a sync point at rest while it lies within `sleep.displacement` (default
-//! 0.01 l0) of where its rest spell began, and sleeps after `sleep.sync_points` of them
-//! (set it to the window: 100 is 1 t0 at Δt_d = 0.01) if it touches the plate or a sleeper
-//! and nothing awake touches it from below. Grains fall asleep from the plate up within a
-//! sync point (in order of height), so a still cluster freezes at once; and whatever wakes
-//! a sleeper (an impact, a fast neighbour at a sync point) wakes the sleepers resting on
-//! it too, up the bed, so no sleeper ever rests on an awake grain. Woken one level only,
-//! a column under the sleepers still resting on it is squeezed between them and the plate
-//! and rattles at up to 3·10⁷ events per t0 a grain: the parabolic bed that never fell
-//! asleep (u* = 0.05, seed 4), where a grain that the fluid drives round a cavity of the
-//! bed kept waking the cavity's walls (`examples/awake.rs`); a grain that wakes
-//! a sleeper restarts its own rest spell too, so two still grains that woke each other come
-//! to rest together (without that, two grains side by side on the plate woke each other in
-//! turn for ever through the squeezed rule). A creeping grain, however slow, leaves its
-//! spot and stays awake (`tests/sleep.rs`). What it cannot see is a creep slower than
-//! `displacement` per window and intermittent creep: a
-//! grain still for the whole window that the next rearrangement would have moved is frozen
-//! out of it (a frozen grain feels no drag), which BENCHMARKS.md measures at threshold.
-//!
-//! **Sleeping amid stillness** (`sleep.still_contacts`, off by default). A sleeper is
-//! immovable, so an awake grain resting on one is pulled onto it by the whole of g, where
-//! on an awake grain falling with it it was not: it chatters on it as on the plate, near
-//! 1/(2 t_c) (parabolic u* = 0.1, `examples/churn.rs`: 6.1·10⁴ events per t0 for an awake
-//! grain touching a sleeper against 2.7·10⁴ for one touching none). Where a bed moves, its
-//! sleepers border moving grains, and that border costs what the sleepers save. With
-//! `still_contacts` a grain may also sleep only if every awake grain it touches has been at
-//! rest for a whole window (`sync_points`): no grain falls asleep beside a moving one
-//! (`tests/sleep.rs`), fewer sleeps end in a wake, and the border is between still grains.
-//! Its cost and its bias at the threshold are in docs/notes/sleeping.md, *Sleeping amid stillness*.
-//!
-//! **Bounce floor off sleepers** (`sleep.bounce_speed`, default 0: g·t_c, as off the
-//! plate). The border's chatter is the TC floor itself: a grain resting on a sleeper
-//! leaves it at g·t_c and returns every 2 t_c. Leaving at no less than v, it returns every
-//! 2v/g and hops v²/2g (4·10⁻⁶ l0 at v = 0.01); only contacts with sleepers change, so the
-//! bias is confined to grains resting on the frozen bed. At the parabolic threshold (with
-//! `still_contacts` and wake 0.1, 10 seeds) v = 0.01 takes the saving from 2.2× to 3.0×
-//! fewer events, the flowing beds costing what they cost with no sleeping at all, and the
-//! flux 0.70 ± 0.29 against 1.17 ± 0.38 off (z −0.97; docs/notes/sleeping.md, *Sleeping amid
-//! stillness*).
-//!
-//! **Velocity floor** (`collision.elastic_speed`, default 0 = off; DynamO's ElasticV): a
-//! contact closing slower than it is elastic, so a resting contact chatters at the floor's
-//! speed rather than at g·t_c. It is the rule of [`collision`], independent of sleeping.
-//! It changes the dynamics of every slow contact, moving grains' included, so its bias is
-//! what decides: measured against the log sweep, the table of defaults below.
-//!
-//! What each costs and moves near threshold is measured by `sweep bench sleep`
-//! (BENCHMARKS.md, "Sleeping grains"); both are off by default.
+//! At sync points, a grain faster than `wake.speed` also wakes the sleepers it touches.
+//! Only a grain as fast as a waking impact wakes: a woken grain settling its last gap must
+//! not wake the next one and so on through the bed. Woken one level only, a column under
+//! the sleepers still resting on it was squeezed between them and the plate and rattled at
+//! up to 3·10⁷ events per t0 a grain, hence the load cascade.
 //!
 //! **Momentum** handed to the frozen bed (bounces, and the tiny momentum of a grain as it
 //! falls asleep) is booked in [`MomentumLedger::bed_x`], so Σ v_x(t) − Σ v_x(0) equals
 //! drag + plate + bed impulses to round-off (checked in `tests/sleep.rs` and the stress
-//! suite). **No collapse**: sleepers never move, so a sleeping bed cannot shrink; the g·t_c
+//! suite). **No collapse**: sleepers never move, so a sleeping bed cannot shrink; the
 //! floor keeps bounces off sleepers from accumulating at one instant. **Counters**:
 //! [`Counters::falls_asleep`], [`Counters::wakes`], [`Counters::sleeper_bounces`],
 //! [`Counters::sleeper_syncs`] (Σ sleepers over sync points).
 //!
-//! **What it costs in accuracy** is measured in BENCHMARKS.md ("Sleeping grains"): a bed at
-//! rest stops costing anything once asleep, but a grain creeping slower than `sleep.speed`
-//! is exactly what the speed criterion freezes, so the small flux just below and at
-//! threshold (slow creep, intermittent rearrangements) is lost, which moves the apparent
-//! threshold. The stillness criterion, measured with the exact flux observer at the log
-//! sweep's settings, keeps q_sat within 1.3σ at the resting points at 38–43× fewer events
-//! but removes the rare bursts of creep that make q_sat there (docs/notes/sleeping.md, *Stillness at
-//! the issue's protocol*). Those bursts, and the slow drift of the resting bed between
-//! them, fall with the TC time (a tenth of t_c leaves 1–2 grains of 372 moving 0.01 l0 in
-//! 10 t0 instead of 42–113), so what the criterion removes is mostly the regularisation's
-//! (docs/notes/sleeping.md, *Stillness, continued*). A grain beside a sleeper is predicted against
-//! it with a quartic, not a quadratic; solved by conservative advancement
-//! ([`roots::Poly::first_fall_to_zero`]) it no longer makes the creeping points dearer per
-//! event (speed table: log u* = 1.5 1.06×, was 1.44×), but where a moving bed keeps
-//! falling asleep and waking, the border of its sleepers costs what they save (above,
-//! *Sleeping amid stillness*; parabolic u* = 0.1 in the first t0s: 1.04–1.28× ± 0.1 over
-//! 8 seeds for four variants). That, and a flux at the threshold that the shortcut may
-//! lower (parabolic u* = 0.1, 10 seeds: 0.59 ± 0.25 against 1.17 ± 0.38; with
-//! `sleep.wake_speed = 0.1` 0.83 ± 0.26, and also `still_contacts` 0.91 ± 0.32, with
-//! `bounce_speed = 0.01` too 0.70 ± 0.29, for 2.0×, 2.2× and 3.0× fewer events instead of
-//! 3.4×; none reaches the 10× asked there), are why the shortcut is **off by default**
-//! (docs/notes/sleeping.md, *A cheaper sleeper contact* and *Sleeping amid stillness*).
+//! **Velocity floor** (`collision.elastic_speed`, default 0 = off; DynamO's ElasticV): a
+//! contact closing slower than it is elastic, so a resting contact chatters at the floor's
+//! speed rather than at g·t_c. It is the rule of [`collision`], independent of sleeping,
+//! and changes the dynamics of every slow contact, moving grains' included.
 //!
-//! **Every rule on, at the overnight sweeps' settings** (stillness, wake 0.1,
-//! `still_contacts`, `bounce_speed = 0.01`; 100 t0, 5 seeds, against sleeping off;
-//! BENCHMARKS.md, *The candidate setting at the issue's protocol*): 72×, 15× and 97× less
-//! CPU a job at log u* = 1, 1.25 and parabolic 0.05, 3.0× fewer events at parabolic 0.1,
-//! 0.96–1.09× where the bed moves (log 1.5, 2, parabolic 0.2); every flux statistic and the
-//! velocity PDF within 1.6σ where the bed moves; flagged where it rests: q_sat at
-//! parabolic 0.05 (z = −3.39: the scheme-off bed's drift of 2·10⁻⁴ … 10⁻³) and the transient
-//! at log 1 (z = −3.69: MSER's cut on the rattling bed's last excursion against the frozen
-//! bed's settling). Both are the TC rattle's, which grows with t_c and which a bed 10×
-//! cheaper cannot keep, since it skips at least nine tenths of that rattle.
+//! **What it costs and moves** is measured against the converged model (t_c = 10⁻⁶, no
+//! shortcut) in BENCHMARKS.md, *Fast default*, and its story is in
+//! docs/notes/sleeping.md and docs/notes/fast-default.md. The criteria the stillness
+//! policy replaced (slowness over a few sync points; static equilibrium of the pocket)
+//! froze the sub-threshold creep and cost more than no sleeping, respectively, and are
+//! gone.
 //!
 //! ## Observables ([`observe`]) and the steady state ([`steady`])
 //! Sampled every `run.sample_interval` (default 0.1 t0), each only if asked for in
@@ -373,15 +311,12 @@
 //! | `steady.mser_batch`, `steady.batches` | 5, 20 | MSER-5 and Schmeiser's 10–30 batches |
 //! | `stop` | off; on: `target_rel_err` 0.02, `abs_err` 10⁻³ l0²/t0, `min_steady` 50 t0, `check_interval` 1 t0 | off leaves every run as it was. The floor takes over where 2 % of q_sat is below 10⁻³ (q_sat < 0.05: creep at most). Above threshold the steady part, not the 2 % target, sets the stop: a short steady part carries the slow relaxation after the transient into q_sat, and 50 t0 is where that bias fell to about the noise (BENCHMARKS.md, "Adaptive run length"). A check costs microseconds, so 1 t0 keeps the overshoot small |
 //! | `observe.pdf` bins | 80 over −2.125 … 17.875 l0/t0 (a bin centred on 0) | out-of-range samples are counted, not dropped silently; put a bin centre, not an edge, at 0 ([`scenario::PdfConfig`]) |
-//! | `sleep.enabled` | `false` | freezes sub-threshold creep slower than `sleep.speed`; see BENCHMARKS.md |
-//! | `sleep.criterion` | `speed` | `displacement` (stillness over a window) freezes a still bed completely (log u* = 1, 8–12 t0: 11 → 0.002 CPU s/t0; at the log sweep's settings 38–43× fewer events at u* = 1 and 1.25 and q_sat 0 against 0.0006 ± 0.0005 and 0.014 ± 0.011 off, within 1.3σ) but also the rare bursts of creep that make q_sat there (none in 10 sleeping runs, three in 10 off), and saves nothing at u* = 1.5; `balance` (static equilibrium) kept q_sat within noise at the seven near-threshold points but measured 1.0–1.7× dearer than no sleeping there (docs/notes/sleeping.md, *Static equilibrium and the velocity floor*); left out of the scenario JSON at its default, so job ids are unchanged |
-//! | `sleep.displacement` | 0.01 l0 | 2 % of a small grain's diameter: far above TC rattling (≈ g·t_c² per bounce), far below a creeping grain's travel over a 1 t0 window at the slowest creep resolved (0.01 l0/t0); `displacement` criterion only, left out of the scenario JSON at its default |
-//! | `collision.elastic_speed` | 0 (off) | at the log sweep's settings (5 seeds × 100 t0 against `results/log`, `sweep compare`): 0.03 keeps q_sat, q_creep, q_saltation and the transient within 1σ at u* = 1–2 and saves 3–8× in events, but moves the resting grains' velocity PDF (the sign of their rattle) at u* = 1 and 1.25; 0.1 saves 5–24× and biases q_sat there (−30 % at u* = 1, ×6.7 at 1.25). Off until a value passes at every near-threshold point (BENCHMARKS.md, *The velocity floor at the issue's protocol*); left out of the scenario JSON when 0 |
-//! | `sleep.speed`, `sleep.sync_points` | 0.05 l0/t0, 5 | well above TC rattling (≈ g·t_c) and far below hopping; 0.05 t0 at rest at Δt_d = 0.01 |
-//! | `sleep.wake_speed` | 0.5 l0/t0 | about the speed of a fall of 1 % of a diameter: what a rattling grain never reaches |
-//! | `sleep.contact_gap` | 0.01 l0 | ≥ the fall of a woken grain over one Δt_d (g Δt_d²/2 = 6·10⁻⁴), so a wake reaches the next layer |
-//! | `observe.flux_velocity` | `interval_mean` | a flux counts what crosses a line, i.e. the grains' net displacements; the instant's v_x (`instant`) reads half a drag kick on a held bed (+0.019 at log u* = 1 where the bed is at rest), *Observables*. Serialised always, so job ids changed with it and directories of the older reading do not resume |
-//! | `observe.regimes.rest_speed` | 0.05 l0/t0 | the sleeping shortcut's notion of rest: 10 t0 to move one small diameter, while a one-diameter hop starts at √(2 g d) ≈ 3.5 and TC rattling is ≈ g·t_c |
+//! | `sleep.policy` | `off` (the model); `stillness` in the production preset | see *Sleeping grains* and BENCHMARKS.md, *Fast default* |
+//! | `sleep.policy.stillness` | `window` 100 sync points, `displacement` 0.01 l0, `contact_gap` 0.01 l0, `bounce_speed` 0.01 l0/t0 | 1 t0 of stillness; 2 % of a small diameter, far above TC rattling (≈ g·t_c² a bounce) and far below a creeping grain's travel over the window; the gap ≥ a woken grain's fall over one Δt_d (6·10⁻⁴) so a wake reaches the next layer; the floor makes a resting grain's hops off sleepers 40× rarer at t_c = 10⁻⁵ ([`scenario::Stillness`]) |
+//! | `sleep.wake.speed` | 0.1 l0/t0 | far above what a rattling grain reaches (≈ g·t_c), low enough that a grain rolling over the frozen bed wakes it ([`scenario::WakeRule`]) |
+//! | `collision.elastic_speed` | 0 (off) | at the log sweep's settings (5 seeds × 100 t0 against `results/log`, `sweep compare`): 0.03 keeps q_sat, q_creep, q_saltation and the transient within 1σ at u* = 1–2 and saves 3–8× in events, but moves the resting grains' velocity PDF (the sign of their rattle) at u* = 1 and 1.25; 0.1 saves 5–24× and biases q_sat there (−30 % at u* = 1, ×6.7 at 1.25). Off in the model; what the production preset sets is in *Numerics presets* (BENCHMARKS.md, *The velocity floor at the issue's protocol*, *Fast default*) |
+//! | `observe.flux_velocity` | `interval_mean` | a flux counts what crosses a line, i.e. the grains' net displacements; the instant's v_x (`instant`) reads half a drag kick on a held bed (+0.019 at log u* = 1 where the bed is at rest), *Observables*. |
+//! | `observe.regimes.rest_speed` | 0.05 l0/t0 | the sleeping shortcut's notion of rest: 10 t0 to move one small diameter (the old slowness criterion's rest speed), while a one-diameter hop starts at √(2 g d) ≈ 3.5 and TC rattling is ≈ g·t_c |
 //! | `observe.regimes.surface_fraction` | ½ | the issue's half-density surface; a parameter because the surface of a sheared, dilating bed is not sharp |
 //! | `observe.regimes.saltation_height` | 1 mean diameter | reptation hops are of order one diameter (Durán et al. 2011); higher flights are saltation in MODEL.md's restricted sense |
 //!
@@ -390,9 +325,22 @@
 //! the splitting, sleeping) are bundled as a named [`Numerics`] preset, each value in one
 //! place ([`numerics`]). [`Scenario::default()`] carries [`Numerics::Model`] (MODEL.md's
 //! t_c = 10⁻⁶, no shortcut): the converged reference. The `sweep` runner applies
-//! [`Numerics::Production`] (t_c = 10⁻⁵ today) unless a definition or `sweep single
-//! --numerics` names another, and an explicit field always wins over the preset. What the
-//! production preset's choices cost and move is measured in BENCHMARKS.md (*The TC time t_c*).
+//! [`Numerics::Production`] unless a definition or `sweep single --numerics` names another,
+//! and an explicit field always wins over the preset. **Production** is t_c = 10⁻⁵, the
+//! velocity floor 0.03 l0/t0 and sleeping under the stillness policy.
+//!
+//! **Its measured bias** (BENCHMARKS.md, *Fast default*; 100 t0 × 5 seeds a point): against
+//! t_c = 10⁻⁵ with no shortcut (the committed sweeps before 2026-12-21), q_sat, q_creep and
+//! q_saltation lie within 1.4σ at the seven near-threshold points (log u* = 1, 1.25, 1.5,
+//! 2; parabolic 0.05, 0.1, 0.2), and the transient is shorter where the bed rests (log 1:
+//! 15 ± 2 against 28 ± 6 t0, z = −2.1: MSER's cut on the rattling bed's last excursion,
+//! which the frozen bed does not have). Against the converged model (t_c = 10⁻⁶, no
+//! shortcut), measured so far only where the bed rests, one model seed a point over 20
+//! t0: at log u* = 1 the model's q_sat is −8.4·10⁻⁴ ± 3.8·10⁻⁴ and production's 3·10⁻⁷,
+//! within that bound; at parabolic 0.05 the model bed bursts (q_sat 0.013 ± 0.007) where
+//! production's freezes (0 in all five seeds), so production may read the parabolic
+//! threshold slightly high. The converged reference where the bed moves is still to be run
+//! (`sweeps/reference-moving.json`; issue #23).
 //!
 //! ## Known cost: resting contacts under the TC model
 //! Inelastic grains resting on each other (and on the elastic plate) under gravity collide

@@ -26,22 +26,31 @@ pub enum Numerics {
     /// MODEL.md's numerics: t_c = 10⁻⁶, no velocity floor, no sleeping, Δt_d = 0.01 t0,
     /// Strang splitting. The converged reference every shortcut is judged against.
     Model,
-    /// What the shipped sweeps run: MODEL.md's numerics with t_c = 10⁻⁵, 3–10× cheaper
-    /// than 10⁻⁶ on beds near rest with q_sat unchanged within the noise where grains move
-    /// (BENCHMARKS.md, *The TC time t_c*).
+    /// What the shipped sweeps run: t_c = 10⁻⁵, the velocity floor
+    /// `collision.elastic_speed` = 0.03 l0/t0 and the quiescent-bed shortcut under the
+    /// stillness policy at its defaults ([`crate::scenario::Stillness`], wake 0.1 l0/t0).
+    /// Measured at the seven near-threshold points (BENCHMARKS.md, *Fast default*): a
+    /// resting bed costs 50–270× fewer events than at t_c = 10⁻⁵ with no shortcut, and
+    /// q_sat, q_creep and q_saltation stay within 1.4σ of that setting everywhere; against
+    /// the converged model (the `Model` preset) only the resting points are measured so far.
     #[default]
     Production,
+    /// t_c = 10⁻⁵ with no shortcut: the production preset until 2026-12-21, kept as the
+    /// baseline the shortcuts' savings are quoted against and so that the studies measured
+    /// with it (`sweeps/bench-*.json`) keep their meaning.
+    Bare,
 }
 
 impl Numerics {
     /// Every preset, in the order docs and errors list them.
-    pub const ALL: [Numerics; 2] = [Numerics::Model, Numerics::Production];
+    pub const ALL: [Numerics; 3] = [Numerics::Model, Numerics::Production, Numerics::Bare];
 
     /// The preset's name as written in JSON and on the command line.
     pub fn name(self) -> &'static str {
         match self {
             Numerics::Model => "model",
             Numerics::Production => "production",
+            Numerics::Bare => "bare",
         }
     }
 
@@ -56,7 +65,11 @@ impl Numerics {
     pub fn overrides(self) -> Value {
         match self {
             Numerics::Model => json!({"collision": {"t_c": 1e-6}}),
-            Numerics::Production => json!({"collision": {"t_c": 1e-5}}),
+            Numerics::Bare => json!({"collision": {"t_c": 1e-5}}),
+            Numerics::Production => json!({
+                "collision": {"t_c": 1e-5, "elastic_speed": 0.03},
+                "sleep": {"policy": {"stillness": {}}},
+            }),
         }
     }
 
@@ -117,7 +130,13 @@ mod tests {
             assert!(n.overrides()["collision"]["t_c"].is_f64(), "{n}");
             assert_eq!(Numerics::from_name(n.name()), Some(n));
         }
-        assert_eq!(Numerics::Production.scenario().collision.t_c, 1e-5);
+        let p = Numerics::Production.scenario();
+        assert_eq!((p.collision.t_c, p.collision.elastic_speed), (1e-5, 0.03));
+        assert_eq!(
+            p.sleep.stillness(),
+            Some(&crate::scenario::Stillness::default())
+        );
+        assert!(!Numerics::Model.scenario().sleep.enabled());
     }
 
     #[test]

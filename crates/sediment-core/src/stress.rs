@@ -99,10 +99,6 @@ pub fn scenes(long: bool) -> Vec<StressScene> {
             sleeping_thick_bed(if long { 1e-8 } else { 1e-6 }, len(0.5, 1.0)),
         ),
         scene(
-            "30 layers asleep by stillness, r=0",
-            still_thick_bed(if long { 1e-8 } else { 1e-6 }, len(0.5, 1.0)),
-        ),
-        scene(
             "log u*=60 (top wall)",
             top_wall(Profile::Log, 60.0, len(2.0, 20.0)),
         ),
@@ -274,31 +270,23 @@ fn thick_bed(t_end: f64) -> Scenario {
 }
 
 /// The quiescent-bed shortcut under load: 30 layers, most asleep, under mobile top layers;
-/// plastic collisions and a tiny t_c make the floor bounce off sleepers matter.
+/// plastic collisions and a tiny t_c make the floor bounce off sleepers matter, and the
+/// wakes also wake the load above the woken grains.
 fn sleeping_thick_bed(t_c: f64, t_end: f64) -> Scenario {
     let mut s = thick_bed(t_end);
-    s.sleep.enabled = true;
+    sleep_on(&mut s);
     s.collision.restitution = 0.0;
     s.collision.t_c = t_c;
     s
 }
 
-/// The same under the stillness criterion, whose wakes also wake the load above the woken
-/// grains.
-fn still_thick_bed(t_c: f64, t_end: f64) -> Scenario {
-    let mut s = sleeping_thick_bed(t_c, t_end);
-    sleep_on(&mut s, crate::scenario::SleepCriterion::Displacement);
-    s
-}
-
-/// Sleeping on under `criterion`, as the stress suite runs it: for the stillness criterion
-/// a 0.1 t0 window (10 sync points) instead of the shipped default, so that grains fall
-/// asleep, and are woken, within the short forms.
-pub fn sleep_on(s: &mut Scenario, criterion: crate::scenario::SleepCriterion) {
-    s.sleep.enabled = true;
-    s.sleep.criterion = criterion;
-    if criterion == crate::scenario::SleepCriterion::Displacement {
-        s.sleep.sync_points = 10;
+/// Sleeping on, as the stress suite runs it: the stillness policy over a 0.1 t0 window (10
+/// sync points) instead of its default 1 t0, so that grains fall asleep, and are woken,
+/// within the short forms.
+pub fn sleep_on(s: &mut Scenario) {
+    s.sleep = crate::scenario::Sleep::stillness_default();
+    if let crate::scenario::SleepPolicy::Stillness(p) = &mut s.sleep.policy {
+        p.window = 10;
     }
 }
 

@@ -1,15 +1,27 @@
-//! The quiescent-bed shortcut: a resting bed falls asleep and stops costing events, hard
-//! impacts wake it, no invariant breaks while it sleeps, and a bed that sleeps and wakes
-//! carries the same flux as one that never slept.
+//! The quiescent-bed shortcut under its one policy (stillness): a resting bed falls asleep
+//! and stops costing events, hard impacts wake it, no invariant breaks while it sleeps, and
+//! a bed that sleeps and wakes carries the same flux as one that never slept.
 
 mod common;
+use sediment_core::scenario::{Sleep, SleepPolicy, Stillness};
 use sediment_core::{EventBudget, Profile, Scenario, Simulation};
 
-/// A small bed in still fluid, sleeping allowed.
+/// The stillness policy's parameters in `s`, which must have it on.
+fn stillness(s: &mut Scenario) -> &mut Stillness {
+    match &mut s.sleep.policy {
+        SleepPolicy::Stillness(p) => p,
+        SleepPolicy::Off => panic!("the stillness policy is off"),
+    }
+}
+
+/// A small bed in still fluid, sleeping under the stillness policy over a 50-sync-point
+/// (0.5 t0) window: short enough that the settled bed is all asleep by t ≈ 2.5, well
+/// before the t = 4 the tests below take it at.
 fn still_bed(t_end: f64) -> Scenario {
     let mut s = common::small_bed(t_end);
     s.fluid.u_star = 0.0;
-    s.sleep.enabled = true;
+    s.sleep = Sleep::stillness_default();
+    stillness(&mut s).window = 50;
     s
 }
 
@@ -58,7 +70,7 @@ fn a_resting_bed_falls_asleep_and_then_costs_no_events() {
 #[test]
 fn without_sleeping_the_same_bed_keeps_rattling() {
     let mut s = still_bed(4.0);
-    s.sleep.enabled = false;
+    s.sleep.policy = SleepPolicy::Off;
     let mut sim = Simulation::new(&s).unwrap();
     sim.run_to_end().unwrap();
     assert_eq!(asleep(&sim), 0);
@@ -95,6 +107,8 @@ fn projectile_over_sleeping_bed(speed: f64) -> Simulation {
     sim
 }
 
+/// The thrown grain wakes the bed (momentum checked at every sync point through the
+/// ledger, the frozen bed's share booked in `bed_x`), and the bed settles asleep again.
 #[test]
 fn a_hard_impact_wakes_the_bed_which_then_settles_again() {
     let mut sim = projectile_over_sleeping_bed(6.0);
@@ -119,7 +133,7 @@ fn a_soft_touch_bounces_off_the_sleeping_bed_without_waking_it() {
     // would use: raise the threshold to make this a soft touch.
     let mut sim = projectile_over_sleeping_bed(0.0);
     let mut cp = serde_json::to_value(sim.checkpoint()).unwrap();
-    cp["state"]["scenario"]["sleep"]["wake_speed"] = 100.0.into();
+    cp["state"]["scenario"]["sleep"]["wake"]["speed"] = 100.0.into();
     sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
     let before = *sim.counters();
     run_checked(&mut sim);
@@ -150,6 +164,35 @@ fn checkpoints_with_sleepers_restore_bit_identically() {
     }
 }
 
+/// A checkpoint taken while rest spells are being counted carries each grain's count and
+/// anchor: the resumed run falls asleep at the same sync points as the whole one.
+#[test]
+fn a_checkpoint_taken_while_rest_spells_count_restores_bit_identically() {
+    let s = still_bed(4.0);
+    let mut whole = Simulation::new(&s).unwrap();
+    let mut part = whole.clone();
+    run_checked(&mut whole);
+    assert_eq!(asleep(&whole), whole.n_grains(), "{:?}", whole.counters());
+    // Stopped half-way, while rest spells are being counted from their anchors.
+    while part.time() < 1.0 {
+        part.step().unwrap();
+    }
+    assert!(
+        part.grains()
+            .grains
+            .iter()
+            .any(|g| !g.asleep && g.rest_syncs > 0),
+        "a rest spell is under way at the checkpoint"
+    );
+    let (_, cp) = common::checkpoint_through_json(&part);
+    let mut resumed = Simulation::restore(cp).unwrap();
+    resumed.run_to_end().unwrap();
+    assert_eq!(
+        serde_json::to_string(&resumed.finish()).unwrap(),
+        serde_json::to_string(&whole.finish()).unwrap()
+    );
+}
+
 /// Ensemble mean of q_sat over seeds and its standard error: the larger of the spread over
 /// seeds and the runs' own batch-means errors, over √n.
 fn ensemble(s: &Scenario, seeds: u64) -> (f64, f64, u64) {
@@ -171,23 +214,13 @@ fn ensemble(s: &Scenario, seeds: u64) -> (f64, f64, u64) {
     (mean, se, wakes)
 }
 
+/// Parabolic u* = 0.5 under the stillness policy over a 10-sync-point (0.1 t0) window: a
+/// mobile bed whose lower layers keep falling asleep and being woken (thousands of wakes),
+/// so the flux depends on waking being right. The short window is what makes the churn:
+/// over the default 1 t0, amid stillness, few of this bed's grains sleep (about 400 wakes
+/// over the four seeds).
 #[test]
 fn a_bed_that_sleeps_and_wakes_carries_the_flux_of_one_that_never_slept() {
-    sleeping_carries_the_awake_flux(|_| {});
-}
-
-#[test]
-fn under_the_displacement_criterion_too_a_bed_that_sleeps_and_wakes_carries_the_awake_flux() {
-    sleeping_carries_the_awake_flux(|s| {
-        s.sleep.criterion = sediment_core::scenario::SleepCriterion::Displacement;
-        s.sleep.sync_points = 100;
-    });
-}
-
-/// Parabolic u* = 0.5: a mobile bed whose lower layers keep falling asleep and being woken
-/// (thousands of wakes), so the flux depends on waking being right. `rule` sets the
-/// sleeping criterion.
-fn sleeping_carries_the_awake_flux(rule: impl Fn(&mut Scenario)) {
     let mut s = sediment_core::perf::standard_scene(Profile::Parabolic, 0.5);
     s.domain.width = 16.0;
     s.collision.t_c = 1e-4;
@@ -196,8 +229,8 @@ fn sleeping_carries_the_awake_flux(rule: impl Fn(&mut Scenario)) {
     s.observe.profiles = None;
     let (q_awake, se_awake, none) = ensemble(&s, 4);
     assert_eq!(none, 0);
-    s.sleep.enabled = true;
-    rule(&mut s);
+    s.sleep = Sleep::stillness_default();
+    stillness(&mut s).window = 10;
     let (q_sleep, se_sleep, wakes) = ensemble(&s, 4);
     assert!(wakes > 1000, "the scene exercises waking: {wakes} wakes");
     let sigma = (se_awake * se_awake + se_sleep * se_sleep).sqrt();
@@ -210,11 +243,14 @@ fn sleeping_carries_the_awake_flux(rule: impl Fn(&mut Scenario)) {
     );
 }
 
-/// A grain on the plate under a sleeper that rests on it: the grain woken beneath its load
-/// (a one-level wake can leave it so).
+/// A grain on the plate under a sleeper that rests on it. The load cascade keeps a wake
+/// from leaving this state behind, so it is made by hand (the pair settled asleep over a
+/// 5-sync-point window, the lower grain then woken in the checkpoint): the pinned rule is
+/// what must catch it should it arise any other way.
 fn grain_pinned_under_a_sleeper() -> Simulation {
     use sediment_core::scenario::{ExplicitGrain, InitialState};
     let mut s = still_bed(0.1);
+    stillness(&mut s).window = 5;
     s.collision.t_c = 1e-8;
     let at = |y: f64| ExplicitGrain {
         x: 2.0,
@@ -228,6 +264,7 @@ fn grain_pinned_under_a_sleeper() -> Simulation {
     };
     let mut settle = Simulation::new(&s).unwrap();
     while asleep(&settle) < 2 {
+        assert!(!settle.is_finished(), "the pair never fell asleep");
         settle.step().unwrap();
     }
     let mut cp = serde_json::to_value(settle.checkpoint()).unwrap();
@@ -258,30 +295,24 @@ fn a_grain_pinned_between_the_plate_and_a_sleeper_wakes_it() {
 }
 
 /// A row of 16 grains on the plate (below y0, so no drag on it), 10⁻⁴ apart, and one grain
-/// in a pocket of the row, where a linear drag of `drag` l0/t0² acts on it at rest. The
-/// pocket's normals are 30° either side of vertical, so it holds a push up to
-/// g·tan 30° = 6.93. (The row is not exactly touching: a periodic row of exactly touching
-/// grains bouncing on the plate in step is a zero-time loop of pair contacts, which the
-/// trap guard stops.)
-fn grain_in_a_pocket(criterion: sediment_core::scenario::SleepCriterion, drag: f64) -> Simulation {
-    Simulation::new(&grain_in_a_pocket_scenario(criterion, drag)).unwrap()
+/// in a pocket of the row, where a linear drag of `drag` l0/t0² acts on it at rest, under
+/// the stillness policy over 50 sync points (0.5 t0). The pocket's normals are 30° either
+/// side of vertical, so it holds a push up to g·tan 30° = 6.93. (The row is not exactly
+/// touching: a periodic row of exactly touching grains bouncing on the plate in step is a
+/// zero-time loop of pair contacts, which the trap guard stops.)
+fn grain_in_a_pocket(drag: f64) -> Simulation {
+    Simulation::new(&grain_in_a_pocket_scenario(drag)).unwrap()
 }
 
 /// The scenario of [`grain_in_a_pocket`].
-fn grain_in_a_pocket_scenario(
-    criterion: sediment_core::scenario::SleepCriterion,
-    drag: f64,
-) -> Scenario {
+fn grain_in_a_pocket_scenario(drag: f64) -> Scenario {
     use sediment_core::fluid::FluidProfile;
     use sediment_core::scenario::{DragLawChoice, ExplicitGrain, InitialState};
     let mut s = still_bed(2.0);
     s.domain.height = 4.0;
-    // Slow enough to count as at rest while it creeps, for both criteria.
-    s.sleep.speed = 0.2;
     s.fluid.profile = Profile::Parabolic;
     s.drag.law = DragLawChoice::Linear;
     s.drag.gamma = 1.0;
-    s.sleep.criterion = criterion;
     let d = 0.5;
     let at = |x: f64, y: f64| ExplicitGrain {
         x,
@@ -303,125 +334,13 @@ fn grain_in_a_pocket_scenario(
     s
 }
 
+/// A grain whose pocket cannot hold it is never put to sleep: 7.2 > 6.93, so it creeps out
+/// of its pocket, slowly at first, and however slow it leaves its spot; the still row
+/// away from it sleeps under it meanwhile.
 #[test]
-fn a_grain_under_a_drag_its_pocket_cannot_hold_is_never_put_to_sleep() {
-    use sediment_core::scenario::SleepCriterion;
-    // 7.2 > 6.93: the grain creeps out of its pocket, slowly at first (slower than
-    // sleep.speed for more than five sync points).
+fn a_creeping_grain_stays_awake_and_a_held_one_sleeps() {
     let top = 16;
-    let mut speed = grain_in_a_pocket(SleepCriterion::Speed, 7.2);
-    let mut frozen = false;
-    while !speed.is_finished() && !frozen {
-        speed.step().unwrap();
-        frozen = speed.grains().grains[top].asleep;
-    }
-    assert!(frozen, "the speed criterion freezes the creeping grain");
-    let mut balance = grain_in_a_pocket(SleepCriterion::Balance, 7.2);
-    let x0 = balance.grains().grains[top].x;
-    let mut most_asleep = 0;
-    while !balance.is_finished() {
-        balance.step().unwrap();
-        let g = &balance.grains().grains[top];
-        assert!(!g.asleep, "asleep at t = {}: {g:?}", balance.time());
-        most_asleep = most_asleep.max(asleep(&balance));
-    }
-    // The whole row slept under it (the grain, rolling over it, wakes some later).
-    assert_eq!(most_asleep, 16, "{:?}", balance.counters());
-    let width = balance.scenario().domain.width;
-    let moved = (balance.grains().grains[top].x - x0).rem_euclid(width);
-    assert!(moved > 0.2, "the grain crept out of the pocket: {moved}");
-    // A push the pocket holds twice over (3 < 6.93 / 2): it sleeps there.
-    let mut held = grain_in_a_pocket(SleepCriterion::Balance, 3.0);
-    held.run_to_end().unwrap();
-    assert!(held.grains().grains[top].asleep, "{:?}", held.counters());
-}
-
-/// [`still_bed`] with the balance criterion.
-fn still_bed_balance(t_end: f64) -> Scenario {
-    let mut s = still_bed(t_end);
-    s.sleep.criterion = sediment_core::scenario::SleepCriterion::Balance;
-    s
-}
-
-#[test]
-fn with_the_balance_criterion_a_resting_bed_sleeps_an_impact_wakes_it_and_momentum_balances() {
-    let mut sim = Simulation::new(&still_bed_balance(4.0)).unwrap();
-    run_checked(&mut sim);
-    // Most of the bed sleeps (see below for why not all). How much is chaotic: over seeds
-    // 1–8 of this bed, 26–45 of 45 at t = 6 (and 6 of 45 at seed 3 with the root finder
-    // before conservative advancement), so the bound is two thirds.
-    let n = sim.n_grains();
-    assert!(
-        asleep(&sim) * 3 >= n * 2,
-        "{} of {n}: {:?}",
-        asleep(&sim),
-        sim.counters()
-    );
-    // Thrown down hard onto the sleeping bed, the top grain wakes it (momentum checked at
-    // every sync point through the ledger), and the bed settles asleep again.
-    let mut cp = serde_json::to_value(sim.checkpoint()).unwrap();
-    let state = &mut cp["state"];
-    state["scenario"]["run"]["t_end"] = 10.0.into();
-    state["finished"] = false.into();
-    let grains = state["grains"]["grains"].as_array_mut().unwrap();
-    let top = (0..grains.len())
-        .max_by(|&a, &b| {
-            grains[a]["y"]
-                .as_f64()
-                .partial_cmp(&grains[b]["y"].as_f64())
-                .unwrap()
-        })
-        .unwrap();
-    grains[top]["y"] = 7.0.into();
-    grains[top]["vx"] = 1.8.into();
-    grains[top]["vy"] = (-6.0).into();
-    grains[top]["asleep"] = false.into();
-    let mut hit = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
-    let before = *hit.counters();
-    // Checkpoints with sleepers restore bit-identically under this criterion too.
-    let mut whole = hit.clone();
-    whole.run_to_end().unwrap();
-    let reference = serde_json::to_string(&whole.finish()).unwrap();
-    for _ in 0..50 {
-        hit.step().unwrap();
-    }
-    assert!(asleep(&hit) > 0);
-    let (_, cp) = common::checkpoint_through_json(&hit);
-    let mut resumed = Simulation::restore(cp).unwrap();
-    run_checked(&mut resumed);
-    let c = *resumed.counters();
-    assert!(c.wakes > before.wakes + 5, "the impact woke grains: {c:?}");
-    // Most of it sleeps again. Not all: two grains at rest that lean on each other cannot
-    // sleep, since each is balanced only with the other, which is awake.
-    let n = resumed.n_grains();
-    assert!(
-        asleep(&resumed) * 3 >= n * 2,
-        "settled again: {} of {n}, {c:?}",
-        asleep(&resumed)
-    );
-    assert_eq!(serde_json::to_string(&resumed.finish()).unwrap(), reference);
-}
-
-/// [`grain_in_a_pocket_scenario`] with the displacement criterion over 50 sync points
-/// (0.5 t0).
-fn grain_in_a_pocket_still(drag: f64) -> Simulation {
-    Simulation::new(&grain_in_a_pocket_still_scenario(drag)).unwrap()
-}
-
-/// The scenario of [`grain_in_a_pocket_still`].
-fn grain_in_a_pocket_still_scenario(drag: f64) -> Scenario {
-    use sediment_core::scenario::SleepCriterion;
-    let mut s = grain_in_a_pocket_scenario(SleepCriterion::Displacement, drag);
-    s.sleep.sync_points = 50;
-    s
-}
-
-#[test]
-fn with_the_displacement_criterion_a_creeping_grain_stays_awake_and_a_held_one_sleeps() {
-    // The push the speed criterion freezes (test above): slower than sleep.speed, but it
-    // leaves its spot, so it never sleeps, while the still row under it does.
-    let top = 16;
-    let mut creeping = grain_in_a_pocket_still(7.2);
+    let mut creeping = grain_in_a_pocket(7.2);
     let x0 = creeping.grains().grains[top].x;
     let mut most_asleep = 0;
     while !creeping.is_finished() {
@@ -430,36 +349,20 @@ fn with_the_displacement_criterion_a_creeping_grain_stays_awake_and_a_held_one_s
         assert!(!g.asleep, "asleep at t = {}: {g:?}", creeping.time());
         most_asleep = most_asleep.max(asleep(&creeping));
     }
-    assert_eq!(most_asleep, 16, "{:?}", creeping.counters());
+    // At some time all the row sleeps under it but the two grains of the pocket it lies
+    // in, held awake beside it (amid stillness).
+    assert!(
+        most_asleep >= 14,
+        "{most_asleep} of the row asleep at most: {:?}",
+        creeping.counters()
+    );
     let width = creeping.scenario().domain.width;
     let moved = (creeping.grains().grains[top].x - x0).rem_euclid(width);
     assert!(moved > 0.2, "the grain crept out of the pocket: {moved}");
     // A push the pocket holds: the grain stays put and sleeps.
-    let mut held = grain_in_a_pocket_still(3.0);
+    let mut held = grain_in_a_pocket(3.0);
     held.run_to_end().unwrap();
     assert!(held.grains().grains[top].asleep, "{:?}", held.counters());
-}
-
-#[test]
-fn with_the_displacement_criterion_a_still_bed_sleeps_and_checkpoints_restore_bit_identically() {
-    let mut s = still_bed(4.0);
-    s.sleep.criterion = sediment_core::scenario::SleepCriterion::Displacement;
-    s.sleep.sync_points = 50;
-    let mut whole = Simulation::new(&s).unwrap();
-    let mut part = whole.clone();
-    run_checked(&mut whole);
-    assert_eq!(asleep(&whole), whole.n_grains(), "{:?}", whole.counters());
-    // Stopped half-way, while rest spells are being counted from their anchors.
-    while part.time() < 1.0 {
-        part.step().unwrap();
-    }
-    let (_, cp) = common::checkpoint_through_json(&part);
-    let mut resumed = Simulation::restore(cp).unwrap();
-    resumed.run_to_end().unwrap();
-    assert_eq!(
-        serde_json::to_string(&resumed.finish()).unwrap(),
-        serde_json::to_string(&whole.finish()).unwrap()
-    );
 }
 
 /// The bed `s` settled until every grain sleeps (t = 4), then, for each grain of its plate
@@ -497,10 +400,10 @@ fn plate_grains_thrown(s: &Scenario, vx: f64, vy: f64, t_end: f64) -> Vec<(usize
 }
 
 /// `examples/trapped.rs` as a test: every grain of the plate layer of the sleeping still
-/// bed, thrown up at 1 l0/t0, comes to rest and sleeps again within 4 t0. Before the pinned
-/// rule caught a sleeper beside a grain on the plate, one of them (a grain wedged between
-/// the plate and a sleeper, every contact inside t_c and so elastic) bounced on at
-/// 0.07–0.36 l0/t0 for ever.
+/// bed, thrown up at 1 l0/t0, comes to rest and sleeps again within 4 t0. A grain wedged
+/// between the plate and a sleeper, every contact inside t_c and so elastic, would bounce
+/// on at 0.07–0.36 l0/t0 for ever, were the pinned rule not to catch a sleeper beside a
+/// fast grain on the plate.
 #[test]
 fn a_grain_thrown_up_from_the_plate_under_a_sleeping_bed_sleeps_again() {
     for (k, mut sim) in plate_grains_thrown(&still_bed(4.0), 0.001, 1.0, 8.0) {
@@ -517,7 +420,7 @@ fn a_grain_thrown_up_from_the_plate_under_a_sleeping_bed_sleeps_again() {
 
 /// Watches every wake: a grain that was asleep at the previous event and is awake now was
 /// woken by that event, and its position is still the one it slept at (its clock stopped
-/// there); no sleeper may rest (within `sleep.contact_gap`, centre higher) on it.
+/// there); no sleeper may rest (within `contact_gap`, centre higher) on it.
 struct WakeWatch {
     was_asleep: Vec<bool>,
     woken: u64,
@@ -527,14 +430,15 @@ struct WakeWatch {
 impl WakeWatch {
     fn look(&mut self, sim: &Simulation) {
         let (g, s) = (&sim.grains().grains, sim.scenario());
+        let gap = s.sleep.stillness().unwrap().contact_gap;
         for w in 0..g.len() {
             if !self.was_asleep[w] || g[w].asleep {
                 continue;
             }
             self.woken += 1;
             for (k, a) in g.iter().enumerate() {
-                let gap = sediment_core::collision::surface_gap(a, &g[w], s.domain.width);
-                if a.asleep && a.y > g[w].y && gap < s.sleep.contact_gap {
+                let d = sediment_core::collision::surface_gap(a, &g[w], s.domain.width);
+                if a.asleep && a.y > g[w].y && d < gap {
                     self.on_woken.push((k, w));
                 }
             }
@@ -558,17 +462,14 @@ impl<F: FnMut(&Simulation)> sediment_core::EventHandler for BeforeEach<F> {
     }
 }
 
-/// Under the displacement criterion, a sleeper woken under the sleeping bed wakes the load
-/// above it, up the bed, so that no sleeper is left resting on a grain that wakes:
-/// squeezed between the plate and the sleepers on it, such a column rattled at up to
-/// 3·10⁷ events per t0 a grain (the parabolic bed at u* = 0.05, seed 4,
-/// `examples/awake.rs`). With an impact waking one level only, the sleepers on the woken
-/// grains stay asleep and this fails.
+/// A sleeper woken under the sleeping bed wakes the load above it, up the bed, so that no
+/// sleeper is left resting on a grain that wakes: squeezed between the plate and the
+/// sleepers on it, such a column rattled at up to 3·10⁷ events per t0 a grain (the
+/// parabolic bed at u* = 0.05, seed 4, `examples/awake.rs`). With an impact waking one
+/// level only, the sleepers on the woken grains stay asleep and this fails.
 #[test]
 fn a_sleeper_woken_under_the_bed_wakes_what_rests_on_it() {
-    let mut s = still_bed(4.0);
-    s.sleep.criterion = sediment_core::scenario::SleepCriterion::Displacement;
-    for (k, mut sim) in plate_grains_thrown(&s, 0.0, 2.0, 5.0) {
+    for (k, mut sim) in plate_grains_thrown(&still_bed(4.0), 0.0, 2.0, 5.0) {
         let mut watch = WakeWatch {
             was_asleep: sim.grains().grains.iter().map(|a| a.asleep).collect(),
             woken: 0,
@@ -592,82 +493,117 @@ fn a_sleeper_woken_under_the_bed_wakes_what_rests_on_it() {
     }
 }
 
-/// Counts the grains that fell asleep beside an awake grain not at rest for a whole window
-/// (`sleep.sync_points` sync points): what `sleep.still_contacts` forbids. Grains fall
-/// asleep only at sync points, so a grain asleep now and awake at the previous event fell
-/// asleep at that sync point, and its neighbours' rest spells are as the pass left them.
+/// Watches each sync point's sleep pass, from the first event after it (the grains then
+/// stand where the pass left them, their rest spells as it counted them). It counts the
+/// grains that fell asleep beside an awake grain not at rest for a whole window, which
+/// sleeping amid stillness forbids, and the grains the pass held awake beside one: still
+/// for a whole window, on the plate, nothing awake below, so that every other condition
+/// for sleep held.
 struct SleepBesideMotion {
     was_asleep: Vec<bool>,
+    pass_done: bool,
     slept: u64,
     beside_motion: u64,
+    held_awake: u64,
 }
 
 impl SleepBesideMotion {
     fn look(&mut self, sim: &Simulation) {
         let (g, s) = (&sim.grains().grains, sim.scenario());
+        let p = s.sleep.stillness().unwrap();
+        let touch = |a: usize, k: usize| {
+            a != k
+                && sediment_core::collision::surface_gap(&g[a], &g[k], s.domain.width)
+                    < p.contact_gap
+        };
+        let awake_touching = |k: usize, also: &dyn Fn(usize) -> bool| {
+            (0..g.len()).any(|a| !g[a].asleep && touch(a, k) && also(a))
+        };
         for k in 0..g.len() {
-            if self.was_asleep[k] || !g[k].asleep {
+            let beside_motion = awake_touching(k, &|a| g[a].rest_syncs < p.window);
+            if self.was_asleep[k] {
                 continue;
             }
-            self.slept += 1;
-            let moving = g.iter().any(|a| {
-                !a.asleep
-                    && a.rest_syncs < s.sleep.sync_points
-                    && sediment_core::collision::surface_gap(a, &g[k], s.domain.width)
-                        < s.sleep.contact_gap
-            });
-            self.beside_motion += moving as u64;
+            if g[k].asleep {
+                self.slept += 1;
+                self.beside_motion += beside_motion as u64;
+            } else if g[k].rest_syncs >= p.window
+                && g[k].y - g[k].radius < p.contact_gap
+                && !awake_touching(k, &|a| g[a].y < g[k].y)
+                && beside_motion
+            {
+                self.held_awake += 1;
+            }
         }
-        self.was_asleep = g.iter().map(|a| a.asleep).collect();
     }
 }
 
-/// Runs the creeping grain of [`grain_in_a_pocket_still`] (a push its pocket cannot hold)
-/// with `sleep.still_contacts` as given: (sleeps, sleeps beside motion, most asleep at once).
-fn creeping_grain_sleeps(still_contacts: bool) -> (u64, u64, usize) {
-    let mut s = grain_in_a_pocket_still_scenario(7.2);
-    s.sleep.still_contacts = still_contacts;
-    let mut sim = Simulation::new(&s).unwrap();
+impl sediment_core::EventHandler for SleepBesideMotion {
+    fn before_event(
+        &mut self,
+        sim: &Simulation,
+        _: f64,
+        _: Option<sediment_core::PhysicalEvent>,
+    ) -> std::ops::ControlFlow<()> {
+        if std::mem::take(&mut self.pass_done) {
+            self.look(sim);
+        }
+        std::ops::ControlFlow::Continue(())
+    }
+
+    fn before_sync(&mut self, sim: &Simulation, _: f64) {
+        // A pass followed by no event is seen here, as it left the grains.
+        if std::mem::take(&mut self.pass_done) {
+            self.look(sim);
+        }
+        self.was_asleep = sim.grains().grains.iter().map(|g| g.asleep).collect();
+        self.pass_done = true;
+    }
+}
+
+/// Under the stillness policy no grain falls asleep beside a moving one. The creeping grain
+/// of [`grain_in_a_pocket`] rolls over a row that lies still for whole windows, so the row
+/// grains it touches would sleep but for this rule: the run must show them held awake,
+/// never asleep beside it, while the row away from it sleeps.
+#[test]
+fn no_grain_falls_asleep_beside_a_moving_one() {
+    let mut sim = grain_in_a_pocket(7.2);
     let mut watch = SleepBesideMotion {
         was_asleep: vec![false; sim.n_grains()],
+        pass_done: false,
         slept: 0,
         beside_motion: 0,
+        held_awake: 0,
     };
-    let mut most_asleep = 0;
+    let mut most = 0;
     while !sim.is_finished() {
-        sim.step_with(&mut BeforeEach(|sim: &Simulation| watch.look(sim)))
-            .unwrap();
-        most_asleep = most_asleep.max(asleep(&sim));
+        sim.step_with(&mut watch).unwrap();
+        most = most.max(asleep(&sim));
     }
-    (watch.slept, watch.beside_motion, most_asleep)
-}
-
-#[test]
-fn amid_stillness_only_no_grain_falls_asleep_beside_a_moving_one() {
-    let (slept, beside, most) = creeping_grain_sleeps(false);
+    let (slept, beside, held) = (watch.slept, watch.beside_motion, watch.held_awake);
     assert!(
-        beside > 0,
-        "without the rule the row sleeps under the creeping grain: {slept} sleeps, {most} at most"
+        held > 0,
+        "a still row grain beside the creeping grain is held awake: {slept} sleeps"
     );
-    let (slept, beside, most) = creeping_grain_sleeps(true);
     assert_eq!(beside, 0, "{slept} sleeps");
     assert!(
-        most >= 12,
+        most >= 14,
         "the row away from the creeping grain still sleeps: {most} at most, {slept} sleeps"
     );
 }
 
 /// The grain of [`projectile_over_sleeping_bed`] dropped softly (no impact wakes the bed)
-/// and kept awake (`sleep.speed` 10⁻¹²), with `sleep.bounce_speed` as given: its bounces on
-/// the sleepers per t0 once it has come to rest on them (t = 8–10), and how far its height
-/// ranged meanwhile.
+/// and kept awake (a window longer than the run), with the stillness policy's
+/// `bounce_speed` as given: its bounces on the sleepers per t0 once it has come to rest on
+/// them (t = 8–10), and how far its height ranged meanwhile.
 fn resting_on_sleepers(bounce_speed: f64) -> (f64, f64) {
     let sim = projectile_over_sleeping_bed(0.0);
     let mut cp = serde_json::to_value(sim.checkpoint()).unwrap();
     let sleep = &mut cp["state"]["scenario"]["sleep"];
-    sleep["wake_speed"] = 100.0.into();
-    sleep["speed"] = 1e-12.into();
-    sleep["bounce_speed"] = bounce_speed.into();
+    sleep["wake"]["speed"] = 100.0.into();
+    let policy = &mut sleep["policy"]["stillness"];
+    policy["window"] = u32::MAX.into();
+    policy["bounce_speed"] = bounce_speed.into();
     let mut sim = Simulation::restore(serde_json::from_value(cp).unwrap()).unwrap();
     let top = (0..sim.n_grains())
         .find(|&i| !sim.grains().grains[i].asleep)

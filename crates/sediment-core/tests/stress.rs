@@ -40,14 +40,8 @@ fn thick_bed_of_thirty_layers_holds_together() {
 }
 
 #[test]
-fn thick_bed_asleep_under_a_saltating_layer_holds_together() {
-    let r = check("30 layers asleep, r=0", false);
-    assert!(r.energy_ledger.bed != 0.0, "sleepers took part: {r:?}");
-}
-
-#[test]
-fn thick_bed_asleep_by_stillness_holds_together_through_its_wakes() {
-    let name = "30 layers asleep by stillness, r=0";
+fn thick_bed_asleep_under_a_saltating_layer_holds_together_through_its_wakes() {
+    let name = "30 layers asleep, r=0";
     let r = check(name, false);
     assert!(r.energy_ledger.bed != 0.0, "sleepers took part: {r:?}");
     // The scene sends grains to sleep and wakes them (with the load above them) in its
@@ -103,43 +97,14 @@ fn stress_long_forms() {
     }
 }
 
+/// Every short scene with sleeping on as the stress suite runs it ([`stress::sleep_on`]):
+/// grains sleep only amid stillness and leave sleepers at no less than the 0.01 l0/t0 bounce
+/// floor, far above g·t_c in most scenes.
 #[test]
-fn every_short_scene_holds_with_balance_sleeping_on() {
-    every_short_scene_holds_with(sediment_core::scenario::SleepCriterion::Balance);
-}
-
-#[test]
-fn every_short_scene_holds_with_stillness_sleeping_on() {
-    every_short_scene_holds_with(sediment_core::scenario::SleepCriterion::Displacement);
-}
-
-/// The sleeping border's rules: grains sleep only amid stillness and leave sleepers at no
-/// less than 0.01 l0/t0, far above g·t_c in most scenes.
-#[test]
-fn every_short_scene_holds_with_stillness_sleeping_amid_stillness_and_a_bounce_floor() {
-    every_short_scene_holds_with_tuned(
-        sediment_core::scenario::SleepCriterion::Displacement,
-        |s| {
-            s.sleep.still_contacts = true;
-            s.sleep.bounce_speed = 0.01;
-        },
-    );
-}
-
-/// Every short scene with sleeping on under `criterion` ([`stress::sleep_on`]).
-fn every_short_scene_holds_with(criterion: sediment_core::scenario::SleepCriterion) {
-    every_short_scene_holds_with_tuned(criterion, |_| {});
-}
-
-/// [`every_short_scene_holds_with`], the sleeping settings then changed by `tune`.
-fn every_short_scene_holds_with_tuned(
-    criterion: sediment_core::scenario::SleepCriterion,
-    tune: impl Fn(&mut sediment_core::Scenario),
-) {
+fn every_short_scene_holds_with_sleeping_on() {
     let mut slept = 0;
     for mut scene in stress::scenes(false) {
-        stress::sleep_on(&mut scene.scenario, criterion);
-        tune(&mut scene.scenario);
+        stress::sleep_on(&mut scene.scenario);
         let report = stress::run(&scene).unwrap_or_else(|e| panic!("{e}"));
         assert!(report.events > 0, "{}: nothing happened", scene.name);
         slept += (report.energy_ledger.bed != 0.0) as usize;

@@ -185,7 +185,8 @@ pub struct CompareArgs {
   sweep single --scenario my.json --set box.width=16 --set drag.scheme=lie --out run.h5")]
 pub struct SingleArgs {
     /// Numerics preset applied over the engine defaults before anything else: `production`
-    /// (what the shipped sweeps run) or `model` (MODEL.md's t_c = 1e-6, no shortcut).
+    /// (what the shipped sweeps run: t_c = 1e-5, velocity floor 0.03, sleeping), `model`
+    /// (MODEL.md's t_c = 1e-6, no shortcut) or `bare` (t_c = 1e-5, no shortcut).
     #[arg(long, value_parser = parse_numerics, default_value = "production")]
     pub numerics: Numerics,
     /// Scenario file (JSON, any subset of the fields); applied over the preset.

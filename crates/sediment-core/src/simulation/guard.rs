@@ -191,9 +191,10 @@ mod tests {
         s.domain.width = 8.0;
         s.domain.height = 8.0;
         s.fluid.u_star = 0.0;
-        s.sleep.enabled = true;
+        crate::stress::sleep_on(&mut s);
         s.collision.t_c = 1e-8;
-        s.run.t_end = 0.1;
+        // Long enough for the stillness window (0.1 t0) to pass and both to sleep.
+        s.run.t_end = 1.0;
         let at = |y: f64| ExplicitGrain {
             x: 2.0,
             y,
@@ -206,6 +207,7 @@ mod tests {
         };
         let mut settle = Simulation::new(&s).unwrap();
         while settle.grains().grains.iter().any(|g| !g.asleep) {
+            assert!(settle.time() < 0.9, "the pair never fell asleep");
             settle.step().unwrap();
         }
         let mut cp = settle.checkpoint();

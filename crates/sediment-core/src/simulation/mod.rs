@@ -83,8 +83,8 @@ pub(crate) struct State {
     /// The adaptive rule that ended the run, if one did ([`stopping::at_sync`]).
     #[serde(default)]
     pub(crate) stopped: Option<crate::StopReason>,
-    /// Where each grain's current rest spell began (`sleep.criterion = displacement`;
-    /// empty until first used).
+    /// Where each grain's current rest spell began (the stillness policy; empty until first
+    /// used).
     #[serde(default)]
     pub(crate) rest_anchors: Vec<(f64, f64)>,
 }
@@ -148,8 +148,10 @@ struct Params {
     t_end: f64,
     dt_sample: f64,
     sleep: Sleep,
-    /// A grain squeezed against a sleeper wakes it (`sleep.rs`). Off only in this crate's
-    /// unit tests, to rebuild the trap the rule prevents.
+    /// Off, a grain squeezed against a sleeper no longer wakes it (`sleep.rs`): only this
+    /// crate's unit tests turn it off, to rebuild the trap the rule prevents for the trap
+    /// guard to catch; the field does not exist outside them.
+    #[cfg(test)]
     pinned_wake: bool,
 }
 
@@ -171,7 +173,7 @@ impl Params {
                 width: s.domain.width,
                 height: s.domain.height,
             }
-            .with_sleeper_floor(s.sleep.bounce_speed),
+            .with_sleeper_floor(s.sleep.stillness().map_or(0.0, |p| p.bounce_speed)),
             fluid: FluidProfile::from_scenario(s),
             drag: Drag::from_scenario(s),
             dt_drag: s.drag.interval,
@@ -179,8 +181,18 @@ impl Params {
             t_end: s.run.t_end,
             dt_sample: s.run.sample_interval,
             sleep: s.sleep,
+            #[cfg(test)]
             pinned_wake: true,
         }
+    }
+
+    /// Whether a grain squeezed against a sleeper wakes it: always, outside this crate's
+    /// unit tests.
+    fn pinned_wake(&self) -> bool {
+        #[cfg(test)]
+        return self.pinned_wake;
+        #[cfg(not(test))]
+        true
     }
 
     /// Instant of sync point number `k`, snapped to t_end at the end.
@@ -263,11 +275,7 @@ impl Simulation {
         let n = state.grains.len();
         // Sleep decisions look for touching neighbours up to contact_gap apart: the 3×3
         // block must reach them.
-        let reach = if params.sleep.enabled {
-            params.sleep.contact_gap
-        } else {
-            0.0
-        };
+        let reach = params.sleep.stillness().map_or(0.0, |p| p.contact_gap);
         let cells = CellList::new(
             params.width,
             params.height,

@@ -4,7 +4,7 @@
 //! Part of [`super`]. A sleeper is frozen (v = 0, no gravity, no drag, no queue entry) and
 //! is an immovable disk to the others. Grains fall asleep only at sync points (all grains
 //! at one time); they wake mid-interval when an impact is hard enough, and at sync points
-//! when a grain faster than `wake_speed` touches them. Momentum handed to the frozen bed is booked in
+//! when a grain faster than the wake speed touches them. Momentum handed to the frozen bed is booked in
 //! `MomentumLedger::bed_x`. The contact with a sleeper (its time and its bounce rule) is in
 //! [`crate::collision`]; this module decides only whether a contact wakes the sleeper.
 
@@ -13,78 +13,59 @@ use crate::collision::{kinetic, min_image};
 use crate::flight::stream;
 use crate::grain::GrainId;
 use crate::regimes::Contact;
-use crate::scenario::SleepCriterion;
-
-/// True if `w` is a non-negative combination of the unit vectors `normals` (2-D).
-fn in_cone(w: (f64, f64), normals: &[(f64, f64)]) -> bool {
-    let cross = |a: (f64, f64), b: (f64, f64)| a.0 * b.1 - a.1 * b.0;
-    let dot = |a: (f64, f64), b: (f64, f64)| a.0 * b.0 + a.1 * b.1;
-    let norm = dot(w, w).sqrt();
-    for (k, &a) in normals.iter().enumerate() {
-        if cross(a, w).abs() <= 1e-12 * norm && dot(a, w) > 0.0 {
-            return true;
-        }
-        for &b in &normals[k + 1..] {
-            let det = cross(a, b);
-            if det.abs() <= 1e-12 {
-                continue;
-            }
-            let (la, lb) = (cross(w, b) / det, cross(a, w) / det);
-            if la >= 0.0 && lb >= 0.0 {
-                return true;
-            }
-        }
-    }
-    false
-}
-
-/// Factor on the drag at zero velocity in the balance test (`sleep.criterion = balance`): a
-/// grain sleeps only if it could hold twice the drag it feels at rest.
-const HOLD_MARGIN: f64 = 2.0;
+use crate::scenario::Stillness;
 
 /// Cosine below which two contact normals of a grain with sleepers count as opposite
 /// (more than 143° apart): squeezed between them rather than resting in a pocket.
 const PINNED_COS: f64 = -0.8;
 
+/// Speed (l0/t0) above which a grain on the plate meeting a sleeper beside or below it counts
+/// as squeezed ([`Simulation::pinned`]): well above TC rattling (≈ g·t_c), far below
+/// hopping; a grain merely rattling beside a sleeper is slower and leaves it asleep.
+const PINNED_SPEED: f64 = 0.05;
+
 impl Simulation {
+    /// The stillness policy in force. Called only where grains may sleep (a sleeper
+    /// exists or a sync point's sleep pass runs with the policy on).
+    fn stillness(&self) -> &Stillness {
+        self.params
+            .sleep
+            .stillness()
+            .expect("sleepers exist only under the stillness policy")
+    }
+
+    /// Gap (l0) under which two surfaces count as touching.
+    fn contact_gap(&self) -> f64 {
+        self.stillness().contact_gap
+    }
+
     /// At a sync point (all grains streamed to now, before the rebuild): sleepers touching a
-    /// grain faster than `wake_speed` wake, then grains at rest for long enough that touch the plate or a
-    /// sleeper fall asleep, in index order.
+    /// grain faster than the wake speed wake, then grains still for a whole window that touch
+    /// the plate or a sleeper, rest on nothing awake and lie amid stillness fall asleep,
+    /// from the plate up.
     pub(super) fn update_sleep(&mut self) {
-        let rule = self.params.sleep;
-        if !rule.enabled {
+        let Some(&rule) = self.params.sleep.stillness() else {
             return;
-        }
-        let (rest2, wake2) = (rule.speed * rule.speed, rule.wake_speed * rule.wake_speed);
-        let still = rule.criterion == SleepCriterion::Displacement;
-        if still {
-            self.count_still_syncs();
-        }
+        };
+        let wake = self.params.sleep.wake.speed;
+        let wake2 = wake * wake;
+        self.count_still_syncs();
         let (mut sleepers, mut moving, mut candidates) = (Vec::new(), Vec::new(), Vec::new());
-        for (i, g) in self.state.grains.grains.iter_mut().enumerate() {
+        for (i, g) in self.state.grains.grains.iter().enumerate() {
             if g.asleep {
                 sleepers.push(i);
                 continue;
             }
-            let v2 = g.vx * g.vx + g.vy * g.vy;
-            if !still {
-                g.rest_syncs = if v2 < rest2 {
-                    g.rest_syncs.saturating_add(1)
-                } else {
-                    0
-                };
-            }
             // Only a grain moving as fast as a waking impact wakes what it touches: a
             // woken grain settling its last gap must not wake the next, and so on through
             // the bed.
-            if v2 > wake2 {
+            if g.vx * g.vx + g.vy * g.vy > wake2 {
                 moving.push(i);
             }
-            if g.rest_syncs >= rule.sync_points {
+            if g.rest_syncs >= rule.window {
                 candidates.push(i);
             }
         }
-        let any_asleep = !sleepers.is_empty();
         if sleepers.len() < moving.len() {
             // The same sleepers wake either way; scan around the fewer (a saltating bed
             // has a few sleepers under many fast grains, and none costs no scan at all).
@@ -95,33 +76,19 @@ impl Simulation {
                 self.wake_touching(i, &mut woken);
             }
         }
-        let balance = rule.criterion == SleepCriterion::Balance;
-        if balance && any_asleep {
-            // A sleeper whose supports woke, or that the drag would now push out of its
-            // pocket, wakes (index order; the next sync point re-tests what it leaned on).
-            let mut woken = Vec::new();
-            for j in 0..self.state.grains.len() {
-                if self.state.grains.grains[j].asleep && !self.holds(j) {
-                    self.wake(j, &mut woken);
-                }
-            }
-        }
-        if still {
-            // From the plate up, so a still cluster freezes in one sync point: each grain
-            // sees the sleepers below it that fell asleep in this pass. Only candidates
-            // are sorted: the others cannot fall asleep in this pass, and where nothing
-            // is still (a saltating bed) the pass costs one sweep over the grains.
-            let y = |i: GrainId| self.state.grains.grains[i].y;
-            candidates.sort_by(|&a, &b| y(a).total_cmp(&y(b)).then(a.cmp(&b)));
-        }
+        // From the plate up, so a still cluster freezes in one sync point: each grain sees
+        // the sleepers below it that fell asleep in this pass. Only candidates are sorted:
+        // the others cannot fall asleep in this pass, and where nothing is still (a
+        // saltating bed) the pass costs one sweep over the grains.
+        let y = |i: GrainId| self.state.grains.grains[i].y;
+        candidates.sort_by(|&a, &b| y(a).total_cmp(&y(b)).then(a.cmp(&b)));
         for i in candidates {
             let g = &self.state.grains.grains[i];
             if !g.asleep
-                && g.rest_syncs >= rule.sync_points
+                && g.rest_syncs >= rule.window
                 && self.supported(i)
-                && (!balance || self.holds(i))
-                && (!still || self.rests_on_sleepers(i))
-                && (!rule.still_contacts || self.amid_stillness(i))
+                && self.rests_on_sleepers(i)
+                && self.amid_stillness(i)
             {
                 self.fall_asleep(i);
             }
@@ -130,11 +97,11 @@ impl Simulation {
         self.state.counters.sleeper_syncs += asleep as u64;
     }
 
-    /// `sleep.criterion = displacement`: an awake grain within `sleep.displacement` of its
-    /// anchor (where its rest spell began) adds a sync point at rest; one beyond it starts a
-    /// new spell anchored where it is now.
+    /// An awake grain within the policy's `displacement` of its anchor (where its rest spell
+    /// began) adds a sync point at rest; one beyond it starts a new spell anchored where it
+    /// is now.
     fn count_still_syncs(&mut self) {
-        let (width, limit) = (self.params.width, self.params.sleep.displacement);
+        let (width, limit) = (self.params.width, self.stillness().displacement);
         let anchors = &mut self.state.rest_anchors;
         if anchors.len() != self.state.grains.len() {
             // First use: every spell begins here.
@@ -160,11 +127,11 @@ impl Simulation {
         }
     }
 
-    /// True if nothing awake touches grain `i` from below (within `sleep.contact_gap`): the
+    /// True if nothing awake touches grain `i` from below (within `contact_gap`): the
     /// frozen region grows from the plate up, so a sleeper never rests on an awake grain,
     /// which the plate would bounce into it at the TC rate (the pinned case of
     /// [`Self::hit_sleeper`]; measured: without this rule a still bed under the
-    /// displacement criterion wakes and re-sleeps without end).
+    /// stillness policy wakes and re-sleeps without end).
     fn rests_on_sleepers(&self, i: GrainId) -> bool {
         let mut awake_below = false;
         self.scratch.cells.for_each_neighbour(i, |j| {
@@ -173,10 +140,13 @@ impl Simulation {
         !awake_below
     }
 
-    /// True if every awake grain touching `i` (within `sleep.contact_gap`) has been at rest
-    /// for a whole window (`sleep.still_contacts`).
+    /// True if every awake grain touching `i` (within `contact_gap`) has been at rest for a
+    /// whole window. Why: a grain beside a moving one, frozen, becomes an immovable disk on
+    /// which the moving grain, where it had lain on one that fell with it, chatters as on
+    /// the plate (measured at parabolic u* = 0.1: 2.3× the events of an awake grain
+    /// touching no sleeper; docs/notes/sleeping.md, *Sleeping amid stillness*).
     fn amid_stillness(&self, i: GrainId) -> bool {
-        let (gap, window) = (self.params.sleep.contact_gap, self.params.sleep.sync_points);
+        let (gap, window) = (self.contact_gap(), self.stillness().window);
         let mut still = true;
         self.scratch.cells.for_each_neighbour(i, |j| {
             let g = &self.state.grains.grains[j];
@@ -185,9 +155,9 @@ impl Simulation {
         still
     }
 
-    /// True if grain `i` touches the plate or a sleeper (within `sleep.contact_gap`).
+    /// True if grain `i` touches the plate or a sleeper (within `contact_gap`).
     fn supported(&self, i: GrainId) -> bool {
-        let gap = self.params.sleep.contact_gap;
+        let gap = self.contact_gap();
         let g = &self.state.grains.grains[i];
         if g.y - g.radius < gap {
             return true;
@@ -197,44 +167,6 @@ impl Simulation {
             found |= self.state.grains.grains[j].asleep && self.surface_gap(i, j) < gap;
         });
         found
-    }
-
-    /// True if grain `i` at rest could stay at rest on what cannot move: the applied
-    /// acceleration (gravity, and [`HOLD_MARGIN`] × the drag at zero velocity at its height)
-    /// is balanced by non-negative normal forces from the plate and the sleepers it touches
-    /// (within `sleep.contact_gap`). These disks are frictionless, so each contact pushes
-    /// along its normal only: −a must lie in the cone of the normals, and in 2-D a vector in
-    /// a cone lies in the cone of two of its generators (Carathéodory). The load of grains
-    /// above is not counted: a loaded grain is pressed into its pocket harder, except by an
-    /// oblique load, which the re-test at the next sync point catches once the load moves.
-    fn holds(&self, i: GrainId) -> bool {
-        let p = &self.params;
-        let gap = p.sleep.contact_gap;
-        let g = &self.state.grains.grains[i];
-        // The drag at zero velocity, as the mean acceleration of one kick from rest.
-        let drag_x = if p.fluid.acts_at(g.y) && p.drag != crate::drag::Drag::None {
-            let (mut vx, mut vy) = (0.0, 0.0);
-            let u = p.fluid.velocity(g.y);
-            p.drag.kick(&mut vx, &mut vy, u, 2.0 * g.radius, p.dt_drag);
-            vx / p.dt_drag
-        } else {
-            0.0
-        };
-        let need = (-HOLD_MARGIN * drag_x, p.gravity);
-        let mut normals: Vec<(f64, f64)> = Vec::with_capacity(7);
-        if g.y - g.radius < gap {
-            normals.push((0.0, 1.0));
-        }
-        self.scratch.cells.for_each_neighbour(i, |k| {
-            let gk = &self.state.grains.grains[k];
-            if k != i && gk.asleep && self.surface_gap(i, k) < gap {
-                let dx = min_image(g.x - gk.x, p.width);
-                let dy = g.y - gk.y;
-                let d = (dx * dx + dy * dy).sqrt();
-                normals.push((dx / d, dy / d));
-            }
-        });
-        in_cone(need, &normals)
     }
 
     /// Gap between the surfaces of `i` and `j` at their own clocks' positions (l0).
@@ -253,9 +185,8 @@ impl Simulation {
         self.state.counters.falls_asleep += 1;
     }
 
-    /// Wakes sleeper `j` at rest at the current time and appends it to `woken`; under the
-    /// displacement criterion, then also every sleeper resting on a grain it wakes, up the
-    /// bed ([`Self::rests_on`]), so that, as when falling asleep
+    /// Wakes sleeper `j` at rest at the current time and appends it to `woken`, then also
+    /// every sleeper resting on a grain it wakes, up the bed ([`Self::rests_on`]), so that, as when falling asleep
     /// ([`Self::rests_on_sleepers`]), no sleeper rests on an awake grain. Why: a sleeper
     /// left resting on a woken grain is the pinned case of [`Self::hit_sleeper`] one layer
     /// up. Measured on the parabolic bed that never fell asleep (u* = 0.05, seed 4,
@@ -263,15 +194,11 @@ impl Simulation {
     /// walls one level deep, and the woken column, squeezed between the plate and the
     /// sleepers still resting on it, rattled at up to 3·10⁷ events per t0 a grain until it
     /// slept again a t0 later, to be woken again (with the load woken: 10⁶ events per t0 in
-    /// all). The speed and balance criteria let a grain sleep on an awake one and keep the
-    /// one-level wake.
+    /// all).
     fn wake(&mut self, j: GrainId, woken: &mut Vec<GrainId>) {
         let mut next = woken.len();
         self.wake_one(j);
         woken.push(j);
-        if self.params.sleep.criterion != SleepCriterion::Displacement {
-            return;
-        }
         while next < woken.len() {
             let w = woken[next];
             next += 1;
@@ -290,11 +217,11 @@ impl Simulation {
         }
     }
 
-    /// True if grain `k` rests on grain `w`: they touch (within `sleep.contact_gap`) and `w`
+    /// True if grain `k` rests on grain `w`: they touch (within `contact_gap`) and `w`
     /// is the lower. The one definition of "below" for falling asleep and for waking.
     fn rests_on(&self, k: GrainId, w: GrainId) -> bool {
         let g = &self.state.grains.grains;
-        k != w && g[w].y < g[k].y && self.surface_gap(k, w) < self.params.sleep.contact_gap
+        k != w && g[w].y < g[k].y && self.surface_gap(k, w) < self.contact_gap()
     }
 
     /// Wakes sleeper `j` alone; its old queue entries go stale.
@@ -310,10 +237,10 @@ impl Simulation {
     }
 
     /// Wakes every sleeper of `sleepers` that an awake grain faster than √`wake2` touches
-    /// (within `sleep.contact_gap`), and their load: what [`Self::wake_touching`] over
+    /// (within `contact_gap`), and their load: what [`Self::wake_touching`] over
     /// those grains does.
     fn wake_if_touched(&mut self, sleepers: &[GrainId], wake2: f64) {
-        let gap = self.params.sleep.contact_gap;
+        let gap = self.contact_gap();
         let grains = &self.state.grains.grains;
         let touched: Vec<GrainId> = sleepers
             .iter()
@@ -340,7 +267,7 @@ impl Simulation {
     /// Wakes every sleeper touching grain `i` (no cascade sideways; the load above each
     /// wakes with it, [`Self::wake`]) and appends them to `woken`.
     fn wake_touching(&mut self, i: GrainId, woken: &mut Vec<GrainId>) {
-        let gap = self.params.sleep.contact_gap;
+        let gap = self.contact_gap();
         let mut touching = Vec::new();
         self.scratch.cells.for_each_neighbour(i, |j| {
             if self.state.grains.grains[j].asleep && self.surface_gap(i, j) < gap {
@@ -355,8 +282,8 @@ impl Simulation {
     }
 
     /// True if grain `i`, meeting sleeper `j` along the unit normal `n` (from `i` to `j`) at
-    /// `closing` speed, is squeezed against it: it also touches (within `sleep.contact_gap`)
-    /// the plate, with `j` above it or while still faster than `sleep.speed`, or another
+    /// `closing` speed, is squeezed against it: it also touches (within `contact_gap`)
+    /// the plate, with `j` above it or while still faster than [`PINNED_SPEED`], or another
     /// sleeper on the far side (normals within 37° of opposite, [`PINNED_COS`]).
     ///
     /// The plate reverses the whole velocity (v → −v), so it sends a grain straight back
@@ -365,15 +292,15 @@ impl Simulation {
     /// Any path between the plate and a sleeper beside it retraces itself the same way, and
     /// with every contact inside t_c (elastic) a grain wedged there keeps its energy for
     /// ever (`examples/trapped.rs`: 0.07–0.36 l0/t0 for 8 t0); a grain merely rattling
-    /// beside a sleeper on the plate is slower than `sleep.speed` and leaves it asleep.
+    /// beside a sleeper on the plate is slower than [`PINNED_SPEED`] and leaves it asleep.
     /// A fixed disk reflects only the normal component, so only a sleeper opposite traps the
     /// grain; in an ordinary pocket of the sleeping surface (normals about 60° apart) the
     /// reflections turn the grain out of it, and gravity and the g·t_c floor keep its bounces
     /// about t_c apart.
     fn pinned(&self, i: GrainId, j: GrainId, n: (f64, f64), closing: f64) -> bool {
-        let gap = self.params.sleep.contact_gap;
+        let gap = self.contact_gap();
         let g = &self.state.grains.grains[i];
-        if g.y - g.radius < gap && (n.1 > 0.0 || closing > self.params.sleep.speed) {
+        if g.y - g.radius < gap && (n.1 > 0.0 || closing > PINNED_SPEED) {
             return true;
         }
         let mut found = false;
@@ -400,23 +327,19 @@ impl Simulation {
         let p = self.params;
         stream(&mut self.state.grains.grains[i], now, p.gravity);
         let (gi, gj) = (self.state.grains.grains[i], self.state.grains.grains[j]);
-        let (n, closing) = p.contacts.sleeper_normal(&gi, &gj);
+        let c = p.contacts.sleeper_contact(now, &gi, &gj);
         // A grain met by a sleeper less than t_c after its last collision, while it also
         // touches the plate or another sleeper on the far side, is pinned: the sleeper rests
         // on an awake grain, and bounced between two immovable surfaces whose gap cannot
         // open, the grain would meet them ever faster (a sleeper resting on a grain that was
         // woken beneath it). Waking the sleeper lets the gap open as in an awake bed.
-        let recent = p.contacts.tc_elastic(now, &[gi.t_last_collision]);
-        if closing > p.sleep.wake_speed
-            || (p.pinned_wake && recent && self.pinned(i, j, n, closing))
-        {
-            if p.sleep.criterion == SleepCriterion::Displacement {
-                // The waker's rest spell restarts with the sleeper's: two still grains that
-                // woke each other then come to rest together and freeze in one sync point,
-                // instead of waking each other in turn for ever (measured on two grains
-                // side by side on the plate, through the pinned rule).
-                self.state.grains.grains[i].rest_syncs = 0;
-            }
+        let pinned = || p.pinned_wake() && c.recent && self.pinned(i, j, c.normal, c.closing);
+        if c.closing > p.sleep.wake.speed || pinned() {
+            // The waker's rest spell restarts with the sleeper's: two still grains that
+            // woke each other then come to rest together and freeze in one sync point,
+            // instead of waking each other in turn for ever (measured on two grains side
+            // by side on the plate, through the pinned rule).
+            self.state.grains.grains[i].rest_syncs = 0;
             let mut woken = Vec::new();
             self.wake(j, &mut woken);
             self.wake_touching(j, &mut woken);
@@ -428,32 +351,11 @@ impl Simulation {
             return;
         }
         let g = &mut self.state.grains.grains[i];
-        let out = p.contacts.sleeper_rule(now, g, n, closing, recent);
+        let out = p.contacts.sleeper_rule(now, g, &c);
         self.state.ledger.bed_x += out.impulse_x;
         self.state.energy.bed += out.d_energy;
         self.state.counters.sleeper_bounces += 1;
         self.state.counters.tc_elastic += out.tc_elastic as u64;
         self.after_change(i);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::in_cone;
-
-    #[test]
-    fn a_pocket_holds_gravity_and_a_push_it_can_take_but_not_one_it_cannot() {
-        let c = 30f64.to_radians().cos();
-        let s = 30f64.to_radians().sin();
-        // Two supports below, normals 60° apart (the usual pocket of a packing).
-        let pocket = [(s, c), (-s, c)];
-        assert!(in_cone((0.0, 12.0), &pocket));
-        assert!(in_cone((-5.0, 12.0), &pocket), "tan 22.6° < tan 30°");
-        assert!(!in_cone((-8.0, 12.0), &pocket), "tan 33.7° > tan 30°");
-        // On the plate alone only gravity is held; a grain on one support rolls off.
-        assert!(in_cone((0.0, 12.0), &[(0.0, 1.0)]));
-        assert!(!in_cone((-0.1, 12.0), &[(0.0, 1.0)]));
-        assert!(!in_cone((0.0, 12.0), &[(s, c)]));
-        assert!(!in_cone((0.0, 12.0), &[]));
     }
 }

@@ -7,8 +7,8 @@
 //! goes from the initial bed to `t_end`; its cost is the CPU seconds of the thread that ran
 //! it per simulated t0, its flux the saturated flux after the MSER transient (or, in a run
 //! too short for one, the mean of the second half of q(t)). Off and on share seeds. The
-//! scheme under test is `sleep.enabled` with the chosen `sleep.criterion`, plus an optional
-//! velocity floor (`collision.elastic_speed`).
+//! scheme under test is the stillness policy (`sleep.policy`, with the flags' parameters
+//! over its defaults) plus an optional velocity floor (`collision.elastic_speed`).
 
 use super::accuracy::measure::thread_cpu_seconds;
 use super::points::{choose, point_name};
@@ -16,7 +16,7 @@ use super::speed_target::{self, shipped_t_c};
 use crate::analyze::stats;
 use anyhow::{Context, Result};
 use rayon::prelude::*;
-use sediment_core::scenario::{DragLawChoice, SleepCriterion};
+use sediment_core::scenario::{DragLawChoice, Sleep, SleepPolicy, Stillness};
 use sediment_core::{Profile, Scenario, Simulation};
 use serde::Serialize;
 
@@ -47,30 +47,24 @@ pub struct SleepArgs {
     /// Simulated t0 per run (overrides the form's), > 0.
     #[arg(long)]
     pub t_end: Option<f64>,
-    /// Sleeping criterion of the scheme under test.
-    #[arg(long, value_enum, default_value = "balance")]
-    pub criterion: CriterionArg,
-    /// Sync points at rest before a grain sleeps (sleep.sync_points), >= 1 [default: 100
-    /// (1 t0) for `displacement`, the scenario's default otherwise].
+    /// Sync points a grain must lie still before it sleeps (sleep.policy.stillness.window),
+    /// >= 1 [default: the policy's, 100 = 1 t0].
     #[arg(long)]
-    pub sync_points: Option<u32>,
-    /// How far a still grain may wander (sleep.displacement, l0; `displacement` only), > 0.
+    pub window: Option<u32>,
+    /// How far a still grain may wander (sleep.policy.stillness.displacement, l0), > 0
+    /// [default: the policy's].
     #[arg(long)]
     pub displacement: Option<f64>,
     /// Run only these points, as PROFILE:U (e.g. `--only parabolic:0.05`); repeatable. With
     /// `--speed-table`, `log:1` names the point under both drag laws.
     #[arg(long, value_name = "PROFILE:U")]
     pub only: Vec<String>,
-    /// Wake speed of the scheme under test (sleep.wake_speed, l0/t0), > 0 [default: the
-    /// scenario's].
+    /// Wake speed of the scheme under test (sleep.wake.speed, l0/t0), > 0 [default: the
+    /// wake rule's].
     #[arg(long)]
     pub wake_speed: Option<f64>,
-    /// Sleep only amid stillness (sleep.still_contacts): every awake grain a sleeper-to-be
-    /// touches must have been at rest for a whole window.
-    #[arg(long)]
-    pub still_contacts: bool,
-    /// Least speed a grain leaves a sleeper at (sleep.bounce_speed, l0/t0), >= 0 [default:
-    /// the scenario's, g·t_c].
+    /// Least speed a grain leaves a sleeper at (sleep.policy.stillness.bounce_speed, l0/t0),
+    /// >= 0 [default: the policy's].
     #[arg(long)]
     pub bounce_speed: Option<f64>,
     /// Velocity floor of the scheme under test (collision.elastic_speed, l0/t0), >= 0.
@@ -87,17 +81,6 @@ pub struct SleepArgs {
     /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
-}
-
-/// `sleep.criterion` on the command line.
-#[derive(clap::ValueEnum, Clone, Copy, Debug)]
-pub enum CriterionArg {
-    /// Slow for a few sync points and touching the plate or a sleeper.
-    Speed,
-    /// Also in static equilibrium under gravity and twice the drag at rest.
-    Balance,
-    /// Still (within sleep.displacement of one spot) rather than slow, and supported.
-    Displacement,
 }
 
 /// One point of the report (the issue's JSON schema, plus what the run measured).
@@ -140,14 +123,9 @@ struct RunFigures {
 
 /// Runs the benchmark and prints the table or the JSON.
 pub fn run(args: &SleepArgs) -> Result<()> {
-    let criterion = match args.criterion {
-        CriterionArg::Speed => SleepCriterion::Speed,
-        CriterionArg::Balance => SleepCriterion::Balance,
-        CriterionArg::Displacement => SleepCriterion::Displacement,
-    };
     check_scheme(args)?;
     if args.speed_table {
-        return speed_table(args, criterion);
+        return speed_table(args);
     }
     let (seeds, t_end) = if args.quick { (2, 1.5) } else { (5, 100.0) };
     let seeds = args.seeds.unwrap_or(seeds);
@@ -165,11 +143,7 @@ pub fn run(args: &SleepArgs) -> Result<()> {
         }
         for on in [false, true] {
             for seed in 1..=seeds {
-                plan.push((
-                    k,
-                    on,
-                    scenario(profile, u, seed, t_end, on, criterion, args),
-                ));
+                plan.push((k, on, scenario(profile, u, seed, t_end, on, args)));
             }
         }
     }
@@ -210,21 +184,13 @@ pub fn run(args: &SleepArgs) -> Result<()> {
         .filter(|(k, _)| chosen.contains(k))
         .map(|(k, &(profile, u))| summarise(profile, u, k, &figures))
         .collect();
-    let default_on = Scenario::default().sleep.enabled;
+    let default_on = speed_target::shipped_sleeps();
     if args.json {
-        let out = serde_json::json!({
-            "default_on": default_on,
-            "seeds": seeds,
-            "t_end": t_end,
-            "t_c": shipped_t_c(),
-            "criterion": format!("{criterion:?}").to_lowercase(),
-            "elastic_speed": args.elastic_speed,
-            "sync_points": sync_points(criterion, args),
-            "wake_speed": wake_speed(args),
-            "still_contacts": args.still_contacts,
-            "bounce_speed": args.bounce_speed.unwrap_or_default(),
-            "points": points,
-        });
+        let mut out = scheme_json(args);
+        out["default_on"] = default_on.into();
+        out["seeds"] = seeds.into();
+        out["t_end"] = t_end.into();
+        out["points"] = serde_json::to_value(&points)?;
         crate::output::json_pretty(&out);
     } else {
         print_table(&points, seeds, t_end, default_on);
@@ -238,15 +204,15 @@ fn scenario(
     seed: u64,
     t_end: f64,
     on: bool,
-    criterion: SleepCriterion,
     args: &SleepArgs,
 ) -> Scenario {
     let mut s = speed_target::scene(profile, DragLawChoice::Auto, u);
     s.run.seed = seed;
     s.run.t_end = t_end;
-    s.sleep.enabled = false;
+    s.sleep = Sleep::default();
+    s.collision.elastic_speed = 0.0;
     if on {
-        switch_on(&mut s, criterion, args);
+        switch_on(&mut s, args);
     }
     s
 }
@@ -258,8 +224,8 @@ fn check_scheme(args: &SleepArgs) -> Result<()> {
         "--elastic-speed must be >= 0 (got {})",
         args.elastic_speed
     );
-    if let Some(n) = args.sync_points {
-        anyhow::ensure!(n >= 1, "--sync-points must be >= 1 (got {n})");
+    if let Some(n) = args.window {
+        anyhow::ensure!(n >= 1, "--window must be >= 1 (got {n})");
     }
     if let Some(w) = args.wake_speed {
         anyhow::ensure!(
@@ -282,24 +248,50 @@ fn check_scheme(args: &SleepArgs) -> Result<()> {
     Ok(())
 }
 
+/// The scheme under test: the stillness policy with the flags over its defaults.
+fn scheme(args: &SleepArgs) -> Sleep {
+    let d = Stillness::default();
+    let policy = Stillness {
+        window: args.window.unwrap_or(d.window),
+        displacement: args.displacement.unwrap_or(d.displacement),
+        bounce_speed: args.bounce_speed.unwrap_or(d.bounce_speed),
+        ..d
+    };
+    let mut sleep = Sleep {
+        policy: SleepPolicy::Stillness(policy),
+        ..Sleep::default()
+    };
+    if let Some(w) = args.wake_speed {
+        sleep.wake.speed = w;
+    }
+    sleep
+}
+
+/// The scheme's settings as the report's JSON header (the schema of issue #11's report:
+/// `criterion`, `sync_points`, `still_contacts` name the stillness policy's).
+fn scheme_json(args: &SleepArgs) -> serde_json::Value {
+    let sleep = scheme(args);
+    let p = sleep.stillness().expect("the scheme sleeps");
+    serde_json::json!({
+        "t_c": shipped_t_c(),
+        "criterion": "stillness",
+        "elastic_speed": args.elastic_speed,
+        "sync_points": p.window,
+        "displacement": p.displacement,
+        "wake_speed": sleep.wake.speed,
+        "still_contacts": true,
+        "bounce_speed": p.bounce_speed,
+    })
+}
+
 /// Turns the scheme under test on in `s`.
-fn switch_on(s: &mut Scenario, criterion: SleepCriterion, args: &SleepArgs) {
-    s.sleep.enabled = true;
-    s.sleep.criterion = criterion;
+fn switch_on(s: &mut Scenario, args: &SleepArgs) {
+    s.sleep = scheme(args);
     s.collision.elastic_speed = args.elastic_speed;
-    s.sleep.sync_points = sync_points(criterion, args);
-    if let Some(d) = args.displacement {
-        s.sleep.displacement = d;
-    }
-    s.sleep.wake_speed = wake_speed(args);
-    s.sleep.still_contacts = args.still_contacts;
-    if let Some(b) = args.bounce_speed {
-        s.sleep.bounce_speed = b;
-    }
 }
 
 /// `--speed-table`: the scheme's cost at the speed table's points.
-fn speed_table(args: &SleepArgs, criterion: SleepCriterion) -> Result<()> {
+fn speed_table(args: &SleepArgs) -> Result<()> {
     use super::sleep_speed::{self, Plan};
     let plan = if args.quick { Plan::QUICK } else { Plan::FULL };
     let plan = Plan {
@@ -308,43 +300,18 @@ fn speed_table(args: &SleepArgs, criterion: SleepCriterion) -> Result<()> {
     };
     anyhow::ensure!(plan.seeds >= 1, "--seeds must be >= 1 (got {})", plan.seeds);
     let rows = sleep_speed::measure(plan, args.threads, &args.only, &|s: &mut Scenario| {
-        switch_on(s, criterion, args)
+        switch_on(s, args)
     })?;
     if args.json {
-        let out = serde_json::json!({
-            "default_on": Scenario::default().sleep.enabled,
-            "t_c": shipped_t_c(),
-            "criterion": format!("{criterion:?}").to_lowercase(),
-            "elastic_speed": args.elastic_speed,
-            "sync_points": sync_points(criterion, args),
-            "wake_speed": wake_speed(args),
-            "still_contacts": args.still_contacts,
-            "bounce_speed": args.bounce_speed.unwrap_or_default(),
-            "plan": plan,
-            "speed_table": rows,
-        });
+        let mut out = scheme_json(args);
+        out["default_on"] = speed_target::shipped_sleeps().into();
+        out["plan"] = serde_json::to_value(plan)?;
+        out["speed_table"] = serde_json::to_value(&rows)?;
         crate::output::json_pretty(&out);
     } else {
         sleep_speed::print(&rows, plan);
     }
     Ok(())
-}
-
-/// The `sleep.sync_points` the scheme-on runs use: `--sync-points`, else 100 (1 t0) for
-/// the stillness criterion and the scenario's default for the others.
-fn sync_points(criterion: SleepCriterion, args: &SleepArgs) -> u32 {
-    let window = if criterion == SleepCriterion::Displacement {
-        100
-    } else {
-        sediment_core::scenario::Sleep::default().sync_points
-    };
-    args.sync_points.unwrap_or(window)
-}
-
-/// The `sleep.wake_speed` the scheme-on runs use: `--wake-speed`, else the scenario's.
-fn wake_speed(args: &SleepArgs) -> f64 {
-    let default = sediment_core::scenario::Sleep::default().wake_speed;
-    args.wake_speed.unwrap_or(default)
 }
 
 /// Indices into [`POINTS`] named by `--only` (all of them without it).

@@ -286,8 +286,10 @@ mod tests {
             window_t0: 0.2,
         };
         let on = |s: &mut Scenario| {
-            s.sleep.enabled = true;
-            s.sleep.sync_points = 5;
+            s.sleep = sediment_core::scenario::Sleep::stillness_default();
+            if let sediment_core::scenario::SleepPolicy::Stillness(p) = &mut s.sleep.policy {
+                p.window = 5;
+            }
         };
         let r = row(plan, Profile::Log, DragLawChoice::Auto, 10.0, &on).unwrap();
         assert_eq!(

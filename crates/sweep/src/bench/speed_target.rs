@@ -11,7 +11,7 @@
 use super::accuracy::measure::thread_cpu_seconds;
 use anyhow::Result;
 use sediment_core::perf;
-use sediment_core::scenario::DragLawChoice;
+use sediment_core::scenario::{DragLawChoice, Sleep};
 use sediment_core::{Numerics, Profile, Scenario, Simulation};
 use serde::Serialize;
 
@@ -24,6 +24,11 @@ pub const SHIPPED: Numerics = Numerics::Production;
 /// The TC time of [`SHIPPED`] (t0), for the benchmarks' headers.
 pub fn shipped_t_c() -> f64 {
     SHIPPED.scenario().collision.t_c
+}
+
+/// Whether [`SHIPPED`] puts grains to sleep.
+pub fn shipped_sleeps() -> bool {
+    SHIPPED.scenario().sleep.enabled()
 }
 
 /// (profile, drag law, u* values): the shipped sweeps' ranges, thinned.
@@ -96,7 +101,11 @@ fn point(
     window: f64,
 ) -> Result<TargetPoint> {
     let mut s = scene(profile, law, u);
-    s.sleep.enabled = sleep;
+    s.sleep = if sleep {
+        Sleep::stillness_default()
+    } else {
+        Sleep::default()
+    };
     s.run.t_end = warmup + window;
     let mut sim = Simulation::new(&s)?;
     while sim.time() < warmup {

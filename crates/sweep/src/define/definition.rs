@@ -1,24 +1,16 @@
 //! Sweep definitions: parsing, validation with field-naming errors, deterministic
 //! expansion into jobs, job ids, engine seeds and the definition's fingerprint.
 //!
-//! Owns the JSON format of `sweeps/*.json` and the identity of a job. It does not run
-//! anything and touches no file but the definition it is asked to read.
-//!
-//! Identity (see docs/sweep.md):
-//! - job id = first 16 hex digits of sha256(canonical scenario without `run.seed` ‖
-//!   `#replica=<seed_index>`), so adding points or seeds never changes existing ids;
-//! - engine seed = first u64 of ChaCha20 seeded with sha256(sweep seed as 8 LE bytes ‖ id);
-//! - params hash = sha256 of the canonical full scenario, engine seed included;
-//! - fingerprint = sha256 of the canonical definition without `checkpoint_seconds` (how
-//!   often to checkpoint does not change any result).
+//! Owns the JSON format of `sweeps/*.json` and the definition's fingerprint: sha256 of the
+//! canonical definition without `checkpoint_seconds` (how often to checkpoint does not
+//! change any result). A job's id, engine seed and params hash are [`super::identity`]'s
+//! (see docs/sweep.md, *Identity*). It does not run anything and touches no file but the
+//! definition it is asked to read.
 
-use crate::define::canonical::{
-    deep_merge, remove_path, set_path, sha256, sha256_hex, to_canonical,
-};
+use crate::define::canonical::{deep_merge, remove_path, set_path, sha256_hex, to_canonical};
+use crate::define::identity::{engine_seed, job_id, params_hash, scenario_canonical};
 use crate::define::scenario::scenario_from_value;
 use crate::laws::Law;
-use rand::{RngCore, SeedableRng};
-use rand_chacha::ChaCha20Rng;
 use sediment_core::{Numerics, Profile, Scenario};
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
@@ -381,33 +373,6 @@ fn make_job(def: &SweepDef, base: &Value, p: &Point, index: usize) -> Result<Swe
         vary: p.vary.clone(),
         scenario,
     })
-}
-
-/// The stable id of a job: 16 hex digits of sha256(canonical scenario without `run.seed`
-/// ‖ `#replica=<seed_index>`).
-pub fn job_id(scenario: &Scenario, seed_index: u32) -> String {
-    let mut v = serde_json::to_value(scenario).expect("a scenario always serialises");
-    remove_path(&mut v, "run.seed");
-    let text = format!("{}#replica={seed_index}", to_canonical(&v));
-    sha256_hex(&text)[..16].to_string()
-}
-
-/// The engine seed of a job: first u64 of ChaCha20 seeded with sha256(sweep_seed (8 LE
-/// bytes) ‖ job id).
-pub fn engine_seed(sweep_seed: u64, job_id: &str) -> u64 {
-    let mut bytes = sweep_seed.to_le_bytes().to_vec();
-    bytes.extend_from_slice(job_id.as_bytes());
-    ChaCha20Rng::from_seed(sha256(&bytes)).next_u64()
-}
-
-/// sha256 of the canonical full scenario, engine seed included.
-pub fn params_hash(scenario: &Scenario) -> String {
-    sha256_hex(&scenario_canonical(scenario))
-}
-
-/// Canonical JSON of a scenario.
-pub fn scenario_canonical(scenario: &Scenario) -> String {
-    to_canonical(&serde_json::to_value(scenario).expect("a scenario always serialises"))
 }
 
 fn check_header(def: &SweepDef) -> Result<(), DefError> {
@@ -783,14 +748,14 @@ mod tests {
     #[test]
     fn fit_ranges_leave_the_fingerprint_of_definitions_without_them_unchanged() {
         // The fingerprint of DEF as computed before `fits` existed, with `base` as the jobs
-        // see it (the production preset's t_c under it): resuming a directory prepared
+        // see it (the production preset's fields under it): resuming a directory prepared
         // with it must still find its definition unchanged.
         let plain = parse(DEF).unwrap();
         assert_eq!(
             plain.fingerprint,
             sha256_hex(&to_canonical(&serde_json::json!({
                 "name": "t", "seed": 7, "seeds": 2,
-                "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}, "collision": {"t_c": 1e-5}},
+                "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}, "collision": {"t_c": 1e-5, "elastic_speed": 0.03}, "sleep": {"policy": {"stillness": {}}}},
                 "profiles": {"log": {"u_star": [2.0, 4.0], "base": {}}, "parabolic": {"u_star": [0.5], "base": {}}},
                 "vary": {}
             })))

@@ -10,6 +10,7 @@
 pub mod canonical;
 pub mod cost;
 pub mod definition;
+pub mod identity;
 pub mod scenario;
 
 pub use definition::read_definition;

@@ -6,7 +6,8 @@
 //! lives beside the output (`<out>.ckpt.json`), so an interrupted `single` resumes too.
 
 use crate::define::canonical::{deep_merge, set_path};
-use crate::define::definition::{self, SweepJob};
+use crate::define::definition::SweepJob;
+use crate::define::identity;
 use crate::define::scenario::scenario_from_value;
 use crate::execute::job::{self, JobSpec};
 use crate::execute::progress::{Planned, Progress};
@@ -128,10 +129,10 @@ pub fn ckpt_path(out: &Path) -> PathBuf {
 /// Runs the scenario and writes the job file.
 pub fn run(cfg: &SingleConfig) -> anyhow::Result<String> {
     let s = &cfg.scenario;
-    let id = definition::job_id(s, 0);
+    let id = identity::job_id(s, 0);
     let job = SweepJob {
         index: 0,
-        params_hash: definition::params_hash(s),
+        params_hash: identity::params_hash(s),
         id,
         profile: s.fluid.profile,
         u_star: s.fluid.u_star,

@@ -18,7 +18,7 @@ pub struct Settings {
     pub dt_drag: f64,
     /// Kick scheme (`drag.scheme`).
     pub scheme: KickScheme,
-    /// The quiescent-bed shortcut (`sleep.enabled`).
+    /// The quiescent-bed shortcut (the stillness policy at its defaults, or off).
     pub sleep: bool,
     /// Run length (`run.t_end`, t0), from the initial bed.
     pub t_end: f64,
@@ -476,7 +476,11 @@ pub fn scenario(budget: &Budget, job: &SceneRun) -> Scenario {
     s.collision.t_c = job.config.t_c;
     s.drag.interval = job.config.dt_drag;
     s.drag.scheme = job.config.scheme;
-    s.sleep.enabled = job.config.sleep;
+    s.sleep = if job.config.sleep {
+        sediment_core::scenario::Sleep::stillness_default()
+    } else {
+        sediment_core::scenario::Sleep::default()
+    };
     s.run.seed = job.seed;
     s.run.t_end = job.t_ends.last().copied().unwrap_or(1.0);
     s.observe.energy = false;

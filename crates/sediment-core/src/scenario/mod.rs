@@ -1,0 +1,1265 @@
+//! Scenario parameters: every number of the physical model with its default, and validation.
+//!
+//! Owns the serde types a user writes in a scenario or sweep file and the checks that turn a
+//! bad value into a [`ScenarioError`] naming the field and its allowed range. It does not
+//! build the initial state (see [`crate::bed`]) nor interpret the parameters.
+//!
+//! Units: lengths in l0, times in t0, masses in grain masses (every grain has mass 1).
+//! Unknown fields are rejected at deserialisation (`deny_unknown_fields`) so a typo is an
+//! error, not a silently ignored setting.
+
+pub use crate::drag::CdModel;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+mod sleep;
+pub use sleep::{Sleep, SleepPolicy, Stillness, WakeRule};
+
+/// A scenario parameter outside its allowed range.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("scenario field `{field}` = {value}: must be {allowed}")]
+pub struct ScenarioError {
+    /// Dotted path of the offending field, e.g. `fluid.u_star`.
+    pub field: &'static str,
+    /// The value found, formatted.
+    pub value: String,
+    /// The allowed range, in words.
+    pub allowed: String,
+}
+
+/// Everything that defines one simulation run. `Scenario::default()` is MODEL.md's
+/// standard scene (L = 32, h = 16, six layers, log profile, quadratic drag).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// The simulation box.
+    #[serde(rename = "box")]
+    pub domain: Domain,
+    /// Grain sizes and the initial state.
+    pub grains: Grains,
+    /// Gravitational acceleration g (l0/t0²), pointing to −y. Zero is allowed (gas tests).
+    pub gravity: f64,
+    /// Collision rule and the TC model.
+    pub collision: Collision,
+    /// The fluid velocity profile.
+    pub fluid: Fluid,
+    /// The drag law and its coupling to the event-driven motion.
+    pub drag: Drag,
+    /// Run length, sampling and seed.
+    pub run: Run,
+    /// Adaptive run length: stop once q_sat is known well enough (off by default).
+    pub stop: Stop,
+    /// Which observables to collect; anything not asked for costs nothing.
+    pub observe: Observe,
+    /// How the steady state is detected in q(t).
+    pub steady: SteadyConfig,
+    /// The quiescent-bed shortcut: grains at rest in the bed are frozen.
+    pub sleep: Sleep,
+}
+
+/// The box: periodic in x, plate at y = 0, reflecting fluid surface at y = h.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Domain {
+    /// Box width L (l0), periodic.
+    pub width: f64,
+    /// Fluid depth h (l0): the surface wall's height.
+    pub height: f64,
+}
+
+/// Grain sizes and the initial configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Grains {
+    /// Diameter of the small grains (l0).
+    pub d_small: f64,
+    /// Diameter of the large grains (l0).
+    pub d_large: f64,
+    /// Fraction of grains that are large, in [0, 1]; assigned at random from the seed.
+    pub large_fraction: f64,
+    /// How the initial state is built.
+    pub init: InitialState,
+}
+
+/// Initial configurations.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case", tag = "kind")]
+pub enum InitialState {
+    /// A bed of `layers` layers resting on the plate, built by seeded deposition
+    /// ([`crate::bed`]): N = layers × round(L / mean diameter).
+    Bed {
+        /// Number of layers.
+        layers: u32,
+        /// Each velocity component drawn uniformly in ±`speed` (l0/t0).
+        speed: f64,
+    },
+    /// `n` grains on a triangular lattice spread over the whole box at the packing fraction
+    /// the box implies, with velocity components uniform in ±`speed`: the elastic-gas tests.
+    Lattice {
+        /// Number of grains.
+        n: u32,
+        /// Each velocity component drawn uniformly in ±`speed`, then the mean removed.
+        speed: f64,
+    },
+    /// Grains given one by one (e.g. a configuration saved from another run, or contacts and
+    /// exact ties for stress tests). Touching is allowed, overlapping is not.
+    Explicit {
+        /// The grains.
+        grains: Vec<ExplicitGrain>,
+    },
+}
+
+/// One grain of an [`InitialState::Explicit`] configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExplicitGrain {
+    /// Horizontal position (l0), in [0, L).
+    pub x: f64,
+    /// Height of the centre (l0), in [d/2, h − d/2].
+    pub y: f64,
+    /// Horizontal velocity (l0/t0).
+    pub vx: f64,
+    /// Vertical velocity (l0/t0).
+    pub vy: f64,
+    /// Diameter (l0), > 0; the cell list uses the largest of these and the mixture's.
+    pub d: f64,
+}
+
+/// The pair collision rule and the TC model (MODEL.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Collision {
+    /// Normal restitution r in [0, 1].
+    pub restitution: f64,
+    /// Tangential restitution β in [−1, 1]; −1 means smooth disks (no tangential change).
+    pub tangential_restitution: f64,
+    /// TC time t_c (t0) > 0: a pair collision is elastic when either grain collided (with a
+    /// grain or a wall) less than t_c ago.
+    pub t_c: f64,
+    /// Normal closing speed (l0/t0) below which a collision (pair or sleeper bounce) is
+    /// elastic, ≥ 0 (DynamO's ElasticV); 0, the default, is off.
+    pub elastic_speed: f64,
+}
+
+/// The fluid velocity profile u_f(y) = u* f(y).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Fluid {
+    /// Logarithmic or parabolic.
+    pub profile: Profile,
+    /// Shear velocity u* (l0/t0), ≥ 0.
+    pub u_star: f64,
+    /// Height y0 (l0) below which the fluid does nothing, in [0, h).
+    pub y0: f64,
+    /// von Kármán constant κ > 0 (log profile only).
+    pub kappa: f64,
+}
+
+/// Velocity profiles of MODEL.md.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Profile {
+    /// u_f = (u*/κ) ln(y/y0) for y > y0 (turbulent, aeolian).
+    Log,
+    /// u_f = u* (y − y0)(h − (y + y0)/2) for y > y0 (laminar open channel).
+    Parabolic,
+}
+
+impl Profile {
+    /// The name used in files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Profile::Log => "log",
+            Profile::Parabolic => "parabolic",
+        }
+    }
+}
+
+/// Drag law and kick scheme.
+///
+/// The empirical law's three parameters are optional: absent means the default below, and
+/// giving one with another law is an error (a value that would silently do nothing). A
+/// scenario serialises them only under the empirical law, resolved to the values in force,
+/// so every other scenario's JSON (and a sweep job's id) is what it was before they existed,
+/// and an empirical job's JSON records the numbers it ran with.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Drag {
+    /// Which law; `auto` picks MODEL.md's default for the profile (log → quadratic,
+    /// parabolic → linear).
+    pub law: DragLawChoice,
+    /// Linear-law coefficient γ (1/t0), > 0.
+    pub gamma: f64,
+    /// Quadratic-law coefficient C_D ρ_f/ρ_p, > 0.
+    pub cd_rho: f64,
+    /// Kick interval Δt_d (t0), > 0. Also the interval at which all grains are brought to a
+    /// common time and the event queue is rebuilt (the checkpoint points).
+    pub interval: f64,
+    /// Operator splitting of the kicks; see [`KickScheme`].
+    pub scheme: KickScheme,
+    /// Empirical law: density ratio ρ_f/ρ_p, > 0 (default [`DEFAULT_DENSITY_RATIO`]).
+    pub density_ratio: Option<f64>,
+    /// Empirical law: kinematic viscosity ν (l0²/t0), > 0 (default [`DEFAULT_VISCOSITY`]).
+    pub viscosity: Option<f64>,
+    /// Empirical law: the correlation C_D(Re) by name, one of
+    /// [`CdModel::name`] (default [`DEFAULT_CD_MODEL`]).
+    pub cd_model: Option<String>,
+}
+
+/// Default ρ_f/ρ_p of the empirical law: Dallavalle's fast-slip limit C_D∞ ρ_f/ρ_p =
+/// 0.3969 × 0.168 = 0.0667 is then the quadratic law's default `cd_rho` (to 0.03 %), so the
+/// two laws differ only where Re is finite. A grain about six times denser than the fluid
+/// (a heavy mineral in water). See the crate docs.
+pub const DEFAULT_DENSITY_RATIO: f64 = 0.168;
+/// Default ν of the empirical law (l0²/t0): water (10⁻⁶ m²/s) for a small grain of 0.25 mm
+/// (l0 = 0.5 mm, t0 = √(12 l0/g) = 24.7 ms). See the crate docs.
+pub const DEFAULT_VISCOSITY: f64 = 0.1;
+/// Default correlation of the empirical law.
+pub const DEFAULT_CD_MODEL: CdModel = CdModel::Dallavalle;
+
+impl Drag {
+    /// ρ_f/ρ_p in force under the empirical law.
+    pub fn resolved_density_ratio(&self) -> f64 {
+        self.density_ratio.unwrap_or(DEFAULT_DENSITY_RATIO)
+    }
+
+    /// ν (l0²/t0) in force under the empirical law.
+    pub fn resolved_viscosity(&self) -> f64 {
+        self.viscosity.unwrap_or(DEFAULT_VISCOSITY)
+    }
+
+    /// The correlation in force under the empirical law; `None` if `cd_model` names none.
+    pub fn resolved_cd_model(&self) -> Option<CdModel> {
+        match &self.cd_model {
+            None => Some(DEFAULT_CD_MODEL),
+            Some(name) => CdModel::from_name(name),
+        }
+    }
+}
+
+impl Serialize for Drag {
+    fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        /// The fields in declaration order; the empirical ones only when in use.
+        #[derive(Serialize)]
+        struct Repr<'a> {
+            law: DragLawChoice,
+            gamma: f64,
+            cd_rho: f64,
+            interval: f64,
+            scheme: KickScheme,
+            #[serde(skip_serializing_if = "Option::is_none")]
+            density_ratio: Option<f64>,
+            #[serde(skip_serializing_if = "Option::is_none")]
+            viscosity: Option<f64>,
+            #[serde(skip_serializing_if = "Option::is_none")]
+            cd_model: Option<&'a str>,
+        }
+        let empirical = self.law == DragLawChoice::Empirical;
+        let resolved_name = self.resolved_cd_model().map(CdModel::name);
+        Repr {
+            law: self.law,
+            gamma: self.gamma,
+            cd_rho: self.cd_rho,
+            interval: self.interval,
+            scheme: self.scheme,
+            density_ratio: self
+                .density_ratio
+                .or(empirical.then_some(DEFAULT_DENSITY_RATIO)),
+            viscosity: self.viscosity.or(empirical.then_some(DEFAULT_VISCOSITY)),
+            cd_model: match (&self.cd_model, empirical) {
+                (Some(name), _) => Some(resolved_name.unwrap_or(name.as_str())),
+                (None, true) => resolved_name,
+                (None, false) => None,
+            },
+        }
+        .serialize(ser)
+    }
+}
+
+/// The drag law as written in a scenario.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DragLawChoice {
+    /// Log profile → quadratic, parabolic → linear.
+    Auto,
+    /// F = γ (u_f − v).
+    Linear,
+    /// F = (3/4)(C_D ρ_f/ρ_p)/d |u_f − v| (u_f − v).
+    Quadratic,
+    /// F = (3/4)(ρ_f/ρ_p)(C_D(Re)/d) |u_f − v| (u_f − v), Re = |u_f − v| d/ν, with C_D(Re)
+    /// from `cd_model` ([`CdModel`]). Never chosen by `auto`.
+    Empirical,
+    /// No drag at all (gas tests); the sync points still happen every `interval`.
+    None,
+}
+
+/// How the drag kicks split with the ballistic flights.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KickScheme {
+    /// Lie splitting: a full kick at the end of each interval; samples see the state before
+    /// the kick. First order in Δt_d.
+    Lie,
+    /// Strang splitting: half kicks either side of every interval (merged into one full kick
+    /// at interior points); samples see the state between the two halves. Second order.
+    Strang,
+}
+
+/// Run length, sampling and seed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Run {
+    /// Simulated duration (t0), > 0.
+    pub t_end: f64,
+    /// Interval between observable samples (t0), > 0.
+    pub sample_interval: f64,
+    /// Seed of the initial state.
+    pub seed: u64,
+}
+
+/// Adaptive run length ([`crate::stopping`]). Off by default: every run lasts `run.t_end`.
+/// On, `run.t_end` becomes the maximum: at every check (each `check_interval`, and at
+/// `run.t_end`) the flux series is analysed as at the end of a run, and the run stops once
+/// the transient is over, the steady part lasts at least `min_steady`, and the standard
+/// error of q_sat is at most max(`target_rel_err` · |q_sat|, `abs_err`). The absolute floor
+/// exists because a relative target can never be met where q_sat ≈ 0 (below threshold).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Stop {
+    /// Whether a run may stop before `run.t_end`. Needs `observe.flux`.
+    pub enabled: bool,
+    /// Target standard error of q_sat relative to |q_sat|, in [0, 1); 0 leaves only
+    /// `abs_err`.
+    pub target_rel_err: f64,
+    /// Absolute floor of the target (l0²/t0), >= 0: a run whose q_sat standard error is
+    /// below it stops even if the relative target is out of reach (q_sat ≈ 0). 0 = no floor.
+    pub abs_err: f64,
+    /// Minimum duration of the steady part (t0) after the MSER cut, >= 0.
+    pub min_steady: f64,
+    /// Simulated time between checks (t0), >= `drag.interval`; rounded to a whole number of
+    /// drag intervals, since checks happen at sync points.
+    pub check_interval: f64,
+}
+
+/// Observables to collect.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Observe {
+    /// Flux time series q(t) = (1/L) Σ v_x. Needed for the steady-state analysis.
+    pub flux: bool,
+    /// Which velocity of each grain the fluxes (q, its split and its height profile) are
+    /// built from ([`crate::displacement`]).
+    pub flux_velocity: FluxVelocity,
+    /// Kinetic energy per grain over time, split horizontal / vertical.
+    pub energy: bool,
+    /// Horizontal-velocity PDF over the steady part.
+    pub pdf: Option<PdfConfig>,
+    /// Height profiles of number density, mean v_x and flux density over the steady part.
+    pub profiles: Option<ProfilesConfig>,
+    /// Motion regimes (rest, creep, saltation), the flux split, the bed surface and the
+    /// top-wall hits ([`crate::regimes`]).
+    pub regimes: Option<RegimesConfig>,
+    /// Size segregation: mean heights of the large and the small grains and their index
+    /// ([`crate::segregation`]).
+    pub segregation: bool,
+}
+
+/// Which velocity of a grain a sample's fluxes use (why: [`crate::displacement`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FluxVelocity {
+    /// Its net displacement over the sample interval divided by the interval: the exact
+    /// time average of v_x, unbiased on a bed that its contacts hold.
+    #[default]
+    IntervalMean,
+    /// Its v_x at the sample instant: the engine's reading before 2026-12-15, which
+    /// carries half a drag kick on a held bed (q ≈ +0.02 on a resting standard bed).
+    Instant,
+}
+
+/// Parameters of the regimes observer (criterion in [`crate::regimes`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RegimesConfig {
+    /// Speed (l0/t0) below which a grain counts as at rest at a sample, > 0.
+    pub rest_speed: f64,
+    /// The bed surface is where the area fraction falls to this fraction of its interior
+    /// value, in (0, 1).
+    pub surface_fraction: f64,
+    /// A flight is saltation if its apex (centre height) lies more than this many mean
+    /// diameters above the bed surface, > 0; a hop ([`crate::hops`]) if its apex lies that
+    /// much above its take-off height.
+    pub saltation_height: f64,
+    /// A grain is in the bed while its last bed contact is less than this long ago (t0, >
+    /// 0): the hop criterion's line between lasting contact and flight ([`crate::hops`]).
+    pub bed_contact_time: f64,
+    /// A grain faster than this (l0/t0) is not part of the bed, however recently it
+    /// touched it, > 0 ([`crate::hops`]).
+    pub bed_speed: f64,
+}
+
+impl RegimesConfig {
+    /// Default of [`RegimesConfig::bed_contact_time`] (t0): a free flight that short rises
+    /// at most g·τ²/8 = 0.015 l0 (3 % of a small diameter), a hop one small diameter high
+    /// lasts 2√(2d/g) = 0.58 t0, and a grain resting or rolling touches the grains under
+    /// it far more often (a resting bed about every t_c).
+    pub const DEFAULT_BED_CONTACT_TIME: f64 = 0.1;
+
+    /// Default of [`RegimesConfig::bed_speed`] (l0/t0): launched straight up, a grain that
+    /// fast rises v²/2g = 0.04 l0 (8 % of a small diameter), and a creeping grain at that
+    /// speed rolls two diameters per t0.
+    pub const DEFAULT_BED_SPEED: f64 = 1.0;
+}
+
+/// Bins of the velocity PDF.
+///
+/// Put a bin's centre, not an edge, at v_x = 0 (v_min an odd multiple of half the bin
+/// width, as in the default): a grain held at rest by its contacts is sampled with a
+/// residual speed of a few 0.01 l0/t0 of either sign (the half drag kick, the rattle), and
+/// a sleeping one at exactly 0, so with an edge at 0 the resting peak splits between two
+/// bins by that sign (measured: 24–35 % below 0 in a rattling bed, none in a sleeping one;
+/// docs/notes/sleeping.md, *Stillness, continued*) and two runs of one resting bed differ in their PDF.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PdfConfig {
+    /// Number of velocity bins, ≥ 1.
+    pub bins: u32,
+    /// Lower edge of the first bin (l0/t0).
+    pub v_min: f64,
+    /// Upper edge of the last bin (l0/t0), > v_min. Velocities outside are counted in
+    /// the under/overflow counters, not in the density.
+    pub v_max: f64,
+    /// Number of equal height bins over [0, h] (1 = no height resolution).
+    pub height_bins: u32,
+}
+
+/// Bins of the height profiles.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ProfilesConfig {
+    /// Number of equal height bins over [0, h], ≥ 1.
+    pub bins: u32,
+}
+
+/// Steady-state detection parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SteadyConfig {
+    /// MSER batch size m (samples per batch); MSER-5 is the standard choice.
+    pub mser_batch: u32,
+    /// Number of batches for the batch-means standard error, ≥ 2.
+    pub batches: u32,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Scenario {
+            domain: Domain::default(),
+            grains: Grains::default(),
+            gravity: 12.0,
+            collision: Collision::default(),
+            fluid: Fluid::default(),
+            drag: Drag::default(),
+            run: Run::default(),
+            stop: Stop::default(),
+            observe: Observe::default(),
+            steady: SteadyConfig::default(),
+            sleep: Sleep::default(),
+        }
+    }
+}
+
+impl Default for Domain {
+    fn default() -> Self {
+        Domain {
+            width: 32.0,
+            height: 16.0,
+        }
+    }
+}
+
+impl Default for Grains {
+    fn default() -> Self {
+        Grains {
+            d_small: 0.5,
+            d_large: 0.6,
+            large_fraction: 0.2,
+            init: InitialState::Bed {
+                layers: 6,
+                speed: 0.01,
+            },
+        }
+    }
+}
+
+impl Default for Collision {
+    fn default() -> Self {
+        Collision {
+            restitution: 0.4,
+            tangential_restitution: -1.0,
+            t_c: 1e-6,
+            elastic_speed: 0.0,
+        }
+    }
+}
+
+impl Default for Fluid {
+    fn default() -> Self {
+        Fluid {
+            profile: Profile::Log,
+            u_star: 10.0,
+            y0: 0.5,
+            kappa: 0.4,
+        }
+    }
+}
+
+impl Default for Drag {
+    fn default() -> Self {
+        Drag {
+            law: DragLawChoice::Auto,
+            gamma: 1.0,
+            cd_rho: 0.0667,
+            interval: 0.01,
+            scheme: KickScheme::Strang,
+            density_ratio: None,
+            viscosity: None,
+            cd_model: None,
+        }
+    }
+}
+
+impl Default for Run {
+    fn default() -> Self {
+        Run {
+            t_end: 100.0,
+            sample_interval: 0.1,
+            seed: 1,
+        }
+    }
+}
+
+impl Default for Stop {
+    fn default() -> Self {
+        Stop {
+            enabled: false,
+            target_rel_err: 0.02,
+            abs_err: 1e-3,
+            min_steady: 50.0,
+            check_interval: 1.0,
+        }
+    }
+}
+
+impl Default for Observe {
+    fn default() -> Self {
+        Observe {
+            flux: true,
+            flux_velocity: FluxVelocity::IntervalMean,
+            energy: true,
+            pdf: Some(PdfConfig::default()),
+            profiles: Some(ProfilesConfig::default()),
+            regimes: Some(RegimesConfig::default()),
+            segregation: true,
+        }
+    }
+}
+
+impl Default for RegimesConfig {
+    fn default() -> Self {
+        RegimesConfig {
+            rest_speed: 0.05,
+            surface_fraction: 0.5,
+            saltation_height: 1.0,
+            bed_contact_time: RegimesConfig::DEFAULT_BED_CONTACT_TIME,
+            bed_speed: RegimesConfig::DEFAULT_BED_SPEED,
+        }
+    }
+}
+
+impl Default for PdfConfig {
+    fn default() -> Self {
+        PdfConfig {
+            bins: 80,
+            v_min: -2.125,
+            v_max: 17.875,
+            height_bins: 1,
+        }
+    }
+}
+
+impl Default for ProfilesConfig {
+    fn default() -> Self {
+        ProfilesConfig { bins: 64 }
+    }
+}
+
+impl Default for SteadyConfig {
+    fn default() -> Self {
+        SteadyConfig {
+            mser_batch: 5,
+            batches: 20,
+        }
+    }
+}
+
+/// The drag law after resolving `auto` against the profile.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DragLaw {
+    /// F = γ (u_f − v).
+    Linear,
+    /// F = (3/4)(C_D ρ_f/ρ_p)/d |u_f − v| (u_f − v).
+    Quadratic,
+    /// F = (3/4)(ρ_f/ρ_p)(C_D(Re)/d) |u_f − v| (u_f − v).
+    Empirical,
+    /// No drag.
+    None,
+}
+
+// Here rather than in `drag`, so that the drag laws know nothing of the scenario's types.
+impl crate::drag::Drag {
+    /// The resolved law of a validated scenario.
+    pub fn from_scenario(s: &Scenario) -> Self {
+        match s.drag_law() {
+            DragLaw::Linear => Self::Linear {
+                gamma: s.drag.gamma,
+            },
+            DragLaw::Quadratic => Self::Quadratic {
+                cd_rho: s.drag.cd_rho,
+            },
+            DragLaw::Empirical => Self::Empirical {
+                model: s
+                    .drag
+                    .resolved_cd_model()
+                    .expect("a validated scenario names a known correlation"),
+                density_ratio: s.drag.resolved_density_ratio(),
+                viscosity: s.drag.resolved_viscosity(),
+            },
+            DragLaw::None => Self::None,
+        }
+    }
+}
+
+impl Scenario {
+    /// The drag law in force: `auto` resolved by MODEL.md's defaults.
+    pub fn drag_law(&self) -> DragLaw {
+        match (self.drag.law, self.fluid.profile) {
+            (DragLawChoice::Auto, Profile::Log) | (DragLawChoice::Quadratic, _) => {
+                DragLaw::Quadratic
+            }
+            (DragLawChoice::Auto, Profile::Parabolic) | (DragLawChoice::Linear, _) => {
+                DragLaw::Linear
+            }
+            (DragLawChoice::Empirical, _) => DragLaw::Empirical,
+            (DragLawChoice::None, _) => DragLaw::None,
+        }
+    }
+
+    /// Mean grain diameter of the mixture (l0).
+    pub fn mean_diameter(&self) -> f64 {
+        let g = &self.grains;
+        g.large_fraction * g.d_large + (1.0 - g.large_fraction) * g.d_small
+    }
+
+    /// Largest grain diameter present (l0).
+    pub fn max_diameter(&self) -> f64 {
+        let g = &self.grains;
+        let mix = if g.large_fraction > 0.0 {
+            g.d_large.max(g.d_small)
+        } else {
+            g.d_small
+        };
+        match &g.init {
+            InitialState::Explicit { grains } => grains.iter().map(|e| e.d).fold(mix, f64::max),
+            _ => mix,
+        }
+    }
+
+    /// Checks every field against its allowed range; the first violation is returned.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let d = &self.domain;
+        positive("box.width", d.width)?;
+        positive("box.height", d.height)?;
+        let g = &self.grains;
+        positive("grains.d_small", g.d_small)?;
+        positive("grains.d_large", g.d_large)?;
+        in_range("grains.large_fraction", g.large_fraction, 0.0, 1.0)?;
+        let dmax = self.max_diameter();
+        if d.width < 3.0 * dmax {
+            return Err(err(
+                "box.width",
+                d.width,
+                format!("at least 3 grain diameters ({})", 3.0 * dmax),
+            ));
+        }
+        if d.height < 3.0 * dmax {
+            return Err(err(
+                "box.height",
+                d.height,
+                format!("at least 3 grain diameters ({})", 3.0 * dmax),
+            ));
+        }
+        self.validate_init()?;
+        non_negative("gravity", self.gravity)?;
+        let c = &self.collision;
+        in_range("collision.restitution", c.restitution, 0.0, 1.0)?;
+        in_range(
+            "collision.tangential_restitution",
+            c.tangential_restitution,
+            -1.0,
+            1.0,
+        )?;
+        positive("collision.t_c", c.t_c)?;
+        non_negative("collision.elastic_speed", c.elastic_speed)?;
+        let f = &self.fluid;
+        non_negative("fluid.u_star", f.u_star)?;
+        if !(f.y0.is_finite() && f.y0 >= 0.0 && f.y0 < d.height) {
+            return Err(err(
+                "fluid.y0",
+                f.y0,
+                format!("in [0, box.height = {})", d.height),
+            ));
+        }
+        if f.profile == Profile::Log && f.y0 <= 0.0 {
+            return Err(err("fluid.y0", f.y0, "> 0 for the log profile".into()));
+        }
+        positive("fluid.kappa", f.kappa)?;
+        self.validate_drag()?;
+        positive("run.t_end", self.run.t_end)?;
+        positive("run.sample_interval", self.run.sample_interval)?;
+        self.validate_stop()?;
+        self.validate_observe()?;
+        if self.steady.mser_batch < 1 {
+            return Err(err(
+                "steady.mser_batch",
+                self.steady.mser_batch,
+                ">= 1".into(),
+            ));
+        }
+        if self.steady.batches < 2 {
+            return Err(err("steady.batches", self.steady.batches, ">= 2".into()));
+        }
+        self.sleep.validate()
+    }
+
+    fn validate_drag(&self) -> Result<(), ScenarioError> {
+        let d = &self.drag;
+        positive("drag.gamma", d.gamma)?;
+        positive("drag.cd_rho", d.cd_rho)?;
+        positive("drag.interval", d.interval)?;
+        if let Some(r) = d.density_ratio {
+            positive("drag.density_ratio", r)?;
+        }
+        if let Some(nu) = d.viscosity {
+            positive("drag.viscosity", nu)?;
+        }
+        if let Some(name) = &d.cd_model {
+            if CdModel::from_name(name).is_none() {
+                let names: Vec<_> = CdModel::ALL.iter().map(|m| m.name()).collect();
+                return Err(err(
+                    "drag.cd_model",
+                    format!("{name:?}"),
+                    format!("one of {}", names.join(", ")),
+                ));
+            }
+        }
+        let law = self.drag_law();
+        if law != DragLaw::Empirical {
+            let given = [
+                ("drag.density_ratio", d.density_ratio.map(|v| v.to_string())),
+                ("drag.viscosity", d.viscosity.map(|v| v.to_string())),
+                (
+                    "drag.cd_model",
+                    d.cd_model.as_ref().map(|n| format!("{n:?}")),
+                ),
+            ];
+            if let Some((field, Some(value))) = given.into_iter().find(|(_, v)| v.is_some()) {
+                return Err(err(
+                    field,
+                    value,
+                    format!(
+                        "unset unless drag.law = \"empirical\" (the law in force is {})",
+                        format!("{law:?}").to_lowercase()
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_init(&self) -> Result<(), ScenarioError> {
+        match self.grains.init {
+            InitialState::Bed { layers, speed } => {
+                if layers < 1 {
+                    return Err(err("grains.init.layers", layers, ">= 1".into()));
+                }
+                non_negative("grains.init.speed", speed)?;
+                // Deposition packs at most a little looser than random close packing; a bed
+                // needs about layers × d_max of height plus room to move.
+                let need = (layers as f64 + 2.0) * self.max_diameter();
+                if need > self.domain.height {
+                    return Err(err(
+                        "grains.init.layers",
+                        layers,
+                        format!(
+                            "small enough that (layers + 2) × d_max = {need} fits under box.height = {}",
+                            self.domain.height
+                        ),
+                    ));
+                }
+            }
+            InitialState::Explicit { ref grains } => self.validate_explicit(grains)?,
+            InitialState::Lattice { n, speed } => {
+                if n < 1 {
+                    return Err(err("grains.init.n", n, ">= 1".into()));
+                }
+                non_negative("grains.init.speed", speed)?;
+                let dmax = self.max_diameter();
+                let area = self.domain.width * (self.domain.height - dmax);
+                let phi = n as f64 * std::f64::consts::PI * dmax * dmax / 4.0 / area;
+                if phi > 0.85 {
+                    return Err(err(
+                        "grains.init.n",
+                        n,
+                        format!("small enough for a lattice in the box (packing fraction {phi:.3} > 0.85)"),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_explicit(&self, grains: &[ExplicitGrain]) -> Result<(), ScenarioError> {
+        const F: &str = "grains.init.grains";
+        if grains.is_empty() {
+            return Err(err(F, 0, "a non-empty list".into()));
+        }
+        let (l, h) = (self.domain.width, self.domain.height);
+        for (k, g) in grains.iter().enumerate() {
+            let r = 0.5 * g.d;
+            let ok = [g.x, g.y, g.vx, g.vy, g.d].iter().all(|v| v.is_finite());
+            if !ok || g.d <= 0.0 || !(0.0..l).contains(&g.x) || g.y < r || g.y > h - r {
+                return Err(err(
+                    F,
+                    format!("grain {k} {g:?}"),
+                    format!("finite, d > 0, x in [0, {l}), y in [d/2, {h} - d/2]"),
+                ));
+            }
+        }
+        for (a, ga) in grains.iter().enumerate() {
+            for (b, gb) in grains.iter().enumerate().skip(a + 1) {
+                let mut dx = (ga.x - gb.x).abs();
+                dx = dx.min(l - dx);
+                let dy = ga.y - gb.y;
+                let sigma = 0.5 * (ga.d + gb.d);
+                if dx * dx + dy * dy < sigma * sigma * (1.0 - 1e-12) {
+                    return Err(err(
+                        F,
+                        format!("grains {a} and {b}"),
+                        "not overlapping".into(),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_stop(&self) -> Result<(), ScenarioError> {
+        let s = &self.stop;
+        if !(s.target_rel_err.is_finite() && (0.0..1.0).contains(&s.target_rel_err)) {
+            return Err(err(
+                "stop.target_rel_err",
+                s.target_rel_err,
+                "in [0, 1)".into(),
+            ));
+        }
+        non_negative("stop.abs_err", s.abs_err)?;
+        if s.target_rel_err == 0.0 && s.abs_err == 0.0 {
+            return Err(err(
+                "stop.abs_err",
+                s.abs_err,
+                "> 0 when stop.target_rel_err = 0 (otherwise no target can be met)".into(),
+            ));
+        }
+        non_negative("stop.min_steady", s.min_steady)?;
+        positive("stop.check_interval", s.check_interval)?;
+        // Cross-checks against the run only matter if the rule is on: a disabled rule's
+        // defaults must not reject a short run, nor a gas that syncs every 100 t0.
+        if s.enabled {
+            if s.check_interval < self.drag.interval {
+                return Err(err(
+                    "stop.check_interval",
+                    s.check_interval,
+                    format!(">= drag.interval = {}", self.drag.interval),
+                ));
+            }
+            if !self.observe.flux {
+                return Err(err(
+                    "stop.enabled",
+                    s.enabled,
+                    "false unless observe.flux = true (the rule reads q(t))".into(),
+                ));
+            }
+            if s.min_steady >= self.run.t_end {
+                return Err(err(
+                    "stop.min_steady",
+                    s.min_steady,
+                    format!("< run.t_end = {} (the maximum run length)", self.run.t_end),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_observe(&self) -> Result<(), ScenarioError> {
+        if let Some(p) = &self.observe.pdf {
+            if p.bins < 1 {
+                return Err(err("observe.pdf.bins", p.bins, ">= 1".into()));
+            }
+            if p.height_bins < 1 {
+                return Err(err("observe.pdf.height_bins", p.height_bins, ">= 1".into()));
+            }
+            finite("observe.pdf.v_min", p.v_min)?;
+            finite("observe.pdf.v_max", p.v_max)?;
+            if p.v_max <= p.v_min {
+                return Err(err(
+                    "observe.pdf.v_max",
+                    p.v_max,
+                    format!("> observe.pdf.v_min = {}", p.v_min),
+                ));
+            }
+        }
+        if let Some(p) = &self.observe.profiles {
+            if p.bins < 1 {
+                return Err(err("observe.profiles.bins", p.bins, ">= 1".into()));
+            }
+        }
+        if let Some(r) = &self.observe.regimes {
+            positive("observe.regimes.rest_speed", r.rest_speed)?;
+            let f = r.surface_fraction;
+            if !(f.is_finite() && f > 0.0 && f < 1.0) {
+                return Err(err(
+                    "observe.regimes.surface_fraction",
+                    f,
+                    "in (0, 1)".into(),
+                ));
+            }
+            positive("observe.regimes.saltation_height", r.saltation_height)?;
+            positive("observe.regimes.bed_contact_time", r.bed_contact_time)?;
+            positive("observe.regimes.bed_speed", r.bed_speed)?;
+        }
+        Ok(())
+    }
+}
+
+fn err(field: &'static str, value: impl std::fmt::Display, allowed: String) -> ScenarioError {
+    ScenarioError {
+        field,
+        value: value.to_string(),
+        allowed,
+    }
+}
+
+fn finite(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(err(field, v, "finite".into()))
+    }
+}
+
+fn positive(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(err(field, v, "finite and > 0".into()))
+    }
+}
+
+fn non_negative(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(err(field, v, "finite and >= 0".into()))
+    }
+}
+
+fn in_range(field: &'static str, v: f64, lo: f64, hi: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(err(field, v, format!("in [{lo}, {hi}]")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_scenario_is_valid() {
+        Scenario::default().validate().unwrap();
+    }
+
+    #[test]
+    fn default_round_trips_through_json() {
+        let s = Scenario::default();
+        let text = serde_json::to_string(&s).unwrap();
+        let back: Scenario = serde_json::from_str(&text).unwrap();
+        assert_eq!(s, back);
+    }
+
+    #[test]
+    fn unknown_fields_are_rejected() {
+        let e = serde_json::from_str::<Scenario>(r#"{"fluid": {"u_stra": 3}}"#).unwrap_err();
+        assert!(e.to_string().contains("u_stra"), "{e}");
+    }
+
+    fn field_of(mutate: impl FnOnce(&mut Scenario)) -> &'static str {
+        let mut s = Scenario::default();
+        mutate(&mut s);
+        s.validate().unwrap_err().field
+    }
+
+    #[test]
+    fn bad_scenarios_name_the_field() {
+        assert_eq!(field_of(|s| s.domain.width = -1.0), "box.width");
+        assert_eq!(field_of(|s| s.fluid.u_star = f64::NAN), "fluid.u_star");
+        assert_eq!(field_of(|s| s.fluid.u_star = f64::INFINITY), "fluid.u_star");
+        assert_eq!(
+            field_of(|s| s.collision.restitution = 1.5),
+            "collision.restitution"
+        );
+        assert_eq!(
+            field_of(|s| s.collision.restitution = -0.1),
+            "collision.restitution"
+        );
+        assert_eq!(field_of(|s| s.collision.t_c = 0.0), "collision.t_c");
+        let bounce = |v: f64| {
+            move |s: &mut Scenario| {
+                s.sleep.policy = SleepPolicy::Stillness(Stillness {
+                    bounce_speed: v,
+                    ..Stillness::default()
+                });
+            }
+        };
+        assert_eq!(
+            field_of(bounce(-0.01)),
+            "sleep.policy.stillness.bounce_speed"
+        );
+        assert_eq!(
+            field_of(bounce(f64::NAN)),
+            "sleep.policy.stillness.bounce_speed"
+        );
+        assert_eq!(field_of(|s| s.drag.interval = -0.01), "drag.interval");
+        assert_eq!(field_of(|s| s.run.t_end = 0.0), "run.t_end");
+        assert_eq!(
+            field_of(|s| s.grains.init = InitialState::Bed {
+                layers: 40,
+                speed: 0.0
+            }),
+            "grains.init.layers"
+        );
+        assert_eq!(field_of(|s| s.fluid.y0 = 20.0), "fluid.y0");
+        assert_eq!(
+            field_of(|s| s.observe.pdf = Some(PdfConfig {
+                v_max: -5.0,
+                ..PdfConfig::default()
+            })),
+            "observe.pdf.v_max"
+        );
+    }
+
+    #[test]
+    fn bad_stop_rules_name_the_field() {
+        let on = |s: &mut Scenario| s.stop.enabled = true;
+        assert_eq!(
+            field_of(|s| s.stop.target_rel_err = 1.5),
+            "stop.target_rel_err"
+        );
+        assert_eq!(
+            field_of(|s| s.stop.target_rel_err = -0.01),
+            "stop.target_rel_err"
+        );
+        assert_eq!(
+            field_of(|s| s.stop.target_rel_err = f64::NAN),
+            "stop.target_rel_err"
+        );
+        assert_eq!(field_of(|s| s.stop.abs_err = -1e-3), "stop.abs_err");
+        assert_eq!(
+            field_of(|s| {
+                s.stop.target_rel_err = 0.0;
+                s.stop.abs_err = 0.0;
+            }),
+            "stop.abs_err"
+        );
+        assert_eq!(field_of(|s| s.stop.min_steady = -1.0), "stop.min_steady");
+        assert_eq!(
+            field_of(|s| s.stop.check_interval = f64::INFINITY),
+            "stop.check_interval"
+        );
+        assert_eq!(
+            field_of(|s| {
+                on(s);
+                s.stop.check_interval = 0.001;
+            }),
+            "stop.check_interval"
+        );
+        assert_eq!(
+            field_of(|s| {
+                on(s);
+                s.observe.flux = false;
+            }),
+            "stop.enabled"
+        );
+        assert_eq!(
+            field_of(|s| {
+                on(s);
+                s.stop.min_steady = s.run.t_end;
+            }),
+            "stop.min_steady"
+        );
+    }
+
+    #[test]
+    fn a_disabled_stop_rule_does_not_constrain_the_run() {
+        // The default min_steady (50 t0) is longer than this run; only an enabled rule cares.
+        let mut s = Scenario::default();
+        s.run.t_end = 1.0;
+        s.validate().unwrap();
+        s.stop.enabled = true;
+        let e = s.validate().unwrap_err();
+        assert!(e.to_string().contains("run.t_end = 1"), "{e}");
+        s.stop.min_steady = 0.5;
+        s.validate().unwrap();
+        // Nor does a disabled rule's check interval bind a gas that syncs every 100 t0
+        // (`sweep bench` runs one).
+        let gas = crate::perf::elastic_gas_scenario(100, 0.3, 100.0);
+        gas.validate().unwrap();
+    }
+
+    #[test]
+    fn unknown_stop_fields_are_rejected() {
+        let e = serde_json::from_str::<Scenario>(r#"{"stop": {"target": 0.1}}"#).unwrap_err();
+        assert!(e.to_string().contains("target"), "{e}");
+        let s: Scenario = serde_json::from_str(r#"{"stop": {"enabled": true}}"#).unwrap();
+        assert!(s.stop.enabled && s.stop.target_rel_err == 0.02);
+    }
+
+    #[test]
+    fn error_message_states_the_allowed_range() {
+        let mut s = Scenario::default();
+        s.collision.restitution = 2.0;
+        let msg = s.validate().unwrap_err().to_string();
+        assert!(
+            msg.contains("collision.restitution") && msg.contains("[0, 1]"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn bad_empirical_drag_parameters_name_the_field_and_range() {
+        let emp = |s: &mut Scenario| s.drag.law = DragLawChoice::Empirical;
+        let msg_of = |mutate: &dyn Fn(&mut Scenario)| {
+            let mut s = Scenario::default();
+            mutate(&mut s);
+            s.validate().unwrap_err().to_string()
+        };
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert_eq!(
+                field_of(|s| {
+                    emp(s);
+                    s.drag.viscosity = Some(bad);
+                }),
+                "drag.viscosity"
+            );
+            assert_eq!(
+                field_of(|s| {
+                    emp(s);
+                    s.drag.density_ratio = Some(bad);
+                }),
+                "drag.density_ratio"
+            );
+        }
+        let msg = msg_of(&|s| {
+            emp(s);
+            s.drag.viscosity = Some(0.0);
+        });
+        assert!(
+            msg.contains("drag.viscosity") && msg.contains("> 0"),
+            "{msg}"
+        );
+        let msg = msg_of(&|s| {
+            emp(s);
+            s.drag.cd_model = Some("stokes".into());
+        });
+        assert!(
+            msg.contains("drag.cd_model")
+                && msg.contains("\"stokes\"")
+                && msg.contains("one of dallavalle, cheng, schiller_naumann"),
+            "{msg}"
+        );
+        // A parameter of the empirical law under another law would silently do nothing.
+        let msg = msg_of(&|s| s.drag.viscosity = Some(0.1));
+        assert!(
+            msg.contains("drag.viscosity")
+                && msg.contains("unset unless drag.law = \"empirical\"")
+                && msg.contains("quadratic"),
+            "{msg}"
+        );
+        assert_eq!(
+            field_of(|s| {
+                s.drag.law = DragLawChoice::Linear;
+                s.drag.cd_model = Some("cheng".into());
+            }),
+            "drag.cd_model"
+        );
+        assert_eq!(
+            field_of(|s| s.drag.density_ratio = Some(0.168)),
+            "drag.density_ratio"
+        );
+        let mut s = Scenario::default();
+        emp(&mut s);
+        s.drag.cd_model = Some("schiller_naumann".into());
+        s.drag.viscosity = Some(0.01);
+        s.validate().unwrap();
+    }
+
+    #[test]
+    fn empirical_parameters_serialise_resolved_and_only_under_the_empirical_law() {
+        let keys = |s: &Scenario| {
+            let v = serde_json::to_value(s).unwrap();
+            let mut k: Vec<String> = v["drag"].as_object().unwrap().keys().cloned().collect();
+            k.sort();
+            k
+        };
+        // Other laws: the JSON (and a sweep job's id) is what it was before the law existed.
+        assert_eq!(
+            keys(&Scenario::default()),
+            ["cd_rho", "gamma", "interval", "law", "scheme"]
+        );
+        // The empirical law records the values it runs with, defaults included.
+        let s: Scenario = serde_json::from_str(r#"{"drag": {"law": "empirical"}}"#).unwrap();
+        let v = serde_json::to_value(&s).unwrap();
+        assert_eq!(v["drag"]["density_ratio"], DEFAULT_DENSITY_RATIO);
+        assert_eq!(v["drag"]["viscosity"], DEFAULT_VISCOSITY);
+        assert_eq!(v["drag"]["cd_model"], "dallavalle");
+        let text = serde_json::to_string(&s).unwrap();
+        let back: Scenario = serde_json::from_str(&text).unwrap();
+        assert_eq!(serde_json::to_string(&back).unwrap(), text);
+        assert_eq!(
+            crate::drag::Drag::from_scenario(&back),
+            crate::drag::Drag::from_scenario(&s)
+        );
+    }
+
+    #[test]
+    fn auto_drag_law_follows_the_profile() {
+        let mut s = Scenario::default();
+        assert_eq!(s.drag_law(), DragLaw::Quadratic);
+        s.fluid.profile = Profile::Parabolic;
+        assert_eq!(s.drag_law(), DragLaw::Linear);
+        s.drag.law = DragLawChoice::Quadratic;
+        assert_eq!(s.drag_law(), DragLaw::Quadratic);
+    }
+}

@@ -1,0 +1,178 @@
+//! Job identity: the scheme that turns a scenario and a replica index into a job id, a
+//! params hash and an engine seed.
+//!
+//! Owns the identity scheme's version and its frozen defaults (`identity_defaults.json`).
+//! A job id hashes the scenario's **difference against the defaults the scheme was fixed
+//! with**, so a knob added later at a default that reproduces the old behaviour leaves every
+//! id as it was without a serde predicate per field, and a default that changes is caught by
+//! a test (`the_frozen_defaults_are_the_engines`) that asks for the version to be bumped.
+//! It does not know sweeps (see [`super::definition`]).
+
+use super::canonical::{remove_path, sha256, sha256_hex, to_canonical};
+use rand::{RngCore, SeedableRng};
+use rand_chacha::ChaCha20Rng;
+use sediment_core::Scenario;
+use serde_json::{Map, Value};
+
+/// The identity scheme's version, the first bytes of every hashed text. Bump it, and
+/// regenerate `identity_defaults.json` (`SEDIMENT_WRITE_IDENTITY_DEFAULTS=1 cargo test -p
+/// sweep the_frozen_defaults`), when a default of the engine's scenario changes: every id
+/// then changes, as it must, since a scenario that spelled nothing now runs other physics.
+pub const IDENTITY_VERSION: &str = "identity-v2";
+
+/// The default scenario's JSON as of [`IDENTITY_VERSION`].
+const FROZEN_DEFAULTS: &str = include_str!("identity_defaults.json");
+
+/// The frozen defaults, parsed.
+pub fn frozen_defaults() -> Value {
+    serde_json::from_str(FROZEN_DEFAULTS).expect("identity_defaults.json is JSON")
+}
+
+/// The leaves of `v` that differ from `base` (objects compared key by key, every other
+/// value whole); `None` when nothing differs. A key absent from `base` (a field added after
+/// the defaults were frozen) is compared with the engine's current default instead,
+/// `current`, so a new field at its default adds nothing.
+fn difference(v: &Value, base: Option<&Value>, current: Option<&Value>) -> Option<Value> {
+    let reference = base.or(current);
+    match (v, reference) {
+        (Value::Object(map), Some(Value::Object(_))) => {
+            let mut out = Map::new();
+            for (k, x) in map {
+                let b = base.and_then(|b| b.get(k));
+                let c = current.and_then(|c| c.get(k));
+                if let Some(d) = difference(x, b, c) {
+                    out.insert(k.clone(), d);
+                }
+            }
+            (!out.is_empty()).then_some(Value::Object(out))
+        }
+        (x, Some(r)) if x == r => None,
+        (x, _) => Some(x.clone()),
+    }
+}
+
+/// The scenario's identity text: its difference against the frozen defaults, `run.seed`
+/// removed, in canonical form.
+pub fn identity_text(scenario: &Scenario) -> String {
+    let mut v = serde_json::to_value(scenario).expect("a scenario always serialises");
+    remove_path(&mut v, "run.seed");
+    let current = serde_json::to_value(Scenario::default()).expect("defaults serialise");
+    let diff = difference(&v, Some(&frozen_defaults()), Some(&current))
+        .unwrap_or(Value::Object(Map::new()));
+    to_canonical(&diff)
+}
+
+/// The stable id of a job: 16 hex digits of sha256(version ‖ `|` ‖ identity text ‖
+/// `#replica=<seed_index>`).
+pub fn job_id(scenario: &Scenario, seed_index: u32) -> String {
+    let text = format!(
+        "{IDENTITY_VERSION}|{}#replica={seed_index}",
+        identity_text(scenario)
+    );
+    sha256_hex(&text)[..16].to_string()
+}
+
+/// The engine seed of a job: first u64 of ChaCha20 seeded with sha256(sweep_seed (8 LE
+/// bytes) ‖ job id).
+pub fn engine_seed(sweep_seed: u64, job_id: &str) -> u64 {
+    let mut bytes = sweep_seed.to_le_bytes().to_vec();
+    bytes.extend_from_slice(job_id.as_bytes());
+    ChaCha20Rng::from_seed(sha256(&bytes)).next_u64()
+}
+
+/// sha256 of the canonical full scenario, engine seed included: what a job file records so
+/// a resumed job can tell it is the same scenario, field for field.
+pub fn params_hash(scenario: &Scenario) -> String {
+    sha256_hex(&scenario_canonical(scenario))
+}
+
+/// Canonical JSON of a scenario.
+pub fn scenario_canonical(scenario: &Scenario) -> String {
+    to_canonical(&serde_json::to_value(scenario).expect("a scenario always serialises"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    /// Every leaf of `frozen` that `current` does not hold at the same value, as dotted paths.
+    fn changed_leaves(frozen: &Value, current: &Value, at: &str, out: &mut Vec<String>) {
+        match (frozen, current) {
+            (Value::Object(f), Value::Object(c)) => {
+                for (k, x) in f {
+                    let path = if at.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{at}.{k}")
+                    };
+                    match c.get(k) {
+                        Some(y) => changed_leaves(x, y, &path, out),
+                        None => out.push(format!("{path} (removed)")),
+                    }
+                }
+            }
+            (f, c) if f == c => {}
+            (f, c) => out.push(format!("{at}: {f} -> {c}")),
+        }
+    }
+
+    #[test]
+    fn the_frozen_defaults_are_the_engines() {
+        let current = serde_json::to_value(Scenario::default()).unwrap();
+        if std::env::var_os("SEDIMENT_WRITE_IDENTITY_DEFAULTS").is_some() {
+            let path = concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/src/define/identity_defaults.json"
+            );
+            let text = serde_json::to_string_pretty(&current).unwrap() + "\n";
+            std::fs::write(path, text).unwrap();
+            return;
+        }
+        let mut changed = Vec::new();
+        changed_leaves(&frozen_defaults(), &current, "", &mut changed);
+        assert!(
+            changed.is_empty(),
+            "the engine's defaults moved since {IDENTITY_VERSION} was fixed: {changed:?}; \
+             bump IDENTITY_VERSION and regenerate identity_defaults.json (see its doc)"
+        );
+    }
+
+    #[test]
+    fn the_default_scenario_hashes_the_empty_difference() {
+        assert_eq!(identity_text(&Scenario::default()), "{}");
+        let mut s = Scenario::default();
+        s.run.seed = 99;
+        assert_eq!(identity_text(&s), "{}", "the seed is not identity");
+        s.fluid.u_star = 2.5;
+        assert_eq!(identity_text(&s), r#"{"fluid":{"u_star":2.5}}"#);
+    }
+
+    #[test]
+    fn a_field_the_frozen_defaults_lack_counts_only_away_from_its_current_default() {
+        let frozen = json!({"a": {"x": 1}});
+        let current = json!({"a": {"x": 1, "new": 0}});
+        let at_default = json!({"a": {"x": 1, "new": 0}});
+        let moved = json!({"a": {"x": 1, "new": 5}});
+        assert_eq!(difference(&at_default, Some(&frozen), Some(&current)), None);
+        assert_eq!(
+            difference(&moved, Some(&frozen), Some(&current)),
+            Some(json!({"a": {"new": 5}}))
+        );
+        // A whole value (an enum's variant, an array) differs as a whole.
+        let frozen = json!({"p": "off"});
+        let v = json!({"p": {"stillness": {"window": 100}}});
+        assert_eq!(
+            difference(&v, Some(&frozen), Some(&frozen)),
+            Some(v.clone())
+        );
+    }
+
+    #[test]
+    fn the_replica_and_the_version_enter_the_id() {
+        let s = Scenario::default();
+        assert_ne!(job_id(&s, 0), job_id(&s, 1));
+        let v1 = sha256_hex(&format!("{}#replica=0", identity_text(&s)))[..16].to_string();
+        assert_ne!(job_id(&s, 0), v1);
+    }
+}
