@@ -28,7 +28,10 @@ const WAIT: Duration = Duration::from_secs(300);
 /// Four jobs of one to five seconds each: a narrow box, two layers, t_c = 1e-4 (at
 /// MODEL.md's 1e-6 a resting bed costs millions of events per t0). The checkpoint interval
 /// is long here; the cancellation case passes a short one to `sweep slurm`.
-const SWEEP: &str = r#"{"name": "slurmtest", "seed": 11, "seeds": 2,
+/// Under the `bare` numerics, whose 2-layer bed keeps rattling: the cancel test must catch a
+/// task running with a checkpoint, which a bed frozen by the production preset's sleeping
+/// finishes too soon to show.
+const SWEEP: &str = r#"{"name": "slurmtest", "seed": 11, "seeds": 2, "numerics": "bare",
     "checkpoint_seconds": 600,
     "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}},
              "collision": {"t_c": 1e-4}, "run": {"t_end": 15}},

@@ -15,13 +15,13 @@ fn one_and_two_threads_give_identical_job_files() {
 
 #[test]
 fn one_and_two_threads_give_identical_job_files_with_beds_asleep() {
-    // The stillness criterion on a 0.1 t0 window, with a bed below threshold that falls
+    // The stillness policy on a 0.1 t0 window, with a bed below threshold that falls
     // asleep (its wakes take the load above them), and two that move.
     let d = scratch("threads-sleep");
     let plain = tiny_def("t", 1.5, &[0.5, 5.0], &[0.5], 2);
     let asleep = plain.replacen(
         r#""base": {"#,
-        r#""base": {"sleep": {"enabled": true, "criterion": "displacement", "sync_points": 10},"#,
+        r#""base": {"sleep": {"policy": {"stillness": {"window": 10}}},"#,
         1,
     );
     assert_ne!(plain, asleep);
