@@ -31,8 +31,10 @@ pub enum Numerics {
     /// stillness policy at its defaults ([`crate::scenario::Stillness`], wake 0.1 l0/t0).
     /// Measured at the seven near-threshold points (BENCHMARKS.md, *Fast default*): a
     /// resting bed costs 50–270× fewer events than at t_c = 10⁻⁵ with no shortcut, and
-    /// q_sat, q_creep and q_saltation stay within 1.4σ of that setting everywhere; against
-    /// the converged model (the `Model` preset) only the resting points are measured so far.
+    /// q_sat, q_creep and q_saltation stay within 1.4σ of that setting there; against the
+    /// converged model (the `Model` preset) only the resting points are measured so far. At
+    /// parabolic u* = 0.3, a creeping bed, q_sat reads 2.7 % low (z = −2.9 over 20 seeds):
+    /// its deep creep freezes.
     #[default]
     Production,
     /// t_c = 10⁻⁵ with no shortcut: the production preset until 2026-12-21, kept as the

@@ -7,13 +7,12 @@
 //!
 //! **The prior.** [`LOG`] and [`PARABOLIC`] are the median job seconds per t0 (one thread
 //! per job, whole run from the fresh bed) of the standard scene (L = 32, six layers, N =
-//! 372) at the production numerics, from the committed overnight sweeps: `results/log`
-//! (2026-12-15, engine of `eeb7d5e`, 2 threads) and `results/parabolic-moving`
-//! (2026-12-20, engine of `73972b2`, 1 thread); parabolic u* = 0.05 from the scheme-off
-//! reference of BENCHMARKS.md's sleeping study (2217–3033 s a job, 3 jobs on 2 cores) and
-//! 0.06–0.08, never run to the end, interpolated. Between grid points the cost is
-//! interpolated in log u* and log cost; outside, the nearest end holds. A job is projected
-//! as table × t_end × N / 372 (the cost per grain is roughly constant at fixed u*).
+//! 372) at the production numerics (t_c = 10⁻⁵, velocity floor, sleeping), from the
+//! committed overnight sweeps `results/log` and `results/parabolic` (2026-12-21, 2 threads,
+//! beside test builds for part of each run, so the cheap high-u* jobs read up to 1.5× their
+//! quiet cost). Between grid points the cost is interpolated in log u* and log cost; outside,
+//! the nearest end holds. A job is projected as table × t_end × N / 372 (the cost per grain
+//! is roughly constant at fixed u*).
 //!
 //! **The correction.** Other numerics (a smaller t_c, sleeping), other boxes and another
 //! machine move the cost by factors the table cannot know, so the ETA scales the
@@ -28,44 +27,47 @@ use std::collections::BTreeMap;
 
 /// Job seconds per t0 of the standard scene, log profile (quadratic drag): (u*, s/t0).
 pub const LOG: [(f64, f64); 17] = [
-    (1.0, 10.97),
-    (1.25, 7.86),
-    (1.5, 1.66),
-    (1.75, 1.15),
-    (2.0, 1.04),
-    (2.5, 0.78),
-    (3.0, 0.26),
-    (4.0, 0.098),
-    (5.0, 0.038),
-    (6.0, 0.019),
-    (8.0, 0.015),
-    (10.0, 0.014),
-    (12.0, 0.014),
-    (15.0, 0.015),
-    (20.0, 0.016),
-    (25.0, 0.018),
-    (30.0, 0.019),
+    (1.0, 0.213),
+    (1.25, 0.163),
+    (1.5, 1.52),
+    (1.75, 0.502),
+    (2.0, 0.74),
+    (2.5, 0.452),
+    (3.0, 0.123),
+    (4.0, 0.059),
+    (5.0, 0.075),
+    (6.0, 0.0583),
+    (8.0, 0.0253),
+    (10.0, 0.0391),
+    (12.0, 0.0409),
+    (15.0, 0.0389),
+    (20.0, 0.026),
+    (25.0, 0.0224),
+    (30.0, 0.0242),
 ];
 
 /// Job seconds per t0 of the standard scene, parabolic profile (linear drag): (u*, s/t0).
-pub const PARABOLIC: [(f64, f64); 17] = [
-    (0.05, 25.0),
-    (0.1, 5.16),
-    (0.12, 1.38),
-    (0.15, 1.16),
-    (0.2, 0.67),
-    (0.3, 0.35),
-    (0.5, 0.15),
-    (0.75, 0.028),
-    (1.0, 0.015),
-    (1.25, 0.015),
-    (1.5, 0.013),
-    (1.75, 0.014),
-    (2.0, 0.014),
-    (2.5, 0.024),
-    (3.0, 0.031),
-    (4.0, 0.07),
-    (5.0, 0.10),
+pub const PARABOLIC: [(f64, f64); 20] = [
+    (0.05, 0.0636),
+    (0.06, 0.0876),
+    (0.07, 0.117),
+    (0.08, 0.118),
+    (0.1, 0.766),
+    (0.12, 0.629),
+    (0.15, 0.426),
+    (0.2, 0.337),
+    (0.3, 0.15),
+    (0.5, 0.0531),
+    (0.75, 0.0331),
+    (1.0, 0.0249),
+    (1.25, 0.0213),
+    (1.5, 0.0188),
+    (1.75, 0.0173),
+    (2.0, 0.0176),
+    (2.5, 0.0328),
+    (3.0, 0.0466),
+    (4.0, 0.0764),
+    (5.0, 0.0756),
 ];
 
 /// Grains of the standard scene, the table's N.
@@ -250,10 +252,10 @@ mod tests {
         }
         // Geometric mean halfway in log u*: between 1 and 1.25 at √(1 · 1.25).
         let mid = seconds_per_t0(Profile::Log, 1.25f64.sqrt());
-        assert!((mid - (10.97f64 * 7.86).sqrt()).abs() < 1e-9);
+        assert!((mid - (LOG[0].1 * LOG[1].1).sqrt()).abs() < 1e-9);
         // Beyond the ends the nearest end holds.
-        assert_eq!(seconds_per_t0(Profile::Log, 0.5), 10.97);
-        assert_eq!(seconds_per_t0(Profile::Parabolic, 9.0), 0.10);
+        assert_eq!(seconds_per_t0(Profile::Log, 0.5), LOG[0].1);
+        assert_eq!(seconds_per_t0(Profile::Parabolic, 9.0), PARABOLIC[19].1);
     }
 
     #[test]
@@ -262,11 +264,12 @@ mod tests {
         s.fluid.u_star = 2.0;
         s.run.t_end = 100.0;
         assert_eq!(grains(&s), STANDARD_GRAINS);
-        assert!((projected_seconds(&s) - 104.0).abs() < 1e-9);
+        let at_2 = 100.0 * seconds_per_t0(Profile::Log, 2.0);
+        assert!((projected_seconds(&s) - at_2).abs() < 1e-9);
         s.domain.width = 64.0;
         let n = sediment_core::bed::bed_size(&s, 6) as f64;
         assert!(n > 700.0);
-        assert!((projected_seconds(&s) - 104.0 * n / STANDARD_GRAINS).abs() < 1e-9);
+        assert!((projected_seconds(&s) - at_2 * n / STANDARD_GRAINS).abs() < 1e-9);
     }
 
     #[test]
