@@ -4,6 +4,10 @@
 //! bad value into a [`ScenarioError`] naming the field and its allowed range. It does not
 //! build the initial state (see [`crate::bed`]) nor interpret the parameters.
 //!
+//! One file per section with its types, defaults and validation: `grains.rs`, `drag.rs`,
+//! `stop.rs`, `observe.rs`, `sleep.rs`; the small ones (box, collision, fluid, run, steady)
+//! are here with the scenario itself, the error type and the range checks they all share.
+//!
 //! Units: lengths in l0, times in t0, masses in grain masses (every grain has mass 1).
 //! Unknown fields are rejected at deserialisation (`deny_unknown_fields`) so a typo is an
 //! error, not a silently ignored setting.
@@ -13,14 +17,18 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 mod drag;
+mod grains;
 mod observe;
 mod sleep;
+mod stop;
 pub use drag::{
     Drag, DragLaw, DragLawChoice, KickScheme, DEFAULT_CD_MODEL, DEFAULT_DENSITY_RATIO,
     DEFAULT_VISCOSITY,
 };
+pub use grains::{ExplicitGrain, Grains, InitialState};
 pub use observe::{FluxVelocity, Observe, PdfConfig, ProfilesConfig, RegimesConfig};
 pub use sleep::{Sleep, SleepPolicy, Stillness, WakeRule};
+pub use stop::Stop;
 
 /// A scenario parameter outside its allowed range.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -72,64 +80,6 @@ pub struct Domain {
     pub width: f64,
     /// Fluid depth h (l0): the surface wall's height.
     pub height: f64,
-}
-
-/// Grain sizes and the initial configuration.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Grains {
-    /// Diameter of the small grains (l0).
-    pub d_small: f64,
-    /// Diameter of the large grains (l0).
-    pub d_large: f64,
-    /// Fraction of grains that are large, in [0, 1]; assigned at random from the seed.
-    pub large_fraction: f64,
-    /// How the initial state is built.
-    pub init: InitialState,
-}
-
-/// Initial configurations.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "snake_case", tag = "kind")]
-pub enum InitialState {
-    /// A bed of `layers` layers resting on the plate, built by seeded deposition
-    /// ([`crate::bed`]): N = layers × round(L / mean diameter).
-    Bed {
-        /// Number of layers.
-        layers: u32,
-        /// Each velocity component drawn uniformly in ±`speed` (l0/t0).
-        speed: f64,
-    },
-    /// `n` grains on a triangular lattice spread over the whole box at the packing fraction
-    /// the box implies, with velocity components uniform in ±`speed`: the elastic-gas tests.
-    Lattice {
-        /// Number of grains.
-        n: u32,
-        /// Each velocity component drawn uniformly in ±`speed`, then the mean removed.
-        speed: f64,
-    },
-    /// Grains given one by one (e.g. a configuration saved from another run, or contacts and
-    /// exact ties for stress tests). Touching is allowed, overlapping is not.
-    Explicit {
-        /// The grains.
-        grains: Vec<ExplicitGrain>,
-    },
-}
-
-/// One grain of an [`InitialState::Explicit`] configuration.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ExplicitGrain {
-    /// Horizontal position (l0), in [0, L).
-    pub x: f64,
-    /// Height of the centre (l0), in [d/2, h − d/2].
-    pub y: f64,
-    /// Horizontal velocity (l0/t0).
-    pub vx: f64,
-    /// Vertical velocity (l0/t0).
-    pub vy: f64,
-    /// Diameter (l0), > 0; the cell list uses the largest of these and the mixture's.
-    pub d: f64,
 }
 
 /// The pair collision rule and the TC model (MODEL.md).
@@ -194,30 +144,6 @@ pub struct Run {
     pub seed: u64,
 }
 
-/// Adaptive run length ([`crate::stopping`]). Off by default: every run lasts `run.t_end`.
-/// On, `run.t_end` becomes the maximum: at every check (each `check_interval`, and at
-/// `run.t_end`) the flux series is analysed as at the end of a run, and the run stops once
-/// the transient is over, the steady part lasts at least `min_steady`, and the standard
-/// error of q_sat is at most max(`target_rel_err` · |q_sat|, `abs_err`). The absolute floor
-/// exists because a relative target can never be met where q_sat ≈ 0 (below threshold).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Stop {
-    /// Whether a run may stop before `run.t_end`. Needs `observe.flux`.
-    pub enabled: bool,
-    /// Target standard error of q_sat relative to |q_sat|, in [0, 1); 0 leaves only
-    /// `abs_err`.
-    pub target_rel_err: f64,
-    /// Absolute floor of the target (l0²/t0), >= 0: a run whose q_sat standard error is
-    /// below it stops even if the relative target is out of reach (q_sat ≈ 0). 0 = no floor.
-    pub abs_err: f64,
-    /// Minimum duration of the steady part (t0) after the MSER cut, >= 0.
-    pub min_steady: f64,
-    /// Simulated time between checks (t0), >= `drag.interval`; rounded to a whole number of
-    /// drag intervals, since checks happen at sync points.
-    pub check_interval: f64,
-}
-
 /// Steady-state detection parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -255,20 +181,6 @@ impl Default for Domain {
     }
 }
 
-impl Default for Grains {
-    fn default() -> Self {
-        Grains {
-            d_small: 0.5,
-            d_large: 0.6,
-            large_fraction: 0.2,
-            init: InitialState::Bed {
-                layers: 6,
-                speed: 0.01,
-            },
-        }
-    }
-}
-
 impl Default for Collision {
     fn default() -> Self {
         Collision {
@@ -297,18 +209,6 @@ impl Default for Run {
             t_end: 100.0,
             sample_interval: 0.1,
             seed: 1,
-        }
-    }
-}
-
-impl Default for Stop {
-    fn default() -> Self {
-        Stop {
-            enabled: false,
-            target_rel_err: 0.02,
-            abs_err: 1e-3,
-            min_steady: 50.0,
-            check_interval: 1.0,
         }
     }
 }
@@ -408,130 +308,6 @@ impl Scenario {
             return Err(err("steady.batches", self.steady.batches, ">= 2".into()));
         }
         self.sleep.validate()
-    }
-
-    fn validate_init(&self) -> Result<(), ScenarioError> {
-        match self.grains.init {
-            InitialState::Bed { layers, speed } => {
-                if layers < 1 {
-                    return Err(err("grains.init.layers", layers, ">= 1".into()));
-                }
-                non_negative("grains.init.speed", speed)?;
-                // Deposition packs at most a little looser than random close packing; a bed
-                // needs about layers × d_max of height plus room to move.
-                let need = (layers as f64 + 2.0) * self.max_diameter();
-                if need > self.domain.height {
-                    return Err(err(
-                        "grains.init.layers",
-                        layers,
-                        format!(
-                            "small enough that (layers + 2) × d_max = {need} fits under box.height = {}",
-                            self.domain.height
-                        ),
-                    ));
-                }
-            }
-            InitialState::Explicit { ref grains } => self.validate_explicit(grains)?,
-            InitialState::Lattice { n, speed } => {
-                if n < 1 {
-                    return Err(err("grains.init.n", n, ">= 1".into()));
-                }
-                non_negative("grains.init.speed", speed)?;
-                let dmax = self.max_diameter();
-                let area = self.domain.width * (self.domain.height - dmax);
-                let phi = n as f64 * std::f64::consts::PI * dmax * dmax / 4.0 / area;
-                if phi > 0.85 {
-                    return Err(err(
-                        "grains.init.n",
-                        n,
-                        format!("small enough for a lattice in the box (packing fraction {phi:.3} > 0.85)"),
-                    ));
-                }
-            }
-        }
-        Ok(())
-    }
-
-    fn validate_explicit(&self, grains: &[ExplicitGrain]) -> Result<(), ScenarioError> {
-        const F: &str = "grains.init.grains";
-        if grains.is_empty() {
-            return Err(err(F, 0, "a non-empty list".into()));
-        }
-        let (l, h) = (self.domain.width, self.domain.height);
-        for (k, g) in grains.iter().enumerate() {
-            let r = 0.5 * g.d;
-            let ok = [g.x, g.y, g.vx, g.vy, g.d].iter().all(|v| v.is_finite());
-            if !ok || g.d <= 0.0 || !(0.0..l).contains(&g.x) || g.y < r || g.y > h - r {
-                return Err(err(
-                    F,
-                    format!("grain {k} {g:?}"),
-                    format!("finite, d > 0, x in [0, {l}), y in [d/2, {h} - d/2]"),
-                ));
-            }
-        }
-        for (a, ga) in grains.iter().enumerate() {
-            for (b, gb) in grains.iter().enumerate().skip(a + 1) {
-                let mut dx = (ga.x - gb.x).abs();
-                dx = dx.min(l - dx);
-                let dy = ga.y - gb.y;
-                let sigma = 0.5 * (ga.d + gb.d);
-                if dx * dx + dy * dy < sigma * sigma * (1.0 - 1e-12) {
-                    return Err(err(
-                        F,
-                        format!("grains {a} and {b}"),
-                        "not overlapping".into(),
-                    ));
-                }
-            }
-        }
-        Ok(())
-    }
-
-    fn validate_stop(&self) -> Result<(), ScenarioError> {
-        let s = &self.stop;
-        if !(s.target_rel_err.is_finite() && (0.0..1.0).contains(&s.target_rel_err)) {
-            return Err(err(
-                "stop.target_rel_err",
-                s.target_rel_err,
-                "in [0, 1)".into(),
-            ));
-        }
-        non_negative("stop.abs_err", s.abs_err)?;
-        if s.target_rel_err == 0.0 && s.abs_err == 0.0 {
-            return Err(err(
-                "stop.abs_err",
-                s.abs_err,
-                "> 0 when stop.target_rel_err = 0 (otherwise no target can be met)".into(),
-            ));
-        }
-        non_negative("stop.min_steady", s.min_steady)?;
-        positive("stop.check_interval", s.check_interval)?;
-        // Cross-checks against the run only matter if the rule is on: a disabled rule's
-        // defaults must not reject a short run, nor a gas that syncs every 100 t0.
-        if s.enabled {
-            if s.check_interval < self.drag.interval {
-                return Err(err(
-                    "stop.check_interval",
-                    s.check_interval,
-                    format!(">= drag.interval = {}", self.drag.interval),
-                ));
-            }
-            if !self.observe.flux {
-                return Err(err(
-                    "stop.enabled",
-                    s.enabled,
-                    "false unless observe.flux = true (the rule reads q(t))".into(),
-                ));
-            }
-            if s.min_steady >= self.run.t_end {
-                return Err(err(
-                    "stop.min_steady",
-                    s.min_steady,
-                    format!("< run.t_end = {} (the maximum run length)", self.run.t_end),
-                ));
-            }
-        }
-        Ok(())
     }
 }
 
