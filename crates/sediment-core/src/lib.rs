@@ -341,9 +341,9 @@
 //! production's freezes (0 in all five seeds), so production may read the parabolic
 //! threshold slightly high. The converged reference where the bed moves is still to be run
 //! (`sweeps/reference-moving.json`; issue #23). **Beyond those points**, at parabolic u* =
-//! 0.3 (a creeping bed) production reads q_sat 2.7 % below bare over 20 seeds each (26.60
-//! ± 0.21 against 27.33 ± 0.14, z = −2.9): deep creep slower than the stillness policy's
-//! 0.01 l0 per window freezes (the limit *Sleeping grains* states). Not yet corrected.
+//! 0.3 (a creeping bed) production reads q_sat 1.8 % below bare over 30 seeds each (26.61
+//! ± 0.17 against 27.11 ± 0.13, z = −2.3), the floor and sleeping together (neither alone
+//! is resolved; a stiller sleep criterion does not remove it). Not yet corrected.
 //!
 //! ## Known cost: resting contacts under the TC model
 //! Inelastic grains resting on each other (and on the elastic plate) under gravity collide

@@ -33,8 +33,8 @@ pub enum Numerics {
     /// resting bed costs 50–270× fewer events than at t_c = 10⁻⁵ with no shortcut, and
     /// q_sat, q_creep and q_saltation stay within 1.4σ of that setting there; against the
     /// converged model (the `Model` preset) only the resting points are measured so far. At
-    /// parabolic u* = 0.3, a creeping bed, q_sat reads 2.7 % low (z = −2.9 over 20 seeds):
-    /// its deep creep freezes.
+    /// parabolic u* = 0.3, a creeping bed, q_sat reads 1.8 % low (z = −2.3 over 30 seeds),
+    /// not yet located.
     #[default]
     Production,
     /// t_c = 10⁻⁵ with no shortcut: the production preset until 2026-12-21, kept as the
