@@ -68,10 +68,18 @@ impl Numerics {
         match self {
             Numerics::Model => json!({"collision": {"t_c": 1e-6}}),
             Numerics::Bare => json!({"collision": {"t_c": 1e-5}}),
-            Numerics::Production => json!({
-                "collision": {"t_c": 1e-5, "elastic_speed": 0.03},
-                "sleep": {"policy": {"stillness": {}}},
-            }),
+            // Bare's numerics with the two shortcuts on: the t_c lives in one place.
+            Numerics::Production => {
+                let mut v = Numerics::Bare.overrides();
+                deep_merge(
+                    &mut v,
+                    &json!({
+                        "collision": {"elastic_speed": 0.03},
+                        "sleep": {"policy": {"stillness": {}}},
+                    }),
+                );
+                v
+            }
         }
     }
 

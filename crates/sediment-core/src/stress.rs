@@ -284,10 +284,7 @@ fn sleeping_thick_bed(t_c: f64, t_end: f64) -> Scenario {
 /// sync points) instead of its default 1 t0, so that grains fall asleep, and are woken,
 /// within the short forms.
 pub fn sleep_on(s: &mut Scenario) {
-    s.sleep = crate::scenario::Sleep::stillness_default();
-    if let crate::scenario::SleepPolicy::Stillness(p) = &mut s.sleep.policy {
-        p.window = 10;
-    }
+    s.sleep = crate::scenario::Sleep::stillness_over(10);
 }
 
 fn top_wall(profile: Profile, u: f64, t_end: f64) -> Scenario {

@@ -114,8 +114,17 @@ impl Sleep {
 
     /// The shortcut on, under the stillness policy at its defaults.
     pub fn stillness_default() -> Self {
+        Self::stillness_over(Stillness::default().window)
+    }
+
+    /// The shortcut on, under the stillness policy over a `window` of sync points, its
+    /// other parameters and the wake rule at their defaults.
+    pub fn stillness_over(window: u32) -> Self {
         Sleep {
-            policy: SleepPolicy::Stillness(Stillness::default()),
+            policy: SleepPolicy::Stillness(Stillness {
+                window,
+                ..Stillness::default()
+            }),
             wake: WakeRule::default(),
         }
     }
@@ -167,11 +176,7 @@ mod tests {
 
     #[test]
     fn a_bad_field_is_named_with_its_range() {
-        let mut s = Sleep::stillness_default();
-        if let SleepPolicy::Stillness(p) = &mut s.policy {
-            p.window = 0;
-        }
-        let e = s.validate().unwrap_err().to_string();
+        let e = Sleep::stillness_over(0).validate().unwrap_err().to_string();
         assert!(
             e.contains("sleep.policy.stillness.window") && e.contains(">= 1"),
             "{e}"

@@ -286,10 +286,7 @@ mod tests {
             window_t0: 0.2,
         };
         let on = |s: &mut Scenario| {
-            s.sleep = sediment_core::scenario::Sleep::stillness_default();
-            if let sediment_core::scenario::SleepPolicy::Stillness(p) = &mut s.sleep.policy {
-                p.window = 5;
-            }
+            s.sleep = sediment_core::scenario::Sleep::stillness_over(5);
         };
         let r = row(plan, Profile::Log, DragLawChoice::Auto, 10.0, &on).unwrap();
         assert_eq!(

@@ -13,6 +13,7 @@ use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha20Rng;
 use sediment_core::Scenario;
 use serde_json::{Map, Value};
+use std::sync::OnceLock;
 
 /// The identity scheme's version, the first bytes of every hashed text. Bump it, and
 /// regenerate `identity_defaults.json` (`SEDIMENT_WRITE_IDENTITY_DEFAULTS=1 cargo test -p
@@ -23,9 +24,18 @@ pub const IDENTITY_VERSION: &str = "identity-v2";
 /// The default scenario's JSON as of [`IDENTITY_VERSION`].
 const FROZEN_DEFAULTS: &str = include_str!("identity_defaults.json");
 
-/// The frozen defaults, parsed.
-pub fn frozen_defaults() -> Value {
-    serde_json::from_str(FROZEN_DEFAULTS).expect("identity_defaults.json is JSON")
+/// The frozen defaults, parsed once.
+pub fn frozen_defaults() -> &'static Value {
+    static FROZEN: OnceLock<Value> = OnceLock::new();
+    FROZEN.get_or_init(|| {
+        serde_json::from_str(FROZEN_DEFAULTS).expect("identity_defaults.json is JSON")
+    })
+}
+
+/// The engine's current default scenario as JSON, serialised once.
+fn current_defaults() -> &'static Value {
+    static CURRENT: OnceLock<Value> = OnceLock::new();
+    CURRENT.get_or_init(|| serde_json::to_value(Scenario::default()).expect("defaults serialise"))
 }
 
 /// The leaves of `v` that differ from `base` (objects compared key by key, every other
@@ -56,8 +66,7 @@ fn difference(v: &Value, base: Option<&Value>, current: Option<&Value>) -> Optio
 pub fn identity_text(scenario: &Scenario) -> String {
     let mut v = serde_json::to_value(scenario).expect("a scenario always serialises");
     remove_path(&mut v, "run.seed");
-    let current = serde_json::to_value(Scenario::default()).expect("defaults serialise");
-    let diff = difference(&v, Some(&frozen_defaults()), Some(&current))
+    let diff = difference(&v, Some(frozen_defaults()), Some(current_defaults()))
         .unwrap_or(Value::Object(Map::new()));
     to_canonical(&diff)
 }
@@ -130,7 +139,7 @@ mod tests {
             return;
         }
         let mut changed = Vec::new();
-        changed_leaves(&frozen_defaults(), &current, "", &mut changed);
+        changed_leaves(frozen_defaults(), &current, "", &mut changed);
         assert!(
             changed.is_empty(),
             "the engine's defaults moved since {IDENTITY_VERSION} was fixed: {changed:?}; \
