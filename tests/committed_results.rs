@@ -14,12 +14,12 @@ use sweep::store;
 
 /// The sweeps whose results are committed. A sweep joins this list when its full run is
 /// committed (the `.gitignore` lets exactly these files through).
-const COMMITTED: [&str; 2] = ["log", "parabolic"];
+const COMMITTED: [&str; 3] = ["log", "parabolic", "threshold"];
 
 /// Sweeps in progress across sessions: only their `sweep.json`, finished job files and
 /// checkpoints are let through, so the next session resumes them (they join COMMITTED,
 /// without their job files, when their summary is committed).
-const IN_PROGRESS: [&str; 1] = ["threshold"];
+const IN_PROGRESS: [&str; 0] = [];
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
