@@ -66,9 +66,43 @@ struct GrainHop {
     y_takeoff: f64,
     /// Highest centre height since that contact, up to the last velocity change (l0).
     apex: f64,
-    /// Samples taken while it moved since that contact: (sample index, flux velocity).
-    pending: Vec<(u32, f64)>,
+    /// Samples taken while it moved since that contact.
+    pending: Vec<Held>,
 }
+
+/// A moving grain's sample, held until its class is known.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Held {
+    /// Sample index.
+    k: u32,
+    /// Flux velocity (l0/t0).
+    u: f64,
+    /// Height bin of its centre ([`HeightBins`]; 0 without them).
+    bin: u16,
+}
+
+/// The height bins of the class densities, and the block of samples they are summed over
+/// (the MSER batch, so the steady part is summed exactly).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub(crate) struct HeightBins {
+    /// Bins over [0, height], ≥ 1, ≤ 65 536.
+    pub bins: usize,
+    /// Box height (l0).
+    pub height: f64,
+    /// Samples per block, ≥ 1.
+    pub block: usize,
+}
+
+impl HeightBins {
+    fn bin(&self, y: f64) -> u16 {
+        let b = (y / self.height * self.bins as f64).floor();
+        b.clamp(0.0, (self.bins - 1) as f64) as u16
+    }
+}
+
+/// The classes a density is kept for: rest, creep (motion in the bed and low hops),
+/// saltation.
+pub(crate) const DENSITY_CLASSES: usize = 3;
 
 /// What a grain is doing now under the hop criterion (for a movie).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -99,6 +133,11 @@ pub(crate) struct HopSums {
     pub hops_low: u64,
     /// Hops classified as saltation.
     pub hops_saltation: u64,
+    /// Per block × class (rest, creep, saltation) × height bin: grain samples (empty
+    /// without height bins).
+    pub density: Vec<u32>,
+    /// Moving grains' samples per sample: the denominator of the saltating share.
+    pub n_moving: Vec<u32>,
 }
 
 /// The hop split. Serialisable: part of a checkpoint.
@@ -118,6 +157,12 @@ pub(crate) struct HopTracker {
     n_saltation: Vec<u32>,
     hops_low: u64,
     hops_saltation: u64,
+    /// Class densities' bins (`None`: not kept). Absent in checkpoints written before.
+    #[serde(default)]
+    heights: Option<HeightBins>,
+    /// Per block × class × bin: grain samples ([`HopSums::density`]).
+    #[serde(default)]
+    density: Vec<u32>,
 }
 
 /// Highest centre height of grain `g` along its parabola from its own clock to `t`.
@@ -137,7 +182,14 @@ pub(crate) fn highest_until(g: &Grain, t: f64, gravity: f64) -> f64 {
 
 impl HopTracker {
     /// Every grain in the bed at `t`, its take-off height where it is.
-    pub(crate) fn new(grains: &GrainSet, t: f64, bed: BedRule, rise: f64, gravity: f64) -> Self {
+    pub(crate) fn new(
+        grains: &GrainSet,
+        t: f64,
+        bed: BedRule,
+        rise: f64,
+        gravity: f64,
+        heights: Option<HeightBins>,
+    ) -> Self {
         let grains = grains
             .grains
             .iter()
@@ -164,7 +216,15 @@ impl HopTracker {
             n_saltation: Vec::new(),
             hops_low: 0,
             hops_saltation: 0,
+            heights,
+            density: Vec::new(),
         }
+    }
+
+    /// Index of (sample `k`, `class`, `bin`) in the density blocks.
+    fn density_at(&self, k: usize, class: usize, bin: u16) -> Option<usize> {
+        let h = self.heights?;
+        Some(((k / h.block) * DENSITY_CLASSES + class) * h.bins + bin as usize)
     }
 
     /// Whether grain `i` touched the bed less than `bed_contact_time` before `t`.
@@ -187,15 +247,31 @@ impl HopTracker {
     /// ones held until their bed interval ends. A sleeper is the bed: it has no contacts of
     /// its own, so its bed contact is renewed here.
     pub(crate) fn sample(&mut self, k: usize, t: f64, grains: &GrainSet, rest: &[bool], u: &[f64]) {
+        if let Some(hb) = self.heights {
+            if k % hb.block == 0 {
+                let row = DENSITY_CLASSES * hb.bins;
+                self.density.resize((k / hb.block + 1) * row, 0);
+            }
+        }
         let mut sum_rest = 0.0;
-        for (((h, g), &r), &u) in self.grains.iter_mut().zip(&grains.grains).zip(rest).zip(u) {
+        let heights = self.heights;
+        for (i, ((g, &r), &u)) in grains.grains.iter().zip(rest).zip(u).enumerate() {
             if g.asleep {
+                let h = &mut self.grains[i];
                 (h.t_bed, h.y_takeoff, h.apex) = (t, g.y, g.y);
             }
+            let bin = heights.map_or(0, |hb| hb.bin(vertical_at(g, t, self.gravity).0));
             if r {
                 sum_rest += u;
+                if let Some(at) = self.density_at(k, 0, bin) {
+                    self.density[at] += 1;
+                }
             } else {
-                h.pending.push((k as u32, u));
+                self.grains[i].pending.push(Held {
+                    k: k as u32,
+                    u,
+                    bin,
+                });
             }
         }
         debug_assert_eq!(self.creep.len(), k);
@@ -257,14 +333,18 @@ impl HopTracker {
         }
     }
 
-    fn book(&mut self, pending: &[(u32, f64)], class: Class) {
+    fn book(&mut self, pending: &[Held], class: Class) {
         match class {
             Class::Low => self.hops_low += 1,
             Class::Saltation => self.hops_saltation += 1,
             Class::Bed => {}
         }
-        for &(k, u) in pending {
+        let c = if class == Class::Saltation { 2 } else { 1 };
+        for &Held { k, u, bin } in pending {
             let k = k as usize;
+            if let Some(at) = self.density_at(k, c, bin) {
+                self.density[at] += 1;
+            }
             match class {
                 Class::Saltation => {
                     self.saltation[k] += u;
@@ -303,6 +383,9 @@ impl HopTracker {
             let pending = std::mem::take(&mut done.grains[i].pending);
             done.book(&pending, class);
         }
+        let n_moving = (0..done.n_bed.len())
+            .map(|k| done.n_bed[k] + done.n_low[k] + done.n_saltation[k])
+            .collect();
         HopSums {
             creep: done.creep,
             saltation: done.saltation,
@@ -311,6 +394,8 @@ impl HopTracker {
             n_saltation: done.n_saltation,
             hops_low: done.hops_low,
             hops_saltation: done.hops_saltation,
+            density: done.density,
+            n_moving,
         }
     }
 
@@ -403,7 +488,7 @@ mod tests {
 
     fn tracker(gs: &GrainSet) -> HopTracker {
         // Saltation above 0.5 l0 over take-off.
-        HopTracker::new(gs, 0.0, BED, 0.5, G)
+        HopTracker::new(gs, 0.0, BED, 0.5, G, None)
     }
 
     /// Samples k = `from` .. `to` (at t = 0.1 k) with the grains' flux velocity their v_x,

@@ -386,6 +386,7 @@ pub mod drag;
 pub mod event_queue;
 pub mod flight;
 pub mod fluid;
+pub mod frames;
 pub mod grain;
 pub mod hops;
 pub mod inspect;
@@ -405,11 +406,12 @@ pub mod stopping;
 pub mod stress;
 pub mod surface;
 
+pub use frames::FrameClass;
 pub use hops::HopNow;
 pub use numerics::Numerics;
 pub use output::{
-    Counters, EnergySeries, FluxSeries, HeightProfiles, HopSplit, RegimeSeries, RunOutput,
-    SegregationSeries, SteadyState, StopReason, StopRecord, VelocityPdf,
+    Counters, EnergySeries, FluxSeries, HeightProfiles, HopSplit, MovieFrames, RegimeSeries,
+    RunOutput, SegregationSeries, SteadyState, StopReason, StopRecord, VelocityPdf,
 };
 pub use regimes::{GrainClass, RegimeNow, RegimeSnapshot};
 pub use scenario::{Profile, Scenario, ScenarioError};

@@ -11,11 +11,14 @@
 
 use crate::displacement::Displacements;
 use crate::flight::vertical_at;
+use crate::frames::FrameRecorder;
 use crate::grain::GrainSet;
+use crate::hops::HeightBins;
+use crate::output::MovieFrames;
 use crate::output::{
     EnergySeries, FluxSeries, HeightProfiles, RegimeSeries, SegregationSeries, VelocityPdf,
 };
-use crate::regimes::{Contact, RegimeSnapshot, RegimesAccumulator};
+use crate::regimes::{Contact, PdfSplit, RegimeSnapshot, RegimesAccumulator};
 use crate::scenario::{FluxVelocity, PdfConfig, Scenario, SteadyConfig};
 use crate::segregation::{large_above, SegregationAccumulator};
 use serde::{Deserialize, Serialize};
@@ -71,6 +74,9 @@ pub struct Observers {
     profiles: Option<ProfileAccumulator>,
     regimes: Option<RegimesAccumulator>,
     segregation: Option<SegregationAccumulator>,
+    /// Absent in checkpoints written before frames existed: such a run keeps none.
+    #[serde(default)]
+    frames: Option<FrameRecorder>,
 }
 
 impl Observers {
@@ -106,17 +112,26 @@ impl Observers {
                 large_above: None,
             }),
             regimes: o.regimes.map(|cfg| {
+                let heights = o.profiles.as_ref().map(|p| HeightBins {
+                    bins: (p.bins as usize).min(u16::MAX as usize + 1),
+                    height: s.domain.height,
+                    block: s.steady.mser_batch.max(1) as usize,
+                });
                 RegimesAccumulator::new(
                     cfg,
                     s.domain.width,
                     s.domain.height,
                     s.gravity,
                     s.drag.interval,
+                    heights,
                 )
             }),
             segregation: o
                 .segregation
                 .then(|| SegregationAccumulator::new(s.gravity)),
+            frames: o
+                .frames
+                .map(|cfg| FrameRecorder::new(cfg, s.domain.width, s.gravity)),
         }
     }
 
@@ -158,7 +173,7 @@ impl Observers {
             (Some(p), Some(k)) => {
                 p.fast_split(k / self.block, self.frame, self.samples, self.block)
             }
-            _ => (f64::NAN, f64::NAN),
+            _ => PdfSplit::NONE,
         };
         let regimes = self
             .regimes
@@ -169,6 +184,15 @@ impl Observers {
             .as_ref()
             .map(|s| s.finish(self.dt_sample, cfg));
         (regimes, segregation)
+    }
+
+    /// The movie frames kept, if `observe.frames`.
+    pub fn finish_frames(&self) -> Option<MovieFrames> {
+        let criterion = match &self.regimes {
+            Some(r) => r.criterion_name(),
+            None => "none",
+        };
+        self.frames.as_ref().map(|f| f.finish(criterion))
     }
 
     /// Number of samples taken.
@@ -216,6 +240,13 @@ impl Observers {
         }
         if let Some(s) = &mut self.segregation {
             s.sample(t, grains);
+        }
+        if let Some(fr) = self.frames.as_mut().filter(|fr| fr.wants(self.samples)) {
+            let (classes, y_s) = match &self.regimes {
+                Some(r) => r.frame_classes(grains, t),
+                None => (Vec::new(), f64::NAN),
+            };
+            fr.record(self.samples, t, grains, u, &classes, y_s);
         }
         self.samples += 1;
     }
@@ -364,9 +395,9 @@ pub fn interior_minimum(counts: &[u64]) -> Option<usize> {
 }
 
 impl PdfAccumulator {
-    /// (velocity of the interior minimum, flux of the grains above it) over the blocks from
-    /// `first_block` on; NaN for both where there is no interior minimum.
-    fn fast_split(&self, first_block: usize, f: Frame, samples: usize, block: usize) -> (f64, f64) {
+    /// The split at the interior minimum over the blocks from `first_block` on
+    /// ([`PdfSplit::NONE`] where there is none).
+    fn fast_split(&self, first_block: usize, f: Frame, samples: usize, block: usize) -> PdfSplit {
         let nb = self.cfg.bins as usize;
         let mut counts = vec![0u64; nb];
         for blk in self.counts.chunks_exact(self.row()).skip(first_block) {
@@ -375,8 +406,10 @@ impl PdfAccumulator {
             }
         }
         let Some(m) = interior_minimum(&counts) else {
-            return (f64::NAN, f64::NAN);
+            return PdfSplit::NONE;
         };
+        let over: u64 = self.over.iter().skip(first_block).sum();
+        let n_fast = counts[m + 1..].iter().sum::<u64>() + over;
         let mut fast = 0.0;
         for blk in self.sum_vx.chunks_exact(nb).skip(first_block) {
             fast += blk[m + 1..].iter().sum::<f64>();
@@ -384,10 +417,11 @@ impl PdfAccumulator {
         fast += self.over_vx.iter().skip(first_block).sum::<f64>();
         let steady_samples = samples.saturating_sub(first_block * block).max(1);
         let dv = (self.cfg.v_max - self.cfg.v_min) / nb as f64;
-        (
-            self.cfg.v_min + (m as f64 + 0.5) * dv,
-            fast / (f.width * steady_samples as f64),
-        )
+        PdfSplit {
+            min_velocity: self.cfg.v_min + (m as f64 + 0.5) * dv,
+            q_fast: fast / (f.width * steady_samples as f64),
+            n_fast,
+        }
     }
 }
 

@@ -99,12 +99,23 @@ pub struct RegimeSeries {
     pub q_saltation_sat: f64,
     /// Its batch-means standard error.
     pub q_saltation_sat_stderr: f64,
+    /// Steady share of the moving grains in saltation flights: Σ saltating / Σ moving
+    /// grain samples over q's steady part (NaN without one).
+    #[serde(default = "nan")]
+    pub saltating_share_sat: f64,
     /// Velocity (l0/t0) of the steady velocity PDF's interior minimum (bin centre); NaN
     /// where the PDF has none or was not collected.
     pub pdf_min_velocity: f64,
     /// Steady flux (l0²/t0) of the grains faster than that minimum (bins above it and the
     /// overflow); NaN where there is no minimum.
     pub q_pdf_fast_sat: f64,
+    /// Steady share of the moving grains faster than that minimum, counted the same way
+    /// (NaN where there is no minimum).
+    #[serde(default = "nan")]
+    pub pdf_fast_share_sat: f64,
+    /// The criterion the regime readings lead with (`hop`, `free_flight`).
+    #[serde(default)]
+    pub lead_criterion: String,
     /// Top-wall hits per t0 over q's steady part (NaN without a steady state).
     pub top_hits_per_t0: f64,
     /// Flights classified as saltation over the run (ended, or open at its end).
@@ -143,12 +154,79 @@ pub struct HopSplit {
     pub q_saltation_sat: f64,
     /// Its batch-means standard error.
     pub q_saltation_sat_stderr: f64,
+    /// Steady share of the moving grains in saltation hops (Σ over q's steady part of
+    /// saltating over moving grain samples; NaN without one).
+    pub saltating_share_sat: f64,
+    /// Steady number density (grains per l0²) of resting grains per height bin of the
+    /// height profiles (`profiles.y_edges`); empty without profiles or a steady part.
+    pub density_rest: Vec<f64>,
+    /// The same for creeping grains (motion in the bed and low hops).
+    pub density_creep: Vec<f64>,
+    /// The same for saltating grains.
+    pub density_saltation: Vec<f64>,
     /// Low hops over the run (open ones at the end included).
     pub hops_low: u64,
     /// Saltation hops over the run (open ones at the end included).
     pub hops_saltation: u64,
     /// The criterion in words, with its parameters.
     pub criterion: String,
+}
+
+fn nan() -> f64 {
+    f64::NAN
+}
+
+/// Movie frames of the run's last samples ([`crate::frames`]). Per-grain arrays are
+/// frames × grains, row-major, grains by id.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct MovieFrames {
+    /// Frame instants (t0): sample instants of the run.
+    pub t: Vec<f64>,
+    /// Sample index of each frame (its q is `flux.q[sample]`).
+    pub sample: Vec<u64>,
+    /// Box width (l0): Σ u / width of a frame is q at its instant.
+    pub width: f64,
+    /// Grain radii (l0), by id.
+    pub radius: Vec<f64>,
+    /// Centre x in [0, width) (l0).
+    pub x: Vec<f32>,
+    /// Centre height (l0).
+    pub y: Vec<f32>,
+    /// Flux velocity of the sample (l0/t0): what q sums.
+    pub u: Vec<f32>,
+    /// Regime class under the lead criterion ([`crate::frames::FrameClass`] as a byte).
+    pub class: Vec<u8>,
+    /// Bed surface y_s per frame (l0; NaN without the regimes observer).
+    pub bed_surface: Vec<f64>,
+    /// The criterion the classes follow (`hop`, `free_flight`, `none`).
+    pub criterion: String,
+}
+
+impl MovieFrames {
+    /// Number of frames.
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    /// Whether no frame was kept.
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    /// Number of grains per frame.
+    pub fn grains(&self) -> usize {
+        self.radius.len()
+    }
+
+    /// q at frame `f` from its grains' flux velocities (l0²/t0).
+    pub fn q(&self, f: usize) -> f64 {
+        let n = self.grains();
+        self.u[f * n..(f + 1) * n]
+            .iter()
+            .map(|&u| u as f64)
+            .sum::<f64>()
+            / self.width
+    }
 }
 
 /// Size segregation over time ([`crate::segregation`]).
@@ -325,6 +403,9 @@ pub struct RunOutput {
     /// Size segregation, if `observe.segregation`.
     #[serde(default)]
     pub segregation: Option<SegregationSeries>,
+    /// Movie frames of the last samples, if `observe.frames`.
+    #[serde(default)]
+    pub frames: Option<MovieFrames>,
     /// Which rule ended the run, and when.
     pub stop: StopRecord,
     /// Work counters.

@@ -63,10 +63,11 @@
 //! in the same sense: trajectories several diameters high in a 32-diameter deep box.
 
 use crate::flight::vertical_at;
+use crate::frames::FrameClass;
 use crate::grain::{GrainId, GrainSet};
-use crate::hops::{highest_until, BedRule, HopNow, HopTracker};
+use crate::hops::{highest_until, BedRule, HeightBins, HopNow, HopTracker, DENSITY_CLASSES};
 use crate::output::{HopSplit, RegimeSeries};
-use crate::scenario::{RegimesConfig, SteadyConfig};
+use crate::scenario::{RegimeCriterion, RegimesConfig, SteadyConfig};
 use crate::segregation::mean_diameter;
 use crate::steady;
 use crate::surface::{self, Slabs};
@@ -182,15 +183,55 @@ pub(crate) struct RegimesAccumulator {
     /// written before it existed: such a run resumes without a hop split (empty series).
     #[serde(default)]
     hops: Option<HopTracker>,
+    /// The hop split's class densities' bins (`None`: profiles off).
+    #[serde(default)]
+    heights: Option<HeightBins>,
+}
+
+/// The velocity-PDF split of a run's steady part, as [`crate::observe`] computes it from
+/// the histogram (NaN and 0 where the PDF has no interior minimum or was not collected).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PdfSplit {
+    /// Velocity of the interior minimum (l0/t0).
+    pub min_velocity: f64,
+    /// Steady flux of the grains faster than it (l0²/t0).
+    pub q_fast: f64,
+    /// Grain samples faster than it over the steady part.
+    pub n_fast: u64,
+}
+
+impl PdfSplit {
+    /// No split: no minimum, or no PDF.
+    pub(crate) const NONE: PdfSplit = PdfSplit {
+        min_velocity: f64::NAN,
+        q_fast: f64::NAN,
+        n_fast: 0,
+    };
+}
+
+/// Σ `num` over samples from `first` divided by Σ `den` over the same samples: the share of
+/// the moving grains in a class over the steady part, a ratio of means (NaN without a
+/// steady part or without moving grains).
+fn steady_share(num: &[u32], den: &[u32], first: Option<usize>) -> f64 {
+    let Some(k) = first else { return f64::NAN };
+    let n: u64 = num.iter().skip(k).map(|&x| x as u64).sum();
+    let d: u64 = den.iter().skip(k).map(|&x| x as u64).sum();
+    if d == 0 {
+        f64::NAN
+    } else {
+        n as f64 / d as f64
+    }
 }
 
 impl RegimesAccumulator {
+    /// `heights`: the bins the hop split's class densities are kept in (`None`: none).
     pub(crate) fn new(
         cfg: RegimesConfig,
         width: f64,
         height: f64,
         gravity: f64,
         dt_drag: f64,
+        heights: Option<HeightBins>,
     ) -> Self {
         RegimesAccumulator {
             cfg,
@@ -213,6 +254,7 @@ impl RegimesAccumulator {
             flights_creep: 0,
             flights_saltation: 0,
             hops: None,
+            heights,
         }
     }
 
@@ -236,7 +278,14 @@ impl RegimesAccumulator {
             contact_time: self.cfg.bed_contact_time,
             speed: self.cfg.bed_speed,
         };
-        self.hops = Some(HopTracker::new(grains, t, bed, geo.rise, self.gravity));
+        self.hops = Some(HopTracker::new(
+            grains,
+            t,
+            bed,
+            geo.rise,
+            self.gravity,
+            self.heights,
+        ));
         self.flights = grains
             .grains
             .iter()
@@ -362,13 +411,13 @@ impl RegimesAccumulator {
 
     /// The series, with open flights booked from their apex so far, and the steady values
     /// over q's steady part from sample `first` (`None`: no steady state). `pdf_split` is
-    /// the velocity-PDF split (minimum velocity, fast flux), NaN if not available.
+    /// the velocity-PDF split over the same part.
     pub(crate) fn finish(
         &self,
         first: Option<usize>,
         cfg: &SteadyConfig,
         dt_sample: f64,
-        pdf_split: (f64, f64),
+        pdf_split: PdfSplit,
     ) -> RegimeSeries {
         let (mut sc, mut ss) = (self.sum_creep.clone(), self.sum_saltation.clone());
         let (mut nc, mut ns) = (self.n_creep.clone(), self.n_saltation.clone());
@@ -385,6 +434,22 @@ impl RegimesAccumulator {
             }
         }
         let n = self.flights.len().max(1) as f64;
+        let n_moving: Vec<u32> = self
+            .n_rest
+            .iter()
+            .map(|&r| self.flights.len() as u32 - r)
+            .collect();
+        let pdf_share = match first {
+            Some(k) if pdf_split.min_velocity.is_finite() => {
+                let d: u64 = n_moving.iter().skip(k).map(|&x| x as u64).sum();
+                if d == 0 {
+                    f64::NAN
+                } else {
+                    pdf_split.n_fast as f64 / d as f64
+                }
+            }
+            _ => f64::NAN,
+        };
         let q = |s: &[f64]| s.iter().map(|x| x / self.width).collect::<Vec<f64>>();
         let frac = |c: &[u32]| c.iter().map(|&x| x as f64 / n).collect::<Vec<f64>>();
         let (q_creep, q_saltation) = (q(&sc), q(&ss));
@@ -420,15 +485,45 @@ impl RegimesAccumulator {
             q_creep_sat_stderr,
             q_saltation_sat,
             q_saltation_sat_stderr,
-            pdf_min_velocity: pdf_split.0,
-            q_pdf_fast_sat: pdf_split.1,
+            saltating_share_sat: steady_share(&ns, &n_moving, first),
+            pdf_min_velocity: pdf_split.min_velocity,
+            q_pdf_fast_sat: pdf_split.q_fast,
+            pdf_fast_share_sat: pdf_share,
+            lead_criterion: self.cfg.criterion.name().to_string(),
             top_hits_per_t0,
             flights_saltation: fs,
             flights_creep: fc,
             flights_open_at_end: open,
             criterion: self.criterion(),
-            hop: self.hop_split(&frac, &steady_of),
+            hop: self.hop_split(&frac, &steady_of, first),
         }
+    }
+
+    /// Steady number density (grains per l0²) per height bin of each of the hop split's
+    /// classes (rest, creep, saltation), over the blocks from sample `first`; empty
+    /// without height bins or a steady part.
+    fn class_densities(&self, density: &[u32], first: Option<usize>) -> [Vec<f64>; 3] {
+        let (Some(hb), Some(k)) = (self.heights, first) else {
+            return Default::default();
+        };
+        let row = DENSITY_CLASSES * hb.bins;
+        let first_block = k / hb.block;
+        let samples = self.t.len().saturating_sub(first_block * hb.block).max(1);
+        let area = self.width * hb.height / hb.bins as f64 * samples as f64;
+        let mut out: [Vec<f64>; 3] = Default::default();
+        for (c, o) in out.iter_mut().enumerate() {
+            *o = (0..hb.bins)
+                .map(|b| {
+                    let n: u64 = density
+                        .chunks_exact(row)
+                        .skip(first_block)
+                        .map(|blk| blk[c * hb.bins + b] as u64)
+                        .sum();
+                    n as f64 / area
+                })
+                .collect();
+        }
+        out
     }
 
     /// The hop split's series and steady values, booked up to the last sample.
@@ -436,6 +531,7 @@ impl RegimesAccumulator {
         &self,
         frac: &dyn Fn(&[u32]) -> Vec<f64>,
         steady_of: &dyn Fn(&[f64]) -> (f64, f64),
+        first: Option<usize>,
     ) -> HopSplit {
         let (Some(h), Some(&t_last)) = (&self.hops, self.t.last()) else {
             return HopSplit::default();
@@ -445,7 +541,13 @@ impl RegimesAccumulator {
         let (q_creep, q_saltation) = (q(&sums.creep), q(&sums.saltation));
         let (q_creep_sat, q_creep_sat_stderr) = steady_of(&q_creep);
         let (q_saltation_sat, q_saltation_sat_stderr) = steady_of(&q_saltation);
+        let [density_rest, density_creep, density_saltation] =
+            self.class_densities(&sums.density, first);
         HopSplit {
+            saltating_share_sat: steady_share(&sums.n_saltation, &sums.n_moving, first),
+            density_rest,
+            density_creep,
+            density_saltation,
             frac_bed: frac(&sums.n_bed),
             frac_low: frac(&sums.n_low),
             frac_saltation: frac(&sums.n_saltation),
@@ -461,6 +563,11 @@ impl RegimesAccumulator {
         }
     }
 
+    /// The lead criterion's name (`hop`, `free_flight`).
+    pub(crate) fn criterion_name(&self) -> &'static str {
+        self.cfg.criterion.name()
+    }
+
     fn criterion(&self) -> String {
         let c = &self.cfg;
         format!(
@@ -471,6 +578,38 @@ impl RegimesAccumulator {
              flight ends; else creep; resting grains' v_x booked to creep",
             c.rest_speed, c.saltation_height, c.surface_fraction
         )
+    }
+
+    /// Every grain's class at `t` under the lead criterion, and the bed surface y_s, for a
+    /// movie frame (empty before the first sample).
+    pub(crate) fn frame_classes(&self, grains: &GrainSet, t: f64) -> (Vec<FrameClass>, f64) {
+        let Some(now) = self.now(grains, t) else {
+            return (Vec::new(), f64::NAN);
+        };
+        let classes = match self.cfg.criterion {
+            RegimeCriterion::FreeFlight => now
+                .grains
+                .iter()
+                .map(|c| match c {
+                    RegimeNow::Rest => FrameClass::Rest,
+                    RegimeNow::Creep => FrameClass::Creep,
+                    RegimeNow::Saltation => FrameClass::Saltation,
+                    RegimeNow::InFlight { .. } => FrameClass::Flight,
+                })
+                .collect(),
+            RegimeCriterion::Hop => now
+                .grains
+                .iter()
+                .zip(&now.hops)
+                .map(|(c, h)| match (c, h) {
+                    (RegimeNow::Rest, _) => FrameClass::Rest,
+                    (_, HopNow::Bed) => FrameClass::Creep,
+                    (_, HopNow::Hop) => FrameClass::Flight,
+                    (_, HopNow::Saltation) => FrameClass::Saltation,
+                })
+                .collect(),
+        };
+        (classes, now.bed_surface)
     }
 
     /// The regimes at `t`, a sync point (every grain's clock at `t`).
@@ -560,7 +699,7 @@ mod tests {
     }
 
     fn observer() -> RegimesAccumulator {
-        RegimesAccumulator::new(RegimesConfig::default(), 4.0, 4.0, G, 0.01)
+        RegimesAccumulator::new(RegimesConfig::default(), 4.0, 4.0, G, 0.01, None)
     }
 
     /// Runs the made trajectory of the last grain: samples every 0.1 t0 up to `t_end` with
@@ -598,7 +737,7 @@ mod tests {
             o.before_sync(&grains, t);
             o.sample(t, &grains, &instant_vx(&grains));
         }
-        o.finish(Some(0), &SteadyConfig::default(), 0.1, (f64::NAN, f64::NAN))
+        o.finish(Some(0), &SteadyConfig::default(), 0.1, PdfSplit::NONE)
     }
 
     fn top_row() -> f64 {
@@ -665,7 +804,7 @@ mod tests {
             }
             o.sample(t, &grains, &instant_vx(&grains));
         }
-        let r = o.finish(Some(0), &SteadyConfig::default(), 0.1, (f64::NAN, f64::NAN));
+        let r = o.finish(Some(0), &SteadyConfig::default(), 0.1, PdfSplit::NONE);
         assert!(r.bed_surface[0] < y0 + 0.5 * D && r.bed_surface[0] > y0 - D);
         for k in 0..r.t.len() {
             let t = r.t[k];

@@ -118,6 +118,92 @@ fn the_hop_split_adds_up_to_q_at_every_sample_and_sees_more_saltation_than_free_
 }
 
 #[test]
+fn every_grain_sample_is_in_one_class_density_and_the_shares_count_moving_grains() {
+    let mut s = common::small_bed(8.0);
+    s.fluid.u_star = 8.0;
+    let out = run(&s);
+    let r = out.regimes.as_ref().unwrap();
+    let h = &r.hop;
+    let p = out.profiles.as_ref().unwrap();
+    let n = out.n_grains as f64;
+    let dy = p.y_edges[1] - p.y_edges[0];
+    // Number per l0² × bin area = grains per sample: every steady grain sample is booked
+    // to exactly one class and one bin, open hops at the end included.
+    let per_sample: f64 = [&h.density_rest, &h.density_creep, &h.density_saltation]
+        .iter()
+        .flat_map(|d| d.iter())
+        .sum::<f64>()
+        * dy
+        * s.domain.width;
+    assert!((per_sample - n).abs() < 1e-9 * n, "{per_sample} vs {n}");
+    // The densities agree with the profiles' total density, bin by bin.
+    for (b, &d) in p.density.iter().enumerate() {
+        let sum = h.density_rest[b] + h.density_creep[b] + h.density_saltation[b];
+        assert!(
+            (sum - d).abs() <= 1e-12 * d.max(1.0),
+            "bin {b}: {sum} vs {d}"
+        );
+    }
+    // Saltating grains live higher up than creeping ones.
+    let mean_y = |d: &[f64]| {
+        let w: f64 = d.iter().sum();
+        d.iter()
+            .enumerate()
+            .map(|(b, &x)| x * (p.y_edges[b] + 0.5 * dy))
+            .sum::<f64>()
+            / w
+    };
+    assert!(mean_y(&h.density_saltation) > mean_y(&h.density_creep));
+    // The share by number is the steady ratio of saltating to moving grain samples.
+    let first = out.steady.as_ref().unwrap().first_steady_sample;
+    let (mut salt, mut moving) = (0.0, 0.0);
+    for k in first..r.t.len() {
+        salt += h.frac_saltation[k];
+        moving += 1.0 - r.frac_rest[k];
+    }
+    let share = salt / moving;
+    assert!(
+        (h.saltating_share_sat - share).abs() < 1e-9,
+        "{} vs {share}",
+        h.saltating_share_sat
+    );
+    assert!(r.saltating_share_sat >= 0.0 && r.saltating_share_sat <= h.saltating_share_sat);
+    assert_eq!(r.lead_criterion, "hop");
+}
+
+#[test]
+fn a_movie_frame_holds_the_grains_of_its_sample_and_its_q() {
+    let mut s = common::small_bed(4.0);
+    s.fluid.u_star = 8.0;
+    let out = run(&s);
+    let q = &out.flux.as_ref().unwrap().q;
+    let m = out.frames.as_ref().unwrap();
+    let keep = sediment_core::scenario::FramesConfig::default().count as usize;
+    assert_eq!(m.len(), keep.min(q.len()));
+    // The last frames of the run, one per sample, ending at its last sample.
+    assert_eq!(*m.sample.last().unwrap() as usize, q.len() - 1);
+    assert!(m.sample.windows(2).all(|w| w[1] == w[0] + 1));
+    assert_eq!(m.x.len(), m.len() * out.n_grains);
+    for f in 0..m.len() {
+        let k = m.sample[f] as usize;
+        let scale = q[k].abs().max(1.0);
+        assert!(
+            (m.q(f) - q[k]).abs() < 1e-5 * scale,
+            "frame {f}: {} vs {}",
+            m.q(f),
+            q[k]
+        );
+    }
+    assert!(m
+        .x
+        .iter()
+        .all(|&x| (0.0..s.domain.width as f32).contains(&x)));
+    assert!(m.class.iter().all(|&c| c <= 3), "every grain classed");
+    assert!(m.class.contains(&3), "saltation at u* = 8");
+    assert_eq!(m.criterion, "hop");
+}
+
+#[test]
 fn bed_surface_of_a_lattice_lies_where_the_top_row_chords_fill_half_the_interior() {
     let (d, width, rows) = (0.5, 8.0, 6);
     let grains = lattice_rows(rows, d, width);
@@ -302,9 +388,10 @@ fn the_observers_change_nothing_else_and_checkpoint_bit_identically() {
     let mut off = s.clone();
     off.observe.regimes = None;
     off.observe.segregation = false;
+    off.observe.frames = None;
     let (a, b) = (run(&s), run(&off));
-    assert!(a.regimes.is_some() && a.segregation.is_some());
-    assert!(b.regimes.is_none() && b.segregation.is_none());
+    assert!(a.regimes.is_some() && a.segregation.is_some() && a.frames.is_some());
+    assert!(b.regimes.is_none() && b.segregation.is_none() && b.frames.is_none());
     assert_eq!(a.counters, b.counters);
     let bits = |o: &sediment_core::RunOutput| -> Vec<u64> {
         o.flux
@@ -332,7 +419,7 @@ fn the_observers_change_nothing_else_and_checkpoint_bit_identically() {
 #[test]
 fn bad_regimes_parameters_name_the_field_and_range() {
     type Spoil = fn(&mut Scenario);
-    let cases: [(Spoil, &str); 4] = [
+    let cases: [(Spoil, &str); 6] = [
         (
             |s| s.observe.regimes.as_mut().unwrap().rest_speed = 0.0,
             "observe.regimes.rest_speed",
@@ -348,6 +435,14 @@ fn bad_regimes_parameters_name_the_field_and_range() {
         (
             |s| s.observe.regimes.as_mut().unwrap().bed_contact_time = -0.1,
             "observe.regimes.bed_contact_time",
+        ),
+        (
+            |s| s.observe.frames.as_mut().unwrap().count = 0,
+            "observe.frames.count",
+        ),
+        (
+            |s| s.observe.frames.as_mut().unwrap().every = 0,
+            "observe.frames.every",
         ),
     ];
     for (spoil, field) in cases {

@@ -26,7 +26,9 @@ pub use drag::{
     DEFAULT_VISCOSITY,
 };
 pub use grains::{ExplicitGrain, Grains, InitialState};
-pub use observe::{FluxVelocity, Observe, PdfConfig, ProfilesConfig, RegimesConfig};
+pub use observe::{
+    FluxVelocity, FramesConfig, Observe, PdfConfig, ProfilesConfig, RegimeCriterion, RegimesConfig,
+};
 pub use sleep::{Sleep, SleepPolicy, Stillness, WakeRule};
 pub use stop::Stop;
 

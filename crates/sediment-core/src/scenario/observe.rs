@@ -27,6 +27,64 @@ pub struct Observe {
     /// Size segregation: mean heights of the large and the small grains and their index
     /// ([`crate::segregation`]).
     pub segregation: bool,
+    /// Movie frames of the run's last samples, kept in the output so a report can show the
+    /// motion without replaying the job ([`crate::frames`]).
+    pub frames: Option<FramesConfig>,
+}
+
+/// Which flux split the regime readings lead with ([`crate::regimes`], [`crate::hops`]).
+///
+/// Both splits are computed in every job whatever this says (their observer is one, fed
+/// the same contacts), so a sweep can be read under the other without a rerun; the
+/// criterion decides which one movies colour grains by and which one `sweep aggregate`
+/// and the report name *the* regime split.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RegimeCriterion {
+    /// A hop runs from the bed a grain leaves to the bed it lands on; collisions with
+    /// other airborne grains and the top wall do not end it (MODEL.md's reading).
+    #[default]
+    Hop,
+    /// A flight ends at any contact with a grain or the plate (the reading before
+    /// 2026-12-21, an option only).
+    FreeFlight,
+}
+
+impl RegimeCriterion {
+    /// The name as written in a scenario (`hop`, `free_flight`).
+    pub fn name(self) -> &'static str {
+        match self {
+            RegimeCriterion::Hop => "hop",
+            RegimeCriterion::FreeFlight => "free_flight",
+        }
+    }
+}
+
+/// The movie frames a run keeps ([`crate::frames`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FramesConfig {
+    /// Frames kept: the last `count` frames of the run, 1 ..= 2000.
+    pub count: u32,
+    /// A frame every this many samples, ≥ 1.
+    pub every: u32,
+}
+
+impl FramesConfig {
+    /// Most frames a run keeps (a ring buffer in every checkpoint).
+    pub const MAX_COUNT: u32 = 2000;
+}
+
+impl Default for FramesConfig {
+    /// 120 frames, one per sample: the last 12 t0 of a run at the default sample interval,
+    /// an 8-second loop at 15 frames a second, and about 30 kB a frame for the standard
+    /// bed's 600 grains (x, y, flux velocity as f32 and a class byte).
+    fn default() -> Self {
+        FramesConfig {
+            count: 120,
+            every: 1,
+        }
+    }
 }
 
 /// Which velocity of a grain a sample's fluxes use (why: [`crate::displacement`]).
@@ -61,6 +119,8 @@ pub struct RegimesConfig {
     /// A grain faster than this (l0/t0) is not part of the bed, however recently it
     /// touched it, > 0 ([`crate::hops`]).
     pub bed_speed: f64,
+    /// The split the regime readings lead with (both are always computed).
+    pub criterion: RegimeCriterion,
 }
 
 impl RegimesConfig {
@@ -116,6 +176,7 @@ impl Default for Observe {
             profiles: Some(ProfilesConfig::default()),
             regimes: Some(RegimesConfig::default()),
             segregation: true,
+            frames: Some(FramesConfig::default()),
         }
     }
 }
@@ -128,6 +189,7 @@ impl Default for RegimesConfig {
             saltation_height: 1.0,
             bed_contact_time: RegimesConfig::DEFAULT_BED_CONTACT_TIME,
             bed_speed: RegimesConfig::DEFAULT_BED_SPEED,
+            criterion: RegimeCriterion::Hop,
         }
     }
 }
@@ -186,6 +248,18 @@ impl Scenario {
             positive("observe.regimes.saltation_height", r.saltation_height)?;
             positive("observe.regimes.bed_contact_time", r.bed_contact_time)?;
             positive("observe.regimes.bed_speed", r.bed_speed)?;
+        }
+        if let Some(f) = &self.observe.frames {
+            if !(1..=FramesConfig::MAX_COUNT).contains(&f.count) {
+                return Err(err(
+                    "observe.frames.count",
+                    f.count,
+                    format!("in 1 ..= {}", FramesConfig::MAX_COUNT),
+                ));
+            }
+            if f.every < 1 {
+                return Err(err("observe.frames.every", f.every, ">= 1".into()));
+            }
         }
         Ok(())
     }

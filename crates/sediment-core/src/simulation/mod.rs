@@ -409,6 +409,7 @@ impl Simulation {
             steady,
             regimes,
             segregation,
+            frames: self.state.observers.finish_frames(),
             stop: stopping::record(s, self.state.t_now, self.state.stopped),
             counters: self.state.counters,
         }

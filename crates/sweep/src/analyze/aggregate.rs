@@ -12,8 +12,8 @@
 //! they contributed.
 
 use crate::analyze::fit::{self, FitResult};
-use crate::analyze::regimes;
 use crate::analyze::stats;
+use crate::analyze::{movies, regimes};
 use crate::define::definition::{Expanded, FitRange, SweepJob};
 use crate::laws::Law;
 use crate::results::status::{self, JobState};
@@ -96,8 +96,17 @@ pub fn finished_records(dir: &SweepDir) -> anyhow::Result<(Expanded, Vec<(SweepJ
 pub fn run(dir: &SweepDir) -> anyhow::Result<String> {
     let agg = compute(dir)?;
     store::write_summary(&dir.summary(), &agg.summary).context("writing summary.h5")?;
+    let clips = movies::clips(dir, &agg.summary, &agg.records)?;
+    store::movies::write_movies(&dir.movies(), &clips).context("writing movies.h5")?;
     let mut text = table(&agg);
     text.push_str(&format!("wrote {}\n", dir.summary().display()));
+    if !clips.is_empty() {
+        text.push_str(&format!(
+            "wrote {} ({} movie clips)\n",
+            dir.movies().display(),
+            clips.len()
+        ));
+    }
     Ok(text)
 }
 
@@ -400,44 +409,61 @@ pub fn pdf_range_warning(e: &EnsembleTable) -> String {
     )
 }
 
-/// The flux splits per u* (contact-free flights, and hops where the jobs have them) and
-/// the two u* each defines.
+/// The flux splits per u* (the lead criterion's first), each split's saltation share by
+/// flux and by number, and the four u* each split defines.
 fn regimes_lines(e: &EnsembleTable) -> String {
     let r = &e.regimes;
-    let (free, hop) = (&r.free, &r.hop);
+    let splits = regimes::splits(r, e.u_star.len());
+    let Some((_, lead)) = splits.first() else {
+        return String::new();
+    };
     let mut out = format!(
-        "{:>8}  {:>12}  {:>12}  {:>9}  {:>13}  {:>11}  {:>9}\n",
-        "u*", "q_creep", "q_saltation", "salt frac", "hop salt frac", "segregation", "top hits"
+        "regime split: {} (observe.regimes.criterion); saltation share by flux (q) and by number of moving grains (n):\n",
+        if r.lead_criterion.is_empty() { "hop" } else { &r.lead_criterion }
     );
+    out.push_str(&format!(
+        "{:>8}  {:>12}  {:>12}",
+        "u*", "q_creep", "q_saltation"
+    ));
+    for (name, _) in &splits {
+        let short = name.split(':').next().unwrap_or(name);
+        out.push_str(&format!(
+            "  {:>10}  {:>10}",
+            format!("{short:.6} q"),
+            format!("{short:.6} n")
+        ));
+    }
+    out.push_str(&format!("  {:>11}  {:>9}\n", "segregation", "top hits"));
     for i in 0..e.u_star.len() {
         out.push_str(&format!(
-            "{:>8}  {:>12.4e}  {:>12.4e}  {:>9.3}  {:>13.3}  {:>11.3}  {:>9.3}\n",
-            e.u_star[i],
-            free.q_creep_mean[i],
-            free.q_saltation_mean[i],
-            free.saltation_fraction[i],
-            hop.saltation_fraction.get(i).copied().unwrap_or(f64::NAN),
-            r.segregation_mean[i],
-            r.top_hits_mean[i]
+            "{:>8}  {:>12.4e}  {:>12.4e}",
+            e.u_star[i], lead.q_creep_mean[i], lead.q_saltation_mean[i]
+        ));
+        for (_, t) in &splits {
+            let n = t.share_mean.get(i).copied().unwrap_or(f64::NAN);
+            out.push_str(&format!("  {:>10.3}  {:>10.3}", t.saltation_fraction[i], n));
+        }
+        out.push_str(&format!(
+            "  {:>11.3}  {:>9.3}\n",
+            r.segregation_mean[i], r.top_hits_mean[i]
         ));
     }
     let at = |u: f64, err: f64| {
         if u.is_finite() {
             format!("u* = {u:.4} ± {err:.2}")
         } else {
-            "not reached in the grid".to_string()
+            "not reached".to_string()
         }
     };
-    out.push_str(&format!(
-        "saltation onset (q_saltation = q_creep), contact-free flights: {}; 90 % saltation: {}\n",
-        at(free.saltation_onset_u_star, free.saltation_onset_u_star_err),
-        at(free.all_saltating_u_star, free.all_saltating_u_star_err)
-    ));
-    out.push_str(&format!(
-        "saltation onset, hops from the bed: {}; 90 % saltation: {}\n",
-        at(hop.saltation_onset_u_star, hop.saltation_onset_u_star_err),
-        at(hop.all_saltating_u_star, hop.all_saltating_u_star_err)
-    ));
+    for (name, t) in &splits {
+        out.push_str(&format!(
+            "{name}: by flux, onset {} and 90 % {}; by number, half {} and 90 % {}\n",
+            at(t.saltation_onset_u_star, t.saltation_onset_u_star_err),
+            at(t.all_saltating_u_star, t.all_saltating_u_star_err),
+            at(t.onset_by_number_u_star, t.onset_by_number_u_star_err),
+            at(t.all_by_number_u_star, t.all_by_number_u_star_err),
+        ));
+    }
     out
 }
 

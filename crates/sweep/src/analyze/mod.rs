@@ -1,6 +1,7 @@
 //! From job files to numbers: the small statistics every caller shares ([`stats`]),
 //! ensembles over seeds and the `sweep aggregate` command ([`aggregate`]), the flux-law
-//! fits ([`fit`]), the creep/saltation split across u* ([`regimes`]) and the point-by-point
+//! fits ([`fit`]), the creep/saltation split across u* ([`regimes`]), the movie clips a
+//! report shows ([`movies`]) and the point-by-point
 //! comparison of two sweeps, the bias test of a numerical shortcut ([`compare`]).
 //!
 //! Reads job files through [`crate::store`] and writes `summary.h5` through it; draws
@@ -9,5 +10,6 @@
 pub mod aggregate;
 pub mod compare;
 pub mod fit;
+pub mod movies;
 pub mod regimes;
 pub mod stats;

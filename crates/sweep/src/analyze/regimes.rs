@@ -1,8 +1,15 @@
 //! The flux splits across u*: per u*, statistics over seeds of the steady creep and
-//! saltation fluxes (the contact-free flights' split and the hop split, each the same way),
-//! the segregation index and the top-wall hits; and the two u* each split defines — the
-//! saltation onset (q_saltation first equals q_creep) and the u* where 90 % of the flux
-//! is saltation.
+//! saltation fluxes of each of the three splits (contact-free flights, hops from the bed,
+//! grains faster than the velocity PDF's interior minimum, each the same way), the
+//! segregation index, the top-wall hits and the hop classes' height densities; and the
+//! four u* each split defines, two by flux — the saltation onset (q_saltation first equals
+//! q_creep) and the u* where 90 % of the flux is saltation — and two by number — where
+//! half, and where 90 %, of the moving grains saltate.
+//!
+//! **Flux and number answer different questions.** Fast grains carry most of the flux as
+//! soon as a few exist, so the onset by flux says where saltation dominates transport,
+//! the onset by number where it dominates what one sees of the grains (a movie, the PDF's
+//! slow peak).
 //!
 //! Owns these statistics and the crossing rule. Mean and standard error per u* as for q
 //! ([`super::aggregate`]): with n ≥ 2 seeds the seeds' scatter over √n, with one seed its
@@ -19,21 +26,58 @@
 use super::stats;
 use crate::store::{JobRecord, RegimesTable, SplitTable};
 
-/// Saltation fraction at which "all" the flux counts as saltation.
+/// Saltation fraction at which "all" the flux (or the moving grains) counts as saltation.
 pub const ALL_SALTATING_FRACTION: f64 = 0.9;
+
+/// Share of the moving grains at which saltation sets in by number.
+pub const ONSET_BY_NUMBER_SHARE: f64 = 0.5;
+
+/// The splits an ensemble holds, the lead criterion's first, each with its name in
+/// figures and text: the hop split, the velocity-PDF split, the contact-free flights'
+/// (a split is left out where its table is empty, as in a summary aggregated before it).
+pub fn splits(r: &RegimesTable, n_u: usize) -> Vec<(&'static str, &SplitTable)> {
+    let hop = ("hops", &r.hop);
+    let free = ("contact-free flights", &r.free);
+    let pdf = ("PDF: faster than its minimum", &r.pdf);
+    let order = if r.lead_criterion == "free_flight" {
+        [free, hop, pdf]
+    } else {
+        [hop, pdf, free]
+    };
+    order
+        .into_iter()
+        .filter(|(_, t)| t.q_creep_mean.len() == n_u && n_u > 0)
+        .collect()
+}
 
 /// The regimes table of one ensemble from its points (u* ascending, records per u*).
 pub fn table(points: &[(f64, Vec<&JobRecord>)]) -> RegimesTable {
     let mut t = RegimesTable {
-        free: split(points, |r| {
-            (
-                (r.q_creep_sat, r.q_creep_sat_stderr),
-                (r.q_saltation_sat, r.q_saltation_sat_stderr),
-            )
-        }),
-        hop: split(points, |r| (r.hop_q_creep_sat, r.hop_q_saltation_sat)),
+        free: split(
+            points,
+            |r| {
+                (
+                    (r.q_creep_sat, r.q_creep_sat_stderr),
+                    (r.q_saltation_sat, r.q_saltation_sat_stderr),
+                )
+            },
+            |r| r.saltating_share_sat.free,
+        ),
+        hop: split(
+            points,
+            |r| (r.hop_q_creep_sat, r.hop_q_saltation_sat),
+            |r| r.saltating_share_sat.hop,
+        ),
+        pdf: split(points, pdf_split, |r| r.saltating_share_sat.pdf),
+        lead_criterion: points
+            .iter()
+            .flat_map(|(_, rs)| rs.iter())
+            .map(|r| r.lead_criterion.clone())
+            .find(|c| !c.is_empty())
+            .unwrap_or_default(),
         ..RegimesTable::default()
     };
+    heights(points, &mut t);
     for (_, rs) in points {
         let (m, s) = mean_sem(rs, |r| {
             (r.segregation_index_sat, r.segregation_index_sat_stderr)
@@ -46,11 +90,51 @@ pub fn table(points: &[(f64, Vec<&JobRecord>)]) -> RegimesTable {
     t
 }
 
+/// The velocity-PDF split of a job: the fast grains' flux against the rest of q_sat (no
+/// per-job error: the seeds give it).
+fn pdf_split(r: &JobRecord) -> ((f64, f64), (f64, f64)) {
+    let fast = r.q_pdf_fast_sat;
+    ((r.q_sat - fast, f64::NAN), (fast, f64::NAN))
+}
+
+/// The hop classes' densities and the height-resolved PDF, averaged over seeds per u*
+/// where every job has them on the same bins.
+fn heights(points: &[(f64, Vec<&JobRecord>)], t: &mut RegimesTable) {
+    let all = || points.iter().flat_map(|(_, rs)| rs.iter());
+    let Some(first) = all().next() else { return };
+    let edges = first.profile_y_edges.clone();
+    let bins = edges.len().saturating_sub(1);
+    let same_bins = all().all(|r| r.profile_y_edges == edges);
+    if bins > 0 && same_bins && all().all(|r| r.hop_density.iter().all(|d| d.len() == bins)) {
+        t.density_y_edges = edges;
+        for c in 0..3 {
+            for (_, rs) in points {
+                let v: Vec<&[f64]> = rs.iter().map(|r| r.hop_density[c].as_slice()).collect();
+                t.hop_density[c].extend(stats::mean_vectors(&v, bins));
+            }
+        }
+    }
+    let h_edges = first.pdf_height_edges.clone();
+    let cells = first.pdf_by_height.len();
+    let one_height = h_edges.len() <= 2;
+    if !one_height && all().all(|r| r.pdf_height_edges == h_edges && r.pdf_by_height.len() == cells)
+    {
+        t.pdf_height_edges = h_edges;
+        for (_, rs) in points {
+            let v: Vec<&[f64]> = rs.iter().map(|r| r.pdf_by_height.as_slice()).collect();
+            t.pdf_by_height.extend(stats::mean_vectors(&v, cells));
+        }
+    }
+}
+
 /// One split across u*: `value` gives a job's steady (creep, saltation), each as (value,
 /// batch-means error).
 type SplitOf = fn(&JobRecord) -> ((f64, f64), (f64, f64));
 
-fn split(points: &[(f64, Vec<&JobRecord>)], value: SplitOf) -> SplitTable {
+/// A job's steady share of the moving grains that saltate under one split.
+type ShareOf = fn(&JobRecord) -> f64;
+
+fn split(points: &[(f64, Vec<&JobRecord>)], value: SplitOf, share: ShareOf) -> SplitTable {
     let mut t = SplitTable::default();
     for (_, rs) in points {
         let (m, s) = mean_sem(rs, |r| value(r).0);
@@ -88,7 +172,24 @@ fn split(points: &[(f64, Vec<&JobRecord>)], value: SplitOf) -> SplitTable {
         let ((c, _), (s, _)) = value(r);
         fraction(c, s) - ALL_SALTATING_FRACTION
     });
+    by_number(points, share, &mut t);
     t
+}
+
+/// The split by number: the share of the moving grains that saltate, and where it
+/// crosses one half and 90 %.
+fn by_number(points: &[(f64, Vec<&JobRecord>)], share: ShareOf, t: &mut SplitTable) {
+    for (_, rs) in points {
+        let (m, s) = mean_sem(rs, |r| (share(r), f64::NAN));
+        t.share_mean.push(m);
+        t.share_sem.push(s);
+    }
+    let u: Vec<f64> = points.iter().map(|p| p.0).collect();
+    let less = |level: f64| -> Vec<f64> { t.share_mean.iter().map(|f| f - level).collect() };
+    t.onset_by_number_u_star = first_crossing(&u, &less(ONSET_BY_NUMBER_SHARE));
+    t.all_by_number_u_star = first_crossing(&u, &less(ALL_SALTATING_FRACTION));
+    t.onset_by_number_u_star_err = seed_error(points, |r| share(r) - ONSET_BY_NUMBER_SHARE);
+    t.all_by_number_u_star_err = seed_error(points, |r| share(r) - ALL_SALTATING_FRACTION);
 }
 
 /// q_saltation − q_creep, the difference whose crossing is the saltation onset; NaN where

@@ -20,7 +20,7 @@
 pub mod draw;
 pub mod symlog;
 
-use crate::analyze::aggregate;
+use crate::analyze::{aggregate, regimes};
 use crate::laws::Law;
 use crate::results::status::{self, JobState};
 use crate::results::sweep_dir::{self, SweepDir};
@@ -274,9 +274,10 @@ fn marker_label(name: &str, u: f64, err: f64) -> String {
     }
 }
 
-/// The flux split, the saltation fraction and the segregation index against u*.
+/// The flux split, the saltation share by flux and by number (every split on one axis),
+/// the segregation index against u*, and the hop classes' height densities.
 fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>> {
-    let (r, seg) = (&e.regimes.free, &e.regimes);
+    let seg = &e.regimes;
     let label = safe(&e.label);
     let zeros = vec![0.0; e.u_star.len()];
     let mut stems = Vec::new();
@@ -287,7 +288,7 @@ fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>>
         stems.push(stem);
         Ok(())
     };
-    let hop = Some(&e.regimes.hop).filter(|h| h.q_creep_mean.len() == e.u_star.len());
+    let splits = regimes::splits(&e.regimes, e.u_star.len());
     let mut flux_sets = vec![(
         "q (all)".into(),
         ErrorPoints {
@@ -296,11 +297,7 @@ fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>>
             err: &e.q_sem,
         },
     )];
-    let mut fraction_sets = Vec::new();
-    let mut markers = Vec::new();
-    for (name, split) in
-        std::iter::once(("contact-free flights", r)).chain(hop.map(|h| ("hops", h)))
-    {
+    for (name, split) in &splits {
         flux_sets.push((
             format!("q_creep, {name}"),
             ErrorPoints {
@@ -317,28 +314,6 @@ fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>>
                 err: &split.q_saltation_sem,
             },
         ));
-        fraction_sets.push((
-            name.to_string(),
-            ErrorPoints {
-                x: &e.u_star,
-                y: &split.saltation_fraction,
-                err: &zeros,
-            },
-        ));
-        for (what, u, err) in [
-            (
-                "onset",
-                split.saltation_onset_u_star,
-                split.saltation_onset_u_star_err,
-            ),
-            (
-                "90 %",
-                split.all_saltating_u_star,
-                split.all_saltating_u_star_err,
-            ),
-        ] {
-            markers.push((marker_label(&format!("{what}, {name}"), u, err), u));
-        }
     }
     draw_one(
         "split",
@@ -352,39 +327,31 @@ fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>>
             log_y: true,
         },
     )?;
-    draw_one(
-        "saltation_fraction",
-        {
-            // Markers the grid does not reach are not drawn: the title says so, per split.
-            let missing: Vec<String> = fraction_sets
-                .iter()
-                .map(|(name, _)| {
-                    let of: Vec<&str> = markers
-                        .iter()
-                        .filter(|m| !m.1.is_finite() && m.0.contains(&format!(", {name}:")))
-                        .map(|m| m.0.split(',').next().unwrap_or(""))
-                        .collect();
-                    (name, of)
-                })
-                .filter(|(_, of)| !of.is_empty())
-                .map(|(name, of)| format!("{}: {} not reached", name, of.join(", ")))
-                .collect();
-            let note = if missing.is_empty() {
-                String::new()
-            } else {
-                format!(" ({})", missing.join("; "))
-            };
-            format!("q_saltation / q, {}{note}", e.label)
-        },
-        draw::PointSets {
-            x_label: "u*",
-            y_label: "q_saltation / q",
-            sets: fraction_sets,
-            markers,
-            log_x: true,
-            log_y: false,
-        },
-    )?;
+    for by in [ShareBy::Flux, ShareBy::Number] {
+        let (sets, markers) = share_sets(e, &splits, by, &zeros);
+        let missing: Vec<String> = markers
+            .iter()
+            .filter(|m| !m.1.is_finite())
+            .map(|m| m.0.split(':').next().unwrap_or("").to_string())
+            .collect();
+        let note = if missing.is_empty() {
+            String::new()
+        } else {
+            format!(" (not reached: {})", missing.join("; "))
+        };
+        draw_one(
+            by.stem(),
+            format!("{}, {}{note}", by.title(), e.label),
+            draw::PointSets {
+                x_label: "u*",
+                y_label: by.y_label(),
+                sets,
+                markers,
+                log_x: true,
+                log_y: false,
+            },
+        )?;
+    }
     draw_one(
         "segregation",
         format!("steady segregation index, {}", e.label),
@@ -404,5 +371,194 @@ fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>>
             log_y: false,
         },
     )?;
+    stems.extend(class_density_figure(out, e)?);
+    stems.extend(pdf_height_figures(out, e)?);
     Ok(stems)
+}
+
+/// Which count a saltation share is of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum ShareBy {
+    Flux,
+    Number,
+}
+
+impl ShareBy {
+    fn stem(self) -> &'static str {
+        match self {
+            ShareBy::Flux => "saltation_fraction",
+            ShareBy::Number => "saltating_share",
+        }
+    }
+    fn title(self) -> &'static str {
+        match self {
+            ShareBy::Flux => "saltation share of the flux, q_saltation / q",
+            ShareBy::Number => "saltation share of the moving grains, by number",
+        }
+    }
+    fn y_label(self) -> &'static str {
+        match self {
+            ShareBy::Flux => "q_saltation / q",
+            ShareBy::Number => "saltating / moving grains",
+        }
+    }
+}
+
+/// Each split's share curve and its two marked u* (onset, 90 %), by flux or by number.
+fn share_sets<'a>(
+    e: &'a EnsembleTable,
+    splits: &[(&'static str, &'a store::SplitTable)],
+    by: ShareBy,
+    zeros: &'a [f64],
+) -> (Vec<(String, ErrorPoints<'a>)>, Vec<(String, f64)>) {
+    let mut sets = Vec::new();
+    let mut markers = Vec::new();
+    for (name, t) in splits {
+        let (y, err, onset, all, first) = match by {
+            ShareBy::Flux => (
+                &t.saltation_fraction,
+                zeros,
+                (t.saltation_onset_u_star, t.saltation_onset_u_star_err),
+                (t.all_saltating_u_star, t.all_saltating_u_star_err),
+                "onset",
+            ),
+            ShareBy::Number => (
+                &t.share_mean,
+                t.share_sem.as_slice(),
+                (t.onset_by_number_u_star, t.onset_by_number_u_star_err),
+                (t.all_by_number_u_star, t.all_by_number_u_star_err),
+                "half",
+            ),
+        };
+        if y.len() != e.u_star.len() {
+            continue;
+        }
+        let err = if err.len() == y.len() { err } else { zeros };
+        sets.push((
+            name.to_string(),
+            ErrorPoints {
+                x: &e.u_star,
+                y,
+                err,
+            },
+        ));
+        for (what, (u, du)) in [(first, onset), ("90 %", all)] {
+            markers.push((marker_label(&format!("{what}, {name}"), u, du), u));
+        }
+    }
+    (sets, markers)
+}
+
+/// Number density of creeping and of saltating grains (hop split) against height, one
+/// curve per u* (at most six, spread over the grid): where the saltons are.
+fn class_density_figure(out: &Path, e: &EnsembleTable) -> anyhow::Result<Option<PathBuf>> {
+    let r = &e.regimes;
+    let bins = r.density_y_edges.len().saturating_sub(1);
+    if bins == 0 || r.hop_density[1].len() != bins * e.u_star.len() {
+        return Ok(None);
+    }
+    let y: Vec<f64> = r
+        .density_y_edges
+        .windows(2)
+        .map(|w| 0.5 * (w[0] + w[1]))
+        .collect();
+    let zeros = vec![0.0; bins];
+    let mut sets = Vec::new();
+    for i in spread(e.u_star.len(), 6) {
+        for (class, c) in [("creep", 1), ("saltation", 2)] {
+            sets.push((
+                format!("{class}, u* = {}", e.u_star[i]),
+                ErrorPoints {
+                    x: &y,
+                    y: &r.hop_density[c][i * bins..(i + 1) * bins],
+                    err: &zeros,
+                },
+            ));
+        }
+    }
+    let stem = out.join(format!("class_density_{}", safe(&e.label)));
+    draw::point_sets(
+        &stem,
+        &format!(
+            "number density of creeping and saltating grains (hops) against height, {}",
+            e.label
+        ),
+        &draw::PointSets {
+            x_label: "height y (l0)",
+            y_label: "grains per l0^2",
+            sets,
+            markers: Vec::new(),
+            log_x: false,
+            log_y: true,
+        },
+    )
+    .with_context(|| format!("plotting {}", stem.display()))?;
+    Ok(Some(stem))
+}
+
+/// The velocity PDF per height bin at three u* (the lowest, the middle and the largest of
+/// the grid), one figure each, on a logarithmic density axis.
+fn pdf_height_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>> {
+    let r = &e.regimes;
+    let heights = r.pdf_height_edges.len().saturating_sub(1);
+    let bins = e.pdf_edges.len().saturating_sub(1);
+    if heights < 2 || r.pdf_by_height.len() != e.u_star.len() * heights * bins {
+        return Ok(Vec::new());
+    }
+    let v: Vec<f64> = e
+        .pdf_edges
+        .windows(2)
+        .map(|w| 0.5 * (w[0] + w[1]))
+        .collect();
+    let zeros = vec![0.0; bins];
+    let mut stems = Vec::new();
+    for i in spread(e.u_star.len(), 3) {
+        let block = &r.pdf_by_height[i * heights * bins..(i + 1) * heights * bins];
+        let sets = (0..heights)
+            .filter(|h| block[h * bins..(h + 1) * bins].iter().any(|&p| p > 0.0))
+            .map(|h| {
+                (
+                    format!(
+                        "y in [{}, {})",
+                        r.pdf_height_edges[h],
+                        r.pdf_height_edges[h + 1]
+                    ),
+                    ErrorPoints {
+                        x: &v,
+                        y: &block[h * bins..(h + 1) * bins],
+                        err: &zeros,
+                    },
+                )
+            })
+            .collect();
+        let stem = out.join(format!("pdf_height_{}_u{}", safe(&e.label), e.u_star[i]));
+        draw::point_sets(
+            &stem,
+            &format!(
+                "velocity PDF by height (share of all samples), {} at u* = {}",
+                e.label, e.u_star[i]
+            ),
+            &draw::PointSets {
+                x_label: "v_x (l0/t0)",
+                y_label: "density",
+                sets,
+                markers: Vec::new(),
+                log_x: false,
+                log_y: true,
+            },
+        )
+        .with_context(|| format!("plotting {}", stem.display()))?;
+        stems.push(stem);
+    }
+    Ok(stems)
+}
+
+/// At most `k` indices of `0..n`, spread evenly, first and last included.
+fn spread(n: usize, k: usize) -> Vec<usize> {
+    if n <= k {
+        return (0..n).collect();
+    }
+    let mut v: Vec<usize> = (0..k).map(|j| j * (n - 1) / (k - 1)).collect();
+    v.dedup();
+    v
 }

@@ -17,6 +17,58 @@ pub fn delay_for_fps(fps: u32) -> u16 {
     ((100.0 / fps.max(1) as f64).round() as u16).max(1)
 }
 
+/// A whole looping GIF in memory from frames of palette indices (`width × height` each).
+///
+/// With `unused` (a palette index no frame uses), every frame after the first stores only
+/// the pixels that changed, the others as that index made transparent over the frame
+/// before: a bed at rest or a still background then costs almost nothing (measured on the
+/// quick sweep's clips: about 3 times smaller).
+pub fn encode(
+    width: usize,
+    height: usize,
+    fps: u32,
+    frames: &[Vec<u8>],
+    unused: Option<u8>,
+) -> io::Result<Vec<u8>> {
+    let (w, h) = (
+        u16::try_from(width).map_err(io::Error::other)?,
+        u16::try_from(height).map_err(io::Error::other)?,
+    );
+    let mut out = Vec::new();
+    {
+        let mut encoder = gif::Encoder::new(&mut out, w, h, &palette_bytes()).map_err(to_io)?;
+        encoder.set_repeat(gif::Repeat::Infinite).map_err(to_io)?;
+        let mut previous: Option<&Vec<u8>> = None;
+        for indices in frames {
+            let delta: Option<Vec<u8>> = match (unused, previous) {
+                (Some(t), Some(prev)) => Some(
+                    indices
+                        .iter()
+                        .zip(prev)
+                        .map(|(&now, &before)| if now == before { t } else { now })
+                        .collect(),
+                ),
+                _ => None,
+            };
+            let frame = gif::Frame {
+                width: w,
+                height: h,
+                delay: delay_for_fps(fps),
+                dispose: gif::DisposalMethod::Keep,
+                transparent: delta.as_ref().and(unused),
+                buffer: match &delta {
+                    Some(d) => Cow::Borrowed(d.as_slice()),
+                    None => Cow::Borrowed(indices.as_slice()),
+                },
+                ..gif::Frame::default()
+            };
+            encoder.write_frame(&frame).map_err(to_io)?;
+            previous = Some(indices);
+        }
+    }
+    Ok(out)
+}
+
 /// An animated GIF being written.
 pub struct GifWriter {
     encoder: gif::Encoder<BufWriter<File>>,
@@ -83,6 +135,31 @@ impl GifWriter {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_delta_encoded_gif_decodes_to_the_frames_drawn() {
+        let (w, h) = (8, 4);
+        let first: Vec<u8> = (0..w * h).map(|k| (k % 5) as u8).collect();
+        let mut second = first.clone();
+        second[3] = 9;
+        second[17] = 2;
+        let frames = vec![first, second];
+        let bytes = encode(w, h, 10, &frames, Some(31)).unwrap();
+        let mut opts = gif::DecodeOptions::new();
+        opts.set_color_output(gif::ColorOutput::Indexed);
+        let mut d = opts.read_info(bytes.as_slice()).unwrap();
+        let mut canvas = vec![0u8; w * h];
+        for (k, want) in frames.iter().enumerate() {
+            let f = d.read_next_frame().unwrap().unwrap();
+            for (c, &p) in canvas.iter_mut().zip(f.buffer.iter()) {
+                if Some(p) != f.transparent {
+                    *c = p;
+                }
+            }
+            assert_eq!(&canvas, want, "frame {k}");
+        }
+        assert!(d.read_next_frame().unwrap().is_none());
+    }
 
     #[test]
     fn delays_round_to_hundredths() {

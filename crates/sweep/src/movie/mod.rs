@@ -7,6 +7,7 @@
 //! them and writes both outputs under temporary names, renamed only when everything
 //! succeeded ([`crate::atomic`]), so a failure leaves no output behind.
 
+pub mod clip;
 pub mod gif;
 pub mod render;
 pub mod replay;

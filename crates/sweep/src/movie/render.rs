@@ -190,13 +190,19 @@ pub struct Layout {
 }
 
 impl Layout {
-    /// The layout of a box.
+    /// The layout of a box at [`PX_PER_L0`].
     pub fn new(width_l0: f64, height_l0: f64) -> Self {
+        Layout::scaled(width_l0, height_l0, PX_PER_L0)
+    }
+
+    /// The layout of a box at `px_per_l0` pixels per l0 (a report's clips are drawn
+    /// smaller than `sweep movie`'s).
+    pub fn scaled(width_l0: f64, height_l0: f64, px_per_l0: f64) -> Self {
         Layout {
             width_l0,
             height_l0,
-            box_w: (width_l0 * PX_PER_L0).round().max(1.0) as usize,
-            box_h: (height_l0 * PX_PER_L0).round().max(1.0) as usize,
+            box_w: (width_l0 * px_per_l0).round().max(1.0) as usize,
+            box_h: (height_l0 * px_per_l0).round().max(1.0) as usize,
         }
     }
 

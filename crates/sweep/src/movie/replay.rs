@@ -12,7 +12,8 @@
 use super::render::{FrameData, FrameGrain, MotionClass};
 use super::MovieError;
 use crate::store::{self, StoreError};
-use sediment_core::{RegimeNow, Scenario, Simulation};
+use sediment_core::scenario::RegimeCriterion;
+use sediment_core::{HopNow, RegimeNow, Scenario, Simulation};
 use std::path::{Path, PathBuf};
 
 /// What the replay needs from a job file.
@@ -212,7 +213,7 @@ pub fn run(
                 sim.time()
             )));
         }
-        on_frame(&snapshot(&sim))?;
+        on_frame(&snapshot(&sim, criterion(&job.scenario)))?;
     }
     let out = sim.finish();
     let q = out.flux.map(|f| f.q).unwrap_or_default();
@@ -241,8 +242,8 @@ pub fn run(
 
 /// The state at the current sync point: positions (every grain's clock is the simulation's
 /// between steps), velocities after the sync point's drag kick, and the regimes.
-fn snapshot(sim: &Simulation) -> FrameData {
-    let (classes, bed_surface) = regimes(sim);
+fn snapshot(sim: &Simulation, criterion: RegimeCriterion) -> FrameData {
+    let (classes, bed_surface) = regimes(sim, criterion);
     let grains = sim
         .grains()
         .grains
@@ -264,20 +265,33 @@ fn snapshot(sim: &Simulation) -> FrameData {
     }
 }
 
-/// Each grain's class and the bed surface now, from the engine's regimes observer
-/// (`None` when the scenario switched it off).
-fn regimes(sim: &Simulation) -> (Option<Vec<MotionClass>>, Option<f64>) {
+/// The criterion the job's regime readings lead with (the movie colours by it).
+fn criterion(s: &Scenario) -> RegimeCriterion {
+    s.observe.regimes.map(|r| r.criterion).unwrap_or_default()
+}
+
+/// Each grain's class under `criterion` and the bed surface now, from the engine's regimes
+/// observer (`None` when the scenario switched it off). Under the hop criterion a grain in
+/// the bed is creep and an airborne one flight until it rises above the saltation level.
+fn regimes(
+    sim: &Simulation,
+    criterion: RegimeCriterion,
+) -> (Option<Vec<MotionClass>>, Option<f64>) {
     let Some(now) = sim.regimes_now() else {
         return (None, None);
     };
     let classes = now
         .grains
         .iter()
-        .map(|c| match c {
-            RegimeNow::Rest => MotionClass::Rest,
-            RegimeNow::Creep => MotionClass::Creep,
-            RegimeNow::Saltation => MotionClass::Saltation,
-            RegimeNow::InFlight { .. } => MotionClass::Flight,
+        .zip(now.hops.iter().map(Some).chain(std::iter::repeat(None)))
+        .map(|(c, h)| match (c, criterion, h) {
+            (RegimeNow::Rest, _, _) => MotionClass::Rest,
+            (_, RegimeCriterion::Hop, Some(HopNow::Bed)) => MotionClass::Creep,
+            (_, RegimeCriterion::Hop, Some(HopNow::Hop)) => MotionClass::Flight,
+            (_, RegimeCriterion::Hop, Some(HopNow::Saltation)) => MotionClass::Saltation,
+            (RegimeNow::Creep, _, _) => MotionClass::Creep,
+            (RegimeNow::Saltation, _, _) => MotionClass::Saltation,
+            (RegimeNow::InFlight { .. }, _, _) => MotionClass::Flight,
         })
         .collect();
     (Some(classes), Some(now.bed_surface))

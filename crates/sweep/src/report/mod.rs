@@ -1,7 +1,8 @@
 //! `sweep report DIR`: one self-contained page, `DIR/report.html`, with everything a
 //! reader needs about a finished (or partly finished) sweep: the definition and its
 //! fingerprint, provenance (engine version, git commit), every job's state and wall time,
-//! the ensemble table, every fitted law and every figure of `sweep plot`, inlined as SVG.
+//! the ensemble table, the regime splits' onsets, every fitted law, every figure of
+//! `sweep plot` inlined as SVG, and the movie clips of `movies.h5` as looping GIFs.
 //!
 //! Owns what the page says and in which order. Reads what the pipeline stored and
 //! computes nothing new: the numbers come from `summary.h5` (checked to describe the
@@ -11,21 +12,25 @@
 //! by the summary's schema ([`crate::store::columns`]): a per-u* column added there
 //! appears here unedited. How the page looks is [`html`].
 //!
-//! The page has no script, no link and no `src`: it opens from a USB stick, offline.
+//! The page has no script, no link and no `src` but `data:` URIs (the GIFs): it opens from
+//! a USB stick, offline.
 //! It is written atomically (temporary name, rename), so a failure leaves no half page.
 
 pub mod html;
 
 use crate::analyze::aggregate::{self, range_text};
+use crate::analyze::regimes;
 use crate::atomic;
 use crate::define::definition::Expanded;
 use crate::figures;
 use crate::laws::Law;
+use crate::movie;
 use crate::results::status::{self, JobState, JobStatus};
 use crate::results::sweep_dir::{self, SweepDir};
 use crate::store::columns::{self, Column, ColumnValues};
+use crate::store::movies::MovieClip;
 use crate::store::schema::summary as s;
-use crate::store::{FitRecord, Summary};
+use crate::store::{self, FitRecord, Summary};
 use anyhow::Context;
 use html::{esc, num, pm, Cell};
 use std::collections::BTreeSet;
@@ -61,6 +66,12 @@ pub fn run(dir: &SweepDir) -> anyhow::Result<PathBuf> {
         let cols = columns::ensemble_columns(&dir.summary(), &e.label, e.u_star.len())?;
         ensemble_columns.push(cols);
     }
+    let clips = store::movies::read_movies(&dir.movies())?;
+    let mut movies = Vec::new();
+    for c in &clips {
+        let (gif, size) = movie::clip::gif_bytes(c)?;
+        movies.push((c, html::base64(&gif), size));
+    }
     let stems = figures::run(dir)?;
     let mut svgs = Vec::new();
     for stem in &stems {
@@ -75,6 +86,7 @@ pub fn run(dir: &SweepDir) -> anyhow::Result<PathBuf> {
         statuses: &statuses,
         ensemble_columns: &ensemble_columns,
         figures: &svgs,
+        movies: &movies,
     }
     .render();
     let out = dir.report();
@@ -109,6 +121,8 @@ struct Page<'a> {
     ensemble_columns: &'a [Vec<Column>],
     /// (file stem, inline SVG), in the order `sweep plot` wrote them.
     figures: &'a [(String, String)],
+    /// (clip, its GIF in base64, its size in pixels).
+    movies: &'a [(&'a MovieClip, String, (usize, usize))],
 }
 
 impl Page<'_> {
@@ -120,13 +134,16 @@ impl Page<'_> {
             let _ = writeln!(b, "<p class=\"lead\">{}</p>", esc(d));
         }
         b.push_str(
-            "<nav><a href=\"#overview\">Overview</a><a href=\"#ensembles\">Ensembles</a>\
-             <a href=\"#fits\">Fitted laws</a><a href=\"#figures\">Figures</a>\
+            "<nav><a href=\"#overview\">Overview</a><a href=\"#regimes\">Regimes</a>\
+             <a href=\"#ensembles\">Ensembles</a><a href=\"#fits\">Fitted laws</a>\
+             <a href=\"#movies\">Movies</a><a href=\"#figures\">Figures</a>\
              <a href=\"#jobs\">Jobs</a><a href=\"#definition\">Definition</a></nav>\n",
         );
         self.overview(&mut b);
+        self.regimes(&mut b);
         self.ensembles(&mut b);
         self.fits(&mut b);
+        self.movies(&mut b);
         self.figures(&mut b);
         self.jobs(&mut b);
         self.definition(&mut b);
@@ -201,6 +218,82 @@ impl Page<'_> {
                 s.jobs_total
             );
         }
+    }
+
+    /// Where saltation sets in and where nearly all of it saltates, under each split, by
+    /// flux and by number, the lead criterion's split first.
+    fn regimes(&self, b: &mut String) {
+        b.push_str("<h2 id=\"regimes\">Regimes</h2>\n<p class=\"note\">Where saltation sets in and where nearly all saltates, per flux split (crossings of the ensemble means, interpolated in u*; ± the standard error of each seed's own crossing). <em>By flux</em>: q_saltation = q_creep, and 90 % of q. <em>By number</em>: half, and 90 %, of the moving grains saltate. Fast grains carry most of the flux as soon as a few exist, so the onset by flux says where saltation dominates transport, the onset by number where it dominates what one sees (a movie, the PDF's slow peak). Hops: a hop runs from the bed a grain leaves to the bed it lands on (engine docs, <code>sediment_core::hops</code>); contact-free flights end at any contact; the PDF split counts grains faster than the velocity PDF's interior minimum.</p>\n");
+        let at = |u: f64, e: f64| {
+            if u.is_finite() {
+                Cell::number(&pm(u, e))
+            } else {
+                Cell::text("not reached")
+            }
+        };
+        for e in &self.summary.ensembles {
+            let splits = regimes::splits(&e.regimes, e.u_star.len());
+            if splits.is_empty() {
+                continue;
+            }
+            let lead = &e.regimes.lead_criterion;
+            let _ = writeln!(
+                b,
+                "<h3>{}</h3>\n<p>Lead criterion: <code>{}</code> (<code>observe.regimes.criterion</code>), first row.</p>",
+                esc(&e.label),
+                esc(if lead.is_empty() { "hop" } else { lead })
+            );
+            let rows: Vec<Vec<Cell>> = splits
+                .iter()
+                .map(|(name, t)| {
+                    vec![
+                        Cell::text(name),
+                        at(t.saltation_onset_u_star, t.saltation_onset_u_star_err),
+                        at(t.all_saltating_u_star, t.all_saltating_u_star_err),
+                        at(t.onset_by_number_u_star, t.onset_by_number_u_star_err),
+                        at(t.all_by_number_u_star, t.all_by_number_u_star_err),
+                    ]
+                })
+                .collect();
+            let header = [
+                "split",
+                "onset, by flux",
+                "90 %, by flux",
+                "half, by number",
+                "90 %, by number",
+            ];
+            b.push_str(&html::table("regimes", &header, &rows));
+        }
+    }
+
+    /// The clips of `movies.h5`, each a looping GIF inlined as a `data:` URI.
+    fn movies(&self, b: &mut String) {
+        b.push_str("<h2 id=\"movies\">Movies</h2>\n");
+        if self.movies.is_empty() {
+            b.push_str("<p class=\"note\">No clips: the jobs kept no frames (<code>observe.frames</code>), or the sweep was aggregated before frames existed.</p>\n");
+            return;
+        }
+        b.push_str("<p class=\"note\">The last frames each run kept (<code>observe.frames</code>, copied into <code>movies.h5</code> by <code>sweep aggregate</code>), one per sample, for the lowest moving u*, the saltation onset and the largest u* of each ensemble. Grains are coloured by the lead criterion: grey rest, blue creep (in the bed), orange flight (airborne, not yet above the saltation level), red saltation; the red line is the bed surface y_s.</p>\n<div class=\"grid\">\n");
+        for (c, data, (w, h)) in self.movies {
+            let m = &c.frames;
+            let span = match (m.t.first(), m.t.last()) {
+                (Some(a), Some(z)) => format!("t = {} … {} t0", num(*a), num(*z)),
+                _ => String::new(),
+            };
+            let _ = writeln!(
+                b,
+                "<figure class=\"movie\" id=\"movie-{id}\"><img src=\"data:image/gif;base64,{data}\" width=\"{w}\" height=\"{h}\" alt=\"{alt}\"><figcaption>{label}, u* = {u} ({reason}): job <code>{job}</code>, {span}, {n} frames, classes by <code>{crit}</code></figcaption></figure>",
+                id = esc(&figures::safe(&c.group())),
+                alt = esc(&format!("{} at u* = {}", c.ensemble, c.u_star)),
+                label = esc(&c.ensemble),
+                u = num(c.u_star),
+                reason = esc(&c.reason),
+                job = esc(&c.job_id),
+                n = m.len(),
+                crit = esc(&m.criterion),
+            );
+        }
+        b.push_str("</div>\n");
     }
 
     fn ensembles(&self, b: &mut String) {

@@ -55,6 +55,10 @@ impl SweepDir {
     pub fn summary(&self) -> PathBuf {
         self.root.join("summary.h5")
     }
+    /// `DIR/movies.h5`: the clips the report shows ([`crate::store::movies`]).
+    pub fn movies(&self) -> PathBuf {
+        self.root.join("movies.h5")
+    }
     /// `DIR/plots`.
     pub fn plots(&self) -> PathBuf {
         self.root.join("plots")

@@ -7,12 +7,15 @@
 
 use super::schema::{self, job as s};
 use super::{
-    create_file, get_f64, get_f64_matrix, get_f64s, get_str, get_u64, h5, put_f64, put_f64_matrix,
-    put_f64s, put_str, put_u64, schema_group, validate_layout, StoreError,
+    create_file, get_f64, get_f64_matrix, get_f64s, get_matrix, get_str, get_u64, get_u64s, h5,
+    put_f64, put_f64_matrix, put_f64s, put_matrix, put_str, put_u64, put_u64s, schema_group,
+    validate_layout, StoreError,
 };
 use crate::atomic;
 use hdf5::File;
-use sediment_core::{HopSplit, RegimeSeries, RunOutput, SegregationSeries, StopReason, StopRecord};
+use sediment_core::{
+    HopSplit, MovieFrames, RegimeSeries, RunOutput, SegregationSeries, StopReason, StopRecord,
+};
 use std::path::Path;
 
 /// Identity and bookkeeping of a job, stored as root attributes.
@@ -82,12 +85,40 @@ pub struct JobRecord {
     pub hop_q_creep_sat: (f64, f64),
     /// See [`JobRecord::hop_q_creep_sat`].
     pub hop_q_saltation_sat: (f64, f64),
+    /// Steady flux of the grains faster than the velocity PDF's interior minimum (NaN:
+    /// no minimum).
+    pub q_pdf_fast_sat: f64,
+    /// Steady share of the moving grains in each split's saltation, counted by number:
+    /// contact-free flights, hops, faster than the PDF's minimum (NaN: not measured).
+    pub saltating_share_sat: SplitShares,
+    /// The split the readings lead with (`hop`, `free_flight`; empty: before the choice).
+    pub lead_criterion: String,
+    /// Height bin edges of the profiles (l0).
+    pub profile_y_edges: Vec<f64>,
+    /// The hop split's steady number densities per height bin: rest, creep, saltation
+    /// (empty: not measured).
+    pub hop_density: [Vec<f64>; 3],
+    /// Height bin edges of the PDF (l0).
+    pub pdf_height_edges: Vec<f64>,
+    /// The PDF per height bin, height bins × velocity bins, normalised over all.
+    pub pdf_by_height: Vec<f64>,
     /// Steady top-wall hits per t0.
     pub top_hits_per_t0: f64,
     /// Steady segregation index (NaN: segregation off or no steady state).
     pub segregation_index_sat: f64,
     /// Its standard error.
     pub segregation_index_sat_stderr: f64,
+}
+
+/// One split's share of the moving grains in saltation, for each of the three splits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SplitShares {
+    /// Contact-free flights.
+    pub free: f64,
+    /// Hops from the bed.
+    pub hop: f64,
+    /// Faster than the velocity PDF's interior minimum.
+    pub pdf: f64,
 }
 
 /// Writes a job file atomically at `path`.
@@ -122,7 +153,56 @@ fn write_contents(file: &File, meta: &JobMeta, out: &RunOutput) -> hdf5::Result<
     write_regimes(file, out)?;
     write_segregation(file, out)?;
     write_steady(file, out)?;
-    write_stop(file, out)
+    write_stop(file, out)?;
+    write_frames(file, out)
+}
+
+/// The run's movie frames (empty datasets when off).
+fn write_frames(file: &File, out: &RunOutput) -> hdf5::Result<()> {
+    let f = out.frames.clone().unwrap_or_else(|| MovieFrames {
+        width: f64::NAN,
+        criterion: "off (observe.frames = null)".into(),
+        ..MovieFrames::default()
+    });
+    let (rows, cols) = (f.len(), f.grains());
+    let g = schema_group(file, &s::FRAMES)?;
+    put_f64s(&g, &s::FRAMES_T, &f.t)?;
+    put_u64s(&g, &s::FRAMES_SAMPLE, &f.sample)?;
+    put_f64s(&g, &s::FRAMES_RADIUS, &f.radius)?;
+    put_matrix(&g, &s::FRAMES_X, rows, cols, &f.x)?;
+    put_matrix(&g, &s::FRAMES_Y, rows, cols, &f.y)?;
+    put_matrix(&g, &s::FRAMES_U, rows, cols, &f.u)?;
+    put_matrix(&g, &s::FRAMES_CLASS, rows, cols, &f.class)?;
+    put_f64s(&g, &s::FRAMES_BED_SURFACE, &f.bed_surface)?;
+    put_f64(&g, &s::FRAMES_WIDTH, f.width)?;
+    put_str(&g, &s::FRAMES_CRITERION, &f.criterion)
+}
+
+/// Reads a job file's movie frames (`None`: the file has none, or they are empty).
+pub fn read_job_frames(path: &Path) -> Result<Option<MovieFrames>, StoreError> {
+    let read = || -> hdf5::Result<Option<MovieFrames>> {
+        let file = File::open(path)?;
+        let Ok(g) = file.group(s::FRAMES.path) else {
+            return Ok(None);
+        };
+        let t = get_f64s(&g, &s::FRAMES_T)?;
+        if t.is_empty() {
+            return Ok(None);
+        }
+        Ok(Some(MovieFrames {
+            t,
+            sample: get_u64s(&g, &s::FRAMES_SAMPLE)?,
+            width: get_f64(&g, &s::FRAMES_WIDTH)?,
+            radius: get_f64s(&g, &s::FRAMES_RADIUS)?,
+            x: get_matrix(&g, &s::FRAMES_X)?.0,
+            y: get_matrix(&g, &s::FRAMES_Y)?.0,
+            u: get_matrix(&g, &s::FRAMES_U)?.0,
+            class: get_matrix(&g, &s::FRAMES_CLASS)?.0,
+            bed_surface: get_f64s(&g, &s::FRAMES_BED_SURFACE)?,
+            criterion: get_str(&g, &s::FRAMES_CRITERION)?,
+        }))
+    };
+    read().map_err(h5(path))
 }
 
 fn write_meta(file: &File, m: &JobMeta) -> hdf5::Result<()> {
@@ -177,7 +257,11 @@ fn write_regimes(file: &File, out: &RunOutput) -> hdf5::Result<()> {
         q_pdf_fast_sat: f64::NAN,
         top_hits_per_t0: f64::NAN,
         criterion: "off (observe.regimes = null)".into(),
+        saltating_share_sat: f64::NAN,
+        pdf_fast_share_sat: f64::NAN,
+        lead_criterion: "off".into(),
         hop: HopSplit {
+            saltating_share_sat: f64::NAN,
             q_creep_sat: f64::NAN,
             q_creep_sat_stderr: f64::NAN,
             q_saltation_sat: f64::NAN,
@@ -209,6 +293,9 @@ fn write_regimes(file: &File, out: &RunOutput) -> hdf5::Result<()> {
     put_f64(&g, &s::REGIMES_Q_PDF_FAST_SAT, r.q_pdf_fast_sat)?;
     put_f64(&g, &s::REGIMES_TOP_HITS_PER_T0, r.top_hits_per_t0)?;
     put_str(&g, &s::REGIMES_CRITERION, &r.criterion)?;
+    put_f64(&g, &s::REGIMES_SALTATING_SHARE_SAT, r.saltating_share_sat)?;
+    put_f64(&g, &s::REGIMES_PDF_FAST_SHARE_SAT, r.pdf_fast_share_sat)?;
+    put_str(&g, &s::REGIMES_LEAD_CRITERION, &r.lead_criterion)?;
     write_hops(&g, &r.hop)
 }
 
@@ -229,6 +316,14 @@ fn write_hops(g: &hdf5::Group, h: &HopSplit) -> hdf5::Result<()> {
     )?;
     put_u64(g, &s::REGIMES_HOPS_LOW, h.hops_low)?;
     put_u64(g, &s::REGIMES_HOPS_SALTATION, h.hops_saltation)?;
+    put_f64(
+        g,
+        &s::REGIMES_HOP_SALTATING_SHARE_SAT,
+        h.saltating_share_sat,
+    )?;
+    put_f64s(g, &s::REGIMES_HOP_DENSITY_REST, &h.density_rest)?;
+    put_f64s(g, &s::REGIMES_HOP_DENSITY_CREEP, &h.density_creep)?;
+    put_f64s(g, &s::REGIMES_HOP_DENSITY_SALTATION, &h.density_saltation)?;
     put_str(g, &s::REGIMES_HOP_CRITERION, &h.criterion)
 }
 
@@ -383,7 +478,33 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
         let hop = |value: &schema::Object, err: &schema::Object| -> hdf5::Result<(f64, f64)> {
             Ok((optional(value)?, optional(err)?))
         };
+        let optional_f64s = |o: &schema::Object| -> hdf5::Result<Vec<f64>> {
+            match regimes.dataset(o.name) {
+                Ok(_) => get_f64s(&regimes, o),
+                Err(_) => Ok(Vec::new()),
+            }
+        };
+        let profiles = file.group(s::PROFILES.path)?;
+        let (pdf_by_height, _) = get_f64_matrix(&pdf, &s::PDF_DENSITY)?;
         Ok(JobRecord {
+            q_pdf_fast_sat: get_f64(&regimes, &s::REGIMES_Q_PDF_FAST_SAT)?,
+            saltating_share_sat: SplitShares {
+                free: optional(&s::REGIMES_SALTATING_SHARE_SAT)?,
+                hop: optional(&s::REGIMES_HOP_SALTATING_SHARE_SAT)?,
+                pdf: optional(&s::REGIMES_PDF_FAST_SHARE_SAT)?,
+            },
+            lead_criterion: match regimes.attr(s::REGIMES_LEAD_CRITERION.name) {
+                Ok(_) => get_str(&regimes, &s::REGIMES_LEAD_CRITERION)?,
+                Err(_) => String::new(),
+            },
+            profile_y_edges: get_f64s(&profiles, &s::PROFILES_Y_EDGES)?,
+            hop_density: [
+                optional_f64s(&s::REGIMES_HOP_DENSITY_REST)?,
+                optional_f64s(&s::REGIMES_HOP_DENSITY_CREEP)?,
+                optional_f64s(&s::REGIMES_HOP_DENSITY_SALTATION)?,
+            ],
+            pdf_height_edges: get_f64s(&pdf, &s::PDF_HEIGHT_EDGES)?,
+            pdf_by_height,
             hop_q_creep_sat: hop(
                 &s::REGIMES_HOP_Q_CREEP_SAT,
                 &s::REGIMES_HOP_Q_CREEP_SAT_STDERR,
@@ -480,6 +601,18 @@ pub(crate) mod tests {
             profiles: None,
             regimes: None,
             segregation: None,
+            frames: Some(sediment_core::MovieFrames {
+                t: vec![0.5, 1.0],
+                sample: vec![1, 2],
+                width: 4.0,
+                radius: vec![0.25, 0.5],
+                x: vec![0.5, 1.5, 0.6, 1.4],
+                y: vec![1.0, 2.0, 1.1, 2.2],
+                u: vec![0.4, 0.4, 0.6, 0.6],
+                class: vec![1, 3, 1, 2],
+                bed_surface: vec![1.5, 1.5],
+                criterion: "hop".into(),
+            }),
             steady: Some(SteadyState {
                 q_sat: 0.25,
                 q_sat_stderr: 0.01,
@@ -496,6 +629,25 @@ pub(crate) mod tests {
             },
             counters: Counters::default(),
         }
+    }
+
+    #[test]
+    fn movie_frames_are_written_and_read_back_and_absent_ones_read_as_none() {
+        let d = scratch("frames");
+        let path = d.join("job.h5");
+        let out = output();
+        write_job(&path, &meta(), &out).unwrap();
+        assert_eq!(read_job_frames(&path).unwrap(), out.frames);
+        let m = out.frames.as_ref().unwrap();
+        assert!(
+            (m.q(1) - 0.3).abs() < 1e-7,
+            "the frame's q is the job's q at sample 2"
+        );
+        let mut off = output();
+        off.frames = None;
+        write_job(&path, &meta(), &off).unwrap();
+        assert_eq!(read_job_frames(&path).unwrap(), None);
+        validate_job(&path, "abc").unwrap();
     }
 
     #[test]

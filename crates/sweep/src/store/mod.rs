@@ -14,11 +14,13 @@
 
 pub mod columns;
 pub mod job_file;
+pub mod movies;
 pub mod schema;
 pub mod summary;
 
 pub use job_file::{
-    read_job, read_job_seconds, read_job_stop, validate_job, write_job, JobMeta, JobRecord,
+    read_job, read_job_frames, read_job_seconds, read_job_stop, validate_job, write_job, JobMeta,
+    JobRecord, SplitShares,
 };
 pub use summary::{
     group_name, read_summary, write_summary, EnsembleTable, FitRecord, RegimesTable, SplitTable,
@@ -163,6 +165,31 @@ pub(crate) fn put_f64_matrix(
         .write_raw(v)
 }
 
+/// A row-major `rows × cols` matrix of an element type the kind of `o` names (f32, u8).
+pub(crate) fn put_matrix<T: hdf5::H5Type>(
+    g: &Group,
+    o: &Object,
+    rows: usize,
+    cols: usize,
+    v: &[T],
+) -> hdf5::Result<()> {
+    debug_assert!(matches!(
+        o.kind,
+        Kind::F32Matrix | Kind::U8Matrix | Kind::F64Matrix
+    ));
+    g.new_dataset::<T>()
+        .shape((rows, cols))
+        .create(o.name)?
+        .write_raw(v)
+}
+
+/// A row-major matrix and its column count.
+pub(crate) fn get_matrix<T: hdf5::H5Type>(g: &Group, o: &Object) -> hdf5::Result<(Vec<T>, usize)> {
+    let ds = g.dataset(o.name)?;
+    let cols = ds.shape().get(1).copied().unwrap_or(0);
+    Ok((ds.read_raw::<T>()?, cols))
+}
+
 pub(crate) fn put_u64s(g: &Group, o: &Object, v: &[u64]) -> hdf5::Result<()> {
     kind_is(o, Kind::U64s);
     g.new_dataset::<u64>()
@@ -253,6 +280,8 @@ fn actual_kind(c: &hdf5::Container) -> Option<Kind> {
         (TypeDescriptor::Unsigned(IntSize::U8), 1) => Kind::U64s,
         (TypeDescriptor::VarLenUnicode, 1) => Kind::Strs,
         (TypeDescriptor::Float(FloatSize::U8), 2) => Kind::F64Matrix,
+        (TypeDescriptor::Float(FloatSize::U4), 2) => Kind::F32Matrix,
+        (TypeDescriptor::Unsigned(IntSize::U1), 2) => Kind::U8Matrix,
         _ => return None,
     })
 }
@@ -305,6 +334,11 @@ pub fn object_path(group: &str, name: &str, attr: bool) -> String {
 /// the error says which object is missing or of the wrong kind.
 pub fn validate_layout(file: &File, layout: &[GroupSchema]) -> Result<(), String> {
     for g in layout {
+        // A group of optional objects alone may be absent (one added after files exist).
+        let optional = g.datasets.iter().chain(g.attrs).all(|o| !o.required);
+        if optional && !schema::is_placeholder(g.path) && file.group(g.path).is_err() {
+            continue;
+        }
         let paths =
             instances(file, g.path).map_err(|_| format!("group `{}` is missing", g.path))?;
         for p in paths {
@@ -326,6 +360,8 @@ pub fn validate_layout(file: &File, layout: &[GroupSchema]) -> Result<(), String
                     let readable = match o.kind {
                         Kind::U64s => ds.read_raw::<u64>().is_ok(),
                         Kind::Strs => ds.read_raw::<VarLenUnicode>().is_ok(),
+                        Kind::F32Matrix => ds.read_raw::<f32>().is_ok(),
+                        Kind::U8Matrix => ds.read_raw::<u8>().is_ok(),
                         _ => ds.read_raw::<f64>().is_ok(),
                     };
                     if !readable {
@@ -443,6 +479,14 @@ fn format_container(c: &hdf5::Container) -> hdf5::Result<String> {
         ),
         TypeDescriptor::Unsigned(IntSize::U8) => {
             join(c.read_raw::<u64>()?.iter().map(u64::to_string))
+        }
+        TypeDescriptor::Float(FloatSize::U4) => join(
+            c.read_raw::<f32>()?
+                .iter()
+                .map(|x| format!("{:08x}", x.to_bits())),
+        ),
+        TypeDescriptor::Unsigned(IntSize::U1) => {
+            join(c.read_raw::<u8>()?.iter().map(u8::to_string))
         }
         TypeDescriptor::VarLenUnicode => join(
             c.read_raw::<VarLenUnicode>()?
@@ -637,7 +681,39 @@ mod schema_tests {
                         saltation_onset_u_star_err: 0.1,
                         all_saltating_u_star: 2.5,
                         all_saltating_u_star_err: 0.2,
+                        share_mean: vec![0.05, 0.3],
+                        share_sem: vec![0.01, 0.02],
+                        onset_by_number_u_star: nan,
+                        onset_by_number_u_star_err: nan,
+                        all_by_number_u_star: nan,
+                        all_by_number_u_star_err: nan,
                     },
+                    pdf: SplitTable {
+                        q_creep_mean: vec![0.5, 0.1],
+                        q_creep_sem: vec![0.01, 0.02],
+                        q_saltation_mean: vec![0.0, 1.4],
+                        q_saltation_sem: vec![nan, 0.05],
+                        saltation_fraction: vec![0.0, 1.4 / 1.5],
+                        saltation_onset_u_star: 1.1,
+                        saltation_onset_u_star_err: nan,
+                        all_saltating_u_star: 1.9,
+                        all_saltating_u_star_err: 0.1,
+                        share_mean: vec![0.0, 0.8],
+                        share_sem: vec![nan, 0.05],
+                        onset_by_number_u_star: 1.6,
+                        onset_by_number_u_star_err: 0.2,
+                        all_by_number_u_star: nan,
+                        all_by_number_u_star_err: nan,
+                    },
+                    lead_criterion: "hop".into(),
+                    density_y_edges: vec![0.0, 1.0, 2.0],
+                    hop_density: [
+                        vec![1.0, 0.0, 0.5, 0.0],
+                        vec![0.2, 0.1, 0.3, 0.2],
+                        vec![0.0, 0.01, 0.05, 0.1],
+                    ],
+                    pdf_height_edges: vec![0.0, 8.0, 16.0],
+                    pdf_by_height: vec![0.4, 0.5, 0.1, 0.0, 0.2, 0.7, 0.05, 0.05],
                     segregation_mean: vec![0.3, 0.9],
                     segregation_sem: vec![0.05, 0.07],
                     top_hits_mean: vec![0.0, 0.25],
@@ -651,6 +727,7 @@ mod schema_tests {
                         saltation_onset_u_star_err: 0.05,
                         all_saltating_u_star: 2.1,
                         all_saltating_u_star_err: 0.3,
+                        ..SplitTable::default()
                     },
                 },
             }],
@@ -761,6 +838,10 @@ mod schema_tests {
         assert_eq!(
             readme_table(readme, "**`summary.h5`**"),
             schema_table(schema::SUMMARY_FILE)
+        );
+        assert_eq!(
+            readme_table(readme, "**`movies.h5`**"),
+            schema_table(schema::MOVIES_FILE)
         );
     }
 }

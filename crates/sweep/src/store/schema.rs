@@ -32,6 +32,10 @@ pub enum Kind {
     Strs,
     /// 2-D f64, row-major (dataset).
     F64Matrix,
+    /// 2-D f32, row-major (dataset): movie frames, where f64 would double the file.
+    F32Matrix,
+    /// 2-D u8, row-major (dataset): movie frames' classes.
+    U8Matrix,
 }
 
 impl Kind {
@@ -40,7 +44,7 @@ impl Kind {
         match self {
             Kind::F64 | Kind::U64 | Kind::Str => 0,
             Kind::F64s | Kind::U64s | Kind::Strs => 1,
-            Kind::F64Matrix => 2,
+            Kind::F64Matrix | Kind::F32Matrix | Kind::U8Matrix => 2,
         }
     }
 
@@ -54,6 +58,8 @@ impl Kind {
             Kind::U64s => "u64[]",
             Kind::Strs => "str[]",
             Kind::F64Matrix => "f64[][]",
+            Kind::F32Matrix => "f32[][]",
+            Kind::U8Matrix => "u8[][]",
         }
     }
 }
@@ -286,6 +292,23 @@ pub mod job {
     pub const REGIMES_HOPS_SALTATION: Object = opt("hops_saltation", U64);
     /// The hop criterion in words.
     pub const REGIMES_HOP_CRITERION: Object = opt("hop_criterion", Str);
+    // Both splits counted by number, the PDF split's share and the hop classes' height
+    // densities (issue #27). Optional: job files written before them lack them.
+    /// Contact-free flights: steady share of the moving grains that saltate.
+    pub const REGIMES_SALTATING_SHARE_SAT: Object = opt("saltating_share_sat", F64);
+    /// Velocity-PDF split: steady share of the moving grains faster than its minimum.
+    pub const REGIMES_PDF_FAST_SHARE_SAT: Object = opt("pdf_fast_share_sat", F64);
+    /// The split the readings lead with (`observe.regimes.criterion`).
+    pub const REGIMES_LEAD_CRITERION: Object = opt("lead_criterion", Str);
+    /// Hop split: steady share of the moving grains in saltation hops.
+    pub const REGIMES_HOP_SALTATING_SHARE_SAT: Object = opt("hop_saltating_share_sat", F64);
+    /// Hop split: steady number density of resting grains per height bin
+    /// (`profiles/y_edges`).
+    pub const REGIMES_HOP_DENSITY_REST: Object = opt("hop_density_rest", F64s);
+    /// Hop split: the same for creeping grains (motion in the bed, low hops).
+    pub const REGIMES_HOP_DENSITY_CREEP: Object = opt("hop_density_creep", F64s);
+    /// Hop split: the same for saltating grains.
+    pub const REGIMES_HOP_DENSITY_SALTATION: Object = opt("hop_density_saltation", F64s);
     /// `regimes`: rest / creep / saltation and the flux split (empty when off).
     pub const REGIMES: GroupSchema = GroupSchema {
         path: "regimes",
@@ -303,6 +326,9 @@ pub mod job {
             REGIMES_HOP_FRAC_BED,
             REGIMES_HOP_FRAC_LOW,
             REGIMES_HOP_FRAC_SALTATION,
+            REGIMES_HOP_DENSITY_REST,
+            REGIMES_HOP_DENSITY_CREEP,
+            REGIMES_HOP_DENSITY_SALTATION,
         ],
         attrs: &[
             REGIMES_Q_CREEP_SAT,
@@ -320,7 +346,50 @@ pub mod job {
             REGIMES_HOPS_LOW,
             REGIMES_HOPS_SALTATION,
             REGIMES_HOP_CRITERION,
+            REGIMES_SALTATING_SHARE_SAT,
+            REGIMES_PDF_FAST_SHARE_SAT,
+            REGIMES_LEAD_CRITERION,
+            REGIMES_HOP_SALTATING_SHARE_SAT,
         ],
+    };
+
+    // Movie frames (sediment_core::frames). All optional, so the group may be absent:
+    // job files written before frames existed still validate.
+    /// Frame instants (sample instants of the run).
+    pub const FRAMES_T: Object = opt("t", F64s);
+    /// Sample index of each frame.
+    pub const FRAMES_SAMPLE: Object = opt("sample", U64s);
+    /// Grain radii by id.
+    pub const FRAMES_RADIUS: Object = opt("radius", F64s);
+    /// Centre x in [0, width), frames × grains.
+    pub const FRAMES_X: Object = opt("x", F32Matrix);
+    /// Centre height, frames × grains.
+    pub const FRAMES_Y: Object = opt("y", F32Matrix);
+    /// Flux velocity of the sample, frames × grains: Σ u / width = q at the frame.
+    pub const FRAMES_U: Object = opt("u", F32Matrix);
+    /// Class under the lead criterion, frames × grains: 0 rest, 1 creep, 2 flight (not
+    /// yet above the saltation level), 3 saltation, 255 unknown.
+    pub const FRAMES_CLASS: Object = opt("class", U8Matrix);
+    /// Bed surface y_s per frame.
+    pub const FRAMES_BED_SURFACE: Object = opt("bed_surface", F64s);
+    /// Box width.
+    pub const FRAMES_WIDTH: Object = opt("width", F64);
+    /// The criterion the classes follow.
+    pub const FRAMES_CRITERION: Object = opt("criterion", Str);
+    /// `frames`: the run's last movie frames (empty when off).
+    pub const FRAMES: GroupSchema = GroupSchema {
+        path: "frames",
+        datasets: &[
+            FRAMES_T,
+            FRAMES_SAMPLE,
+            FRAMES_RADIUS,
+            FRAMES_X,
+            FRAMES_Y,
+            FRAMES_U,
+            FRAMES_CLASS,
+            FRAMES_BED_SURFACE,
+        ],
+        attrs: &[FRAMES_WIDTH, FRAMES_CRITERION],
     };
 
     /// Sample instants of the segregation series.
@@ -418,6 +487,7 @@ pub const JOB_FILE: &[GroupSchema] = &[
     job::SEGREGATION,
     job::STEADY,
     job::STOP,
+    job::FRAMES,
 ];
 
 /// Objects of `summary.h5`.
@@ -570,6 +640,85 @@ pub mod summary {
     pub const ENS_HOP_ALL_SALTATING_U_STAR: Object = opt("hop_all_saltating_u_star", F64);
     /// Its standard error from the seeds' own crossings.
     pub const ENS_HOP_ALL_SALTATING_U_STAR_ERR: Object = opt("hop_all_saltating_u_star_err", F64);
+    /// Contact-free flights: mean over seeds of the steady share of the moving grains that saltate.
+    pub const ENS_SALTATING_SHARE_MEAN: Object = opt("saltating_share_mean", F64s);
+    /// Its standard error.
+    pub const ENS_SALTATING_SHARE_SEM: Object = opt("saltating_share_sem", F64s);
+    /// Contact-free flights: u* where half the moving grains first saltate.
+    pub const ENS_ONSET_BY_NUMBER_U_STAR: Object = opt("saltation_onset_by_number_u_star", F64);
+    /// Its standard error from the seeds' own crossings.
+    pub const ENS_ONSET_BY_NUMBER_U_STAR_ERR: Object =
+        opt("saltation_onset_by_number_u_star_err", F64);
+    /// Contact-free flights: u* where 90 % of the moving grains first saltate.
+    pub const ENS_ALL_BY_NUMBER_U_STAR: Object = opt("all_saltating_by_number_u_star", F64);
+    /// Its standard error from the seeds' own crossings.
+    pub const ENS_ALL_BY_NUMBER_U_STAR_ERR: Object = opt("all_saltating_by_number_u_star_err", F64);
+    /// Hop split: mean over seeds of the steady share of the moving grains that saltate.
+    pub const ENS_HOP_SALTATING_SHARE_MEAN: Object = opt("hop_saltating_share_mean", F64s);
+    /// Its standard error.
+    pub const ENS_HOP_SALTATING_SHARE_SEM: Object = opt("hop_saltating_share_sem", F64s);
+    /// Hop split: u* where half the moving grains first saltate.
+    pub const ENS_HOP_ONSET_BY_NUMBER_U_STAR: Object =
+        opt("hop_saltation_onset_by_number_u_star", F64);
+    /// Its standard error from the seeds' own crossings.
+    pub const ENS_HOP_ONSET_BY_NUMBER_U_STAR_ERR: Object =
+        opt("hop_saltation_onset_by_number_u_star_err", F64);
+    /// Hop split: u* where 90 % of the moving grains first saltate.
+    pub const ENS_HOP_ALL_BY_NUMBER_U_STAR: Object = opt("hop_all_saltating_by_number_u_star", F64);
+    /// Its standard error from the seeds' own crossings.
+    pub const ENS_HOP_ALL_BY_NUMBER_U_STAR_ERR: Object =
+        opt("hop_all_saltating_by_number_u_star_err", F64);
+    // The velocity-PDF split across u* (job files' `regimes/q_pdf_fast_sat`): "saltation"
+    // is the grains faster than the PDF's interior minimum, "creep" the rest of q.
+    /// PDF split: mean steady flux of the grains slower than the minimum.
+    pub const ENS_PDF_Q_CREEP_MEAN: Object = opt("pdf_q_creep_mean", F64s);
+    /// Its standard error.
+    pub const ENS_PDF_Q_CREEP_SEM: Object = opt("pdf_q_creep_sem", F64s);
+    /// PDF split: mean steady flux of the grains faster than the minimum.
+    pub const ENS_PDF_Q_SALTATION_MEAN: Object = opt("pdf_q_saltation_mean", F64s);
+    /// Its standard error.
+    pub const ENS_PDF_Q_SALTATION_SEM: Object = opt("pdf_q_saltation_sem", F64s);
+    /// PDF split: fast share of the mean fluxes.
+    pub const ENS_PDF_SALTATION_FRACTION: Object = opt("pdf_saltation_fraction", F64s);
+    /// PDF split: u* where the fast grains first carry as much flux as the slow ones.
+    pub const ENS_PDF_SALTATION_ONSET_U_STAR: Object = opt("pdf_saltation_onset_u_star", F64);
+    /// Its standard error from the seeds' own crossings.
+    pub const ENS_PDF_SALTATION_ONSET_U_STAR_ERR: Object =
+        opt("pdf_saltation_onset_u_star_err", F64);
+    /// PDF split: u* where 90 % of the flux is first carried by fast grains.
+    pub const ENS_PDF_ALL_SALTATING_U_STAR: Object = opt("pdf_all_saltating_u_star", F64);
+    /// Its standard error from the seeds' own crossings.
+    pub const ENS_PDF_ALL_SALTATING_U_STAR_ERR: Object = opt("pdf_all_saltating_u_star_err", F64);
+    /// PDF split: mean over seeds of the steady share of the moving grains that saltate.
+    pub const ENS_PDF_SALTATING_SHARE_MEAN: Object = opt("pdf_saltating_share_mean", F64s);
+    /// Its standard error.
+    pub const ENS_PDF_SALTATING_SHARE_SEM: Object = opt("pdf_saltating_share_sem", F64s);
+    /// PDF split: u* where half the moving grains first saltate.
+    pub const ENS_PDF_ONSET_BY_NUMBER_U_STAR: Object =
+        opt("pdf_saltation_onset_by_number_u_star", F64);
+    /// Its standard error from the seeds' own crossings.
+    pub const ENS_PDF_ONSET_BY_NUMBER_U_STAR_ERR: Object =
+        opt("pdf_saltation_onset_by_number_u_star_err", F64);
+    /// PDF split: u* where 90 % of the moving grains first saltate.
+    pub const ENS_PDF_ALL_BY_NUMBER_U_STAR: Object = opt("pdf_all_saltating_by_number_u_star", F64);
+    /// Its standard error from the seeds' own crossings.
+    pub const ENS_PDF_ALL_BY_NUMBER_U_STAR_ERR: Object =
+        opt("pdf_all_saltating_by_number_u_star_err", F64);
+    /// The split the readings lead with (`observe.regimes.criterion` of the jobs).
+    pub const ENS_REGIME_CRITERION: Object = opt("regime_criterion", Str);
+    /// Height bin edges of the class densities (the jobs' `profiles/y_edges`).
+    pub const ENS_DENSITY_Y_EDGES: Object = opt("density_y_edges", F64s);
+    /// Hop split: mean steady number density of resting grains, u* × height bins.
+    pub const ENS_HOP_DENSITY_REST: Object = opt("hop_density_rest", F64Matrix);
+    /// Hop split: the same for creeping grains.
+    pub const ENS_HOP_DENSITY_CREEP: Object = opt("hop_density_creep", F64Matrix);
+    /// Hop split: the same for saltating grains.
+    pub const ENS_HOP_DENSITY_SALTATION: Object = opt("hop_density_saltation", F64Matrix);
+    /// Height bin edges of the height-resolved PDF.
+    pub const ENS_PDF_HEIGHT_EDGES: Object = opt("pdf_height_edges", F64s);
+    /// Ensemble PDF per height bin, (u* × height bins) × velocity bins, each u*'s block
+    /// normalised over all heights (its rows sum to `pdf`).
+    pub const ENS_PDF_BY_HEIGHT: Object = opt("pdf_by_height", F64Matrix);
     /// The objects of one flux split in `ensemble/<e>` (datasets, then attributes).
     #[derive(Debug, Clone, Copy)]
     pub struct SplitNames {
@@ -591,6 +740,18 @@ pub mod summary {
         pub all: Object,
         /// Its standard error.
         pub all_err: Object,
+        /// Mean share of the moving grains that saltate per u*.
+        pub share_mean: Object,
+        /// Its standard error.
+        pub share_sem: Object,
+        /// u* where half the moving grains first saltate.
+        pub onset_by_number: Object,
+        /// Its standard error.
+        pub onset_by_number_err: Object,
+        /// u* where 90 % of the moving grains first saltate.
+        pub all_by_number: Object,
+        /// Its standard error.
+        pub all_by_number_err: Object,
     }
 
     /// The contact-free flights' split.
@@ -604,6 +765,12 @@ pub mod summary {
         onset_err: ENS_SALTATION_ONSET_U_STAR_ERR,
         all: ENS_ALL_SALTATING_U_STAR,
         all_err: ENS_ALL_SALTATING_U_STAR_ERR,
+        share_mean: ENS_SALTATING_SHARE_MEAN,
+        share_sem: ENS_SALTATING_SHARE_SEM,
+        onset_by_number: ENS_ONSET_BY_NUMBER_U_STAR,
+        onset_by_number_err: ENS_ONSET_BY_NUMBER_U_STAR_ERR,
+        all_by_number: ENS_ALL_BY_NUMBER_U_STAR,
+        all_by_number_err: ENS_ALL_BY_NUMBER_U_STAR_ERR,
     };
 
     /// The hop split.
@@ -617,6 +784,31 @@ pub mod summary {
         onset_err: ENS_HOP_SALTATION_ONSET_U_STAR_ERR,
         all: ENS_HOP_ALL_SALTATING_U_STAR,
         all_err: ENS_HOP_ALL_SALTATING_U_STAR_ERR,
+        share_mean: ENS_HOP_SALTATING_SHARE_MEAN,
+        share_sem: ENS_HOP_SALTATING_SHARE_SEM,
+        onset_by_number: ENS_HOP_ONSET_BY_NUMBER_U_STAR,
+        onset_by_number_err: ENS_HOP_ONSET_BY_NUMBER_U_STAR_ERR,
+        all_by_number: ENS_HOP_ALL_BY_NUMBER_U_STAR,
+        all_by_number_err: ENS_HOP_ALL_BY_NUMBER_U_STAR_ERR,
+    };
+
+    /// The velocity-PDF split: fast grains against the rest.
+    pub const PDF_SPLIT: SplitNames = SplitNames {
+        q_creep_mean: ENS_PDF_Q_CREEP_MEAN,
+        q_creep_sem: ENS_PDF_Q_CREEP_SEM,
+        q_saltation_mean: ENS_PDF_Q_SALTATION_MEAN,
+        q_saltation_sem: ENS_PDF_Q_SALTATION_SEM,
+        saltation_fraction: ENS_PDF_SALTATION_FRACTION,
+        onset: ENS_PDF_SALTATION_ONSET_U_STAR,
+        onset_err: ENS_PDF_SALTATION_ONSET_U_STAR_ERR,
+        all: ENS_PDF_ALL_SALTATING_U_STAR,
+        all_err: ENS_PDF_ALL_SALTATING_U_STAR_ERR,
+        share_mean: ENS_PDF_SALTATING_SHARE_MEAN,
+        share_sem: ENS_PDF_SALTATING_SHARE_SEM,
+        onset_by_number: ENS_PDF_ONSET_BY_NUMBER_U_STAR,
+        onset_by_number_err: ENS_PDF_ONSET_BY_NUMBER_U_STAR_ERR,
+        all_by_number: ENS_PDF_ALL_BY_NUMBER_U_STAR,
+        all_by_number_err: ENS_PDF_ALL_BY_NUMBER_U_STAR_ERR,
     };
 
     /// `ensemble/<e>`: per u*, statistics over seeds.
@@ -653,6 +845,23 @@ pub mod summary {
             ENS_HOP_Q_SALTATION_MEAN,
             ENS_HOP_Q_SALTATION_SEM,
             ENS_HOP_SALTATION_FRACTION,
+            ENS_PDF_Q_CREEP_MEAN,
+            ENS_PDF_Q_CREEP_SEM,
+            ENS_PDF_Q_SALTATION_MEAN,
+            ENS_PDF_Q_SALTATION_SEM,
+            ENS_PDF_SALTATION_FRACTION,
+            ENS_SALTATING_SHARE_MEAN,
+            ENS_SALTATING_SHARE_SEM,
+            ENS_HOP_SALTATING_SHARE_MEAN,
+            ENS_HOP_SALTATING_SHARE_SEM,
+            ENS_PDF_SALTATING_SHARE_MEAN,
+            ENS_PDF_SALTATING_SHARE_SEM,
+            ENS_DENSITY_Y_EDGES,
+            ENS_HOP_DENSITY_REST,
+            ENS_HOP_DENSITY_CREEP,
+            ENS_HOP_DENSITY_SALTATION,
+            ENS_PDF_HEIGHT_EDGES,
+            ENS_PDF_BY_HEIGHT,
         ],
         attrs: &[
             ENS_SALTATION_ONSET_U_STAR,
@@ -663,6 +872,23 @@ pub mod summary {
             ENS_HOP_SALTATION_ONSET_U_STAR_ERR,
             ENS_HOP_ALL_SALTATING_U_STAR,
             ENS_HOP_ALL_SALTATING_U_STAR_ERR,
+            ENS_PDF_SALTATION_ONSET_U_STAR,
+            ENS_PDF_SALTATION_ONSET_U_STAR_ERR,
+            ENS_PDF_ALL_SALTATING_U_STAR,
+            ENS_PDF_ALL_SALTATING_U_STAR_ERR,
+            ENS_ONSET_BY_NUMBER_U_STAR,
+            ENS_ONSET_BY_NUMBER_U_STAR_ERR,
+            ENS_ALL_BY_NUMBER_U_STAR,
+            ENS_ALL_BY_NUMBER_U_STAR_ERR,
+            ENS_HOP_ONSET_BY_NUMBER_U_STAR,
+            ENS_HOP_ONSET_BY_NUMBER_U_STAR_ERR,
+            ENS_HOP_ALL_BY_NUMBER_U_STAR,
+            ENS_HOP_ALL_BY_NUMBER_U_STAR_ERR,
+            ENS_PDF_ONSET_BY_NUMBER_U_STAR,
+            ENS_PDF_ONSET_BY_NUMBER_U_STAR_ERR,
+            ENS_PDF_ALL_BY_NUMBER_U_STAR,
+            ENS_PDF_ALL_BY_NUMBER_U_STAR_ERR,
+            ENS_REGIME_CRITERION,
         ],
     };
 
@@ -718,6 +944,63 @@ pub const SUMMARY_FILE: &[GroupSchema] = &[
     summary::FIT,
 ];
 
+/// Objects of `movies.h5`: the movie clips a report shows, copied from the job files
+/// at aggregation so that a committed results directory (no job files) keeps them.
+pub mod movies {
+    use super::{job, req, GroupSchema, Kind::*, Object};
+
+    /// A job file's optional frames object, required in a clip.
+    const fn required(o: Object) -> Object {
+        Object {
+            required: true,
+            ..o
+        }
+    }
+
+    /// The parent of every clip group.
+    pub const CLIPS_PARENT: &str = "movie";
+    /// Ensemble label of the clip.
+    pub const ENSEMBLE: Object = req("ensemble", Str);
+    /// Its shear velocity.
+    pub const U_STAR: Object = req("u_star", F64);
+    /// Why this u* was chosen (`lowest moving u*`, `saltation onset`, `largest u*`).
+    pub const REASON: Object = req("reason", Str);
+    /// The job the frames are from.
+    pub const JOB_ID: Object = req("job_id", Str);
+    /// Its replica index (the summary's `flux_q_first` is that run's q(t) when it is the
+    /// lowest).
+    pub const SEED_INDEX: Object = req("seed_index", U64);
+    /// Its scenario (canonical JSON): the box, grains and fluid the picture needs.
+    pub const SCENARIO_JSON: Object = req("scenario_json", Str);
+    /// `movie/<m>`: one clip, its frames as in a job file's `frames` group.
+    pub const CLIP: GroupSchema = GroupSchema {
+        path: "movie/<m>",
+        datasets: &[
+            required(job::FRAMES_T),
+            required(job::FRAMES_SAMPLE),
+            required(job::FRAMES_RADIUS),
+            required(job::FRAMES_X),
+            required(job::FRAMES_Y),
+            required(job::FRAMES_U),
+            required(job::FRAMES_CLASS),
+            required(job::FRAMES_BED_SURFACE),
+        ],
+        attrs: &[
+            ENSEMBLE,
+            U_STAR,
+            REASON,
+            JOB_ID,
+            SEED_INDEX,
+            SCENARIO_JSON,
+            required(job::FRAMES_WIDTH),
+            required(job::FRAMES_CRITERION),
+        ],
+    };
+}
+
+/// Every group of `movies.h5`.
+pub const MOVIES_FILE: &[GroupSchema] = &[movies::CLIP];
+
 /// Whether a path segment is a placeholder (`<e>`, `<law>`).
 pub fn is_placeholder(segment: &str) -> bool {
     segment.starts_with('<') && segment.ends_with('>')
@@ -757,7 +1040,7 @@ mod tests {
 
     #[test]
     fn names_are_unique_within_each_group() {
-        for layout in [JOB_FILE, SUMMARY_FILE] {
+        for layout in [JOB_FILE, SUMMARY_FILE, MOVIES_FILE] {
             for g in layout {
                 let mut names: Vec<&str> =
                     g.datasets.iter().chain(g.attrs).map(|o| o.name).collect();
@@ -771,7 +1054,7 @@ mod tests {
 
     #[test]
     fn attributes_are_scalars_or_lists_and_datasets_are_arrays() {
-        for layout in [JOB_FILE, SUMMARY_FILE] {
+        for layout in [JOB_FILE, SUMMARY_FILE, MOVIES_FILE] {
             for g in layout {
                 for a in g.attrs {
                     assert!(

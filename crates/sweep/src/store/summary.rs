@@ -124,6 +124,20 @@ pub struct RegimesTable {
     pub free: SplitTable,
     /// The hop split (empty, NaN: a summary aggregated before it).
     pub hop: SplitTable,
+    /// The velocity-PDF split: grains faster than the PDF's interior minimum (empty, NaN:
+    /// a summary aggregated before it).
+    pub pdf: SplitTable,
+    /// The split the readings lead with (`hop`, `free_flight`; empty: before the choice).
+    pub lead_criterion: String,
+    /// Height bin edges of the class densities (empty: not measured).
+    pub density_y_edges: Vec<f64>,
+    /// The hop split's mean steady number densities, each row-major u* × height bins:
+    /// rest, creep, saltation.
+    pub hop_density: [Vec<f64>; 3],
+    /// Height bin edges of the height-resolved PDF (empty: not kept).
+    pub pdf_height_edges: Vec<f64>,
+    /// The ensemble PDF per height bin, row-major (u* × height bins) × velocity bins.
+    pub pdf_by_height: Vec<f64>,
     /// Mean steady segregation index.
     pub segregation_mean: Vec<f64>,
     /// Its standard error.
@@ -153,6 +167,18 @@ pub struct SplitTable {
     pub all_saltating_u_star: f64,
     /// Its standard error from the seeds.
     pub all_saltating_u_star_err: f64,
+    /// Mean steady share of the moving grains that saltate, per u* (empty: not measured).
+    pub share_mean: Vec<f64>,
+    /// Its standard error.
+    pub share_sem: Vec<f64>,
+    /// u* where half the moving grains first saltate (NaN: not reached).
+    pub onset_by_number_u_star: f64,
+    /// Its standard error from the seeds.
+    pub onset_by_number_u_star_err: f64,
+    /// u* where 90 % of the moving grains first saltate (NaN: not reached).
+    pub all_by_number_u_star: f64,
+    /// Its standard error from the seeds.
+    pub all_by_number_u_star_err: f64,
 }
 
 impl Default for SplitTable {
@@ -167,6 +193,12 @@ impl Default for SplitTable {
             saltation_onset_u_star_err: f64::NAN,
             all_saltating_u_star: f64::NAN,
             all_saltating_u_star_err: f64::NAN,
+            share_mean: Vec::new(),
+            share_sem: Vec::new(),
+            onset_by_number_u_star: f64::NAN,
+            onset_by_number_u_star_err: f64::NAN,
+            all_by_number_u_star: f64::NAN,
+            all_by_number_u_star_err: f64::NAN,
         }
     }
 }
@@ -296,7 +328,22 @@ fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<()> {
     put_f64s(&g, &s::ENS_SEGREGATION_SEM, &r.segregation_sem)?;
     put_f64s(&g, &s::ENS_TOP_HITS_MEAN, &r.top_hits_mean)?;
     write_split(&g, &r.free, &s::FREE_FLIGHT_SPLIT)?;
-    write_split(&g, &r.hop, &s::HOP_SPLIT)
+    write_split(&g, &r.hop, &s::HOP_SPLIT)?;
+    write_split(&g, &r.pdf, &s::PDF_SPLIT)?;
+    put_str(&g, &s::ENS_REGIME_CRITERION, &r.lead_criterion)?;
+    let hb = r.density_y_edges.len().saturating_sub(1);
+    put_f64s(&g, &s::ENS_DENSITY_Y_EDGES, &r.density_y_edges)?;
+    let names = [
+        &s::ENS_HOP_DENSITY_REST,
+        &s::ENS_HOP_DENSITY_CREEP,
+        &s::ENS_HOP_DENSITY_SALTATION,
+    ];
+    for (o, d) in names.into_iter().zip(&r.hop_density) {
+        put_f64_matrix(&g, o, if hb > 0 { rows } else { 0 }, hb, d)?;
+    }
+    put_f64s(&g, &s::ENS_PDF_HEIGHT_EDGES, &r.pdf_height_edges)?;
+    let hp = r.pdf_height_edges.len().saturating_sub(1);
+    put_f64_matrix(&g, &s::ENS_PDF_BY_HEIGHT, rows * hp, bins, &r.pdf_by_height)
 }
 
 fn write_split(g: &Group, t: &SplitTable, n: &s::SplitNames) -> hdf5::Result<()> {
@@ -308,7 +355,37 @@ fn write_split(g: &Group, t: &SplitTable, n: &s::SplitNames) -> hdf5::Result<()>
     put_f64(g, &n.onset, t.saltation_onset_u_star)?;
     put_f64(g, &n.onset_err, t.saltation_onset_u_star_err)?;
     put_f64(g, &n.all, t.all_saltating_u_star)?;
-    put_f64(g, &n.all_err, t.all_saltating_u_star_err)
+    put_f64(g, &n.all_err, t.all_saltating_u_star_err)?;
+    put_f64s(g, &n.share_mean, &t.share_mean)?;
+    put_f64s(g, &n.share_sem, &t.share_sem)?;
+    put_f64(g, &n.onset_by_number, t.onset_by_number_u_star)?;
+    put_f64(g, &n.onset_by_number_err, t.onset_by_number_u_star_err)?;
+    put_f64(g, &n.all_by_number, t.all_by_number_u_star)?;
+    put_f64(g, &n.all_by_number_err, t.all_by_number_u_star_err)
+}
+
+/// An optional dataset: empty where the summary predates it.
+fn opt_f64s(g: &Group, o: &schema::Object) -> hdf5::Result<Vec<f64>> {
+    if g.dataset(o.name).is_err() {
+        return Ok(Vec::new());
+    }
+    get_f64s(g, o)
+}
+
+/// An optional matrix: empty where the summary predates it.
+fn opt_matrix(g: &Group, o: &schema::Object) -> hdf5::Result<Vec<f64>> {
+    if g.dataset(o.name).is_err() {
+        return Ok(Vec::new());
+    }
+    Ok(get_f64_matrix(g, o)?.0)
+}
+
+/// An optional attribute: NaN where the summary predates it.
+fn opt_f64(g: &Group, o: &schema::Object) -> hdf5::Result<f64> {
+    if g.attr(o.name).is_err() {
+        return Ok(f64::NAN);
+    }
+    get_f64(g, o)
 }
 
 /// One split of an ensemble group; the default (empty, NaN) where it is optional and the
@@ -327,6 +404,12 @@ fn read_split(g: &Group, n: &s::SplitNames) -> hdf5::Result<SplitTable> {
         saltation_onset_u_star_err: get_f64(g, &n.onset_err)?,
         all_saltating_u_star: get_f64(g, &n.all)?,
         all_saltating_u_star_err: get_f64(g, &n.all_err)?,
+        share_mean: opt_f64s(g, &n.share_mean)?,
+        share_sem: opt_f64s(g, &n.share_sem)?,
+        onset_by_number_u_star: opt_f64(g, &n.onset_by_number)?,
+        onset_by_number_u_star_err: opt_f64(g, &n.onset_by_number_err)?,
+        all_by_number_u_star: opt_f64(g, &n.all_by_number)?,
+        all_by_number_u_star_err: opt_f64(g, &n.all_by_number_err)?,
     })
 }
 
@@ -432,6 +515,19 @@ fn read_ensemble(g: &Group, label: &str) -> hdf5::Result<EnsembleTable> {
         regimes: RegimesTable {
             free: read_split(g, &s::FREE_FLIGHT_SPLIT)?,
             hop: read_split(g, &s::HOP_SPLIT)?,
+            pdf: read_split(g, &s::PDF_SPLIT)?,
+            lead_criterion: match g.attr(s::ENS_REGIME_CRITERION.name) {
+                Ok(_) => get_str(g, &s::ENS_REGIME_CRITERION)?,
+                Err(_) => String::new(),
+            },
+            density_y_edges: opt_f64s(g, &s::ENS_DENSITY_Y_EDGES)?,
+            hop_density: [
+                opt_matrix(g, &s::ENS_HOP_DENSITY_REST)?,
+                opt_matrix(g, &s::ENS_HOP_DENSITY_CREEP)?,
+                opt_matrix(g, &s::ENS_HOP_DENSITY_SALTATION)?,
+            ],
+            pdf_height_edges: opt_f64s(g, &s::ENS_PDF_HEIGHT_EDGES)?,
+            pdf_by_height: opt_matrix(g, &s::ENS_PDF_BY_HEIGHT)?,
             segregation_mean: get_f64s(g, &s::ENS_SEGREGATION_MEAN)?,
             segregation_sem: get_f64s(g, &s::ENS_SEGREGATION_SEM)?,
             top_hits_mean: get_f64s(g, &s::ENS_TOP_HITS_MEAN)?,
