@@ -14,7 +14,7 @@ use sweep::store;
 
 /// The sweeps whose results are committed. A sweep joins this list when its full run is
 /// committed (the `.gitignore` lets exactly these files through).
-const COMMITTED: [&str; 3] = ["log", "parabolic", "threshold"];
+const COMMITTED: [&str; 4] = ["log", "parabolic", "threshold", "wide"];
 
 /// Sweeps in progress across sessions: only their `sweep.json`, finished job files and
 /// checkpoints are let through, so the next session resumes them (they join COMMITTED,
@@ -124,8 +124,11 @@ fn a_reader_regenerates_the_report_from_the_committed_files_alone() {
         let scratch = scratch(&format!("committed_{name}"));
         let dir = scratch.join(name);
         std::fs::create_dir_all(&dir).unwrap();
-        for file in ["summary.h5", "sweep.json"] {
-            std::fs::copy(root().join("results").join(name).join(file), dir.join(file)).unwrap();
+        for file in ["summary.h5", "sweep.json", "movies.h5"] {
+            let from = root().join("results").join(name).join(file);
+            if from.exists() || file != "movies.h5" {
+                std::fs::copy(from, dir.join(file)).unwrap();
+            }
         }
         ok(sweep().arg("report").arg(&dir));
         let page = std::fs::read_to_string(dir.join("report.html")).unwrap();
@@ -134,6 +137,60 @@ fn a_reader_regenerates_the_report_from_the_committed_files_alone() {
         // The same figures as the committed page, and every job done.
         let figures = |p: &str| p.matches("<svg").count();
         assert_eq!(figures(&page), figures(&committed), "results/{name}");
+        let movies = |p: &str| p.matches("data:image/gif;base64,").count();
+        assert_eq!(movies(&page), movies(&committed), "results/{name}: movies");
         assert!(!page.contains(">pending<"), "a job shown as not done");
+        assert!(
+            committed.len() < MAX_REPORT_BYTES,
+            "results/{name}/report.html is {} bytes",
+            committed.len()
+        );
     }
+}
+
+/// A committed report stays under 8 MB, movies included.
+const MAX_REPORT_BYTES: usize = 8 << 20;
+
+#[test]
+fn committed_movie_frames_hold_the_q_of_their_job_at_that_instant() {
+    let mut checked = 0;
+    for name in COMMITTED {
+        let dir = root().join("results").join(name);
+        let clips = store::movies::read_movies(&dir.join("movies.h5"))
+            .unwrap_or_else(|e| panic!("results/{name}/movies.h5: {e}"));
+        if clips.is_empty() {
+            continue; // a sweep run before frames existed (threshold)
+        }
+        let summary = store::read_summary(&dir.join("summary.h5")).unwrap();
+        for c in &clips {
+            let e = summary
+                .ensembles
+                .iter()
+                .find(|e| e.label == c.ensemble)
+                .unwrap_or_else(|| panic!("{}: no ensemble {}", name, c.ensemble));
+            let i = e.u_star.iter().position(|&u| u == c.u_star).unwrap();
+            assert_eq!(
+                e.flux.first_seed[i],
+                u64::from(c.seed_index),
+                "{}",
+                c.group()
+            );
+            let (_, q, _) = e.flux.row(i);
+            let m = &c.frames;
+            assert!(m.len() >= 2, "{}: {} frames", c.group(), m.len());
+            for f in 0..m.len() {
+                let k = m.sample[f] as usize;
+                let scale = q[k].abs().max(1.0);
+                assert!(
+                    (m.q(f) - q[k]).abs() < 1e-5 * scale,
+                    "results/{name} {} frame {f}: q {} from the frame, {} stored",
+                    c.group(),
+                    m.q(f),
+                    q[k]
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 0, "no committed movie");
 }

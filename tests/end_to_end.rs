@@ -60,7 +60,10 @@ fn tiny_sweep_runs_end_to_end() {
         check_job_layout(&f);
     }
     both_splits_add_up_to_the_mean_flux(&out.join("summary.h5"));
-    assert!(printed.contains("hops from the bed"), "{printed}");
+    for split in ["hops: by flux", "contact-free flights: by flux", "PDF: faster than"] {
+        assert!(printed.contains(split), "{split}: {printed}");
+    }
+    assert!(printed.contains("regime split: hop"), "{printed}");
 
     ok(sweep().arg("plot").arg(&out));
     let plots = files(&out.join("plots"));
@@ -409,6 +412,7 @@ fn synthetic_output(q: f64, sigma: f64) -> RunOutput {
         profiles: None,
         regimes: None,
         segregation: None,
+        frames: None,
         steady: Some(SteadyState {
             q_sat: q,
             q_sat_stderr: sigma,

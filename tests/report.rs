@@ -27,6 +27,42 @@ fn aggregated(dir: &Path, name: &str) -> PathBuf {
     out
 }
 
+/// Standard base64 back to bytes (the page's encoder is checked against RFC 4648 in its
+/// own tests; this is the reader's side).
+fn decode_base64(text: &str) -> Vec<u8> {
+    let value = |c: u8| -> u32 {
+        match c {
+            b'A'..=b'Z' => (c - b'A') as u32,
+            b'a'..=b'z' => (c - b'a' + 26) as u32,
+            b'0'..=b'9' => (c - b'0' + 52) as u32,
+            b'+' => 62,
+            b'/' => 63,
+            _ => panic!("not base64: {c}"),
+        }
+    };
+    let mut out = Vec::new();
+    for chunk in text.as_bytes().chunks(4) {
+        let pad = chunk.iter().filter(|&&c| c == b'=').count();
+        let n = chunk
+            .iter()
+            .map(|&c| if c == b'=' { 0 } else { value(c) })
+            .fold(0u32, |n, v| (n << 6) | v);
+        let bytes = [(n >> 16) as u8, (n >> 8) as u8, n as u8];
+        out.extend_from_slice(&bytes[..3 - pad]);
+    }
+    out
+}
+
+/// Frames of a GIF, decoded.
+fn gif_frames(bytes: &[u8]) -> usize {
+    let mut d = gif::DecodeOptions::new().read_info(bytes).unwrap();
+    let mut n = 0;
+    while d.read_next_frame().unwrap().is_some() {
+        n += 1;
+    }
+    n
+}
+
 fn sel(s: &str) -> Selector {
     Selector::parse(s).unwrap()
 }
@@ -168,13 +204,42 @@ fn the_report_holds_every_figure_and_fit_and_nothing_from_outside() {
     assert!(page.contains(&summary.jobs.git_commit[0]));
     assert!(page.contains(&format!(">{}<", summary.jobs.engine_version[0])));
 
-    // Nothing outside the page: no URL, no src, no stylesheet link, no script.
+    // Every clip of movies.h5 is on the page as a looping GIF of its frames.
+    let clips = sweep::store::movies::read_movies(&out.join("movies.h5")).unwrap();
+    assert!(!clips.is_empty(), "the tiny sweep's jobs keep frames");
+    let imgs: Vec<_> = doc.select(&sel("figure.movie img")).collect();
+    assert_eq!(imgs.len(), clips.len());
+    for (img, clip) in imgs.iter().zip(&clips) {
+        let src = img.value().attr("src").unwrap();
+        let data = src
+            .strip_prefix("data:image/gif;base64,")
+            .unwrap_or_else(|| panic!("not an inline GIF: {:.40}", src));
+        let gif = decode_base64(data);
+        assert!(gif.starts_with(b"GIF89a"), "{:?}", &gif[..6]);
+        assert_eq!(gif_frames(&gif), clip.frames.len(), "{}", clip.group());
+    }
+    let ids: Vec<&str> = doc
+        .select(&sel("figure.movie"))
+        .filter_map(|f| f.value().attr("id"))
+        .collect();
+    assert_eq!(ids.len(), clips.len(), "{ids:?}");
+
+    // Nothing outside the page: no URL, no src but the GIFs' data URIs, no stylesheet
+    // link, no script.
     assert!(!page.contains("http://") && !page.contains("https://"));
     assert_eq!(
-        doc.select(&sel("[src], script, link, iframe, object, embed, img"))
+        doc.select(&sel("script, link, iframe, object, embed"))
             .count(),
         0
     );
+    for e in doc.select(&sel("[src]")) {
+        let src = e.value().attr("src").unwrap();
+        assert!(
+            src.starts_with("data:image/gif;base64,"),
+            "outside src {:.60}",
+            src
+        );
+    }
     for a in doc.select(&sel("[href]")) {
         let href = a.value().attr("href").unwrap();
         assert!(href.starts_with('#'), "outside link {href}");
@@ -369,6 +434,13 @@ fn a_directory_without_job_files_is_reported_from_its_summary_alone() {
     );
     assert!(states(&page).iter().all(|s| s == "done"));
     assert_eq!(page.matches("<svg").count(), full.matches("<svg").count());
+    let movies = |p: &str| p.matches("data:image/gif;base64,").count();
+    assert!(movies(&full) > 0);
+    assert_eq!(
+        movies(&page),
+        movies(&full),
+        "the movies come from movies.h5"
+    );
 
     // A summary that lacks a job cannot be trusted there: no files to aggregate again.
     std::fs::rename(d.join("jobs-kept"), out.join("jobs")).unwrap();

@@ -253,16 +253,29 @@
 //!   creep), and the steady values over q's steady part add up to q_sat. The criterion
 //!   follows the grain-scale definitions of reptation and saltation by hop height (Durán,
 //!   Claudin & Andreotti 2011; Durán, Andreotti & Claudin 2012); literature in [`regimes`].
-//! - **Hops from the bed** ([`hops`], MODEL.md's reading; the split above is the stricter
-//!   contact-free one): the same samples split again. The bed is the plate, the sleepers
+//! - **Hops from the bed** ([`hops`], MODEL.md's reading and the lead criterion by
+//!   default, `observe.regimes.criterion = "hop"`; the split above is the stricter
+//!   contact-free one, `"free_flight"`): the same samples split again. The bed is the plate, the sleepers
 //!   and every grain that touched the bed less than `bed_contact_time` (0.1 t0) ago; a hop
 //!   runs from one bed contact to the next at least that much later, collisions with
 //!   airborne grains and top-wall reflections do not end it, and it is saltation if its
 //!   apex rises more than `saltation_height` mean diameters above its take-off height.
 //!   Creep is rest, motion in the bed and low hops. Deferred booking as above, so the
-//!   identity holds for this split too ([`HopSplit`]).
+//!   identity holds for this split too ([`HopSplit`]). Each steady grain sample is also
+//!   booked to a height bin of the profiles, giving the number density of resting,
+//!   creeping and saltating grains against height (`HopSplit::density_*`).
 //! - **Velocity-PDF split**: the flux of grains faster than the steady PDF's interior
 //!   minimum (NaN where it has none); **top-wall hits** per t0.
+//! - **By number**: each split also reports the steady share of the moving grains that
+//!   saltate (Σ saltating / Σ moving grain samples over q's steady part; for the PDF split
+//!   the grains faster than its minimum): what a movie or the PDF's slow peak shows, where
+//!   the flux share says what carries the transport. Both splits are computed in every
+//!   job whichever leads; the criterion decides what movies colour grains by and which
+//!   split `sweep aggregate` and the report name first.
+//! - **Movie frames** ([`frames`], `observe.frames`, on by default): the last 120 samples'
+//!   positions, flux velocities and lead-criterion classes, kept in the output, so a
+//!   report shows the motion without replaying the job; Σ u / L of a frame is q(t) at its
+//!   sample, which `tests/regimes.rs` checks.
 //! - **Segregation**: mean centre heights of the large and the small grains and the index
 //!   (ȳ_large − ȳ_small)/d_mean, with its own steady-state analysis; number-density
 //!   profiles per size class in [`HeightProfiles`].
@@ -319,6 +332,9 @@
 //! | `observe.regimes.rest_speed` | 0.05 l0/t0 | the sleeping shortcut's notion of rest: 10 t0 to move one small diameter (the old slowness criterion's rest speed), while a one-diameter hop starts at √(2 g d) ≈ 3.5 and TC rattling is ≈ g·t_c |
 //! | `observe.regimes.surface_fraction` | ½ | the half-density surface; a parameter because the surface of a sheared, dilating bed is not sharp |
 //! | `observe.regimes.saltation_height` | 1 mean diameter | reptation hops are of order one diameter (Durán et al. 2011); higher flights are saltation in MODEL.md's restricted sense |
+//! | `observe.regimes.criterion` | `hop` | MODEL.md (*Regimes and the flux split*): a collision between two airborne grains puts neither back on the bed, so a hop ends on the bed, not at any contact; `free_flight` keeps the contact-free reading as an option ([`hops`], docs/notes/hops.md) |
+//! | `observe.regimes.bed_contact_time`, `bed_speed` | 0.1 t0, 1 l0/t0 | what "in the bed" means for a hop: touched the bed that recently and that slow (why each, and what they move: [`scenario::RegimesConfig`], docs/notes/hops.md) |
+//! | `observe.frames` | the last 120 samples, every sample | an 8-second loop at 15 frames a second of the steady end of the run, about 13 bytes a grain a frame ([`scenario::FramesConfig`]) |
 //!
 //! ## Numerics presets
 //! The numerical choices MODEL.md leaves to the method (t_c, the velocity floor, Δt_d and

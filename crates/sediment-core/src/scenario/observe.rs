@@ -77,8 +77,8 @@ impl FramesConfig {
 
 impl Default for FramesConfig {
     /// 120 frames, one per sample: the last 12 t0 of a run at the default sample interval,
-    /// an 8-second loop at 15 frames a second, and about 30 kB a frame for the standard
-    /// bed's 600 grains (x, y, flux velocity as f32 and a class byte).
+    /// an 8-second loop at 15 frames a second, and 13 bytes a grain a frame (x, y, flux
+    /// velocity as f32 and a class byte): 580 kB for the standard bed's 372 grains.
     fn default() -> Self {
         FramesConfig {
             count: 120,

@@ -448,20 +448,22 @@ fn regimes_lines(e: &EnsembleTable) -> String {
             r.segregation_mean[i], r.top_hits_mean[i]
         ));
     }
-    let at = |u: f64, err: f64| {
-        if u.is_finite() {
-            format!("u* = {u:.4} ± {err:.2}")
-        } else {
-            "not reached".to_string()
-        }
-    };
     for (name, t) in &splits {
+        let at = |u: f64, err: f64, share: &[f64], level: f64| {
+            if u.is_finite() {
+                format!("u* = {u:.4} ± {err:.2}")
+            } else {
+                regimes::missing_crossing(&e.u_star, share, level)
+            }
+        };
+        let (half, all) = (regimes::ONSET_BY_NUMBER_SHARE, regimes::ALL_SALTATING_FRACTION);
+        let f = &t.saltation_fraction;
         out.push_str(&format!(
             "{name}: by flux, onset {} and 90 % {}; by number, half {} and 90 % {}\n",
-            at(t.saltation_onset_u_star, t.saltation_onset_u_star_err),
-            at(t.all_saltating_u_star, t.all_saltating_u_star_err),
-            at(t.onset_by_number_u_star, t.onset_by_number_u_star_err),
-            at(t.all_by_number_u_star, t.all_by_number_u_star_err),
+            at(t.saltation_onset_u_star, t.saltation_onset_u_star_err, f, 0.5),
+            at(t.all_saltating_u_star, t.all_saltating_u_star_err, f, all),
+            at(t.onset_by_number_u_star, t.onset_by_number_u_star_err, &t.share_mean, half),
+            at(t.all_by_number_u_star, t.all_by_number_u_star_err, &t.share_mean, all),
         ));
     }
     out

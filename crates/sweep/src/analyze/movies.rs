@@ -12,6 +12,9 @@
 //! - **Largest u\***: the top of the grid.
 //!
 //! Points that coincide are shown once; an ensemble whose jobs kept no frames has none.
+//! A clip holds at most [`MAX_GRAIN_FRAMES`] grain-frames, the last ones the run kept: all
+//! 120 of the standard box, the last 33 of a box four times wider, so a report with six
+//! clips stays under 8 MB.
 
 use super::regimes;
 use crate::define::definition::SweepJob;
@@ -19,9 +22,31 @@ use crate::results::sweep_dir::SweepDir;
 use crate::store::movies::MovieClip;
 use crate::store::{self, EnsembleTable, JobRecord, Summary};
 use anyhow::Context;
+use sediment_core::MovieFrames;
 
 /// Mean saturated flux (l0²/t0) from which a point counts as moving.
 pub const MOVING_Q: f64 = 0.05;
+
+/// Most grains × frames a clip keeps (the standard bed: 372 × 120 = 44 640).
+pub const MAX_GRAIN_FRAMES: usize = 50_000;
+
+/// The last frames of `m` that fit [`MAX_GRAIN_FRAMES`] (at least two).
+pub fn within_budget(mut m: MovieFrames) -> MovieFrames {
+    let n = m.grains().max(1);
+    let keep = (MAX_GRAIN_FRAMES / n).max(2);
+    if m.len() <= keep {
+        return m;
+    }
+    let drop = m.len() - keep;
+    m.t.drain(..drop);
+    m.sample.drain(..drop);
+    m.bed_surface.drain(..drop);
+    for v in [&mut m.x, &mut m.y, &mut m.u] {
+        v.drain(..drop * n);
+    }
+    m.class.drain(..drop * n);
+    m
+}
 
 /// The (u*, reason) of each clip of an ensemble, in ascending u*.
 pub fn choose(e: &EnsembleTable) -> Vec<(f64, &'static str)> {
@@ -76,9 +101,43 @@ pub fn clips(
                 job_id: job.id.clone(),
                 seed_index: job.seed_index,
                 scenario_json: rec.meta.scenario_json.clone(),
-                frames,
+                frames: within_budget(frames),
             });
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_clip_over_budget_keeps_its_last_frames_whole() {
+        let n = MAX_GRAIN_FRAMES / 3; // three frames fit
+        let frames = 5;
+        let m = MovieFrames {
+            t: (0..frames).map(|f| f as f64).collect(),
+            sample: (0..frames as u64).collect(),
+            width: 1.0,
+            radius: vec![0.25; n],
+            x: (0..frames * n).map(|k| (k / n) as f32).collect(),
+            y: vec![0.0; frames * n],
+            u: vec![0.0; frames * n],
+            class: (0..frames * n).map(|k| (k / n) as u8).collect(),
+            bed_surface: vec![1.0; frames],
+            criterion: "hop".into(),
+        };
+        let kept = within_budget(m.clone());
+        assert_eq!(kept.t, vec![2.0, 3.0, 4.0]);
+        assert_eq!(kept.sample, vec![2, 3, 4]);
+        assert_eq!(kept.x.len(), 3 * n);
+        assert_eq!((kept.x[0], kept.x[3 * n - 1]), (2.0, 4.0));
+        assert_eq!(kept.class[n], 3);
+        let small = MovieFrames {
+            radius: vec![0.25; 10],
+            ..m.clone()
+        };
+        assert_eq!(within_budget(small.clone()), small);
+    }
 }

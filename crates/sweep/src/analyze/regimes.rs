@@ -230,6 +230,29 @@ fn mean_sem(rs: &[&JobRecord], value: impl Fn(&JobRecord) -> (f64, f64)) -> (f64
     }
 }
 
+/// Why a crossing of `level` by `share` (per u*, ascending) is NaN, in words: no value
+/// at all, already above it at the first u* that has one (the crossing lies below it), or
+/// never reached (with the highest value and where).
+pub fn missing_crossing(u: &[f64], share: &[f64], level: f64) -> String {
+    let pts: Vec<(f64, f64)> = u
+        .iter()
+        .zip(share)
+        .map(|(&u, &s)| (u, s))
+        .filter(|p| p.1.is_finite())
+        .collect();
+    match pts.first() {
+        None => "no value".into(),
+        Some(&(u0, s0)) if s0 >= level => format!("≤ {u0} (first u* with a value, {s0:.2})"),
+        Some(_) => {
+            let (u_max, s_max) = pts
+                .iter()
+                .copied()
+                .fold((f64::NAN, f64::NEG_INFINITY), |a, p| if p.1 > a.1 { p } else { a });
+            format!("not reached (at most {s_max:.2}, at u* = {u_max})")
+        }
+    }
+}
+
 /// First upward zero crossing of `d` over ascending `u` (module docs); NaN if none.
 pub fn first_crossing(u: &[f64], d: &[f64]) -> f64 {
     let pts: Vec<(f64, f64)> = u

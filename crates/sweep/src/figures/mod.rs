@@ -329,6 +329,9 @@ fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>>
     )?;
     for by in [ShareBy::Flux, ShareBy::Number] {
         let (sets, markers) = share_sets(e, &splits, by, &zeros);
+        if sets.is_empty() {
+            continue; // a summary aggregated before shares by number existed
+        }
         let missing: Vec<String> = markers
             .iter()
             .filter(|m| !m.1.is_finite())
@@ -404,13 +407,16 @@ impl ShareBy {
     }
 }
 
+/// Labelled point sets, as [`draw::PointSets`] takes them.
+type LabelledSets<'a> = Vec<(String, ErrorPoints<'a>)>;
+
 /// Each split's share curve and its two marked u* (onset, 90 %), by flux or by number.
 fn share_sets<'a>(
     e: &'a EnsembleTable,
     splits: &[(&'static str, &'a store::SplitTable)],
     by: ShareBy,
     zeros: &'a [f64],
-) -> (Vec<(String, ErrorPoints<'a>)>, Vec<(String, f64)>) {
+) -> (LabelledSets<'a>, Vec<(String, f64)>) {
     let mut sets = Vec::new();
     let mut markers = Vec::new();
     for (name, t) in splits {
