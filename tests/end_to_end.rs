@@ -60,7 +60,11 @@ fn tiny_sweep_runs_end_to_end() {
         check_job_layout(&f);
     }
     both_splits_add_up_to_the_mean_flux(&out.join("summary.h5"));
-    for split in ["hops: by flux", "contact-free flights: by flux", "PDF: faster than"] {
+    for split in [
+        "hops: by flux",
+        "contact-free flights: by flux",
+        "PDF: faster than",
+    ] {
         assert!(printed.contains(split), "{split}: {printed}");
     }
     assert!(printed.contains("regime split: hop"), "{printed}");

@@ -456,14 +456,32 @@ fn regimes_lines(e: &EnsembleTable) -> String {
                 regimes::missing_crossing(&e.u_star, share, level)
             }
         };
-        let (half, all) = (regimes::ONSET_BY_NUMBER_SHARE, regimes::ALL_SALTATING_FRACTION);
+        let (half, all) = (
+            regimes::ONSET_BY_NUMBER_SHARE,
+            regimes::ALL_SALTATING_FRACTION,
+        );
         let f = &t.saltation_fraction;
         out.push_str(&format!(
             "{name}: by flux, onset {} and 90 % {}; by number, half {} and 90 % {}\n",
-            at(t.saltation_onset_u_star, t.saltation_onset_u_star_err, f, 0.5),
+            at(
+                t.saltation_onset_u_star,
+                t.saltation_onset_u_star_err,
+                f,
+                0.5
+            ),
             at(t.all_saltating_u_star, t.all_saltating_u_star_err, f, all),
-            at(t.onset_by_number_u_star, t.onset_by_number_u_star_err, &t.share_mean, half),
-            at(t.all_by_number_u_star, t.all_by_number_u_star_err, &t.share_mean, all),
+            at(
+                t.onset_by_number_u_star,
+                t.onset_by_number_u_star_err,
+                &t.share_mean,
+                half
+            ),
+            at(
+                t.all_by_number_u_star,
+                t.all_by_number_u_star_err,
+                &t.share_mean,
+                all
+            ),
         ));
     }
     out

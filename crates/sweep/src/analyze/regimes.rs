@@ -247,7 +247,10 @@ pub fn missing_crossing(u: &[f64], share: &[f64], level: f64) -> String {
             let (u_max, s_max) = pts
                 .iter()
                 .copied()
-                .fold((f64::NAN, f64::NEG_INFINITY), |a, p| if p.1 > a.1 { p } else { a });
+                .fold(
+                    (f64::NAN, f64::NEG_INFINITY),
+                    |a, p| if p.1 > a.1 { p } else { a },
+                );
             format!("not reached (at most {s_max:.2}, at u* = {u_max})")
         }
     }

@@ -243,7 +243,10 @@ impl Page<'_> {
                     Cell::text(&regimes::missing_crossing(&e.u_star, share, level))
                 }
             };
-            let (half, all) = (regimes::ONSET_BY_NUMBER_SHARE, regimes::ALL_SALTATING_FRACTION);
+            let (half, all) = (
+                regimes::ONSET_BY_NUMBER_SHARE,
+                regimes::ALL_SALTATING_FRACTION,
+            );
             let rows: Vec<Vec<Cell>> = splits
                 .iter()
                 .map(|(name, t)| {
@@ -251,9 +254,19 @@ impl Page<'_> {
                     let n = &t.share_mean;
                     vec![
                         Cell::text(name),
-                        at(t.saltation_onset_u_star, t.saltation_onset_u_star_err, f, 0.5),
+                        at(
+                            t.saltation_onset_u_star,
+                            t.saltation_onset_u_star_err,
+                            f,
+                            0.5,
+                        ),
                         at(t.all_saltating_u_star, t.all_saltating_u_star_err, f, all),
-                        at(t.onset_by_number_u_star, t.onset_by_number_u_star_err, n, half),
+                        at(
+                            t.onset_by_number_u_star,
+                            t.onset_by_number_u_star_err,
+                            n,
+                            half,
+                        ),
                         at(t.all_by_number_u_star, t.all_by_number_u_star_err, n, all),
                     ]
                 })
