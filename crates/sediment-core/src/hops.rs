@@ -55,6 +55,7 @@
 
 use crate::flight::vertical_at;
 use crate::grain::{Grain, GrainId, GrainSet};
+use crate::scenario::HopReference;
 use serde::{Deserialize, Serialize};
 
 /// One grain's state for the hop split.
@@ -146,8 +147,14 @@ pub(crate) struct HopTracker {
     bed_contact_time: f64,
     /// Squared `bed_speed` ((l0/t0)²).
     bed_speed2: f64,
-    /// Saltation threshold above the take-off height (l0).
+    /// Saltation threshold above the reference height (l0).
     rise: f64,
+    /// What the apex is measured from. Absent in checkpoints written before: take-off.
+    #[serde(default)]
+    reference: HopReference,
+    /// Bed surface y_s at the latest sample (l0), for [`HopReference::BedSurface`].
+    #[serde(default)]
+    surface: f64,
     gravity: f64,
     grains: Vec<GrainHop>,
     creep: Vec<f64>,
@@ -186,7 +193,7 @@ impl HopTracker {
         grains: &GrainSet,
         t: f64,
         bed: BedRule,
-        rise: f64,
+        level: SaltationLevel,
         gravity: f64,
         heights: Option<HeightBins>,
     ) -> Self {
@@ -206,7 +213,9 @@ impl HopTracker {
         HopTracker {
             bed_contact_time: bed.contact_time,
             bed_speed2: bed.speed * bed.speed,
-            rise,
+            rise: level.rise,
+            reference: level.reference,
+            surface: 0.0,
             gravity,
             grains,
             creep: Vec::new(),
@@ -219,6 +228,21 @@ impl HopTracker {
             heights,
             density: Vec::new(),
         }
+    }
+
+    /// The bed surface y_s of the latest sample (the reference of hops ending until the
+    /// next, under [`HopReference::BedSurface`]).
+    pub(crate) fn set_surface(&mut self, y_s: f64) {
+        self.surface = y_s;
+    }
+
+    /// Height above which a hop that began at `y_takeoff` is saltation.
+    fn level(&self, y_takeoff: f64) -> f64 {
+        let base = match self.reference {
+            HopReference::TakeOff => y_takeoff,
+            HopReference::BedSurface => self.surface,
+        };
+        base + self.rise
     }
 
     /// Index of (sample `k`, `class`, `bin`) in the density blocks.
@@ -308,10 +332,11 @@ impl HopTracker {
             return;
         }
         let airborne = !self.recent(i, t);
+        let level = self.level(self.grains[i].y_takeoff);
         let h = &mut self.grains[i];
         if airborne || !h.pending.is_empty() {
             let apex = h.apex.max(highest_until(g, t, self.gravity));
-            let class = Self::class(airborne, apex, h.y_takeoff, self.rise);
+            let class = Self::class(airborne, apex, level);
             let mut pending = std::mem::take(&mut h.pending);
             self.book(&pending, class);
             // Handed back empty, so a grain's buffer is allocated once.
@@ -325,8 +350,8 @@ impl HopTracker {
         (h.t_bed, h.y_takeoff, h.apex) = (t, y, y);
     }
 
-    fn class(airborne: bool, apex: f64, y_takeoff: f64, rise: f64) -> Class {
-        match (airborne, apex > y_takeoff + rise) {
+    fn class(airborne: bool, apex: f64, level: f64) -> Class {
+        match (airborne, apex > level) {
             (false, _) => Class::Bed,
             (true, false) => Class::Low,
             (true, true) => Class::Saltation,
@@ -379,7 +404,7 @@ impl HopTracker {
             if !airborne && h.pending.is_empty() {
                 continue;
             }
-            let class = Self::class(airborne, h.apex, h.y_takeoff, done.rise);
+            let class = Self::class(airborne, h.apex, done.level(h.y_takeoff));
             let pending = std::mem::take(&mut done.grains[i].pending);
             done.book(&pending, class);
         }
@@ -409,7 +434,7 @@ impl HopTracker {
             .map(|(i, (g, h))| {
                 if self.recent(i, t) {
                     HopNow::Bed
-                } else if h.apex.max(vertical_at(g, t, self.gravity).0) > h.y_takeoff + self.rise {
+                } else if h.apex.max(vertical_at(g, t, self.gravity).0) > self.level(h.y_takeoff) {
                     HopNow::Saltation
                 } else {
                     HopNow::Hop
@@ -425,12 +450,16 @@ impl HopTracker {
              in the bed, i.e. one that touched the bed less than {} t0 before and is slower \
              than {} l0/t0) to its next one at least {} t0 later; contacts with other grains \
              and top-wall reflections do not end it; saltation if its apex rises more than {} \
-             mean diameters above its take-off height, else a low hop (creep); resting grains \
-             and motion in the bed are creep",
+             mean diameters above {}, else a low hop (creep); resting grains and motion in \
+             the bed are creep",
             self.bed_contact_time,
             self.bed_speed2.sqrt(),
             self.bed_contact_time,
-            saltation_height
+            saltation_height,
+            match self.reference {
+                HopReference::TakeOff => "its take-off height",
+                HopReference::BedSurface => "the bed surface y_s at its end",
+            }
         )
     }
 }
@@ -442,6 +471,15 @@ pub(crate) struct BedRule {
     pub contact_time: f64,
     /// Speed below which it can be part of the bed (l0/t0).
     pub speed: f64,
+}
+
+/// When a hop is saltation: `rise` (l0) above its [`HopReference`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SaltationLevel {
+    /// Height above the reference (l0): `saltation_height` × d_mean.
+    pub rise: f64,
+    /// What it is measured from.
+    pub reference: HopReference,
 }
 
 /// What an interval between two bed contacts was.
@@ -488,7 +526,11 @@ mod tests {
 
     fn tracker(gs: &GrainSet) -> HopTracker {
         // Saltation above 0.5 l0 over take-off.
-        HopTracker::new(gs, 0.0, BED, 0.5, G, None)
+        let level = SaltationLevel {
+            rise: 0.5,
+            reference: HopReference::TakeOff,
+        };
+        HopTracker::new(gs, 0.0, BED, level, G, None)
     }
 
     /// Samples k = `from` .. `to` (at t = 0.1 k) with the grains' flux velocity their v_x,
@@ -650,6 +692,29 @@ mod tests {
         let s = h.finish(0.6);
         assert!(s.n_bed.iter().all(|&n| n == 1), "{:?}", s.n_bed);
         assert_eq!(s.n_saltation[..6], [1; 6]);
+    }
+
+    #[test]
+    fn under_the_bed_surface_reference_a_hop_must_clear_y_s_not_its_take_off() {
+        // A hop 1.5 above its take-off (saltation by take-off) that stays below a bed
+        // surface 1.2 above the take-off plus the 0.5 rise: a low hop by y_s.
+        let run = |reference: HopReference| {
+            let mut gs = grains();
+            let level = SaltationLevel {
+                rise: 0.5,
+                reference,
+            };
+            let mut h = HopTracker::new(&gs, 0.0, BED, level, G, None);
+            h.set_surface(2.2);
+            launch(&mut gs, 0, 0.0, 1.0, 1.0, 6.0);
+            h.bed(&gs, 0, 0.0);
+            samples(&mut h, &gs, 0, 10);
+            h.bed(&gs, 0, 1.0);
+            let s = h.finish(1.0);
+            (s.hops_saltation, s.hops_low)
+        };
+        assert_eq!(run(HopReference::TakeOff), (1, 0));
+        assert_eq!(run(HopReference::BedSurface), (0, 1));
     }
 
     #[test]

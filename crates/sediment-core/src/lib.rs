@@ -333,6 +333,7 @@
 //! | `observe.regimes.surface_fraction` | ½ | the half-density surface; a parameter because the surface of a sheared, dilating bed is not sharp |
 //! | `observe.regimes.saltation_height` | 1 mean diameter | reptation hops are of order one diameter (Durán et al. 2011); higher flights are saltation in MODEL.md's restricted sense |
 //! | `observe.regimes.criterion` | `hop` | MODEL.md (*Regimes and the flux split*): a collision between two airborne grains puts neither back on the bed, so a hop ends on the bed, not at any contact; `free_flight` keeps the contact-free reading as an option ([`hops`], docs/notes/hops.md) |
+//! | `observe.regimes.hop_reference` | `take_off` | a hop is saltation if its apex rises `saltation_height` above the centre height of the bed contact that began it; with the bed surface y_s instead (`bed_surface`), the bed's rise in sheet flow hides saltation: at log u* = 10, 31 % of q instead of 97 % (one seed, 30 t0; docs/notes/hops.md) |
 //! | `observe.regimes.bed_contact_time`, `bed_speed` | 0.1 t0, 1 l0/t0 | what "in the bed" means for a hop: touched the bed that recently and that slow (why each, and what they move: [`scenario::RegimesConfig`], docs/notes/hops.md) |
 //! | `observe.frames` | the last 120 samples, every sample | an 8-second loop at 15 frames a second of the steady end of the run, about 13 bytes a grain a frame ([`scenario::FramesConfig`]) |
 //!

@@ -65,7 +65,9 @@
 use crate::flight::vertical_at;
 use crate::frames::FrameClass;
 use crate::grain::{GrainId, GrainSet};
-use crate::hops::{highest_until, BedRule, HeightBins, HopNow, HopTracker, DENSITY_CLASSES};
+use crate::hops::{
+    highest_until, BedRule, HeightBins, HopNow, HopTracker, SaltationLevel, DENSITY_CLASSES,
+};
 use crate::output::{HopSplit, RegimeSeries};
 use crate::scenario::{RegimeCriterion, RegimesConfig, SteadyConfig};
 use crate::segregation::mean_diameter;
@@ -282,7 +284,10 @@ impl RegimesAccumulator {
             grains,
             t,
             bed,
-            geo.rise,
+            SaltationLevel {
+                rise: geo.rise,
+                reference: self.cfg.hop_reference,
+            },
             self.gravity,
             self.heights,
         ));
@@ -330,6 +335,7 @@ impl RegimesAccumulator {
             rest.push(at_rest);
         }
         if let Some(h) = &mut self.hops {
+            h.set_surface(y_s);
             h.sample(k, t, grains, &rest, u);
         }
         self.t.push(t);

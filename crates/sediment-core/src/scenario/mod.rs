@@ -27,7 +27,8 @@ pub use drag::{
 };
 pub use grains::{ExplicitGrain, Grains, InitialState};
 pub use observe::{
-    FluxVelocity, FramesConfig, Observe, PdfConfig, ProfilesConfig, RegimeCriterion, RegimesConfig,
+    FluxVelocity, FramesConfig, HopReference, Observe, PdfConfig, ProfilesConfig, RegimeCriterion,
+    RegimesConfig,
 };
 pub use sleep::{Sleep, SleepPolicy, Stillness, WakeRule};
 pub use stop::Stop;

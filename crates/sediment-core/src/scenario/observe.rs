@@ -121,6 +121,21 @@ pub struct RegimesConfig {
     pub bed_speed: f64,
     /// The split the regime readings lead with (both are always computed).
     pub criterion: RegimeCriterion,
+    /// What a hop's apex is measured from to call it saltation ([`crate::hops`]).
+    pub hop_reference: HopReference,
+}
+
+/// The height a hop must rise `saltation_height` mean diameters above to be saltation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HopReference {
+    /// The grain's centre height at the bed contact that began the hop: the local top of
+    /// the bed it left, defined by the grains' state (docs/notes/hops.md says why).
+    #[default]
+    TakeOff,
+    /// The bed surface y_s of the packing fraction at the sample before the hop ends: the
+    /// contact-free split's reference, kept to measure what it does to the hop split.
+    BedSurface,
 }
 
 impl RegimesConfig {
@@ -190,6 +205,7 @@ impl Default for RegimesConfig {
             bed_contact_time: RegimesConfig::DEFAULT_BED_CONTACT_TIME,
             bed_speed: RegimesConfig::DEFAULT_BED_SPEED,
             criterion: RegimeCriterion::Hop,
+            hop_reference: HopReference::TakeOff,
         }
     }
 }
