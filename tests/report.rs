@@ -204,6 +204,15 @@ fn the_report_holds_every_figure_and_fit_and_nothing_from_outside() {
     assert!(page.contains(&summary.jobs.git_commit[0]));
     assert!(page.contains(&format!(">{}<", summary.jobs.engine_version[0])));
 
+    // The first screen names each profile's reading of MODEL.md's open choices.
+    let facts = doc.select(&sel("dl.facts")).next().map(text_of).unwrap();
+    assert!(facts.contains("κ = 0.4 (the natural log)"), "{facts}");
+    assert!(
+        facts.contains("quadratic drag, C_D ρ_f/ρ_p = 0.0667"),
+        "{facts}"
+    );
+    assert!(facts.contains("parabolic profile"), "{facts}");
+
     // Every clip of movies.h5 is on the page as a looping GIF of its frames.
     let clips = sweep::store::movies::read_movies(&out.join("movies.h5")).unwrap();
     assert!(!clips.is_empty(), "the tiny sweep's jobs keep frames");

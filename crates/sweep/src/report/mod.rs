@@ -33,6 +33,8 @@ use crate::store::schema::summary as s;
 use crate::store::{self, FitRecord, Summary};
 use anyhow::Context;
 use html::{esc, num, pm, Cell};
+use sediment_core::scenario::{DragLaw, Profile};
+use sediment_core::Scenario;
 use std::collections::BTreeSet;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -173,6 +175,20 @@ impl Page<'_> {
         let mut fact = |k: &str, v: String| {
             let _ = writeln!(b, "<dt>{}</dt><dd>{v}</dd>", esc(k));
         };
+        let readings: BTreeSet<String> = self
+            .expanded
+            .jobs
+            .iter()
+            .map(|j| reading(&j.scenario))
+            .collect();
+        fact(
+            "reading",
+            readings
+                .iter()
+                .map(|r| esc(r))
+                .collect::<Vec<_>>()
+                .join("<br>"),
+        );
         fact(
             "jobs",
             format!("{} in the sweep: {}", s.jobs_total, esc(&states)),
@@ -509,6 +525,43 @@ impl Page<'_> {
 
 /// Whether `stem` (`<prefix><safe label>` or `<prefix><safe label>_…`) is a figure of the
 /// ensemble whose file-name form is `key`.
+/// The reading of MODEL.md's open choices a job's scenario makes, in words: the profile
+/// with κ and y0 (the logarithm's base) and the drag law with its magnitude, so that two
+/// reports of one profile under two readings are never confused.
+pub fn reading(s: &Scenario) -> String {
+    let f = &s.fluid;
+    let profile = match f.profile {
+        Profile::Log => {
+            let base = if (f.kappa - 0.4).abs() < 1e-9 {
+                "the natural log"
+            } else if (f.kappa - 0.4 * std::f64::consts::LN_10).abs() < 1e-3 {
+                "the base-10 reading, 0.4 ln 10"
+            } else {
+                "set by the sweep"
+            };
+            format!(
+                "log profile, κ = {} ({base}), y0 = {}",
+                num(f.kappa),
+                num(f.y0)
+            )
+        }
+        Profile::Parabolic => format!("parabolic profile, y0 = {}", num(f.y0)),
+    };
+    let d = &s.drag;
+    let drag = match s.drag_law() {
+        DragLaw::Quadratic => format!("quadratic drag, C_D ρ_f/ρ_p = {}", num(d.cd_rho)),
+        DragLaw::Linear => format!("linear drag, γ = {}", num(d.gamma)),
+        DragLaw::Empirical => format!(
+            "empirical drag ({}), ρ_f/ρ_p = {}, ν = {}",
+            d.resolved_cd_model().map_or("?", |m| m.name()),
+            num(d.resolved_density_ratio()),
+            num(d.resolved_viscosity())
+        ),
+        DragLaw::None => "no drag".to_string(),
+    };
+    format!("{profile}; {drag}")
+}
+
 fn belongs_to(stem: &str, prefix: &str, key: &str) -> bool {
     let Some(rest) = stem.strip_prefix(prefix) else {
         return false;
@@ -571,6 +624,24 @@ fn fit_row(f: &FitRecord) -> Vec<Cell> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_reading_names_the_base_and_the_drag_magnitude() {
+        let mut s = Scenario::default();
+        assert_eq!(
+            reading(&s),
+            "log profile, κ = 0.4 (the natural log), y0 = 0.5; quadratic drag, C_D ρ_f/ρ_p = 0.0667"
+        );
+        s.fluid.kappa = 0.921;
+        s.drag.cd_rho = 0.65;
+        assert!(reading(&s).contains("κ = 0.921 (the base-10 reading, 0.4 ln 10)"));
+        assert!(reading(&s).ends_with("C_D ρ_f/ρ_p = 0.65"));
+        s.fluid.profile = Profile::Parabolic;
+        assert_eq!(
+            reading(&s),
+            "parabolic profile, y0 = 0.5; linear drag, γ = 1"
+        );
+    }
 
     #[test]
     fn an_inlined_svg_has_no_prolog_and_no_url() {
