@@ -423,6 +423,10 @@ mod tests {
             "grains.init.layers"
         );
         assert_eq!(field_of(|s| s.fluid.y0 = 20.0), "fluid.y0");
+        // The log profile's two open choices (MODEL.md): the base through κ, and C_D.
+        assert_eq!(field_of(|s| s.fluid.kappa = 0.0), "fluid.kappa");
+        assert_eq!(field_of(|s| s.fluid.kappa = f64::NAN), "fluid.kappa");
+        assert_eq!(field_of(|s| s.drag.cd_rho = -0.65), "drag.cd_rho");
         assert_eq!(
             field_of(|s| s.observe.pdf = Some(PdfConfig {
                 v_max: -5.0,
