@@ -164,18 +164,39 @@ fn write_frames(file: &File, out: &RunOutput) -> hdf5::Result<()> {
         criterion: "off (observe.frames = null)".into(),
         ..MovieFrames::default()
     });
-    let (rows, cols) = (f.len(), f.grains());
-    let g = schema_group(file, &s::FRAMES)?;
-    put_f64s(&g, &s::FRAMES_T, &f.t)?;
-    put_u64s(&g, &s::FRAMES_SAMPLE, &f.sample)?;
-    put_f64s(&g, &s::FRAMES_RADIUS, &f.radius)?;
-    put_matrix(&g, &s::FRAMES_X, rows, cols, &f.x)?;
-    put_matrix(&g, &s::FRAMES_Y, rows, cols, &f.y)?;
-    put_matrix(&g, &s::FRAMES_U, rows, cols, &f.u)?;
-    put_matrix(&g, &s::FRAMES_CLASS, rows, cols, &f.class)?;
-    put_f64s(&g, &s::FRAMES_BED_SURFACE, &f.bed_surface)?;
-    put_f64(&g, &s::FRAMES_WIDTH, f.width)?;
-    put_str(&g, &s::FRAMES_CRITERION, &f.criterion)
+    put_frames(&schema_group(file, &s::FRAMES)?, &f)
+}
+
+/// The frames objects of `m` into `g`: a job file's `frames` group, or a clip of
+/// `movies.h5` (the same objects, [`super::movies`]).
+pub(crate) fn put_frames(g: &hdf5::Group, m: &MovieFrames) -> hdf5::Result<()> {
+    let (rows, cols) = (m.len(), m.grains());
+    put_f64s(g, &s::FRAMES_T, &m.t)?;
+    put_u64s(g, &s::FRAMES_SAMPLE, &m.sample)?;
+    put_f64s(g, &s::FRAMES_RADIUS, &m.radius)?;
+    put_matrix(g, &s::FRAMES_X, rows, cols, &m.x)?;
+    put_matrix(g, &s::FRAMES_Y, rows, cols, &m.y)?;
+    put_matrix(g, &s::FRAMES_U, rows, cols, &m.u)?;
+    put_matrix(g, &s::FRAMES_CLASS, rows, cols, &m.class)?;
+    put_f64s(g, &s::FRAMES_BED_SURFACE, &m.bed_surface)?;
+    put_f64(g, &s::FRAMES_WIDTH, m.width)?;
+    put_str(g, &s::FRAMES_CRITERION, &m.criterion)
+}
+
+/// The frames objects of `g`, as [`put_frames`] wrote them.
+pub(crate) fn get_frames(g: &hdf5::Group) -> hdf5::Result<MovieFrames> {
+    Ok(MovieFrames {
+        t: get_f64s(g, &s::FRAMES_T)?,
+        sample: get_u64s(g, &s::FRAMES_SAMPLE)?,
+        width: get_f64(g, &s::FRAMES_WIDTH)?,
+        radius: get_f64s(g, &s::FRAMES_RADIUS)?,
+        x: get_matrix(g, &s::FRAMES_X)?.0,
+        y: get_matrix(g, &s::FRAMES_Y)?.0,
+        u: get_matrix(g, &s::FRAMES_U)?.0,
+        class: get_matrix(g, &s::FRAMES_CLASS)?.0,
+        bed_surface: get_f64s(g, &s::FRAMES_BED_SURFACE)?,
+        criterion: get_str(g, &s::FRAMES_CRITERION)?,
+    })
 }
 
 /// Reads a job file's movie frames (`None`: the file has none, or they are empty).
@@ -185,22 +206,8 @@ pub fn read_job_frames(path: &Path) -> Result<Option<MovieFrames>, StoreError> {
         let Ok(g) = file.group(s::FRAMES.path) else {
             return Ok(None);
         };
-        let t = get_f64s(&g, &s::FRAMES_T)?;
-        if t.is_empty() {
-            return Ok(None);
-        }
-        Ok(Some(MovieFrames {
-            t,
-            sample: get_u64s(&g, &s::FRAMES_SAMPLE)?,
-            width: get_f64(&g, &s::FRAMES_WIDTH)?,
-            radius: get_f64s(&g, &s::FRAMES_RADIUS)?,
-            x: get_matrix(&g, &s::FRAMES_X)?.0,
-            y: get_matrix(&g, &s::FRAMES_Y)?.0,
-            u: get_matrix(&g, &s::FRAMES_U)?.0,
-            class: get_matrix(&g, &s::FRAMES_CLASS)?.0,
-            bed_surface: get_f64s(&g, &s::FRAMES_BED_SURFACE)?,
-            criterion: get_str(&g, &s::FRAMES_CRITERION)?,
-        }))
+        let m = get_frames(&g)?;
+        Ok(Some(m).filter(|m| !m.is_empty()))
     };
     read().map_err(h5(path))
 }

@@ -6,10 +6,11 @@
 //! this file and no job files, so its report still shows the motion. Object names come
 //! from [`schema::movies`] and the job file's `frames` objects.
 
-use super::schema::{self, job as f, movies as s};
+use super::job_file::{get_frames, put_frames};
+use super::schema::{self, movies as s};
 use super::{
-    create_file, get_f64, get_f64s, get_matrix, get_str, get_u64, get_u64s, h5, new_group, put_f64,
-    put_f64s, put_matrix, put_str, put_u64, put_u64s, validate_layout, StoreError,
+    create_file, get_f64, get_str, get_u64, h5, new_group, put_f64, put_str, put_u64,
+    validate_layout, StoreError,
 };
 use crate::atomic;
 use hdf5::{File, Group};
@@ -66,24 +67,13 @@ pub fn write_movies(path: &Path, clips: &[MovieClip]) -> Result<(), StoreError> 
 
 fn write_clip(parent: &Group, c: &MovieClip) -> hdf5::Result<()> {
     let g = new_group(parent, &c.group())?;
-    let m = &c.frames;
-    let (rows, cols) = (m.len(), m.grains());
     put_str(&g, &s::ENSEMBLE, &c.ensemble)?;
     put_f64(&g, &s::U_STAR, c.u_star)?;
     put_str(&g, &s::REASON, &c.reason)?;
     put_str(&g, &s::JOB_ID, &c.job_id)?;
     put_u64(&g, &s::SEED_INDEX, u64::from(c.seed_index))?;
     put_str(&g, &s::SCENARIO_JSON, &c.scenario_json)?;
-    put_f64s(&g, &f::FRAMES_T, &m.t)?;
-    put_u64s(&g, &f::FRAMES_SAMPLE, &m.sample)?;
-    put_f64s(&g, &f::FRAMES_RADIUS, &m.radius)?;
-    put_matrix(&g, &f::FRAMES_X, rows, cols, &m.x)?;
-    put_matrix(&g, &f::FRAMES_Y, rows, cols, &m.y)?;
-    put_matrix(&g, &f::FRAMES_U, rows, cols, &m.u)?;
-    put_matrix(&g, &f::FRAMES_CLASS, rows, cols, &m.class)?;
-    put_f64s(&g, &f::FRAMES_BED_SURFACE, &m.bed_surface)?;
-    put_f64(&g, &f::FRAMES_WIDTH, m.width)?;
-    put_str(&g, &f::FRAMES_CRITERION, &m.criterion)
+    put_frames(&g, &c.frames)
 }
 
 /// Reads every clip of `movies.h5` (none if the file does not exist), after checking it
@@ -121,18 +111,7 @@ fn read_clip(g: &Group) -> hdf5::Result<MovieClip> {
         job_id: get_str(g, &s::JOB_ID)?,
         seed_index: get_u64(g, &s::SEED_INDEX)? as u32,
         scenario_json: get_str(g, &s::SCENARIO_JSON)?,
-        frames: MovieFrames {
-            t: get_f64s(g, &f::FRAMES_T)?,
-            sample: get_u64s(g, &f::FRAMES_SAMPLE)?,
-            width: get_f64(g, &f::FRAMES_WIDTH)?,
-            radius: get_f64s(g, &f::FRAMES_RADIUS)?,
-            x: get_matrix(g, &f::FRAMES_X)?.0,
-            y: get_matrix(g, &f::FRAMES_Y)?.0,
-            u: get_matrix(g, &f::FRAMES_U)?.0,
-            class: get_matrix(g, &f::FRAMES_CLASS)?.0,
-            bed_surface: get_f64s(g, &f::FRAMES_BED_SURFACE)?,
-            criterion: get_str(g, &f::FRAMES_CRITERION)?,
-        },
+        frames: get_frames(g)?,
     })
 }
 
