@@ -495,3 +495,43 @@ fn a_pdf_range_that_misses_samples_is_reported_with_its_share() {
     let table = ok(sweep().arg("aggregate").arg(&wide));
     assert!(!table.contains("warning: the PDF range"), "{table}");
 }
+
+#[test]
+fn a_one_at_a_time_sweep_reports_each_choice_beside_the_base() {
+    let d = scratch("report-sensitivity");
+    let text = tiny_def("sens", 2.0, &[1.0, 2.0, 3.0, 4.0, 5.0, 20.0], &[], 1).replace(
+        r#""profiles": {"log""#,
+        r#""vary_mode": "one_at_a_time", "vary": {"drag.cd_rho": [0.0667, 0.2]},
+           "profiles": {"log""#,
+    );
+    let out = run_definition(&d, "sens", &text, "out");
+    ok(sweep().arg("aggregate").arg(&out));
+    let summary = sweep::store::read_summary(&out.join("summary.h5")).unwrap();
+    // 0.0667 is the base's own value: two ensembles, not three.
+    let labels: Vec<&str> = summary
+        .headline
+        .iter()
+        .map(|r| r.ensemble.as_str())
+        .collect();
+    assert_eq!(labels, ["log", "log;drag.cd_rho=0.2"]);
+    use sweep::store::headline_col as col;
+    for (r, e) in summary.headline.iter().zip(&summary.ensembles) {
+        let q = |u: f64| e.q_mean[e.u_star.iter().position(|&x| x == u).unwrap()];
+        assert_eq!(r.values[col::Q_LOW + 1], q(5.0), "{}", r.ensemble);
+        assert_eq!(r.values[col::Q_HIGH + 1], q(20.0), "{}", r.ensemble);
+        assert_eq!(r.values[col::Q_RATIO], q(20.0) / q(5.0), "{}", r.ensemble);
+    }
+    ok(sweep().arg("report").arg(&out));
+    let page = Html::parse_document(&std::fs::read_to_string(out.join("report.html")).unwrap());
+    let rows: Vec<String> = page
+        .select(&sel("table.headline tbody tr td:first-child"))
+        .map(text_of)
+        .collect();
+    assert_eq!(rows, labels);
+    assert_eq!(
+        page.select(&sel("#headline ~ figure#fig-sensitivity_log"))
+            .count(),
+        1
+    );
+    assert!(out.join("plots/sensitivity_log.svg").exists());
+}

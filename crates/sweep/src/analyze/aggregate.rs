@@ -13,7 +13,7 @@
 
 use crate::analyze::fit::{self, FitResult};
 use crate::analyze::stats;
-use crate::analyze::{movies, regimes};
+use crate::analyze::{headline, movies, regimes};
 use crate::define::definition::{Expanded, FitRange, SweepJob};
 use crate::laws::Law;
 use crate::results::status::{self, JobState};
@@ -54,13 +54,15 @@ pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
     let (expanded, records) = finished_records(dir)?;
     let ensembles = ensembles(&records)?;
     let fits = fit_all(&ensembles, &expanded, &records);
+    let fit_records: Vec<FitRecord> = fits.iter().filter_map(fit_record).collect();
     let summary = Summary {
+        headline: headline::rows(&ensembles, &fit_records),
         sweep_name: expanded.def.name.clone(),
         fingerprint: expanded.fingerprint.clone(),
         jobs_total: expanded.jobs.len() as u64,
         jobs: job_columns(&records),
         ensembles,
-        fits: fits.iter().filter_map(fit_record).collect(),
+        fits: fit_records,
     };
     Ok(Aggregate {
         summary,
@@ -382,6 +384,39 @@ pub fn table(agg: &Aggregate) -> String {
         for a in agg.fits.iter().filter(|a| a.ensemble == e.label) {
             out.push_str(&fit_line(a));
         }
+    }
+    if agg.summary.ensembles.len() > 1 {
+        out.push_str(&headline_lines(&agg.summary.headline));
+    }
+    out
+}
+
+/// The headline figures of every ensemble, a line each (`headline` of summary.h5).
+fn headline_lines(rows: &[store::HeadlineRow]) -> String {
+    use crate::store::headline_col as col;
+    let pm = |v: &[f64; 22], k: usize| format!("{:.4} ± {:.2}", v[k], v[k + 1]);
+    let mut out = String::from(
+        "\nheadline (resting–moving grid u*; u_t, b shifted quadratic; u_t, n power law; q at the reference u*; ratio; hop onset by flux, by number):\n",
+    );
+    for r in rows {
+        let v = &r.values;
+        out.push_str(&format!(
+            "{}\n  {}–{} | {} {} | {} {} | q({})={} q({})={} ratio {} | {} {}\n",
+            r.ensemble,
+            v[col::LAST_RESTING],
+            v[col::FIRST_MOVING],
+            pm(v, col::U_T_SHIFTED),
+            pm(v, col::B_SHIFTED),
+            pm(v, col::U_T_POWER),
+            pm(v, col::N_POWER),
+            v[col::Q_LOW],
+            pm(v, col::Q_LOW + 1),
+            v[col::Q_HIGH],
+            pm(v, col::Q_HIGH + 1),
+            pm(v, col::Q_RATIO),
+            pm(v, col::HOP_ONSET),
+            pm(v, col::HOP_ONSET_BY_NUMBER),
+        ));
     }
     out
 }

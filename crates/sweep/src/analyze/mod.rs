@@ -1,6 +1,6 @@
 //! From job files to numbers: the small statistics every caller shares ([`stats`]),
 //! ensembles over seeds and the `sweep aggregate` command ([`aggregate`]), the flux-law
-//! fits ([`fit`]), the creep/saltation split across u* ([`regimes`]), the movie clips a
+//! fits ([`fit`]), each ensemble's headline figures ([`headline`]), the creep/saltation split across u* ([`regimes`]), the movie clips a
 //! report shows ([`movies`]) and the point-by-point
 //! comparison of two sweeps, the bias test of a numerical shortcut ([`compare`]).
 //!
@@ -10,6 +10,7 @@
 pub mod aggregate;
 pub mod compare;
 pub mod fit;
+pub mod headline;
 pub mod movies;
 pub mod regimes;
 pub mod stats;

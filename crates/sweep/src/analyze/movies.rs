@@ -1,11 +1,15 @@
-//! Which movie clips a report shows: per ensemble, three u* — the lowest moving one, the
-//! saltation onset and the largest — each from the run of the lowest replica index there.
+//! Which movie clips a report shows: per profile, for its lead ensemble (the one without
+//! `vary` values if the sweep has it, else the first), three u* — the lowest moving one,
+//! the saltation onset and the largest — each from the run of the lowest replica index
+//! there. One ensemble per profile, so a sensitivity study of nine readings still makes a
+//! report of a few megabytes; `sweep movie` draws any other job.
 //!
 //! Owns the choice and the copy of the chosen jobs' kept frames into `movies.h5`
 //! ([`crate::store::movies`]); draws nothing (`sweep report` does).
 //!
 //! - **Lowest moving u\***: the first u* whose mean saturated flux reaches
-//!   [`MOVING_Q`]: a bed where about one grain in the standard box moves at one l0/t0.
+//!   [`headline::MOVING_Q`]: a bed where about one grain in the standard box moves at
+//!   one l0/t0.
 //! - **Saltation onset**: the first grid u* at or above the lead split's onset by number
 //!   (half the moving grains saltate: what a viewer sees), or by flux where the number
 //!   never crosses.
@@ -16,16 +20,13 @@
 //! 120 of the standard box, the last 33 of a box four times wider, so a report with six
 //! clips stays under 8 MB.
 
-use super::regimes;
+use super::{headline, regimes};
 use crate::define::definition::SweepJob;
 use crate::results::sweep_dir::SweepDir;
 use crate::store::movies::MovieClip;
 use crate::store::{self, EnsembleTable, JobRecord, Summary};
 use anyhow::Context;
 use sediment_core::MovieFrames;
-
-/// Mean saturated flux (l0²/t0) from which a point counts as moving.
-pub const MOVING_Q: f64 = 0.05;
 
 /// Most grains × frames a clip keeps (the standard bed: 372 × 120 = 44 640).
 pub const MAX_GRAIN_FRAMES: usize = 50_000;
@@ -51,7 +52,7 @@ pub fn within_budget(mut m: MovieFrames) -> MovieFrames {
 /// The (u*, reason) of each clip of an ensemble, in ascending u*.
 pub fn choose(e: &EnsembleTable) -> Vec<(f64, &'static str)> {
     let mut picks: Vec<(f64, &'static str)> = Vec::new();
-    if let Some(i) = e.q_mean.iter().position(|&q| q >= MOVING_Q) {
+    if let Some(i) = headline::first_moving(e) {
         picks.push((e.u_star[i], "lowest moving u*"));
     }
     if let Some((_, lead)) = regimes::splits(&e.regimes, e.u_star.len()).first() {
@@ -72,14 +73,14 @@ pub fn choose(e: &EnsembleTable) -> Vec<(f64, &'static str)> {
     picks
 }
 
-/// The clips of every ensemble, read from the chosen jobs' files.
+/// The clips of each profile's lead ensemble, read from the chosen jobs' files.
 pub fn clips(
     dir: &SweepDir,
     summary: &Summary,
     records: &[(SweepJob, JobRecord)],
 ) -> anyhow::Result<Vec<MovieClip>> {
     let mut out = Vec::new();
-    for e in &summary.ensembles {
+    for e in headline::lead_ensembles(&summary.ensembles) {
         for (u, reason) in choose(e) {
             let Some((job, rec)) = records
                 .iter()

@@ -56,11 +56,34 @@ pub struct SweepDef {
     /// Optional lists over other scenario fields, by dotted path (`"box.width": [16, 32]`).
     #[serde(default)]
     pub vary: BTreeMap<String, Vec<Value>>,
+    /// How the `vary` lists combine (default: every combination). Left out of the
+    /// serialised form at its default, so definitions without it keep their fingerprint.
+    #[serde(default, skip_serializing_if = "VaryMode::is_product")]
+    pub vary_mode: VaryMode,
     /// Optional u* range per flux law (`"cubic": {"u_star_max": 1}`) for every profile;
     /// a profile's own `fits` overrides it law by law. Left out of the serialised form
     /// when empty, so definitions without it keep their fingerprint.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub fits: BTreeMap<String, FitRange>,
+}
+
+/// How a definition's `vary` lists combine into ensembles.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VaryMode {
+    /// Every combination of every list (the grid is multiplied by the lists' product).
+    #[default]
+    Product,
+    /// The base, plus one ensemble per listed value with every other field at the base: a
+    /// sensitivity study, one choice at a time. A value that leaves the scenario equal to
+    /// the base's is the base ensemble itself and adds no jobs.
+    OneAtATime,
+}
+
+impl VaryMode {
+    fn is_product(&self) -> bool {
+        *self == VaryMode::Product
+    }
 }
 
 /// The u* range a law is fitted over (both ends inclusive; a missing end is open).
@@ -306,7 +329,7 @@ pub fn effective_base(def: &SweepDef) -> Map<String, Value> {
 pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
     check_header(&def)?;
     let base = scenario_value_with(&effective_base(&def), "base")?;
-    let combos = vary_combinations(&def.vary)?;
+    let combos = vary_combinations(&def.vary, def.vary_mode)?;
     let mut jobs = Vec::new();
     for (name, grid) in &def.profiles {
         let profile = parse_profile(name)?;
@@ -316,6 +339,7 @@ pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
         deep_merge(&mut pbase, &Value::Object(grid.base.clone()));
         to_scenario(&pbase, &format!("profiles.{name}.base"))?;
         for &u_star in &grid.u_star {
+            let mut base_ids = BTreeSet::new();
             for combo in &combos {
                 for seed_index in 0..def.seeds {
                     let point = Point {
@@ -324,7 +348,13 @@ pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
                         seed_index,
                         vary: combo,
                     };
-                    jobs.push(make_job(&def, &pbase, &point, jobs.len())?);
+                    let job = make_job(&def, &pbase, &point, jobs.len())?;
+                    if combo.is_empty() {
+                        base_ids.insert(job.id.clone());
+                    } else if base_ids.contains(&job.id) {
+                        continue; // one at a time: this value is the base's own
+                    }
+                    jobs.push(job);
                 }
             }
         }
@@ -404,7 +434,10 @@ fn check_header(def: &SweepDef) -> Result<(), DefError> {
         ));
     }
     let points: u128 = def.profiles.values().map(|g| g.u_star.len() as u128).sum();
-    let combos: u128 = def.vary.values().map(|v| v.len() as u128).product();
+    let combos: u128 = match def.vary_mode {
+        VaryMode::Product => def.vary.values().map(|v| v.len() as u128).product(),
+        VaryMode::OneAtATime => 1 + def.vary.values().map(|v| v.len() as u128).sum::<u128>(),
+    };
     let jobs = points * combos * u128::from(def.seeds);
     if jobs > MAX_JOBS as u128 {
         return Err(field_err(
@@ -553,10 +586,39 @@ fn to_scenario(v: &Value, where_: &str) -> Result<Scenario, DefError> {
     scenario_from_value(v).map_err(|e| field_err(where_, e.to_string()))
 }
 
+/// The `vary` combinations in expansion order: under [`VaryMode::Product`] every
+/// combination (last key fastest); under [`VaryMode::OneAtATime`] the base (no field set)
+/// first, then each key's values in list order.
 fn vary_combinations(
     vary: &BTreeMap<String, Vec<Value>>,
+    mode: VaryMode,
 ) -> Result<Vec<BTreeMap<String, Value>>, DefError> {
+    check_vary_lists(vary)?;
     let mut combos = vec![BTreeMap::new()];
+    for (path, values) in vary {
+        combos = match mode {
+            VaryMode::Product => combos
+                .into_iter()
+                .flat_map(|c| {
+                    values.iter().map(move |v| {
+                        let mut c = c.clone();
+                        c.insert(path.clone(), v.clone());
+                        c
+                    })
+                })
+                .collect(),
+            VaryMode::OneAtATime => {
+                let one = values
+                    .iter()
+                    .map(|v| BTreeMap::from([(path.clone(), v.clone())]));
+                combos.into_iter().chain(one).collect()
+            }
+        };
+    }
+    Ok(combos)
+}
+
+fn check_vary_lists(vary: &BTreeMap<String, Vec<Value>>) -> Result<(), DefError> {
     for (path, values) in vary {
         let field = format!("vary.{path}");
         if GRID_FIELDS.contains(&path.as_str()) {
@@ -575,18 +637,8 @@ fn vary_combinations(
         if distinct.len() != values.len() {
             return Err(field_err(field, "a value appears twice"));
         }
-        combos = combos
-            .into_iter()
-            .flat_map(|c| {
-                values.iter().map(move |v| {
-                    let mut c = c.clone();
-                    c.insert(path.clone(), v.clone());
-                    c
-                })
-            })
-            .collect();
     }
-    Ok(combos)
+    Ok(())
 }
 
 fn check_unique(jobs: &[SweepJob]) -> Result<(), DefError> {
@@ -666,6 +718,50 @@ mod tests {
         assert_eq!(e.jobs[1].scenario.collision.restitution, 0.4);
         assert_eq!(e.jobs[2].scenario.collision.restitution, 0.6);
         assert_eq!(e.jobs[2].ensemble(), "log;collision.restitution=0.6");
+    }
+
+    #[test]
+    fn one_at_a_time_runs_the_base_then_each_value_alone() {
+        let text = DEF.replace(
+            r#""profiles""#,
+            r#""vary_mode": "one_at_a_time",
+               "vary": {"collision.restitution": [0.3, 0.6], "fluid.y0": [0.25, 0.5]},
+               "profiles""#,
+        );
+        let e = parse(&text).unwrap();
+        // Per u* point: base, restitution 0.3 and 0.6, y0 0.25 (y0 0.5 is the base's own).
+        let ensembles: Vec<String> = e.jobs[..8].iter().map(|j| j.ensemble()).collect();
+        assert_eq!(
+            ensembles,
+            [
+                "log",
+                "log",
+                "log;collision.restitution=0.3",
+                "log;collision.restitution=0.3",
+                "log;collision.restitution=0.6",
+                "log;collision.restitution=0.6",
+                "log;fluid.y0=0.25",
+                "log;fluid.y0=0.25"
+            ]
+        );
+        assert_eq!(e.jobs.len(), 3 * 4 * 2);
+        let y0 = &e.jobs[6].scenario;
+        assert_eq!(
+            (y0.fluid.y0, y0.collision.restitution),
+            (0.25, e.jobs[0].scenario.collision.restitution)
+        );
+        assert!(e.jobs.iter().enumerate().all(|(i, j)| j.index == i));
+        let product = parse(&text.replace(r#""vary_mode": "one_at_a_time","#, "")).unwrap();
+        assert_eq!(product.jobs.len(), 3 * 4 * 2);
+        assert_ne!(product.fingerprint, e.fingerprint);
+    }
+
+    #[test]
+    fn an_unknown_vary_mode_is_refused_by_name() {
+        let text = DEF.replace(r#""profiles""#, r#""vary_mode": "all", "profiles""#);
+        let err = parse(&text).unwrap_err().to_string();
+        assert!(err.contains("vary_mode"), "{err}");
+        assert!(err.contains("one_at_a_time"), "{err}");
     }
 
     #[test]

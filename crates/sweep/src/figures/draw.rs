@@ -311,16 +311,21 @@ pub fn pareto(
 
 /// Renders `fig` twice, to `<stem>.svg` and `<stem>.png`.
 fn write_both(stem: &Path, fig: &impl Figure) -> anyhow::Result<()> {
+    write_sized(stem, fig, SIZE)
+}
+
+/// [`write_both`] at another pixel size (a figure of several panels).
+pub(super) fn write_sized(stem: &Path, fig: &impl Figure, size: (u32, u32)) -> anyhow::Result<()> {
     register_font()?;
     if let Some(dir) = stem.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
     let svg = with_extension(stem, "svg");
-    render(&svg, SVGBackend::new(&svg, SIZE).into_drawing_area(), fig)?;
+    render(&svg, SVGBackend::new(&svg, size).into_drawing_area(), fig)?;
     let png = with_extension(stem, "png");
     render(
         &png,
-        BitMapBackend::new(&png, SIZE).into_drawing_area(),
+        BitMapBackend::new(&png, size).into_drawing_area(),
         fig,
     )
 }
@@ -337,11 +342,12 @@ fn render<DB: DrawingBackend>(
 }
 
 /// A figure drawable on any plotters backend (here: SVG and bitmap).
-trait Figure {
+pub(super) trait Figure {
     fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB>;
 }
 
-type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+pub(super) type DrawResult<DB> =
+    Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
 
 /// `<stem>.<ext>`, appending rather than replacing so a stem like `q_u0.5` keeps its dot.
 fn with_extension(stem: &Path, ext: &str) -> PathBuf {
@@ -459,7 +465,7 @@ fn symlog_threshold(values: impl Iterator<Item = f64>) -> f64 {
 /// The smallest and largest of `values`, widened so that the range is never empty and
 /// data do not sit on the frame: by 5 % on linear axes, by a factor on log axes (whose
 /// span is also capped at [`LOG_DECADES`]).
-fn padded_range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
+pub(super) fn padded_range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
         (l.min(v), h.max(v))
     });
@@ -479,7 +485,7 @@ fn padded_range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
     (lo - 0.05 * span, hi + 0.05 * span)
 }
 
-fn colour(i: usize) -> RGBColor {
+pub(super) fn colour(i: usize) -> RGBColor {
     // Palette99 mixes too-light yellows into the first ten; a fixed, print-safe list.
     const COLOURS: [RGBColor; 8] = [
         RGBColor(31, 119, 180),
@@ -858,7 +864,7 @@ where
 
 /// A tick value with at most four significant digits and no float noise
 /// (0.30000000000000004 → "0.3"), in scientific notation when very small or large.
-fn tick_label(v: &f64) -> String {
+pub(super) fn tick_label(v: &f64) -> String {
     let v = *v;
     let magnitude = v.abs();
     if magnitude == 0.0 {

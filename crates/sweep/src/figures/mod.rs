@@ -10,24 +10,30 @@
 //! figure, log q axis), `split_<ensemble>` (q, q_creep and q_saltation against u*, log–log),
 //! `saltation_fraction_<ensemble>` (q_saltation/q against u*, with the saltation onset and
 //! the 90 %-saltation u* marked where the grid reaches them) and `segregation_<ensemble>`
-//! (steady segregation index against u*).
+//! (steady segregation index against u*); and, for a profile with several ensembles (a
+//! `vary` sweep), `sensitivity_<profile>` (each ensemble's headline figures, a panel per
+//! figure: threshold, b, n, q at the two reference u*, their ratio, the hop onsets).
 //!
 //! A summary that is missing, of an older layout, or stale (another definition, or not
 //! the jobs finished now) is refused with a one-line error that says to run
 //! `sweep aggregate`. A directory without job files at all (the committed
 //! `results/NAME/`) is read from its summary alone, if that holds every job.
 
+pub mod dot_panels;
 pub mod draw;
 pub mod symlog;
 
-use crate::analyze::{aggregate, regimes};
+use crate::analyze::{aggregate, headline, regimes};
 use crate::laws::Law;
 use crate::results::status::{self, JobState};
 use crate::results::sweep_dir::{self, SweepDir};
-use crate::store::{self, EnsembleTable, FitRecord, Summary};
+use crate::store::{self, headline_col as col, EnsembleTable, FitRecord, HeadlineRow, Summary};
 use anyhow::{bail, Context};
 use draw::{ErrorPoints, Series};
 use std::path::{Path, PathBuf};
+
+/// Stem prefix of the sensitivity figures (`sensitivity_<profile>`).
+pub const SENSITIVITY_PREFIX: &str = "sensitivity_";
 
 /// Points per fitted curve.
 const CURVE_POINTS: usize = 200;
@@ -49,7 +55,114 @@ pub fn run(dir: &SweepDir) -> anyhow::Result<Vec<PathBuf>> {
         stems.push(flux_time_all(&out, e)?);
         stems.extend(regime_figures(&out, e)?);
     }
+    stems.extend(sensitivity_figures(&out, &summary.headline)?);
     Ok(stems)
+}
+
+/// `sensitivity_<profile>`: the headline figures of every ensemble of a profile that has
+/// more than one, a panel per figure, the base (or first) ensemble on top with a guide
+/// at its value.
+fn sensitivity_figures(out: &Path, rows: &[HeadlineRow]) -> anyhow::Result<Vec<PathBuf>> {
+    let mut profiles: Vec<&str> = rows
+        .iter()
+        .map(|r| headline::profile_of(&r.ensemble))
+        .collect();
+    profiles.dedup();
+    let mut stems = Vec::new();
+    for profile in profiles {
+        let mut mine: Vec<&HeadlineRow> = rows
+            .iter()
+            .filter(|r| headline::profile_of(&r.ensemble) == profile)
+            .collect();
+        if mine.len() < 2 {
+            continue;
+        }
+        // The base ensemble first: the guide of every panel is its value.
+        mine.sort_by_key(|r| r.ensemble != profile);
+        let labels: Vec<String> = mine.iter().map(|r| choice_label(&r.ensemble)).collect();
+        let stem = out.join(format!("{SENSITIVITY_PREFIX}{profile}"));
+        let title = format!("What each choice does: {profile} profile, one change at a time");
+        dot_panels::dot_panels(&stem, &title, &labels, &sensitivity_panels(&mine), 4)?;
+        stems.push(stem);
+    }
+    Ok(stems)
+}
+
+/// An ensemble's label without its profile, JSON punctuation dropped: `drag.cd_rho=0.2`,
+/// `drag=law:empirical,density_ratio:0.377`; the profile alone reads `base`.
+pub fn choice_label(ensemble: &str) -> String {
+    match ensemble.split_once(';') {
+        None => "base".into(),
+        Some((_, rest)) => rest.replace(['"', '{', '}'], "").replace(';', ", "),
+    }
+}
+
+fn sensitivity_panels(rows: &[&HeadlineRow]) -> Vec<dot_panels::Panel> {
+    let series = |label: &str, at: usize| dot_panels::DotSeries {
+        label: label.into(),
+        value: rows.iter().map(|r| r.values[at]).collect(),
+        err: rows.iter().map(|r| r.values[at + 1]).collect(),
+    };
+    let bracket = dot_panels::DotSeries {
+        label: "grid: last resting to first moving".into(),
+        value: rows
+            .iter()
+            .map(|r| bracket(r.values[col::LAST_RESTING], r.values[col::FIRST_MOVING]).0)
+            .collect(),
+        err: rows
+            .iter()
+            .map(|r| bracket(r.values[col::LAST_RESTING], r.values[col::FIRST_MOVING]).1)
+            .collect(),
+    };
+    let at = |k: usize| rows.first().map_or(f64::NAN, |r| r.values[k]);
+    let panel = |title: String, series| dot_panels::Panel { title, series };
+    vec![
+        panel(
+            "threshold u*".into(),
+            vec![
+                bracket,
+                series("shifted quadratic u_t", col::U_T_SHIFTED),
+                series("power law u_t", col::U_T_POWER),
+            ],
+        ),
+        panel(
+            "shifted quadratic b".into(),
+            vec![series("b", col::B_SHIFTED)],
+        ),
+        panel(
+            "power-law exponent n".into(),
+            vec![series("n", col::N_POWER)],
+        ),
+        panel(
+            format!("q_sat at u* = {}", at(col::Q_LOW)),
+            vec![series("q", col::Q_LOW + 1)],
+        ),
+        panel(
+            format!("q_sat at u* = {}", at(col::Q_HIGH)),
+            vec![series("q", col::Q_HIGH + 1)],
+        ),
+        panel(
+            format!("q({}) / q({})", at(col::Q_HIGH), at(col::Q_LOW)),
+            vec![series("ratio", col::Q_RATIO)],
+        ),
+        panel(
+            "hop saltation onset u*".into(),
+            vec![
+                series("by flux", col::HOP_ONSET),
+                series("by number", col::HOP_ONSET_BY_NUMBER),
+            ],
+        ),
+    ]
+}
+
+/// Middle and half-width of the grid bracket [last resting, first moving]; the first
+/// moving u* alone when nothing below it rests.
+fn bracket(resting: f64, moving: f64) -> (f64, f64) {
+    if resting.is_finite() {
+        ((resting + moving) / 2.0, (moving - resting) / 2.0)
+    } else {
+        (moving, f64::NAN)
+    }
 }
 
 /// Reads `DIR/summary.h5` and checks that it describes the directory as it is now.

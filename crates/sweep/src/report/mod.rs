@@ -19,7 +19,7 @@
 pub mod html;
 
 use crate::analyze::aggregate::{self, range_text};
-use crate::analyze::regimes;
+use crate::analyze::{headline, regimes};
 use crate::atomic;
 use crate::define::definition::Expanded;
 use crate::figures;
@@ -30,7 +30,7 @@ use crate::results::sweep_dir::{self, SweepDir};
 use crate::store::columns::{self, Column, ColumnValues};
 use crate::store::movies::MovieClip;
 use crate::store::schema::summary as s;
-use crate::store::{self, FitRecord, Summary};
+use crate::store::{self, headline_col as col, FitRecord, HeadlineRow, Summary};
 use anyhow::Context;
 use html::{esc, num, pm, Cell};
 use sediment_core::scenario::{DragLaw, Profile};
@@ -38,6 +38,9 @@ use sediment_core::Scenario;
 use std::collections::BTreeSet;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
+
+/// Stems of the sensitivity figures, shown in the Headline section.
+const SENSITIVITY: &str = figures::SENSITIVITY_PREFIX;
 
 /// Job tables longer than this start folded (a `<details>` element: no script needed).
 const JOBS_SHOWN_OPEN: usize = 60;
@@ -136,12 +139,14 @@ impl Page<'_> {
             let _ = writeln!(b, "<p class=\"lead\">{}</p>", esc(d));
         }
         b.push_str(
-            "<nav><a href=\"#overview\">Overview</a><a href=\"#regimes\">Regimes</a>\
+            "<nav><a href=\"#overview\">Overview</a><a href=\"#headline\">Headline</a>\
+             <a href=\"#regimes\">Regimes</a>\
              <a href=\"#ensembles\">Ensembles</a><a href=\"#fits\">Fitted laws</a>\
              <a href=\"#movies\">Movies</a><a href=\"#figures\">Figures</a>\
              <a href=\"#jobs\">Jobs</a><a href=\"#definition\">Definition</a></nav>\n",
         );
         self.overview(&mut b);
+        self.headline(&mut b);
         self.regimes(&mut b);
         self.ensembles(&mut b);
         self.fits(&mut b);
@@ -238,6 +243,67 @@ impl Page<'_> {
 
     /// Where saltation sets in and where nearly all of it saltates, under each split, by
     /// flux and by number, the lead criterion's split first.
+    /// Each ensemble's headline figures (`headline` in summary.h5), and the sensitivity
+    /// figure of a profile with several ensembles.
+    fn headline(&self, b: &mut String) {
+        let rows = &self.summary.headline;
+        if rows.is_empty() {
+            return;
+        }
+        b.push_str("<h2 id=\"headline\">Headline</h2>\n<p class=\"note\">Per ensemble: the grid bracket where the bed starts to move (last u* whose mean flux stays below 0.05, first that reaches it), the thresholds and shape parameters of the shifted quadratic and the free power law (fits below), the mean flux at the profile's two reference u* and their ratio, and the hop split's saltation onsets (Regimes). Group <code>headline</code> of <code>summary.h5</code>.</p>\n");
+        let v = |r: &HeadlineRow, k: usize| Cell::number(&pm(r.values[k], r.values[k + 1]));
+        let table_rows: Vec<Vec<Cell>> = rows
+            .iter()
+            .map(|r| {
+                let bracket = format!(
+                    "{} – {}",
+                    num(r.values[col::LAST_RESTING]),
+                    num(r.values[col::FIRST_MOVING])
+                );
+                vec![
+                    Cell::text(&r.ensemble),
+                    Cell::number(&bracket),
+                    v(r, col::U_T_SHIFTED),
+                    v(r, col::B_SHIFTED),
+                    v(r, col::U_T_POWER),
+                    v(r, col::N_POWER),
+                    v(r, col::Q_LOW + 1),
+                    v(r, col::Q_HIGH + 1),
+                    v(r, col::Q_RATIO),
+                    v(r, col::HOP_ONSET),
+                    v(r, col::HOP_ONSET_BY_NUMBER),
+                ]
+            })
+            .collect();
+        let (lo, hi) = rows.first().map_or((f64::NAN, f64::NAN), |r| {
+            (r.values[col::Q_LOW], r.values[col::Q_HIGH])
+        });
+        let q_lo = format!("q at u* = {}", num(lo));
+        let q_hi = format!("q at u* = {}", num(hi));
+        let ratio = format!("q({}) / q({})", num(hi), num(lo));
+        let header = [
+            "ensemble",
+            "resting – moving u*",
+            "u_t, shifted quadratic",
+            "b",
+            "u_t, power law",
+            "n",
+            q_lo.as_str(),
+            q_hi.as_str(),
+            ratio.as_str(),
+            "hop onset, by flux",
+            "hop onset, by number",
+        ];
+        b.push_str(&html::table("headline", &header, &table_rows));
+        for (stem, svg) in self
+            .figures
+            .iter()
+            .filter(|(s, _)| s.starts_with(SENSITIVITY))
+        {
+            figure(b, stem, svg);
+        }
+    }
+
     fn regimes(&self, b: &mut String) {
         b.push_str("<h2 id=\"regimes\">Regimes</h2>\n<p class=\"note\">Where saltation sets in and where nearly all saltates, per flux split (crossings of the ensemble means, interpolated in u*; ± the standard error of each seed's own crossing). <em>By flux</em>: q_saltation = q_creep, and 90 % of q. <em>By number</em>: half, and 90 %, of the moving grains saltate. Fast grains carry most of the flux as soon as a few exist, so the onset by flux says where saltation dominates transport, the onset by number where it dominates what one sees (a movie, the PDF's slow peak). Hops: a hop runs from the bed a grain leaves to the bed it lands on (engine docs, <code>sediment_core::hops</code>); contact-free flights end at any contact; the PDF split counts grains faster than the velocity PDF's interior minimum.</p>\n");
         for e in &self.summary.ensembles {
@@ -410,6 +476,7 @@ impl Page<'_> {
 
     fn figures(&self, b: &mut String) {
         b.push_str("<h2 id=\"figures\">Figures</h2>\n<p class=\"note\">The figures of <code>sweep plot</code> (also in <code>plots/</code> as SVG and PNG), drawn from the same <code>summary.h5</code>. On the log–log flux figure the q axis is logarithmic over four decades and linear below them, so the resting and sub-threshold points (q ≈ 0) are drawn too; each fitted curve spans only the points it was fitted to.</p>\n");
+        let leads = headline::lead_ensembles(&self.summary.ensembles);
         for e in &self.summary.ensembles {
             let _ = writeln!(b, "<h3>{}</h3>", esc(&e.label));
             let key = figures::safe(&e.label);
@@ -422,7 +489,13 @@ impl Page<'_> {
             for (stem, svg) in mine("flux_law_").into_iter().chain(mine("pdf_")) {
                 figure(b, stem, svg);
             }
-            let series = mine("flux_t_");
+            // A profile's other ensembles show q(t) in `flux_t_all_<e>` only: a per-u*
+            // figure of each would make a sensitivity study's page tens of megabytes.
+            let series = if leads.iter().any(|l| l.label == e.label) {
+                mine("flux_t_")
+            } else {
+                Vec::new()
+            };
             if !series.is_empty() {
                 b.push_str("<div class=\"grid\">\n");
                 for (stem, svg) in series {
@@ -436,6 +509,7 @@ impl Page<'_> {
         let others: Vec<_> = self
             .figures
             .iter()
+            .filter(|(stem, _)| !stem.starts_with(SENSITIVITY))
             .filter(|(stem, _)| {
                 !known.iter().any(|k| stem.starts_with(k))
                     || !self.summary.ensembles.iter().any(|e| {

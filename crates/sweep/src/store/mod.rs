@@ -23,8 +23,8 @@ pub use job_file::{
     JobRecord, SplitShares,
 };
 pub use summary::{
-    group_name, read_summary, write_summary, EnsembleTable, FitRecord, RegimesTable, SplitTable,
-    Summary, SummaryJobs,
+    group_name, headline_col, read_summary, write_summary, EnsembleTable, FitRecord, HeadlineRow,
+    RegimesTable, SplitTable, Summary, SummaryJobs,
 };
 
 use hdf5::types::{FloatSize, IntSize, TypeDescriptor, VarLenUnicode};
@@ -502,7 +502,7 @@ fn join(items: impl Iterator<Item = String>) -> String {
 }
 
 #[cfg(test)]
-mod schema_tests {
+pub(crate) mod schema_tests {
     //! The schema is the layout: writers write exactly the declared objects, validation
     //! rejects a file missing any required one (naming it), what validates reads, and the
     //! README's tables list exactly the schema's names and kinds.
@@ -745,6 +745,10 @@ mod schema_tests {
                 u_star_max: 2.0,
                 requested_u_star_min: f64::NEG_INFINITY,
                 requested_u_star_max: 1.5,
+            }],
+            headline: vec![HeadlineRow {
+                ensemble: "log;box.width=16".into(),
+                values: std::array::from_fn(|k| if k == 3 { nan } else { k as f64 * 0.5 }),
             }],
         }
     }

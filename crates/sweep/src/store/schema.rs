@@ -892,6 +892,77 @@ pub mod summary {
         ],
     };
 
+    /// Ensemble labels, one row of `headline` each.
+    pub const HEADLINE_ENSEMBLE: Object = opt("ensemble", Strs);
+    /// The numeric columns of `headline`, in the order of `HeadlineRow::values`.
+    pub const HEADLINE_VALUES: [Object; 22] = [
+        // Lowest grid u* whose mean flux reaches the moving level (NaN: none).
+        opt("first_moving_u_star", F64s),
+        // The grid u* below it (NaN: the first point already moves).
+        opt("last_resting_u_star", F64s),
+        // The shifted quadratic's threshold u_t and its standard error.
+        opt("u_t_shifted", F64s),
+        opt("u_t_shifted_err", F64s),
+        // The shifted quadratic's shift b and its standard error.
+        opt("b_shifted", F64s),
+        opt("b_shifted_err", F64s),
+        // The free power law's threshold u_t and its standard error.
+        opt("u_t_power", F64s),
+        opt("u_t_power_err", F64s),
+        // The free power law's exponent n and its standard error.
+        opt("n_power", F64s),
+        opt("n_power_err", F64s),
+        // The lower reference u* and the mean flux there with its standard error.
+        opt("q_low_u_star", F64s),
+        opt("q_low", F64s),
+        opt("q_low_sem", F64s),
+        // The upper reference u* and the mean flux there with its standard error.
+        opt("q_high_u_star", F64s),
+        opt("q_high", F64s),
+        opt("q_high_sem", F64s),
+        // q_high / q_low and its propagated error.
+        opt("q_ratio", F64s),
+        opt("q_ratio_err", F64s),
+        // Hop split: u* where saltation first carries half the flux, and its error.
+        opt("hop_onset_u_star", F64s),
+        opt("hop_onset_u_star_err", F64s),
+        // Hop split: u* where half the moving grains first saltate, and its error.
+        opt("hop_onset_by_number_u_star", F64s),
+        opt("hop_onset_by_number_u_star_err", F64s),
+    ];
+    /// `headline`: one row per ensemble of the figures a reader compares first (where
+    /// transport starts, the fits' threshold and shape, q at two reference u*, the
+    /// saltation onsets); what `sensitivity_<profile>` draws. Absent in summaries
+    /// aggregated before it.
+    pub const HEADLINE: GroupSchema = GroupSchema {
+        path: "headline",
+        datasets: &[
+            HEADLINE_ENSEMBLE,
+            HEADLINE_VALUES[0],
+            HEADLINE_VALUES[1],
+            HEADLINE_VALUES[2],
+            HEADLINE_VALUES[3],
+            HEADLINE_VALUES[4],
+            HEADLINE_VALUES[5],
+            HEADLINE_VALUES[6],
+            HEADLINE_VALUES[7],
+            HEADLINE_VALUES[8],
+            HEADLINE_VALUES[9],
+            HEADLINE_VALUES[10],
+            HEADLINE_VALUES[11],
+            HEADLINE_VALUES[12],
+            HEADLINE_VALUES[13],
+            HEADLINE_VALUES[14],
+            HEADLINE_VALUES[15],
+            HEADLINE_VALUES[16],
+            HEADLINE_VALUES[17],
+            HEADLINE_VALUES[18],
+            HEADLINE_VALUES[19],
+            HEADLINE_VALUES[20],
+            HEADLINE_VALUES[21],
+        ],
+        attrs: &[],
+    };
     /// The parent of every fit group.
     pub const FITS_PARENT: &str = "fits";
     /// Parameter names.
@@ -942,6 +1013,7 @@ pub const SUMMARY_FILE: &[GroupSchema] = &[
     summary::JOBS,
     summary::ENSEMBLE_GROUP,
     summary::FIT,
+    summary::HEADLINE,
 ];
 
 /// Objects of `movies.h5`: the movie clips a report shows, copied from the job files
