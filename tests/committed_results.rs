@@ -9,7 +9,7 @@
 mod support;
 use std::path::{Path, PathBuf};
 use support::*;
-use sweep::define::definition::read_definition;
+use sweep::define::read_definition;
 use sweep::store;
 
 /// The sweeps whose results are committed. A sweep joins this list when its full run is

@@ -6,7 +6,7 @@ use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha20Rng;
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
-use sweep::define::definition::{self, SweepJob};
+use sweep::define::{self, SweepJob};
 
 fn def(log_u: &str, parabolic_u: &str, seeds: u32, vary: &str) -> String {
     format!(
@@ -17,7 +17,7 @@ fn def(log_u: &str, parabolic_u: &str, seeds: u32, vary: &str) -> String {
 }
 
 fn ids(text: &str) -> BTreeMap<String, (String, f64, u32, u64, String)> {
-    definition::parse(text)
+    define::parse(text)
         .unwrap()
         .jobs
         .into_iter()
@@ -81,15 +81,12 @@ fn ids_are_stable_when_a_vary_value_is_added() {
 #[test]
 fn expansion_is_deterministic() {
     let text = def("[2, 4]", "[0.5]", 3, "");
-    assert_eq!(
-        definition::parse(&text).unwrap(),
-        definition::parse(&text).unwrap()
-    );
+    assert_eq!(define::parse(&text).unwrap(), define::parse(&text).unwrap());
 }
 
 #[test]
 fn ids_are_distinct_and_sixteen_hex_digits() {
-    let e = definition::parse(&def("[2, 4]", "[0.5]", 3, "")).unwrap();
+    let e = define::parse(&def("[2, 4]", "[0.5]", 3, "")).unwrap();
     let mut seen = std::collections::BTreeSet::new();
     for j in &e.jobs {
         assert_eq!(j.id.len(), 16);
@@ -100,7 +97,7 @@ fn ids_are_distinct_and_sixteen_hex_digits() {
 
 #[test]
 fn engine_seed_is_first_chacha_word_of_sha256_of_sweep_seed_and_id() {
-    let e = definition::parse(&def("[2, 4]", "[0.5]", 2, "")).unwrap();
+    let e = define::parse(&def("[2, 4]", "[0.5]", 2, "")).unwrap();
     let mut seeds = std::collections::BTreeSet::new();
     for j in &e.jobs {
         let mut h = Sha256::new();
@@ -116,10 +113,9 @@ fn engine_seed_is_first_chacha_word_of_sha256_of_sweep_seed_and_id() {
 
 #[test]
 fn changing_the_sweep_seed_changes_engine_seeds_but_not_ids() {
-    let a = definition::parse(&def("[2]", "[0.5]", 2, "")).unwrap();
-    let b =
-        definition::parse(&def("[2]", "[0.5]", 2, "").replace(r#""seed": 99"#, r#""seed": 100"#))
-            .unwrap();
+    let a = define::parse(&def("[2]", "[0.5]", 2, "")).unwrap();
+    let b = define::parse(&def("[2]", "[0.5]", 2, "").replace(r#""seed": 99"#, r#""seed": 100"#))
+        .unwrap();
     for (x, y) in a.jobs.iter().zip(&b.jobs) {
         assert_eq!(x.id, y.id);
         assert_ne!(x.engine_seed, y.engine_seed);
@@ -130,8 +126,8 @@ fn changing_the_sweep_seed_changes_engine_seeds_but_not_ids() {
 
 #[test]
 fn id_ignores_how_a_number_is_written() {
-    let a = definition::parse(&def("[2]", "[0.5]", 1, "")).unwrap();
-    let b = definition::parse(&def("[2.0]", "[0.50]", 1, "")).unwrap();
+    let a = define::parse(&def("[2]", "[0.5]", 1, "")).unwrap();
+    let b = define::parse(&def("[2.0]", "[0.50]", 1, "")).unwrap();
     assert_eq!(a.jobs, b.jobs);
 }
 
@@ -146,7 +142,7 @@ fn every_shipped_definition_expands() {
         if path.extension() != Some("json".as_ref()) {
             continue;
         }
-        let e = definition::read_definition(&path)
+        let e = define::read_definition(&path)
             .unwrap_or_else(|err| panic!("{}: {err}", path.display()));
         assert!(!e.jobs.is_empty(), "{}: no jobs", path.display());
         let stem = path.file_stem().unwrap().to_str().unwrap().to_string();
@@ -193,7 +189,7 @@ fn no_shipped_definition_spells_out_what_its_numerics_preset_holds() {
         if path.extension() != Some("json".as_ref()) {
             continue;
         }
-        let e = definition::read_definition(&path).unwrap();
+        let e = define::read_definition(&path).unwrap();
         let mut held = Vec::new();
         leaves("", &e.def.numerics.overrides(), &mut held);
         let mut written = Vec::new();
@@ -229,25 +225,25 @@ fn a_value_left_to_the_preset_gives_the_jobs_and_fingerprint_of_one_spelled_out(
         "base": {"run": {"t_end": 3}},
         "profiles": {"log": {"u_star": [1, 2]}}}"#;
     let (a, b) = (
-        definition::parse(spelled).unwrap(),
-        definition::parse(left).unwrap(),
+        define::parse(spelled).unwrap(),
+        define::parse(left).unwrap(),
     );
     assert_eq!(a.fingerprint, b.fingerprint);
     assert_eq!(ids(spelled), ids(left));
     assert!(b.jobs.iter().all(|j| j.scenario.collision.t_c == 1e-5));
     // The model preset is MODEL.md's t_c, and another preset is another sweep.
     let model = left.replace("production", "model");
-    let c = definition::parse(&model).unwrap();
+    let c = define::parse(&model).unwrap();
     assert!(c.jobs.iter().all(|j| j.scenario.collision.t_c == 1e-6));
     assert_ne!(c.fingerprint, b.fingerprint);
     let job_ids =
-        |e: &definition::Expanded| -> Vec<String> { e.jobs.iter().map(|j| j.id.clone()).collect() };
+        |e: &define::Expanded| -> Vec<String> { e.jobs.iter().map(|j| j.id.clone()).collect() };
     assert!(job_ids(&c).iter().all(|id| !job_ids(&b).contains(id)));
     // An explicit field wins over the preset.
     let explicit = left.replace(
         r#""run": {"t_end": 3}"#,
         r#""run": {"t_end": 3}, "collision": {"t_c": 1e-4}"#,
     );
-    let d = definition::parse(&explicit).unwrap();
+    let d = define::parse(&explicit).unwrap();
     assert!(d.jobs.iter().all(|j| j.scenario.collision.t_c == 1e-4));
 }

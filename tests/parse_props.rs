@@ -10,7 +10,7 @@
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 use serde_json::{json, Map, Value};
-use sweep::define::definition;
+use sweep::define;
 use sweep::execute::single::{build_scenario, Overrides};
 
 /// Field paths of the default scenario (every leaf and section), for mutations that hit
@@ -273,9 +273,9 @@ fn definition_paths() -> Vec<String> {
 }
 
 fn definition_result(text: &str) -> Result<(), String> {
-    match definition::parse(text) {
+    match define::parse(text) {
         Ok(e) => {
-            assert!(!e.jobs.is_empty() && e.jobs.len() <= definition::MAX_JOBS);
+            assert!(!e.jobs.is_empty() && e.jobs.len() <= define::MAX_JOBS);
             for j in &e.jobs {
                 j.scenario.validate().expect("an expanded job is valid");
             }

@@ -1,4 +1,6 @@
-//! Read-only diagnostics of a running simulation, for tests, stress runs and benchmarks.
+//! Read-only diagnostics of a running simulation, for tests, stress runs and benchmarks
+//! (behind the `harness` feature, with [`crate::stress`] and [`crate::perf`]: the methods
+//! it adds to [`Simulation`] are not the engine's API).
 //!
 //! Owns the checks that are too costly for the event loop itself: the largest overlap, the
 //! total energy, and the engine's next *physical* event (so it can be compared with a brute

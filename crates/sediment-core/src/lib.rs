@@ -393,7 +393,8 @@
 //! [`Simulation::step_with`] and an [`EventHandler`] that is shown every event before it is
 //! executed and may stop the loop; [`Simulation::step`] passes `()`, which shows nothing.
 //! Read-only diagnostics (largest overlap, total energy, the brute-force next event) are
-//! in [`inspect`].
+//! in `inspect`, a harness too: the methods it adds to `Simulation` exist only with the
+//! feature, so they are not the engine's API.
 
 pub mod bed;
 pub mod cells;
@@ -406,6 +407,7 @@ pub mod fluid;
 pub mod frames;
 pub mod grain;
 pub mod hops;
+#[cfg(feature = "harness")]
 pub mod inspect;
 pub mod numerics;
 pub mod observe;

@@ -6,10 +6,7 @@
 
 use crate::analyze::{aggregate, compare};
 use crate::define::cost;
-use crate::define::{
-    self,
-    definition::{self, Expanded},
-};
+use crate::define::{self, Expanded};
 use crate::execute::runner::{self, RunOptions};
 use crate::execute::single::{self, Overrides, SingleConfig};
 use crate::execute::{interrupt, progress};
@@ -211,7 +208,7 @@ pub struct SingleArgs {
     #[arg(long)]
     pub out: PathBuf,
     /// Wall seconds between checkpoints (kept in <out>.ckpt.json).
-    #[arg(long, default_value_t = definition::DEFAULT_CHECKPOINT_SECONDS)]
+    #[arg(long, default_value_t = define::DEFAULT_CHECKPOINT_SECONDS)]
     pub checkpoint_seconds: f64,
     /// Also draw the run as an animated GIF (the job file replayed: `sweep movie OUT
     /// --out FILE.gif`, whole run, a frame per sample, coloured by size).
@@ -339,7 +336,7 @@ struct RunRequest {
 fn run_request(a: &RunArgs) -> anyhow::Result<RunRequest> {
     let expanded = match &a.sweep {
         Some(p) => define::read_definition(p)?,
-        None => definition::parse(QUICK_SWEEP).context("built-in quick sweep")?,
+        None => define::parse(QUICK_SWEEP).context("built-in quick sweep")?,
     };
     let dir = a
         .out

@@ -516,7 +516,7 @@ mod glue {
 
     use anyhow::Result;
 
-    use crate::define::definition::Expanded;
+    use crate::define::Expanded;
     use crate::results::status::{self, JobState};
     use crate::results::sweep_dir::{self, Prepared, SweepDir};
 

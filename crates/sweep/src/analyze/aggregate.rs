@@ -14,7 +14,7 @@
 use crate::analyze::fit::{self, FitResult};
 use crate::analyze::stats;
 use crate::analyze::{headline, movies, regimes};
-use crate::define::definition::{Expanded, FitRange, SweepJob};
+use crate::define::{Expanded, FitRange, SweepJob};
 use crate::laws::Law;
 use crate::results::status::{self, JobState};
 use crate::results::sweep_dir::{self, SweepDir};

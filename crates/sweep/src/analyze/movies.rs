@@ -21,7 +21,7 @@
 //! clips stays under 8 MB.
 
 use super::{headline, regimes};
-use crate::define::definition::SweepJob;
+use crate::define::SweepJob;
 use crate::results::sweep_dir::SweepDir;
 use crate::store::movies::MovieClip;
 use crate::store::{self, EnsembleTable, JobRecord, Summary};

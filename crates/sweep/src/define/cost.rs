@@ -20,7 +20,7 @@
 //! (finished jobs and the simulated time of running ones), per decade of projected cost
 //! per t0 ([`Eta::new`]).
 
-use crate::define::definition::SweepJob;
+use crate::define::expand::SweepJob;
 use sediment_core::scenario::InitialState;
 use sediment_core::{Profile, Scenario};
 use std::collections::BTreeMap;

@@ -6,9 +6,11 @@
 //! with**, so a knob added later at a default that reproduces the old behaviour leaves every
 //! id as it was without a serde predicate per field, and a default that changes is caught by
 //! a test (`the_frozen_defaults_are_the_engines`) that asks for the version to be bumped.
-//! It does not know sweeps (see [`super::definition`]).
+//! The definition's fingerprint is here too (the identity of a whole sweep); what a
+//! definition holds is [`super::format`]'s.
 
 use super::canonical::{remove_path, sha256, sha256_hex, to_canonical};
+use super::format::{effective_base, SweepDef};
 use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha20Rng;
 use sediment_core::Scenario;
@@ -98,6 +100,20 @@ pub fn params_hash(scenario: &Scenario) -> String {
 /// Canonical JSON of a scenario.
 pub fn scenario_canonical(scenario: &Scenario) -> String {
     to_canonical(&serde_json::to_value(scenario).expect("a scenario always serialises"))
+}
+
+/// The fingerprint of a definition.
+///
+/// The preset enters through what it sets: `base` is fingerprinted as the jobs see it, the
+/// preset's fields with `base` merged over them ([`effective_base`]). So a value spelled out
+/// in `base` or left to the preset that holds it gives the same fingerprint, and a preset
+/// whose values change changes every fingerprint that uses it.
+pub fn fingerprint(def: &SweepDef) -> String {
+    let mut v = serde_json::to_value(def).expect("a definition always serialises");
+    remove_path(&mut v, "checkpoint_seconds");
+    remove_path(&mut v, "numerics");
+    v["base"] = Value::Object(effective_base(def));
+    sha256_hex(&to_canonical(&v))
 }
 
 #[cfg(test)]

@@ -9,8 +9,16 @@
 
 pub mod canonical;
 pub mod cost;
-pub mod definition;
+pub mod expand;
+pub mod fit_ranges;
+pub mod format;
 pub mod identity;
 pub mod scenario;
+pub mod validate;
 
-pub use definition::read_definition;
+pub use expand::{ensemble_label, expand, Expanded, SweepJob};
+pub use format::{
+    parse, read_definition, DefError, FitRange, ProfileGrid, SweepDef, VaryMode,
+    DEFAULT_CHECKPOINT_SECONDS, MAX_JOBS,
+};
+pub use identity::fingerprint;

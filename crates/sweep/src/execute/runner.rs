@@ -8,7 +8,7 @@
 
 use crate::atomic;
 use crate::define::cost::{self, Eta, Standing};
-use crate::define::definition::SweepJob;
+use crate::define::SweepJob;
 use crate::execute::interrupt;
 use crate::execute::job::{self, JobError, JobRun, JobSpec};
 use crate::execute::progress::{Planned, Progress};

@@ -6,9 +6,9 @@
 //! lives beside the output (`<out>.ckpt.json`), so an interrupted `single` resumes too.
 
 use crate::define::canonical::{deep_merge, set_path};
-use crate::define::definition::SweepJob;
 use crate::define::identity;
 use crate::define::scenario::scenario_from_value;
+use crate::define::SweepJob;
 use crate::execute::job::{self, JobSpec};
 use crate::execute::progress::{Planned, Progress};
 use crate::execute::runner;

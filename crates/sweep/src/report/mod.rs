@@ -21,7 +21,7 @@ pub mod html;
 use crate::analyze::aggregate::{self, range_text};
 use crate::analyze::{headline, regimes};
 use crate::atomic;
-use crate::define::definition::Expanded;
+use crate::define::Expanded;
 use crate::figures;
 use crate::laws::Law;
 use crate::movie;

@@ -8,7 +8,7 @@
 //! the cost model ([`crate::define::cost`]). It does not change any file.
 
 use crate::define::cost::{self, Eta, Standing};
-use crate::define::definition::SweepJob;
+use crate::define::SweepJob;
 use crate::results::sweep_dir::SweepDir;
 use crate::store;
 use serde::Serialize;

@@ -9,7 +9,7 @@
 //! the definition and refuses a file whose jobs no longer match it.
 
 use crate::atomic;
-use crate::define::definition::{self, DefError, Expanded, SweepDef, SweepJob};
+use crate::define::{self, DefError, Expanded, SweepDef, SweepJob};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
@@ -287,7 +287,7 @@ pub fn load(dir: &SweepDir) -> Result<Expanded, SweepDirError> {
         reason: "missing: not a sweep results directory (run `sweep run` or `sweep prepare` first)"
             .into(),
     })?;
-    let expanded = definition::expand(stored.definition.clone())
+    let expanded = define::expand(stored.definition.clone())
         .map_err(|e| SweepDirError::Definition(e, path.clone()))?;
     let same = expanded.fingerprint == stored.fingerprint
         && expanded.jobs.len() == stored.jobs.len()
@@ -322,7 +322,7 @@ mod tests {
     #[test]
     fn prepare_then_load_round_trips() {
         let dir = scratch("roundtrip");
-        let e = definition::parse(DEF).unwrap();
+        let e = define::parse(DEF).unwrap();
         assert_eq!(prepare(&dir, &e, false).unwrap(), Prepared::Created);
         assert_eq!(load(&dir).unwrap(), e);
         assert_eq!(prepare(&dir, &e, false).unwrap(), Prepared::Unchanged);
@@ -331,15 +331,15 @@ mod tests {
     #[test]
     fn changed_definition_is_refused_unless_it_only_extends() {
         let dir = scratch("changed");
-        prepare(&dir, &definition::parse(DEF).unwrap(), false).unwrap();
-        let more = definition::parse(&DEF.replace("[2, 4]", "[2, 4, 8]")).unwrap();
+        prepare(&dir, &define::parse(DEF).unwrap(), false).unwrap();
+        let more = define::parse(&DEF.replace("[2, 4]", "[2, 4, 8]")).unwrap();
         let msg = prepare(&dir, &more, false).unwrap_err().to_string();
         assert!(msg.contains("--extend") && msg.contains("2 new"), "{msg}");
         assert_eq!(prepare(&dir, &more, true).unwrap(), Prepared::Extended(2));
-        let fewer = definition::parse(&DEF.replace("[2, 4]", "[2]")).unwrap();
+        let fewer = define::parse(&DEF.replace("[2, 4]", "[2]")).unwrap();
         let msg = prepare(&dir, &fewer, true).unwrap_err().to_string();
         assert!(msg.contains("cannot change or drop"), "{msg}");
-        let reseeded = definition::parse(&DEF.replace(r#""seed": 7"#, r#""seed": 8"#)).unwrap();
+        let reseeded = define::parse(&DEF.replace(r#""seed": 7"#, r#""seed": 8"#)).unwrap();
         assert!(prepare(&dir, &reseeded, true).is_err());
     }
 }

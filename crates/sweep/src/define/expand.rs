@@ -1,134 +1,26 @@
-//! Sweep definitions: parsing, validation with field-naming errors, deterministic
-//! expansion into jobs, job ids, engine seeds and the definition's fingerprint.
+//! Expansion of a definition into jobs, deterministically: profiles in name order, then u*
+//! in list order, then the `vary` combinations, then seed index; each job's full scenario
+//! (engine defaults, the numerics preset, `base`, the profile's `base`, the `vary` values,
+//! the grid's own fields) checked by the engine before anything runs.
 //!
-//! Owns the JSON format of `sweeps/*.json` and the definition's fingerprint: sha256 of the
-//! canonical definition without `checkpoint_seconds` (how often to checkpoint does not
-//! change any result). A job's id, engine seed and params hash are [`super::identity`]'s
-//! (see docs/sweep.md, *Identity*). It does not run anything and touches no file but the
-//! definition it is asked to read.
+//! Owns the job list and the ensemble labels. The checks it calls are [`super::validate`]'s
+//! and [`super::fit_ranges`]'s; ids, seeds and hashes are [`super::identity`]'s.
 
-use crate::define::canonical::{deep_merge, remove_path, set_path, sha256_hex, to_canonical};
-use crate::define::identity::{engine_seed, job_id, params_hash, scenario_canonical};
-use crate::define::scenario::scenario_from_value;
+use super::canonical::{deep_merge, set_path};
+use super::fit_ranges::{check_fits, fit_range_of};
+use super::format::{
+    effective_base, field_err, DefError, FitRange, SweepDef, VaryMode, DEFAULT_CHECKPOINT_SECONDS,
+};
+use super::identity::{engine_seed, fingerprint, job_id, params_hash, scenario_canonical};
+use super::scenario::scenario_from_value;
+use super::validate::{
+    check_header, check_no_grid_fields, check_u_stars, check_unique, check_vary_lists,
+    parse_profile,
+};
 use crate::laws::Law;
-use sediment_core::{Numerics, Profile, Scenario};
-use serde::{Deserialize, Serialize};
+use sediment_core::{Profile, Scenario};
 use serde_json::{Map, Value};
 use std::collections::{BTreeMap, BTreeSet};
-use thiserror::Error;
-
-/// Default wall-clock interval between checkpoints (s).
-pub const DEFAULT_CHECKPOINT_SECONDS: f64 = 180.0;
-
-/// Most jobs one definition may expand into: far above any real sweep (the shipped ones
-/// have under 100), low enough that a mistyped `seeds` fails at once instead of
-/// expanding for minutes.
-pub const MAX_JOBS: usize = 100_000;
-
-/// Fields the grid itself sets; a definition may not set them in `base` or `vary`.
-const GRID_FIELDS: [&str; 3] = ["fluid.profile", "fluid.u_star", "run.seed"];
-
-/// A sweep definition as written in `sweeps/*.json`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SweepDef {
-    /// Short name: letters, digits, `-` and `_`; the default output is `results/<name>`.
-    pub name: String,
-    /// Free text.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub description: Option<String>,
-    /// The sweep seed from which every job's engine seed is derived.
-    pub seed: u64,
-    /// Number of replicas (seed indices 0 .. seeds−1) per grid point.
-    pub seeds: u32,
-    /// Wall seconds between checkpoints of a running job (default 180).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub checkpoint_seconds: Option<f64>,
-    /// The numerics preset every job starts from (default `production`); `base`, the
-    /// profiles' `base` and `vary` go over it.
-    #[serde(default)]
-    pub numerics: Numerics,
-    /// Scenario overrides shared by every job (any engine field, nested as in a scenario).
-    #[serde(default)]
-    pub base: Map<String, Value>,
-    /// Per profile (`log`, `parabolic`): its u* list and optional overrides.
-    pub profiles: BTreeMap<String, ProfileGrid>,
-    /// Optional lists over other scenario fields, by dotted path (`"box.width": [16, 32]`).
-    #[serde(default)]
-    pub vary: BTreeMap<String, Vec<Value>>,
-    /// How the `vary` lists combine (default: every combination). Left out of the
-    /// serialised form at its default, so definitions without it keep their fingerprint.
-    #[serde(default, skip_serializing_if = "VaryMode::is_product")]
-    pub vary_mode: VaryMode,
-    /// Optional u* range per flux law (`"cubic": {"u_star_max": 1}`) for every profile;
-    /// a profile's own `fits` overrides it law by law. Left out of the serialised form
-    /// when empty, so definitions without it keep their fingerprint.
-    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
-    pub fits: BTreeMap<String, FitRange>,
-}
-
-/// How a definition's `vary` lists combine into ensembles.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum VaryMode {
-    /// Every combination of every list (the grid is multiplied by the lists' product).
-    #[default]
-    Product,
-    /// The base, plus one ensemble per listed value with every other field at the base: a
-    /// sensitivity study, one choice at a time. A value that leaves the scenario equal to
-    /// the base's is the base ensemble itself and adds no jobs.
-    OneAtATime,
-}
-
-impl VaryMode {
-    fn is_product(&self) -> bool {
-        *self == VaryMode::Product
-    }
-}
-
-/// The u* range a law is fitted over (both ends inclusive; a missing end is open).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FitRange {
-    /// Smallest u* that enters the fit.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub u_star_min: Option<f64>,
-    /// Largest u* that enters the fit.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub u_star_max: Option<f64>,
-}
-
-impl FitRange {
-    /// Whether `u_star` lies in the range.
-    pub fn contains(&self, u_star: f64) -> bool {
-        self.u_star_min.is_none_or(|lo| u_star >= lo)
-            && self.u_star_max.is_none_or(|hi| u_star <= hi)
-    }
-
-    /// The lower end, −∞ when open.
-    pub fn lo(&self) -> f64 {
-        self.u_star_min.unwrap_or(f64::NEG_INFINITY)
-    }
-
-    /// The upper end, +∞ when open.
-    pub fn hi(&self) -> f64 {
-        self.u_star_max.unwrap_or(f64::INFINITY)
-    }
-}
-
-/// The grid of one profile.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ProfileGrid {
-    /// Shear velocities to run, each finite and ≥ 0, no duplicates.
-    pub u_star: Vec<f64>,
-    /// Scenario overrides for this profile only, applied after the sweep's `base`.
-    #[serde(default)]
-    pub base: Map<String, Value>,
-    /// u* ranges of flux laws for this profile, overriding the sweep's `fits` per law.
-    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
-    pub fits: BTreeMap<String, FitRange>,
-}
 
 /// One job of an expanded sweep.
 #[derive(Debug, Clone, PartialEq)]
@@ -215,114 +107,6 @@ impl Expanded {
     }
 }
 
-fn fit_range_of(def: &SweepDef, profile: &str, law: Law) -> FitRange {
-    def.profiles
-        .get(profile)
-        .and_then(|g| g.fits.get(law.name()))
-        .or_else(|| def.fits.get(law.name()))
-        .copied()
-        .unwrap_or_default()
-}
-
-/// Why a definition was rejected.
-#[derive(Debug, Error)]
-pub enum DefError {
-    /// Not JSON, or not of the definition's shape (serde names the field and position).
-    // Shown in the message, so not also a `source` (it would print twice).
-    #[error("sweep definition is not valid: {0}")]
-    Parse(serde_json::Error),
-    /// A field of the definition has a bad value.
-    #[error("sweep field `{field}`: {reason}")]
-    Field {
-        /// Dotted path inside the definition, e.g. `profiles.log.u_star[2]`.
-        field: String,
-        /// What is wrong.
-        reason: String,
-    },
-    /// The definition file could not be read.
-    #[error("cannot read {}: {error}", path.display())]
-    Read {
-        /// The file.
-        path: std::path::PathBuf,
-        /// The error.
-        error: std::io::Error,
-    },
-    /// The definition file was read but is not valid.
-    #[error("{}: {error}", path.display())]
-    InFile {
-        /// The file.
-        path: std::path::PathBuf,
-        /// What is wrong with it.
-        error: Box<DefError>,
-    },
-}
-
-impl From<serde_json::Error> for DefError {
-    fn from(e: serde_json::Error) -> Self {
-        DefError::Parse(e)
-    }
-}
-
-fn field_err(field: impl Into<String>, reason: impl Into<String>) -> DefError {
-    DefError::Field {
-        field: field.into(),
-        reason: reason.into(),
-    }
-}
-
-/// Parses and expands a definition from JSON text.
-pub fn parse(text: &str) -> Result<Expanded, DefError> {
-    let mut de = serde_json::Deserializer::from_str(text);
-    let def: SweepDef = serde_path_to_error::deserialize(&mut de).map_err(|e| {
-        let field = e.path().to_string();
-        let inner = e.into_inner();
-        // A syntax error has no field; a shape error names the one serde stopped at.
-        if field == "." || inner.is_syntax() || inner.is_eof() {
-            DefError::Parse(inner)
-        } else {
-            field_err(field, inner.to_string())
-        }
-    })?;
-    de.end()?;
-    expand(def)
-}
-
-/// Reads and expands a definition file; errors name the file.
-pub fn read_definition(path: &std::path::Path) -> Result<Expanded, DefError> {
-    let text = std::fs::read_to_string(path).map_err(|error| DefError::Read {
-        path: path.to_path_buf(),
-        error,
-    })?;
-    parse(&text).map_err(|e| DefError::InFile {
-        path: path.to_path_buf(),
-        error: Box::new(e),
-    })
-}
-
-/// The fingerprint of a definition.
-///
-/// The preset enters through what it sets: `base` is fingerprinted as the jobs see it, the
-/// preset's fields with `base` merged over them ([`effective_base`]). So a value spelled out
-/// in `base` or left to the preset that holds it gives the same fingerprint, and a preset
-/// whose values change changes every fingerprint that uses it.
-pub fn fingerprint(def: &SweepDef) -> String {
-    let mut v = serde_json::to_value(def).expect("a definition always serialises");
-    remove_path(&mut v, "checkpoint_seconds");
-    remove_path(&mut v, "numerics");
-    v["base"] = Value::Object(effective_base(def));
-    sha256_hex(&to_canonical(&v))
-}
-
-/// The preset's fields with the definition's `base` merged over them.
-pub fn effective_base(def: &SweepDef) -> Map<String, Value> {
-    let mut v = def.numerics.overrides();
-    deep_merge(&mut v, &Value::Object(def.base.clone()));
-    match v {
-        Value::Object(m) => m,
-        _ => unreachable!("a preset's overrides are an object"),
-    }
-}
-
 /// Validates a definition and expands it into jobs, deterministically: profiles in name
 /// order, then u* in list order, then the `vary` combinations (keys in name order, values
 /// in list order, last key fastest), then seed index.
@@ -405,175 +189,6 @@ fn make_job(def: &SweepDef, base: &Value, p: &Point, index: usize) -> Result<Swe
     })
 }
 
-fn check_header(def: &SweepDef) -> Result<(), DefError> {
-    let ok_char = |c: char| c.is_ascii_alphanumeric() || c == '-' || c == '_';
-    if def.name.is_empty() || !def.name.chars().all(ok_char) {
-        return Err(field_err(
-            "name",
-            format!(
-                "{:?} must be non-empty letters, digits, `-` or `_`",
-                def.name
-            ),
-        ));
-    }
-    if def.seeds < 1 {
-        return Err(field_err("seeds", "must be >= 1"));
-    }
-    if let Some(s) = def.checkpoint_seconds {
-        if !(s.is_finite() && s >= 0.0) {
-            return Err(field_err(
-                "checkpoint_seconds",
-                format!("{s}: must be finite and >= 0"),
-            ));
-        }
-    }
-    if def.profiles.is_empty() {
-        return Err(field_err(
-            "profiles",
-            "the grid is empty: give at least one profile",
-        ));
-    }
-    let points: u128 = def.profiles.values().map(|g| g.u_star.len() as u128).sum();
-    let combos: u128 = match def.vary_mode {
-        VaryMode::Product => def.vary.values().map(|v| v.len() as u128).product(),
-        VaryMode::OneAtATime => 1 + def.vary.values().map(|v| v.len() as u128).sum::<u128>(),
-    };
-    let jobs = points * combos * u128::from(def.seeds);
-    if jobs > MAX_JOBS as u128 {
-        return Err(field_err(
-            "seeds",
-            format!(
-                "the grid has {jobs} jobs (u* points x vary combinations x seeds); at most {MAX_JOBS}"
-            ),
-        ));
-    }
-    check_no_grid_fields(&def.base, "base")
-}
-
-/// Law names known, ranges well formed, and enough grid points in each range of each
-/// profile for the law's parameters plus one (the fitter needs a degree of freedom).
-fn check_fits(def: &SweepDef) -> Result<(), DefError> {
-    let allowed = || {
-        Law::ALL
-            .iter()
-            .map(|l| format!("`{}`", l.name()))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    let sections = std::iter::once(("fits".to_string(), &def.fits)).chain(
-        def.profiles
-            .iter()
-            .map(|(p, g)| (format!("profiles.{p}.fits"), &g.fits)),
-    );
-    for (where_, fits) in sections {
-        for (name, range) in fits {
-            let field = format!("{where_}.{name}");
-            if !Law::ALL.iter().any(|l| l.name() == name) {
-                return Err(field_err(
-                    field,
-                    format!("unknown law; allowed: {}", allowed()),
-                ));
-            }
-            for (end, v) in [
-                ("u_star_min", range.u_star_min),
-                ("u_star_max", range.u_star_max),
-            ] {
-                if let Some(v) = v.filter(|v| !(v.is_finite() && *v >= 0.0)) {
-                    return Err(field_err(
-                        format!("{field}.{end}"),
-                        format!("{v}: must be finite and >= 0"),
-                    ));
-                }
-            }
-            if range.lo() > range.hi() {
-                return Err(field_err(
-                    field,
-                    format!(
-                        "u_star_min {} is above u_star_max {}",
-                        range.lo(),
-                        range.hi()
-                    ),
-                ));
-            }
-        }
-    }
-    for (profile, grid) in &def.profiles {
-        for law in Law::ALL {
-            let range = fit_range_of(def, profile, law);
-            if range == FitRange::default() {
-                continue;
-            }
-            let n = grid.u_star.iter().filter(|&&u| range.contains(u)).count();
-            let need = law.param_names().len() + 1;
-            if n < need {
-                let field = if grid.fits.contains_key(law.name()) {
-                    format!("profiles.{profile}.fits.{}", law.name())
-                } else {
-                    format!("fits.{}", law.name())
-                };
-                return Err(field_err(
-                    field,
-                    format!(
-                        "u* in [{}, {}] holds {n} of profile {profile}'s grid points; the {} law has {} parameters and needs at least {need}",
-                        range.lo(),
-                        range.hi(),
-                        law.name(),
-                        need - 1
-                    ),
-                ));
-            }
-        }
-    }
-    Ok(())
-}
-
-fn check_no_grid_fields(overrides: &Map<String, Value>, where_: &str) -> Result<(), DefError> {
-    let v = Value::Object(overrides.clone());
-    for f in GRID_FIELDS {
-        if crate::define::canonical::get_path(&v, f).is_some() {
-            return Err(field_err(
-                format!("{where_}.{f}"),
-                "is set by the grid (profiles / u_star / seeds); remove it",
-            ));
-        }
-    }
-    Ok(())
-}
-
-fn parse_profile(name: &str) -> Result<Profile, DefError> {
-    serde_json::from_value(Value::String(name.to_string())).map_err(|_| {
-        field_err(
-            format!("profiles.{name}"),
-            "unknown profile; allowed: `log`, `parabolic`",
-        )
-    })
-}
-
-fn check_u_stars(name: &str, list: &[f64]) -> Result<(), DefError> {
-    if list.is_empty() {
-        return Err(field_err(
-            format!("profiles.{name}.u_star"),
-            "the grid is empty: give at least one u*",
-        ));
-    }
-    let mut seen = BTreeSet::new();
-    for (i, &u) in list.iter().enumerate() {
-        if !(u.is_finite() && u >= 0.0) {
-            return Err(field_err(
-                format!("profiles.{name}.u_star[{i}]"),
-                format!("{u}: must be finite and >= 0"),
-            ));
-        }
-        if !seen.insert(u.to_bits()) {
-            return Err(field_err(
-                format!("profiles.{name}.u_star[{i}]"),
-                format!("{u} appears twice"),
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// Default scenario with `overrides` merged, checked by deserialising.
 fn scenario_value_with(overrides: &Map<String, Value>, where_: &str) -> Result<Value, DefError> {
     let mut v = serde_json::to_value(Scenario::default()).expect("default serialises");
@@ -618,48 +233,11 @@ fn vary_combinations(
     Ok(combos)
 }
 
-fn check_vary_lists(vary: &BTreeMap<String, Vec<Value>>) -> Result<(), DefError> {
-    for (path, values) in vary {
-        let field = format!("vary.{path}");
-        if GRID_FIELDS.contains(&path.as_str()) {
-            return Err(field_err(
-                field,
-                "is set by the grid (profiles / u_star / seeds)",
-            ));
-        }
-        if values.is_empty() {
-            return Err(field_err(
-                field,
-                "the list is empty: give at least one value",
-            ));
-        }
-        let distinct: BTreeSet<String> = values.iter().map(to_canonical).collect();
-        if distinct.len() != values.len() {
-            return Err(field_err(field, "a value appears twice"));
-        }
-    }
-    Ok(())
-}
-
-fn check_unique(jobs: &[SweepJob]) -> Result<(), DefError> {
-    let mut seen = BTreeMap::new();
-    for j in jobs {
-        if let Some(other) = seen.insert(j.id.clone(), j.label()) {
-            return Err(field_err(
-                "profiles",
-                format!(
-                    "jobs `{other}` and `{}` have identical parameters",
-                    j.label()
-                ),
-            ));
-        }
-    }
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::define::canonical::{sha256_hex, to_canonical};
+    use crate::define::format::parse;
 
     const DEF: &str = r#"{"name": "t", "seed": 7, "seeds": 2,
         "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}},
