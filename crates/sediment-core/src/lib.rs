@@ -396,34 +396,25 @@
 //! in `inspect`, a harness too: the methods it adds to `Simulation` exist only with the
 //! feature, so they are not the engine's API.
 
-pub mod bed;
-pub mod cells;
-pub mod collision;
-pub mod displacement;
-pub mod drag;
-pub mod event_queue;
-pub mod flight;
-pub mod fluid;
-pub mod frames;
-pub mod grain;
-pub mod hops;
+// The source is grouped as the data flows: physics (one event), the loop (`simulation`),
+// observers (what a run records), configuration (`scenario`, `numerics`), records
+// (`output`), harnesses. Each module is also re-exported at the root, so a path such as
+// `sediment_core::collision` names it wherever it lives.
 #[cfg(feature = "harness")]
-pub mod inspect;
+pub mod harness;
 pub mod numerics;
-pub mod observe;
+pub mod observers;
 pub mod output;
-#[cfg(feature = "harness")]
-pub mod perf;
-pub mod regimes;
-pub mod roots;
+pub mod physics;
 pub mod scenario;
-pub mod segregation;
 pub mod simulation;
-pub mod steady;
-pub mod stopping;
+
 #[cfg(feature = "harness")]
-pub mod stress;
-pub mod surface;
+pub use harness::{inspect, perf, stress};
+pub use observers::{
+    displacement, frames, hops, observe, regimes, segregation, steady, stopping, surface,
+};
+pub use physics::{bed, cells, collision, drag, event_queue, flight, fluid, grain, roots};
 
 pub use frames::FrameClass;
 pub use hops::HopNow;
