@@ -14,7 +14,14 @@ use sweep::store;
 
 /// The sweeps whose results are committed. A sweep joins this list when its full run is
 /// committed (the `.gitignore` lets exactly these files through).
-const COMMITTED: [&str; 5] = ["log", "log-base10", "parabolic", "threshold", "wide"];
+const COMMITTED: [&str; 6] = [
+    "log",
+    "log-base10",
+    "parabolic",
+    "sensitivity-log",
+    "threshold",
+    "wide",
+];
 
 /// Sweeps in progress across sessions: only their `sweep.json`, finished job files and
 /// checkpoints are let through, so the next session resumes them (they join COMMITTED,

@@ -119,6 +119,31 @@ const QUOTES: &[Quote] = &[
         source: Source::Fit("log", "power", "n"),
         text: "1.052 ± 0.004",
     },
+    Quote {
+        sweep: "sensitivity-log",
+        source: Source::Fit("log;fluid.kappa=0.921", "quadratic_shifted", "u_t"),
+        text: "2.891 ± 0.091",
+    },
+    Quote {
+        sweep: "sensitivity-log",
+        source: Source::Fit("log;drag.cd_rho=0.65", "quadratic_shifted", "u_t"),
+        text: "0.4197 ± 0.0015",
+    },
+    Quote {
+        sweep: "sensitivity-log",
+        source: Source::Flux("log;grains.init.layers=12", 5.0),
+        text: "341.61 ± 0.21",
+    },
+    Quote {
+        sweep: "sensitivity-log",
+        source: Source::Flux("log;drag.cd_rho=0.65", 20.0),
+        text: "983.50 ± 0.18",
+    },
+    Quote {
+        sweep: "sensitivity-log",
+        source: Source::Hop("log;fluid.y0=0.25", "onset"),
+        text: "1.863 ± 0.018",
+    },
 ];
 
 fn value(s: &Summary, source: &Source) -> (f64, f64) {

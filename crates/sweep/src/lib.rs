@@ -31,6 +31,7 @@ pub mod figures;
 pub mod laws;
 pub mod movie;
 pub mod output;
+pub mod quote;
 pub mod report;
 pub mod results;
 pub mod slurm;

@@ -394,14 +394,14 @@ pub fn table(agg: &Aggregate) -> String {
 /// The headline figures of every ensemble, a line each (`headline` of summary.h5).
 fn headline_lines(rows: &[store::HeadlineRow]) -> String {
     use crate::store::headline_col as col;
-    let pm = |v: &[f64; 22], k: usize| format!("{:.4} ± {:.2}", v[k], v[k + 1]);
+    let pm = |v: &[f64; 22], k: usize| crate::quote::pm(v[k], v[k + 1]);
     let mut out = String::from(
         "\nheadline (resting–moving grid u*; u_t, b shifted quadratic; u_t, n power law; q at the reference u*; ratio; hop onset by flux, by number):\n",
     );
     for r in rows {
         let v = &r.values;
         out.push_str(&format!(
-            "{}\n  {}–{} | {} {} | {} {} | q({})={} q({})={} ratio {} | {} {}\n",
+            "{}\n  {}–{} | u_t {} b {} | u_t {} n {} | q({}) = {}, q({}) = {}, ratio {} | {} {}\n",
             r.ensemble,
             v[col::LAST_RESTING],
             v[col::FIRST_MOVING],

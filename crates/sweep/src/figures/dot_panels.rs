@@ -85,8 +85,15 @@ impl Figure for DotFigure<'_> {
         let (labels, grid) = root.split_horizontally(LABEL_WIDTH);
         let lines = self.panels.len().div_ceil(self.columns);
         let cells = grid.split_evenly((lines, self.columns));
+        let most = self
+            .panels
+            .iter()
+            .map(|p| p.series.len())
+            .max()
+            .unwrap_or(0);
+        let legend_rows = if most > 1 { 0.55 * most as f64 } else { 0.0 };
         for (i, (panel, area)) in self.panels.iter().zip(&cells).enumerate() {
-            let chart = draw_panel(area, panel, self.rows.len())?;
+            let chart = draw_panel(area, panel, self.rows.len(), legend_rows)?;
             if i % self.columns == 0 {
                 draw_row_labels(&labels, &chart, self.rows)?;
             }
@@ -102,10 +109,13 @@ fn row_y(i: usize, n: usize) -> f64 {
     (n - 1 - i) as f64
 }
 
+/// `legend_rows`: empty rows under the data, the same in every panel (so that rows line
+/// up across panels and with the labels), where a panel of several series puts its legend.
 fn draw_panel<'a, DB: DrawingBackend>(
     area: &'a DrawingArea<DB, Shift>,
     panel: &Panel,
     n: usize,
+    legend_rows: f64,
 ) -> Result<PanelChart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
     let ends = panel.series.iter().flat_map(|s| {
         s.value.iter().zip(&s.err).flat_map(|(&v, &e)| {
@@ -114,12 +124,13 @@ fn draw_panel<'a, DB: DrawingBackend>(
         })
     });
     let x = padded_range(ends.filter(|v| v.is_finite()), false);
+    let m = panel.series.len();
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, ("sans-serif", 17))
         .margin(10)
         .x_label_area_size(30)
         .y_label_area_size(4)
-        .build_cartesian_2d(x.0..x.1, -0.6..(n as f64 - 0.4))?;
+        .build_cartesian_2d(x.0..x.1, (-0.6 - legend_rows)..(n as f64 - 0.4))?;
     chart
         .configure_mesh()
         .y_labels(0)
@@ -142,7 +153,6 @@ fn draw_panel<'a, DB: DrawingBackend>(
             )?;
         }
     }
-    let m = panel.series.len();
     for (k, s) in panel.series.iter().enumerate() {
         let c = colour(k);
         let offset = if m > 1 {

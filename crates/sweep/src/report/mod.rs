@@ -479,11 +479,17 @@ impl Page<'_> {
         let leads = headline::lead_ensembles(&self.summary.ensembles);
         for e in &self.summary.ensembles {
             let _ = writeln!(b, "<h3>{}</h3>", esc(&e.label));
+            let keys: Vec<String> = self
+                .summary
+                .ensembles
+                .iter()
+                .map(|e| figures::safe(&e.label))
+                .collect();
             let key = figures::safe(&e.label);
             let mine = |prefix: &str| -> Vec<&(String, String)> {
                 self.figures
                     .iter()
-                    .filter(|(stem, _)| belongs_to(stem, prefix, &key))
+                    .filter(|(stem, _)| owner(stem, prefix, &keys) == Some(key.as_str()))
                     .collect()
             };
             for (stem, svg) in mine("flux_law_").into_iter().chain(mine("pdf_")) {
@@ -636,6 +642,15 @@ pub fn reading(s: &Scenario) -> String {
     format!("{profile}; {drag}")
 }
 
+/// The ensemble key a figure stem belongs to under `prefix`: of the keys it matches, the
+/// longest (`flux_t_log_drag.cd_rho=0.2_u1` is `log_drag.cd_rho=0.2`'s, not `log`'s).
+fn owner<'a>(stem: &str, prefix: &str, keys: &'a [String]) -> Option<&'a str> {
+    keys.iter()
+        .filter(|k| belongs_to(stem, prefix, k))
+        .max_by_key(|k| k.len())
+        .map(String::as_str)
+}
+
 fn belongs_to(stem: &str, prefix: &str, key: &str) -> bool {
     let Some(rest) = stem.strip_prefix(prefix) else {
         return false;
@@ -737,5 +752,12 @@ mod tests {
             "log_box.width=16"
         ));
         assert!(!belongs_to("flux_law_logx_linear", "flux_law_", "log"));
+        let keys = ["log".to_string(), "log_drag.cd_rho=0.2".to_string()];
+        assert_eq!(
+            owner("flux_t_log_drag.cd_rho=0.2_u1", "flux_t_", &keys),
+            Some("log_drag.cd_rho=0.2")
+        );
+        assert_eq!(owner("flux_t_log_u1", "flux_t_", &keys), Some("log"));
+        assert_eq!(owner("pdf_parabolic", "pdf_", &keys), None);
     }
 }
