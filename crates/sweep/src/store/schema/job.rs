@@ -1,0 +1,363 @@
+//! Objects of a job file (`jobs/<id>.h5`, also what `sweep single` writes).
+
+use super::{opt, req, GroupSchema, Kind::*, Object};
+
+/// Stable job id (16 hex digits).
+pub const JOB_ID: Object = req("job_id", Str);
+/// Profile name.
+pub const PROFILE: Object = req("profile", Str);
+/// Shear velocity u*.
+pub const U_STAR: Object = req("u_star", F64);
+/// Engine seed (`run.seed`).
+pub const SEED: Object = req("seed", U64);
+/// Replica index within the sweep.
+pub const SEED_INDEX: Object = req("seed_index", U64);
+/// Canonical JSON of the full scenario, defaults included.
+pub const SCENARIO_JSON: Object = req("scenario_json", Str);
+/// sha256 of `scenario_json`.
+pub const PARAMS_HASH: Object = req("params_hash", Str);
+/// Engine version.
+pub const ENGINE_VERSION: Object = req("engine_version", Str);
+/// Commit of the sweep binary (provenance).
+pub const GIT_COMMIT: Object = req("git_commit", Str);
+/// Wall seconds summed over resumes (provenance).
+pub const WALL_SECONDS: Object = req("wall_seconds", F64);
+/// Events executed.
+pub const EVENTS: Object = req("events", U64);
+/// Number of grains.
+pub const N_GRAINS: Object = req("n_grains", U64);
+/// Ensemble label (profile plus `vary` values).
+pub const ENSEMBLE: Object = req("ensemble", Str);
+/// Root: identity and bookkeeping.
+pub const ROOT: GroupSchema = GroupSchema {
+    path: "",
+    datasets: &[],
+    attrs: &[
+        JOB_ID,
+        PROFILE,
+        U_STAR,
+        SEED,
+        SEED_INDEX,
+        SCENARIO_JSON,
+        PARAMS_HASH,
+        ENGINE_VERSION,
+        GIT_COMMIT,
+        WALL_SECONDS,
+        EVENTS,
+        N_GRAINS,
+        ENSEMBLE,
+    ],
+};
+
+/// q(t) sample instants.
+pub const FLUX_T: Object = req("t", F64s);
+/// q(t).
+pub const FLUX_Q: Object = req("q", F64s);
+/// `flux`: the flux time series.
+pub const FLUX: GroupSchema = GroupSchema {
+    path: "flux",
+    datasets: &[FLUX_T, FLUX_Q],
+    attrs: &[],
+};
+
+/// Energy sample instants.
+pub const ENERGY_T: Object = req("t", F64s);
+/// Horizontal kinetic energy per grain.
+pub const ENERGY_KX: Object = req("kx", F64s);
+/// Vertical kinetic energy per grain.
+pub const ENERGY_KY: Object = req("ky", F64s);
+/// `energy`: kinetic energy time series.
+pub const ENERGY: GroupSchema = GroupSchema {
+    path: "energy",
+    datasets: &[ENERGY_T, ENERGY_KX, ENERGY_KY],
+    attrs: &[],
+};
+
+/// Velocity bin edges (bins + 1).
+pub const PDF_EDGES: Object = req("edges", F64s);
+/// Height bin edges (height_bins + 1).
+pub const PDF_HEIGHT_EDGES: Object = req("height_edges", F64s);
+/// PDF, height_bins × bins.
+pub const PDF_DENSITY: Object = req("density", F64Matrix);
+/// Samples below the first edge.
+pub const PDF_UNDERFLOW: Object = req("underflow", U64);
+/// Samples above the last edge.
+pub const PDF_OVERFLOW: Object = req("overflow", U64);
+/// Samples taken.
+pub const PDF_SAMPLES: Object = req("samples", U64);
+/// `pdf`: the velocity PDF over the steady part.
+pub const PDF: GroupSchema = GroupSchema {
+    path: "pdf",
+    datasets: &[PDF_EDGES, PDF_HEIGHT_EDGES, PDF_DENSITY],
+    attrs: &[PDF_UNDERFLOW, PDF_OVERFLOW, PDF_SAMPLES],
+};
+
+/// Height bin edges.
+pub const PROFILES_Y_EDGES: Object = req("y_edges", F64s);
+/// Number density per height bin.
+pub const PROFILES_DENSITY: Object = req("density", F64s);
+/// Mean horizontal velocity per height bin.
+pub const PROFILES_MEAN_VX: Object = req("mean_vx", F64s);
+/// Flux density per height bin.
+pub const PROFILES_FLUX: Object = req("flux", F64s);
+/// Number density of the large grains per height bin.
+pub const PROFILES_DENSITY_LARGE: Object = req("density_large", F64s);
+/// Number density of the small grains per height bin.
+pub const PROFILES_DENSITY_SMALL: Object = req("density_small", F64s);
+/// Samples taken.
+pub const PROFILES_SAMPLES: Object = req("samples", U64);
+/// `profiles`: height profiles over the steady part.
+pub const PROFILES: GroupSchema = GroupSchema {
+    path: "profiles",
+    datasets: &[
+        PROFILES_Y_EDGES,
+        PROFILES_DENSITY,
+        PROFILES_MEAN_VX,
+        PROFILES_FLUX,
+        PROFILES_DENSITY_LARGE,
+        PROFILES_DENSITY_SMALL,
+    ],
+    attrs: &[PROFILES_SAMPLES],
+};
+
+/// Sample instants of the regimes series.
+pub const REGIMES_T: Object = req("t", F64s);
+/// Flux of resting and creeping grains per sample.
+pub const REGIMES_Q_CREEP: Object = req("q_creep", F64s);
+/// Flux of saltating grains per sample (q = q_creep + q_saltation).
+pub const REGIMES_Q_SALTATION: Object = req("q_saltation", F64s);
+/// Fraction of grains at rest per sample.
+pub const REGIMES_FRAC_REST: Object = req("frac_rest", F64s);
+/// Fraction of grains creeping per sample.
+pub const REGIMES_FRAC_CREEP: Object = req("frac_creep", F64s);
+/// Fraction of grains saltating per sample.
+pub const REGIMES_FRAC_SALTATION: Object = req("frac_saltation", F64s);
+/// Bed surface y_s per sample.
+pub const REGIMES_BED_SURFACE: Object = req("bed_surface", F64s);
+/// Top-wall hits per t0 over each sample interval.
+pub const REGIMES_TOP_HITS: Object = req("top_hits", F64s);
+/// Steady creep flux (over q's steady part).
+pub const REGIMES_Q_CREEP_SAT: Object = req("q_creep_sat", F64);
+/// Its batch-means standard error.
+pub const REGIMES_Q_CREEP_SAT_STDERR: Object = req("q_creep_sat_stderr", F64);
+/// Steady saltation flux.
+pub const REGIMES_Q_SALTATION_SAT: Object = req("q_saltation_sat", F64);
+/// Its batch-means standard error.
+pub const REGIMES_Q_SALTATION_SAT_STDERR: Object = req("q_saltation_sat_stderr", F64);
+/// Velocity of the steady PDF's interior minimum (NaN: none).
+pub const REGIMES_PDF_MIN_VELOCITY: Object = req("pdf_min_velocity", F64);
+/// Steady flux of the grains faster than that minimum (NaN: none).
+pub const REGIMES_Q_PDF_FAST_SAT: Object = req("q_pdf_fast_sat", F64);
+/// Steady top-wall hits per t0.
+pub const REGIMES_TOP_HITS_PER_T0: Object = req("top_hits_per_t0", F64);
+/// The classification criterion in words.
+pub const REGIMES_CRITERION: Object = req("criterion", Str);
+// The hop split (sediment_core::hops), beside the contact-free flights'. Optional
+// because job files written before it (engine 0.x of 2026-12-21) lack it and still
+// validate: runs of hours in flight then keep their results.
+/// Hop split: flux of resting grains, motion in the bed and low hops, per sample.
+pub const REGIMES_HOP_Q_CREEP: Object = opt("hop_q_creep", F64s);
+/// Hop split: flux of saltation hops, per sample.
+pub const REGIMES_HOP_Q_SALTATION: Object = opt("hop_q_saltation", F64s);
+/// Hop split: fraction of the grains moving in the bed.
+pub const REGIMES_HOP_FRAC_BED: Object = opt("hop_frac_bed", F64s);
+/// Hop split: fraction of the grains in low hops.
+pub const REGIMES_HOP_FRAC_LOW: Object = opt("hop_frac_low", F64s);
+/// Hop split: fraction of the grains in saltation hops.
+pub const REGIMES_HOP_FRAC_SALTATION: Object = opt("hop_frac_saltation", F64s);
+/// Hop split: steady creep flux.
+pub const REGIMES_HOP_Q_CREEP_SAT: Object = opt("hop_q_creep_sat", F64);
+/// Its batch-means standard error.
+pub const REGIMES_HOP_Q_CREEP_SAT_STDERR: Object = opt("hop_q_creep_sat_stderr", F64);
+/// Hop split: steady saltation flux.
+pub const REGIMES_HOP_Q_SALTATION_SAT: Object = opt("hop_q_saltation_sat", F64);
+/// Its batch-means standard error.
+pub const REGIMES_HOP_Q_SALTATION_SAT_STDERR: Object = opt("hop_q_saltation_sat_stderr", F64);
+/// Low hops over the run.
+pub const REGIMES_HOPS_LOW: Object = opt("hops_low", U64);
+/// Saltation hops over the run.
+pub const REGIMES_HOPS_SALTATION: Object = opt("hops_saltation", U64);
+/// The hop criterion in words.
+pub const REGIMES_HOP_CRITERION: Object = opt("hop_criterion", Str);
+// Both splits counted by number, the PDF split's share and the hop classes' height
+// densities (issue #27). Optional: job files written before them lack them.
+/// Contact-free flights: steady share of the moving grains that saltate.
+pub const REGIMES_SALTATING_SHARE_SAT: Object = opt("saltating_share_sat", F64);
+/// Velocity-PDF split: steady share of the moving grains faster than its minimum.
+pub const REGIMES_PDF_FAST_SHARE_SAT: Object = opt("pdf_fast_share_sat", F64);
+/// The split the readings lead with (`observe.regimes.criterion`).
+pub const REGIMES_LEAD_CRITERION: Object = opt("lead_criterion", Str);
+/// Hop split: steady share of the moving grains in saltation hops.
+pub const REGIMES_HOP_SALTATING_SHARE_SAT: Object = opt("hop_saltating_share_sat", F64);
+/// Hop split: steady number density of resting grains per height bin
+/// (`profiles/y_edges`).
+pub const REGIMES_HOP_DENSITY_REST: Object = opt("hop_density_rest", F64s);
+/// Hop split: the same for creeping grains (motion in the bed, low hops).
+pub const REGIMES_HOP_DENSITY_CREEP: Object = opt("hop_density_creep", F64s);
+/// Hop split: the same for saltating grains.
+pub const REGIMES_HOP_DENSITY_SALTATION: Object = opt("hop_density_saltation", F64s);
+/// `regimes`: rest / creep / saltation and the flux split (empty when off).
+pub const REGIMES: GroupSchema = GroupSchema {
+    path: "regimes",
+    datasets: &[
+        REGIMES_T,
+        REGIMES_Q_CREEP,
+        REGIMES_Q_SALTATION,
+        REGIMES_FRAC_REST,
+        REGIMES_FRAC_CREEP,
+        REGIMES_FRAC_SALTATION,
+        REGIMES_BED_SURFACE,
+        REGIMES_TOP_HITS,
+        REGIMES_HOP_Q_CREEP,
+        REGIMES_HOP_Q_SALTATION,
+        REGIMES_HOP_FRAC_BED,
+        REGIMES_HOP_FRAC_LOW,
+        REGIMES_HOP_FRAC_SALTATION,
+        REGIMES_HOP_DENSITY_REST,
+        REGIMES_HOP_DENSITY_CREEP,
+        REGIMES_HOP_DENSITY_SALTATION,
+    ],
+    attrs: &[
+        REGIMES_Q_CREEP_SAT,
+        REGIMES_Q_SALTATION_SAT,
+        REGIMES_Q_CREEP_SAT_STDERR,
+        REGIMES_Q_SALTATION_SAT_STDERR,
+        REGIMES_PDF_MIN_VELOCITY,
+        REGIMES_Q_PDF_FAST_SAT,
+        REGIMES_TOP_HITS_PER_T0,
+        REGIMES_CRITERION,
+        REGIMES_HOP_Q_CREEP_SAT,
+        REGIMES_HOP_Q_CREEP_SAT_STDERR,
+        REGIMES_HOP_Q_SALTATION_SAT,
+        REGIMES_HOP_Q_SALTATION_SAT_STDERR,
+        REGIMES_HOPS_LOW,
+        REGIMES_HOPS_SALTATION,
+        REGIMES_HOP_CRITERION,
+        REGIMES_SALTATING_SHARE_SAT,
+        REGIMES_PDF_FAST_SHARE_SAT,
+        REGIMES_LEAD_CRITERION,
+        REGIMES_HOP_SALTATING_SHARE_SAT,
+    ],
+};
+
+// Movie frames (sediment_core::frames). All optional, so the group may be absent:
+// job files written before frames existed still validate.
+/// Frame instants (sample instants of the run).
+pub const FRAMES_T: Object = opt("t", F64s);
+/// Sample index of each frame.
+pub const FRAMES_SAMPLE: Object = opt("sample", U64s);
+/// Grain radii by id.
+pub const FRAMES_RADIUS: Object = opt("radius", F64s);
+/// Centre x in [0, width), frames × grains.
+pub const FRAMES_X: Object = opt("x", F32Matrix);
+/// Centre height, frames × grains.
+pub const FRAMES_Y: Object = opt("y", F32Matrix);
+/// Flux velocity of the sample, frames × grains: Σ u / width = q at the frame.
+pub const FRAMES_U: Object = opt("u", F32Matrix);
+/// Class under the lead criterion, frames × grains: 0 rest, 1 creep, 2 flight (not
+/// yet above the saltation level), 3 saltation, 255 unknown.
+pub const FRAMES_CLASS: Object = opt("class", U8Matrix);
+/// Bed surface y_s per frame.
+pub const FRAMES_BED_SURFACE: Object = opt("bed_surface", F64s);
+/// Box width.
+pub const FRAMES_WIDTH: Object = opt("width", F64);
+/// The criterion the classes follow.
+pub const FRAMES_CRITERION: Object = opt("criterion", Str);
+/// `frames`: the run's last movie frames (empty when off).
+pub const FRAMES: GroupSchema = GroupSchema {
+    path: "frames",
+    datasets: &[
+        FRAMES_T,
+        FRAMES_SAMPLE,
+        FRAMES_RADIUS,
+        FRAMES_X,
+        FRAMES_Y,
+        FRAMES_U,
+        FRAMES_CLASS,
+        FRAMES_BED_SURFACE,
+    ],
+    attrs: &[FRAMES_WIDTH, FRAMES_CRITERION],
+};
+
+/// Sample instants of the segregation series.
+pub const SEGREGATION_T: Object = req("t", F64s);
+/// Mean centre height of the large grains per sample.
+pub const SEGREGATION_MEAN_HEIGHT_LARGE: Object = req("mean_height_large", F64s);
+/// Mean centre height of the small grains per sample.
+pub const SEGREGATION_MEAN_HEIGHT_SMALL: Object = req("mean_height_small", F64s);
+/// Segregation index per sample.
+pub const SEGREGATION_INDEX: Object = req("index", F64s);
+/// Steady index (its own MSER cut).
+pub const SEGREGATION_INDEX_SAT: Object = req("index_sat", F64);
+/// Its batch-means standard error.
+pub const SEGREGATION_INDEX_SAT_STDERR: Object = req("index_sat_stderr", F64);
+/// End of the index's transient (t0).
+pub const SEGREGATION_INDEX_TRANSIENT_LENGTH: Object = req("index_transient_length", F64);
+/// The index's definition in words.
+pub const SEGREGATION_DEFINITION: Object = req("definition", Str);
+/// `segregation`: size segregation over time (empty when off).
+pub const SEGREGATION: GroupSchema = GroupSchema {
+    path: "segregation",
+    datasets: &[
+        SEGREGATION_T,
+        SEGREGATION_MEAN_HEIGHT_LARGE,
+        SEGREGATION_MEAN_HEIGHT_SMALL,
+        SEGREGATION_INDEX,
+    ],
+    attrs: &[
+        SEGREGATION_INDEX_SAT,
+        SEGREGATION_INDEX_SAT_STDERR,
+        SEGREGATION_INDEX_TRANSIENT_LENGTH,
+        SEGREGATION_DEFINITION,
+    ],
+};
+
+/// Saturated flux (NaN without a steady state).
+pub const STEADY_Q_SAT: Object = req("q_sat", F64);
+/// Its batch-means standard error.
+pub const STEADY_Q_SAT_STDERR: Object = req("q_sat_stderr", F64);
+/// Transient length (t0).
+pub const STEADY_TRANSIENT_LENGTH: Object = req("transient_length", F64);
+/// First sample of the steady part (only when a steady state was found).
+pub const STEADY_FIRST_STEADY_SAMPLE: Object = Object {
+    name: "first_steady_sample",
+    kind: U64,
+    required: false,
+};
+/// How the steady state was found, in words.
+pub const STEADY_METHOD: Object = req("method", Str);
+/// `steady`: the saturated flux.
+pub const STEADY: GroupSchema = GroupSchema {
+    path: "steady",
+    datasets: &[],
+    attrs: &[
+        STEADY_Q_SAT,
+        STEADY_Q_SAT_STDERR,
+        STEADY_TRANSIENT_LENGTH,
+        STEADY_FIRST_STEADY_SAMPLE,
+        STEADY_METHOD,
+    ],
+};
+
+/// The rule that ended the run (`max_time`, `rel_err`, `abs_err`).
+pub const STOP_REASON: Object = req("reason", Str);
+/// Simulated time reached (t0).
+pub const STOP_T_STOP: Object = req("t_stop", F64);
+/// `run.t_end`.
+pub const STOP_T_MAX: Object = req("t_max", F64);
+/// 1 if the adaptive stop rule was on.
+pub const STOP_ADAPTIVE: Object = req("adaptive", U64);
+/// The rule and its parameters in words.
+pub const STOP_RULE: Object = req("rule", Str);
+/// `stop`: how the run ended.
+pub const STOP: GroupSchema = GroupSchema {
+    path: "stop",
+    datasets: &[],
+    attrs: &[
+        STOP_REASON,
+        STOP_T_STOP,
+        STOP_T_MAX,
+        STOP_ADAPTIVE,
+        STOP_RULE,
+    ],
+};
