@@ -8,6 +8,7 @@
 //! everything it needs. The statistics themselves (means, fits, crossings) are computed
 //! elsewhere; this module picks and combines them.
 
+use crate::define::expand::label_profile;
 use crate::laws::Law;
 use crate::store::{headline_col as col, EnsembleTable, FitRecord, HeadlineRow};
 
@@ -25,18 +26,16 @@ pub fn reference_u_stars(profile: &str) -> (f64, f64) {
     }
 }
 
-/// The profile an ensemble label names (`log;fluid.kappa=0.921` → `log`).
-pub fn profile_of(label: &str) -> &str {
-    label.split(';').next().unwrap_or(label)
-}
-
 /// Each profile's lead ensemble: the one labelled by the profile alone (no `vary`
 /// values), else the profile's first.
 pub fn lead_ensembles(ensembles: &[EnsembleTable]) -> Vec<&EnsembleTable> {
     let mut leads: Vec<&EnsembleTable> = Vec::new();
     for e in ensembles {
-        let profile = profile_of(&e.label);
-        match leads.iter_mut().find(|l| profile_of(&l.label) == profile) {
+        let profile = label_profile(&e.label);
+        match leads
+            .iter_mut()
+            .find(|l| label_profile(&l.label) == profile)
+        {
             Some(l) if e.label == profile => *l = e,
             Some(_) => {}
             None => leads.push(e),
@@ -76,7 +75,7 @@ fn row(e: &EnsembleTable, fits: &[FitRecord]) -> HeadlineRow {
     ] {
         (v[at], v[at + 1]) = param(law, k);
     }
-    let (lo, hi) = reference_u_stars(profile_of(&e.label));
+    let (lo, hi) = reference_u_stars(label_profile(&e.label));
     let low = flux_at(e, lo);
     let high = flux_at(e, hi);
     (v[col::Q_LOW], v[col::Q_LOW + 1], v[col::Q_LOW + 2]) = (lo, low.0, low.1);

@@ -81,6 +81,17 @@ pub fn ensemble_label(profile: Profile, vary: &BTreeMap<String, Value>) -> Strin
     s
 }
 
+/// The profile an [`ensemble_label`] names (`log;fluid.kappa=0.921` → `log`).
+pub fn label_profile(label: &str) -> &str {
+    label.split(';').next().unwrap_or(label)
+}
+
+/// The `vary` part of an [`ensemble_label`] (`fluid.kappa=0.921`; several joined by `;`),
+/// `None` for a profile alone.
+pub fn label_choices(label: &str) -> Option<&str> {
+    label.split_once(';').map(|(_, rest)| rest)
+}
+
 /// A definition and its jobs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Expanded {

@@ -23,7 +23,8 @@ pub mod dot_panels;
 pub mod draw;
 pub mod symlog;
 
-use crate::analyze::{aggregate, headline, regimes};
+use crate::analyze::{aggregate, regimes};
+use crate::define::expand::{label_choices, label_profile};
 use crate::laws::Law;
 use crate::results::status::{self, JobState};
 use crate::results::sweep_dir::{self, SweepDir};
@@ -63,16 +64,13 @@ pub fn run(dir: &SweepDir) -> anyhow::Result<Vec<PathBuf>> {
 /// more than one, a panel per figure, the base (or first) ensemble on top with a guide
 /// at its value.
 fn sensitivity_figures(out: &Path, rows: &[HeadlineRow]) -> anyhow::Result<Vec<PathBuf>> {
-    let mut profiles: Vec<&str> = rows
-        .iter()
-        .map(|r| headline::profile_of(&r.ensemble))
-        .collect();
+    let mut profiles: Vec<&str> = rows.iter().map(|r| label_profile(&r.ensemble)).collect();
     profiles.dedup();
     let mut stems = Vec::new();
     for profile in profiles {
         let mut mine: Vec<&HeadlineRow> = rows
             .iter()
-            .filter(|r| headline::profile_of(&r.ensemble) == profile)
+            .filter(|r| label_profile(&r.ensemble) == profile)
             .collect();
         if mine.len() < 2 {
             continue;
@@ -91,9 +89,9 @@ fn sensitivity_figures(out: &Path, rows: &[HeadlineRow]) -> anyhow::Result<Vec<P
 /// An ensemble's label without its profile, JSON punctuation dropped: `drag.cd_rho=0.2`,
 /// `drag=law:empirical,density_ratio:0.377`; the profile alone reads `base`.
 pub fn choice_label(ensemble: &str) -> String {
-    match ensemble.split_once(';') {
+    match label_choices(ensemble) {
         None => "base".into(),
-        Some((_, rest)) => rest.replace(['"', '{', '}'], "").replace(';', ", "),
+        Some(rest) => rest.replace(['"', '{', '}'], "").replace(';', ", "),
     }
 }
 
@@ -103,16 +101,14 @@ fn sensitivity_panels(rows: &[&HeadlineRow]) -> Vec<dot_panels::Panel> {
         value: rows.iter().map(|r| r.values[at]).collect(),
         err: rows.iter().map(|r| r.values[at + 1]).collect(),
     };
+    let (middle, half): (Vec<f64>, Vec<f64>) = rows
+        .iter()
+        .map(|r| bracket(r.values[col::LAST_RESTING], r.values[col::FIRST_MOVING]))
+        .unzip();
     let bracket = dot_panels::DotSeries {
         label: "grid: last resting to first moving".into(),
-        value: rows
-            .iter()
-            .map(|r| bracket(r.values[col::LAST_RESTING], r.values[col::FIRST_MOVING]).0)
-            .collect(),
-        err: rows
-            .iter()
-            .map(|r| bracket(r.values[col::LAST_RESTING], r.values[col::FIRST_MOVING]).1)
-            .collect(),
+        value: middle,
+        err: half,
     };
     let at = |k: usize| rows.first().map_or(f64::NAN, |r| r.values[k]);
     let panel = |title: String, series| dot_panels::Panel { title, series };
