@@ -2,7 +2,7 @@
 //! or explicit grains), with their defaults and validation. Building the initial state is
 //! [`crate::bed`]'s.
 
-use super::{err, non_negative, Scenario, ScenarioError};
+use super::{err, in_range, non_negative, positive, Scenario, ScenarioError};
 use serde::{Deserialize, Serialize};
 
 /// Grain sizes and the initial configuration.
@@ -74,6 +74,16 @@ impl Default for Grains {
                 speed: 0.01,
             },
         }
+    }
+}
+
+impl Grains {
+    /// The sizes and the mix; the initial state is checked with the box
+    /// ([`Scenario::validate_init`]).
+    pub(super) fn validate_sizes(&self) -> Result<(), ScenarioError> {
+        positive("grains.d_small", self.d_small)?;
+        positive("grains.d_large", self.d_large)?;
+        in_range("grains.large_fraction", self.large_fraction, 0.0, 1.0)
     }
 }
 

@@ -4,9 +4,11 @@
 //! bad value into a [`ScenarioError`] naming the field and its allowed range. It does not
 //! build the initial state (see [`crate::bed`]) nor interpret the parameters.
 //!
-//! One file per section with its types, defaults and validation: `grains.rs`, `drag.rs`,
-//! `stop.rs`, `observe.rs`, `sleep.rs`; the small ones (box, collision, fluid, run, steady)
-//! are here with the scenario itself, the error type and the range checks they all share.
+//! One file per section with its types, defaults and validation: `domain.rs` (the `box`
+//! section), `grains.rs`, `collision.rs`, `fluid.rs`, `drag.rs`, `run.rs`, `stop.rs`,
+//! `observe.rs`, `steady.rs`, `sleep.rs`. Here: the scenario itself, the error type, the
+//! checks that relate two sections (the box holds the grains, y0 lies in the box) and the
+//! range checks every section shares.
 //!
 //! Units: lengths in l0, times in t0, masses in grain masses (every grain has mass 1).
 //! Unknown fields are rejected at deserialisation (`deny_unknown_fields`) so a typo is an
@@ -16,21 +18,31 @@ pub use crate::drag::CdModel;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+mod collision;
+mod domain;
 mod drag;
+mod fluid;
 mod grains;
 mod observe;
+mod run;
 mod sleep;
+mod steady;
 mod stop;
+pub use collision::Collision;
+pub use domain::Domain;
 pub use drag::{
     Drag, DragLaw, DragLawChoice, KickScheme, DEFAULT_CD_MODEL, DEFAULT_DENSITY_RATIO,
     DEFAULT_VISCOSITY,
 };
+pub use fluid::{Fluid, Profile};
 pub use grains::{ExplicitGrain, Grains, InitialState};
 pub use observe::{
     FluxVelocity, FramesConfig, HopReference, Observe, PdfConfig, ProfilesConfig, RegimeCriterion,
     RegimesConfig,
 };
+pub use run::Run;
 pub use sleep::{Sleep, SleepPolicy, Stillness, WakeRule};
+pub use steady::SteadyConfig;
 pub use stop::Stop;
 
 /// A scenario parameter outside its allowed range.
@@ -75,88 +87,6 @@ pub struct Scenario {
     pub sleep: Sleep,
 }
 
-/// The box: periodic in x, plate at y = 0, reflecting fluid surface at y = h.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Domain {
-    /// Box width L (l0), periodic.
-    pub width: f64,
-    /// Fluid depth h (l0): the surface wall's height.
-    pub height: f64,
-}
-
-/// The pair collision rule and the TC model (MODEL.md).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Collision {
-    /// Normal restitution r in [0, 1].
-    pub restitution: f64,
-    /// Tangential restitution β in [−1, 1]; −1 means smooth disks (no tangential change).
-    pub tangential_restitution: f64,
-    /// TC time t_c (t0) > 0: a pair collision is elastic when either grain collided (with a
-    /// grain or a wall) less than t_c ago.
-    pub t_c: f64,
-    /// Normal closing speed (l0/t0) below which a collision (pair or sleeper bounce) is
-    /// elastic, ≥ 0 (DynamO's ElasticV); 0, the default, is off.
-    pub elastic_speed: f64,
-}
-
-/// The fluid velocity profile u_f(y) = u* f(y).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Fluid {
-    /// Logarithmic or parabolic.
-    pub profile: Profile,
-    /// Shear velocity u* (l0/t0), ≥ 0.
-    pub u_star: f64,
-    /// Height y0 (l0) below which the fluid does nothing, in [0, h).
-    pub y0: f64,
-    /// von Kármán constant κ > 0 (log profile only).
-    pub kappa: f64,
-}
-
-/// Velocity profiles of MODEL.md.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Profile {
-    /// u_f = (u*/κ) ln(y/y0) for y > y0 (turbulent, aeolian).
-    Log,
-    /// u_f = u* (y − y0)(h − (y + y0)/2) for y > y0 (laminar open channel).
-    Parabolic,
-}
-
-impl Profile {
-    /// The name used in files and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Profile::Log => "log",
-            Profile::Parabolic => "parabolic",
-        }
-    }
-}
-
-/// Run length, sampling and seed.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Run {
-    /// Simulated duration (t0), > 0.
-    pub t_end: f64,
-    /// Interval between observable samples (t0), > 0.
-    pub sample_interval: f64,
-    /// Seed of the initial state.
-    pub seed: u64,
-}
-
-/// Steady-state detection parameters.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct SteadyConfig {
-    /// MSER batch size m (samples per batch); MSER-5 is the standard choice.
-    pub mser_batch: u32,
-    /// Number of batches for the batch-means standard error, ≥ 2.
-    pub batches: u32,
-}
-
 impl Default for Scenario {
     fn default() -> Self {
         Scenario {
@@ -171,56 +101,6 @@ impl Default for Scenario {
             observe: Observe::default(),
             steady: SteadyConfig::default(),
             sleep: Sleep::default(),
-        }
-    }
-}
-
-impl Default for Domain {
-    fn default() -> Self {
-        Domain {
-            width: 32.0,
-            height: 16.0,
-        }
-    }
-}
-
-impl Default for Collision {
-    fn default() -> Self {
-        Collision {
-            restitution: 0.4,
-            tangential_restitution: -1.0,
-            t_c: 1e-6,
-            elastic_speed: 0.0,
-        }
-    }
-}
-
-impl Default for Fluid {
-    fn default() -> Self {
-        Fluid {
-            profile: Profile::Log,
-            u_star: 10.0,
-            y0: 0.5,
-            kappa: 0.4,
-        }
-    }
-}
-
-impl Default for Run {
-    fn default() -> Self {
-        Run {
-            t_end: 100.0,
-            sample_interval: 0.1,
-            seed: 1,
-        }
-    }
-}
-
-impl Default for SteadyConfig {
-    fn default() -> Self {
-        SteadyConfig {
-            mser_batch: 5,
-            batches: 20,
         }
     }
 }
@@ -249,12 +129,8 @@ impl Scenario {
     /// Checks every field against its allowed range; the first violation is returned.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         let d = &self.domain;
-        positive("box.width", d.width)?;
-        positive("box.height", d.height)?;
-        let g = &self.grains;
-        positive("grains.d_small", g.d_small)?;
-        positive("grains.d_large", g.d_large)?;
-        in_range("grains.large_fraction", g.large_fraction, 0.0, 1.0)?;
+        d.validate()?;
+        self.grains.validate_sizes()?;
         let dmax = self.max_diameter();
         if d.width < 3.0 * dmax {
             return Err(err(
@@ -272,49 +148,22 @@ impl Scenario {
         }
         self.validate_init()?;
         non_negative("gravity", self.gravity)?;
-        let c = &self.collision;
-        in_range("collision.restitution", c.restitution, 0.0, 1.0)?;
-        in_range(
-            "collision.tangential_restitution",
-            c.tangential_restitution,
-            -1.0,
-            1.0,
-        )?;
-        positive("collision.t_c", c.t_c)?;
-        non_negative("collision.elastic_speed", c.elastic_speed)?;
-        let f = &self.fluid;
-        non_negative("fluid.u_star", f.u_star)?;
-        if !(f.y0.is_finite() && f.y0 >= 0.0 && f.y0 < d.height) {
-            return Err(err(
-                "fluid.y0",
-                f.y0,
-                format!("in [0, box.height = {})", d.height),
-            ));
-        }
-        if f.profile == Profile::Log && f.y0 <= 0.0 {
-            return Err(err("fluid.y0", f.y0, "> 0 for the log profile".into()));
-        }
-        positive("fluid.kappa", f.kappa)?;
+        self.collision.validate()?;
+        self.fluid.validate(d.height)?;
         self.validate_drag()?;
-        positive("run.t_end", self.run.t_end)?;
-        positive("run.sample_interval", self.run.sample_interval)?;
+        self.run.validate()?;
         self.validate_stop()?;
         self.validate_observe()?;
-        if self.steady.mser_batch < 1 {
-            return Err(err(
-                "steady.mser_batch",
-                self.steady.mser_batch,
-                ">= 1".into(),
-            ));
-        }
-        if self.steady.batches < 2 {
-            return Err(err("steady.batches", self.steady.batches, ">= 2".into()));
-        }
+        self.steady.validate()?;
         self.sleep.validate()
     }
 }
 
-fn err(field: &'static str, value: impl std::fmt::Display, allowed: String) -> ScenarioError {
+pub(super) fn err(
+    field: &'static str,
+    value: impl std::fmt::Display,
+    allowed: String,
+) -> ScenarioError {
     ScenarioError {
         field,
         value: value.to_string(),
@@ -322,7 +171,7 @@ fn err(field: &'static str, value: impl std::fmt::Display, allowed: String) -> S
     }
 }
 
-fn finite(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+pub(super) fn finite(field: &'static str, v: f64) -> Result<(), ScenarioError> {
     if v.is_finite() {
         Ok(())
     } else {
@@ -330,7 +179,7 @@ fn finite(field: &'static str, v: f64) -> Result<(), ScenarioError> {
     }
 }
 
-fn positive(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+pub(super) fn positive(field: &'static str, v: f64) -> Result<(), ScenarioError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
@@ -338,7 +187,7 @@ fn positive(field: &'static str, v: f64) -> Result<(), ScenarioError> {
     }
 }
 
-fn non_negative(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+pub(super) fn non_negative(field: &'static str, v: f64) -> Result<(), ScenarioError> {
     if v.is_finite() && v >= 0.0 {
         Ok(())
     } else {
@@ -346,7 +195,7 @@ fn non_negative(field: &'static str, v: f64) -> Result<(), ScenarioError> {
     }
 }
 
-fn in_range(field: &'static str, v: f64, lo: f64, hi: f64) -> Result<(), ScenarioError> {
+pub(super) fn in_range(field: &'static str, v: f64, lo: f64, hi: f64) -> Result<(), ScenarioError> {
     if v.is_finite() && (lo..=hi).contains(&v) {
         Ok(())
     } else {

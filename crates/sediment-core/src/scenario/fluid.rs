@@ -1,0 +1,68 @@
+//! The `fluid` section: the velocity profile, u*, y0 and κ, their defaults and ranges. The
+//! profile's formula is [`crate::fluid`]'s; the drag it exerts is the `drag` section's.
+
+use super::{err, non_negative, positive, ScenarioError};
+use serde::{Deserialize, Serialize};
+
+/// The fluid velocity profile u_f(y) = u* f(y).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Fluid {
+    /// Logarithmic or parabolic.
+    pub profile: Profile,
+    /// Shear velocity u* (l0/t0), ≥ 0.
+    pub u_star: f64,
+    /// Height y0 (l0) below which the fluid does nothing, in [0, h).
+    pub y0: f64,
+    /// von Kármán constant κ > 0 (log profile only).
+    pub kappa: f64,
+}
+
+/// Velocity profiles of MODEL.md.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Profile {
+    /// u_f = (u*/κ) ln(y/y0) for y > y0 (turbulent, aeolian).
+    Log,
+    /// u_f = u* (y − y0)(h − (y + y0)/2) for y > y0 (laminar open channel).
+    Parabolic,
+}
+
+impl Profile {
+    /// The name used in files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Profile::Log => "log",
+            Profile::Parabolic => "parabolic",
+        }
+    }
+}
+
+impl Default for Fluid {
+    fn default() -> Self {
+        Fluid {
+            profile: Profile::Log,
+            u_star: 10.0,
+            y0: 0.5,
+            kappa: 0.4,
+        }
+    }
+}
+
+impl Fluid {
+    /// `height`: the box's depth, which y0 must lie below.
+    pub(super) fn validate(&self, height: f64) -> Result<(), ScenarioError> {
+        non_negative("fluid.u_star", self.u_star)?;
+        if !(self.y0.is_finite() && self.y0 >= 0.0 && self.y0 < height) {
+            return Err(err(
+                "fluid.y0",
+                self.y0,
+                format!("in [0, box.height = {height})"),
+            ));
+        }
+        if self.profile == Profile::Log && self.y0 <= 0.0 {
+            return Err(err("fluid.y0", self.y0, "> 0 for the log profile".into()));
+        }
+        positive("fluid.kappa", self.kappa)
+    }
+}

@@ -1,0 +1,36 @@
+//! The `steady` section: how the steady part of q(t) is found (MSER) and its error
+//! estimated (batch means). The method itself is [`crate::steady`]'s.
+
+use super::{err, ScenarioError};
+use serde::{Deserialize, Serialize};
+
+/// Steady-state detection parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SteadyConfig {
+    /// MSER batch size m (samples per batch); MSER-5 is the standard choice.
+    pub mser_batch: u32,
+    /// Number of batches for the batch-means standard error, ≥ 2.
+    pub batches: u32,
+}
+
+impl Default for SteadyConfig {
+    fn default() -> Self {
+        SteadyConfig {
+            mser_batch: 5,
+            batches: 20,
+        }
+    }
+}
+
+impl SteadyConfig {
+    pub(super) fn validate(&self) -> Result<(), ScenarioError> {
+        if self.mser_batch < 1 {
+            return Err(err("steady.mser_batch", self.mser_batch, ">= 1".into()));
+        }
+        if self.batches < 2 {
+            return Err(err("steady.batches", self.batches, ">= 2".into()));
+        }
+        Ok(())
+    }
+}
