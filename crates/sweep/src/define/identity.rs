@@ -2,12 +2,14 @@
 //! params hash and an engine seed.
 //!
 //! Owns the identity scheme's version and its frozen defaults (`identity_defaults.json`).
-//! A job id hashes the scenario's **difference against the defaults the scheme was fixed
-//! with**, so a knob added later at a default that reproduces the old behaviour leaves every
-//! id as it was without a serde predicate per field, and a default that changes is caught by
-//! a test (`the_frozen_defaults_are_the_engines`) that asks for the version to be bumped.
-//! The definition's fingerprint is here too (the identity of a whole sweep); what a
-//! definition holds is [`super::format`]'s.
+//! A job id and a params hash hash the scenario's **difference against the frozen
+//! defaults**, so a knob added later at a default that reproduces the old behaviour leaves
+//! every id and every hash as it was, without a serde predicate per field. The frozen
+//! defaults are held equal to the engine's by a test (`the_frozen_defaults_are_the_engines`):
+//! an added field asks for them to be regenerated (no id changes), a changed or removed
+//! default for the version to be bumped as well (every id changes). The definition's
+//! fingerprint is here too (the identity of a whole sweep); what a definition holds is
+//! [`super::format`]'s.
 
 use super::canonical::{remove_path, sha256, sha256_hex, to_canonical};
 use super::format::{effective_base, SweepDef};
@@ -19,8 +21,10 @@ use std::sync::OnceLock;
 
 /// The identity scheme's version, the first bytes of every hashed text. Bump it, and
 /// regenerate `identity_defaults.json` (`SEDIMENT_WRITE_IDENTITY_DEFAULTS=1 cargo test -p
-/// sweep the_frozen_defaults`), when a default of the engine's scenario changes: every id
-/// then changes, as it must, since a scenario that spelled nothing now runs other physics.
+/// sweep the_frozen_defaults`), when a default of the engine's scenario changes or a field
+/// goes: every id then changes, as it must, since a scenario that spelled nothing now runs
+/// other physics. A field added at a default that keeps the old physics only regenerates
+/// the file: no id changes.
 pub const IDENTITY_VERSION: &str = "identity-v2";
 
 /// The default scenario's JSON as of [`IDENTITY_VERSION`].
@@ -34,31 +38,18 @@ pub fn frozen_defaults() -> &'static Value {
     })
 }
 
-/// The engine's current default scenario as JSON, serialised once.
-fn current_defaults() -> &'static Value {
-    static CURRENT: OnceLock<Value> = OnceLock::new();
-    CURRENT.get_or_init(|| serde_json::to_value(Scenario::default()).expect("defaults serialise"))
-}
-
 /// The leaves of `v` that differ from `base` (objects compared key by key, every other
-/// value whole); `None` when nothing differs. A key absent from `base` (a field added after
-/// the defaults were frozen) is compared with the engine's current default instead,
-/// `current`, so a new field at its default adds nothing.
-fn difference(v: &Value, base: Option<&Value>, current: Option<&Value>) -> Option<Value> {
-    let reference = base.or(current);
-    match (v, reference) {
-        (Value::Object(map), Some(Value::Object(_))) => {
-            let mut out = Map::new();
-            for (k, x) in map {
-                let b = base.and_then(|b| b.get(k));
-                let c = current.and_then(|c| c.get(k));
-                if let Some(d) = difference(x, b, c) {
-                    out.insert(k.clone(), d);
-                }
-            }
+/// value whole); `None` when nothing differs. A key `base` lacks differs.
+fn difference(v: &Value, base: Option<&Value>) -> Option<Value> {
+    match (v, base) {
+        (Value::Object(map), Some(Value::Object(b))) => {
+            let out: Map<String, Value> = map
+                .iter()
+                .filter_map(|(k, x)| difference(x, b.get(k)).map(|d| (k.clone(), d)))
+                .collect();
             (!out.is_empty()).then_some(Value::Object(out))
         }
-        (x, Some(r)) if x == r => None,
+        (x, Some(b)) if x == b => None,
         (x, _) => Some(x.clone()),
     }
 }
@@ -68,8 +59,7 @@ fn difference(v: &Value, base: Option<&Value>, current: Option<&Value>) -> Optio
 pub fn identity_text(scenario: &Scenario) -> String {
     let mut v = serde_json::to_value(scenario).expect("a scenario always serialises");
     remove_path(&mut v, "run.seed");
-    let diff = difference(&v, Some(frozen_defaults()), Some(current_defaults()))
-        .unwrap_or(Value::Object(Map::new()));
+    let diff = difference(&v, Some(frozen_defaults())).unwrap_or(Value::Object(Map::new()));
     to_canonical(&diff)
 }
 
@@ -91,10 +81,16 @@ pub fn engine_seed(sweep_seed: u64, job_id: &str) -> u64 {
     ChaCha20Rng::from_seed(sha256(&bytes)).next_u64()
 }
 
-/// sha256 of the canonical full scenario, engine seed included: what a job file records so
-/// a resumed job can tell it is the same scenario, field for field.
+/// sha256 of version ‖ `|` ‖ identity text ‖ `|seed=<run.seed>`: what a job file records
+/// so a resumed job can tell it is the same scenario, field for field (the identity text
+/// and the frozen defaults determine every field). A field added since leaves it as it was,
+/// so an old directory stays valid.
 pub fn params_hash(scenario: &Scenario) -> String {
-    sha256_hex(&scenario_canonical(scenario))
+    sha256_hex(&format!(
+        "{IDENTITY_VERSION}|{}|seed={}",
+        identity_text(scenario),
+        scenario.run.seed
+    ))
 }
 
 /// Canonical JSON of a scenario.
@@ -133,7 +129,7 @@ mod tests {
                     };
                     match c.get(k) {
                         Some(y) => changed_leaves(x, y, &path, out),
-                        None => out.push(format!("{path} (removed)")),
+                        None => out.push(format!("{path} (absent from the other)")),
                     }
                 }
             }
@@ -161,6 +157,16 @@ mod tests {
             "the engine's defaults moved since {IDENTITY_VERSION} was fixed: {changed:?}; \
              bump IDENTITY_VERSION and regenerate identity_defaults.json (see its doc)"
         );
+        // Read the other way round, the frozen file's leaves are all still there: what
+        // is left is a field added since, which changes no id but must be frozen now, so
+        // that a later change of its default is caught above.
+        let mut added = Vec::new();
+        changed_leaves(&current, frozen_defaults(), "", &mut added);
+        assert!(
+            added.is_empty(),
+            "fields added since identity_defaults.json was written: {added:?}; regenerate \
+             it (see IDENTITY_VERSION's doc; no id changes, no version bump)"
+        );
     }
 
     #[test]
@@ -174,23 +180,37 @@ mod tests {
     }
 
     #[test]
-    fn a_field_the_frozen_defaults_lack_counts_only_away_from_its_current_default() {
-        let frozen = json!({"a": {"x": 1}});
-        let current = json!({"a": {"x": 1, "new": 0}});
+    fn the_difference_keeps_the_leaves_away_from_the_frozen_defaults() {
+        let frozen = json!({"a": {"x": 1, "new": 0}});
         let at_default = json!({"a": {"x": 1, "new": 0}});
         let moved = json!({"a": {"x": 1, "new": 5}});
-        assert_eq!(difference(&at_default, Some(&frozen), Some(&current)), None);
+        assert_eq!(difference(&at_default, Some(&frozen)), None);
         assert_eq!(
-            difference(&moved, Some(&frozen), Some(&current)),
+            difference(&moved, Some(&frozen)),
             Some(json!({"a": {"new": 5}}))
+        );
+        // A field the frozen defaults lack differs whatever its value.
+        assert_eq!(
+            difference(&json!({"b": 0}), Some(&json!({}))),
+            Some(json!({"b": 0}))
         );
         // A whole value (an enum's variant, an array) differs as a whole.
         let frozen = json!({"p": "off"});
         let v = json!({"p": {"stillness": {"window": 100}}});
-        assert_eq!(
-            difference(&v, Some(&frozen), Some(&frozen)),
-            Some(v.clone())
-        );
+        assert_eq!(difference(&v, Some(&frozen)), Some(v.clone()));
+    }
+
+    #[test]
+    fn the_params_hash_follows_the_identity_and_the_seed() {
+        let mut s = Scenario::default();
+        let h = params_hash(&s);
+        s.run.seed += 1;
+        assert_ne!(params_hash(&s), h, "the engine seed is part of the hash");
+        s.run.seed -= 1;
+        s.fluid.u_star += 1.0;
+        assert_ne!(params_hash(&s), h);
+        s.fluid.u_star -= 1.0;
+        assert_eq!(params_hash(&s), h);
     }
 
     #[test]
