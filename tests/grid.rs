@@ -135,9 +135,13 @@ fn id_ignores_how_a_number_is_written() {
 fn every_shipped_definition_expands() {
     // A definition in sweeps/ that no longer parses or validates (a field renamed in the
     // engine, a value out of range) would otherwise be found only when someone runs it.
+    // sweeps/bench/ holds the benchmark studies' definitions, one per BENCHMARKS section.
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps");
     let mut names = Vec::new();
-    for entry in std::fs::read_dir(&dir).unwrap() {
+    let entries = std::fs::read_dir(&dir)
+        .unwrap()
+        .chain(std::fs::read_dir(dir.join("bench")).unwrap());
+    for entry in entries {
         let path = entry.unwrap().path();
         if path.extension() != Some("json".as_ref()) {
             continue;
@@ -154,7 +158,7 @@ fn every_shipped_definition_expands() {
         );
         names.push(stem);
     }
-    for shipped in ["quick", "log", "parabolic"] {
+    for shipped in ["quick", "log", "parabolic", "sleeping-log-floor", "tc-time-fine"] {
         assert!(
             names.iter().any(|n| n == shipped),
             "sweeps/{shipped}.json missing"
