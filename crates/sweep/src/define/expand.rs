@@ -9,13 +9,13 @@
 use super::canonical::{deep_merge, set_path};
 use super::fit_ranges::{check_fits, fit_range_of};
 use super::format::{
-    effective_base, field_err, DefError, FitRange, SweepDef, VaryMode, DEFAULT_CHECKPOINT_SECONDS,
+    effective_base, field_err, from_json, DefError, FitRange, SweepDef, VaryMode,
+    DEFAULT_CHECKPOINT_SECONDS,
 };
 use super::identity::{engine_seed, fingerprint, job_id, params_hash, scenario_canonical};
 use super::scenario::scenario_from_value;
 use super::validate::{
-    check_header, check_no_grid_fields, check_u_stars, check_unique, check_vary_lists,
-    parse_profile,
+    check_header, check_no_grid_fields, check_u_stars, check_vary_lists, parse_profile,
 };
 use crate::laws::Law;
 use sediment_core::{Profile, Scenario};
@@ -244,11 +244,45 @@ fn vary_combinations(
     Ok(combos)
 }
 
+/// Parses and expands a definition from JSON text.
+pub fn parse(text: &str) -> Result<Expanded, DefError> {
+    expand(from_json(text)?)
+}
+
+/// Reads and expands a definition file; errors name the file.
+pub fn read_definition(path: &std::path::Path) -> Result<Expanded, DefError> {
+    let text = std::fs::read_to_string(path).map_err(|error| DefError::Read {
+        path: path.to_path_buf(),
+        error,
+    })?;
+    parse(&text).map_err(|e| DefError::InFile {
+        path: path.to_path_buf(),
+        error: Box::new(e),
+    })
+}
+
+/// Two jobs of one definition with the same id would share a job file.
+fn check_unique(jobs: &[SweepJob]) -> Result<(), DefError> {
+    let mut seen = BTreeMap::new();
+    for j in jobs {
+        if let Some(other) = seen.insert(j.id.clone(), j.label()) {
+            return Err(field_err(
+                "profiles",
+                format!(
+                    "jobs `{other}` and `{}` have identical parameters",
+                    j.label()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::define::canonical::{sha256_hex, to_canonical};
-    use crate::define::format::parse;
+    use super::parse;
 
     const DEF: &str = r#"{"name": "t", "seed": 7, "seeds": 2,
         "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}},

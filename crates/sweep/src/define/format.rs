@@ -8,7 +8,6 @@
 //! to read.
 
 use super::canonical::deep_merge;
-use super::expand::{expand, Expanded};
 use sediment_core::Numerics;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
@@ -174,8 +173,9 @@ pub(super) fn field_err(field: impl Into<String>, reason: impl Into<String>) -> 
     }
 }
 
-/// Parses and expands a definition from JSON text.
-pub fn parse(text: &str) -> Result<Expanded, DefError> {
+/// Deserialises a definition from JSON text: its shape only (an unknown field, a wrong
+/// type, naming the field); what it means is checked as it expands ([`super::expand`]).
+pub fn from_json(text: &str) -> Result<SweepDef, DefError> {
     let mut de = serde_json::Deserializer::from_str(text);
     let def: SweepDef = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let field = e.path().to_string();
@@ -188,19 +188,7 @@ pub fn parse(text: &str) -> Result<Expanded, DefError> {
         }
     })?;
     de.end()?;
-    expand(def)
-}
-
-/// Reads and expands a definition file; errors name the file.
-pub fn read_definition(path: &std::path::Path) -> Result<Expanded, DefError> {
-    let text = std::fs::read_to_string(path).map_err(|error| DefError::Read {
-        path: path.to_path_buf(),
-        error,
-    })?;
-    parse(&text).map_err(|e| DefError::InFile {
-        path: path.to_path_buf(),
-        error: Box::new(e),
-    })
+    Ok(def)
 }
 
 /// The preset's fields with the definition's `base` merged over them.

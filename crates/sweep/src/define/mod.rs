@@ -16,9 +16,9 @@ pub mod identity;
 pub mod scenario;
 pub mod validate;
 
-pub use expand::{ensemble_label, expand, Expanded, SweepJob};
+pub use expand::{ensemble_label, expand, parse, read_definition, Expanded, SweepJob};
 pub use format::{
-    parse, read_definition, DefError, FitRange, ProfileGrid, SweepDef, VaryMode,
-    DEFAULT_CHECKPOINT_SECONDS, MAX_JOBS,
+    from_json, DefError, FitRange, ProfileGrid, SweepDef, VaryMode, DEFAULT_CHECKPOINT_SECONDS,
+    MAX_JOBS,
 };
 pub use identity::fingerprint;

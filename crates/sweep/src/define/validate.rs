@@ -3,7 +3,6 @@
 //! field (`profiles.log.u_star[2]`) and what is allowed.
 
 use super::canonical::{get_path, to_canonical};
-use super::expand::SweepJob;
 use super::format::{field_err, DefError, SweepDef, VaryMode, GRID_FIELDS, MAX_JOBS};
 use sediment_core::Profile;
 use serde_json::{Map, Value};
@@ -122,22 +121,6 @@ pub(super) fn check_vary_lists(vary: &BTreeMap<String, Vec<Value>>) -> Result<()
         let distinct: BTreeSet<String> = values.iter().map(to_canonical).collect();
         if distinct.len() != values.len() {
             return Err(field_err(field, "a value appears twice"));
-        }
-    }
-    Ok(())
-}
-
-pub(super) fn check_unique(jobs: &[SweepJob]) -> Result<(), DefError> {
-    let mut seen = BTreeMap::new();
-    for j in jobs {
-        if let Some(other) = seen.insert(j.id.clone(), j.label()) {
-            return Err(field_err(
-                "profiles",
-                format!(
-                    "jobs `{other}` and `{}` have identical parameters",
-                    j.label()
-                ),
-            ));
         }
     }
     Ok(())
