@@ -53,6 +53,12 @@
 //! dropped before its square root (what that saves: docs/notes/gas-speed.md, "Where the gas's time
 //! goes").
 //!
+//! **One event type** ([`event::Contact`]): a pair of awake grains, a flyer meeting a
+//! sleeper, the plate, the top wall. The queue keeps each grain's next one in a compact
+//! form beside the cell crossings (bookkeeping, not events of the model), the loop executes
+//! it, an [`EventHandler`] is shown it first, and the observers record it, all in this one
+//! type.
+//!
 //! **Contacts** ([`collision`]): every contact of the model (a pair of grains, the plate,
 //! the surface, a sleeper) lives in one module with its prediction and its velocity rule
 //! side by side, as DynamO's "locals" do; the event loop asks a contact when it is due and
@@ -148,15 +154,14 @@
 //! **Why each condition.** *Nothing awake below*: a sleeper resting on an awake grain is
 //! the pinned trap below, one layer up. *Amid stillness*: an awake grain resting on a
 //! sleeper is pulled onto it by the whole of g, where on a grain falling with it it was
-//! not, and chatters on it as on the plate near 1/(2 t_c) (parabolic u* = 0.1: 6.1·10⁴
-//! events per t0 for an awake grain touching a sleeper against 2.7·10⁴ for one touching
-//! none), so a grain beside a moving one does not sleep. *Bounce floor*
+//! not, and chatters on it as on the plate near 1/(2 t_c) (measured in docs/notes/sleeping.md,
+//! *Sleeping amid stillness*), so a grain beside a moving one does not sleep. *Bounce floor*
 //! (`bounce_speed`, 0.01 l0/t0): a grain leaving a sleeper does so at no less than this
 //! (and never below g·t_c, as off the plate), so one resting on the frozen bed returns
 //! every 2v/g and hops v²/2g = 4·10⁻⁶ l0 rather than chattering every 2 t_c; only contacts
 //! with sleepers change (docs/notes/sleeping.md, *Sleeping amid stillness*).
 //!
-//! **Contacts with a sleeper** ([`collision::Contacts::sleeper_contact`], whose TC choice
+//! **Contacts with a sleeper** (`collision::Contacts::sleeper_contact`, whose TC choice
 //! is on the flying grain's clock alone):
 //! - **impact faster than `wake.speed`** (normal closing speed, 0.1 l0/t0): the sleeper,
 //!   the sleepers touching it, and the load resting on each woken grain, up the bed, wake
@@ -178,8 +183,8 @@
 //! At sync points, a grain faster than `wake.speed` also wakes the sleepers it touches.
 //! Only a grain as fast as a waking impact wakes: a woken grain settling its last gap must
 //! not wake the next one and so on through the bed. Woken one level only, a column under
-//! the sleepers still resting on it was squeezed between them and the plate and rattled at
-//! up to 3·10⁷ events per t0 a grain, hence the load cascade.
+//! the sleepers still resting on it was squeezed between them and the plate and rattled
+//! near 1/t_c (docs/notes/sleeping.md), hence the load cascade.
 //!
 //! **Momentum** handed to the frozen bed (bounces, and the tiny momentum of a grain as it
 //! falls asleep) is booked in [`MomentumLedger::bed_x`], so Σ v_x(t) − Σ v_x(0) equals
@@ -221,15 +226,9 @@
 //! on a bed its contacts hold: under Strang the samples fall between the two half kicks,
 //! and a held grain carries the half kick (a Δt_d/2, a its drag acceleration at rest) in
 //! the sample and gives it back to its neighbours within the next few collisions, so it
-//! samples as moving while it stays where it is. Measured with `examples/rattle.rs` over
-//! 8–12 t0 at t_c = 10⁻⁵ (seed 1), the instant reading against the displacements: log
-//! u* = 1, 0.0188 against 0.0002 (mean |displacement| < 0.001 l0 in every layer);
-//! parabolic u* = 0.05, 0.0207 against −0.0000; at Δt_d = 0.005 the instant bias halves
-//! (0.0106), as a half-kick bias must. Where the bed moves the two agree within the
-//! sampling noise (log 1.25: 0.504 against 0.492; log 2: 12.37 against 12.33; parabolic
-//! 0.1: 1.649 both). Sampling half-way between kicks reads −0.006 on the resting bed: the
-//! held grain's response is locked to the kick's phase, so no choice of sample instant
-//! removes the bias. `rattle` prints all these readings; `tests/flux_displacement.rs`
+//! samples as moving while it stays where it is; no choice of sample instant removes it,
+//! since the held grain's response is locked to the kick's phase (measured:
+//! docs/notes/flux-reading.md). `tests/flux_displacement.rs`
 //! checks that the interval-mean q integrates to the grains' net displacement exactly.
 
 //! ## Motion regimes and size segregation ([`regimes`], [`segregation`], [`surface`])
@@ -327,13 +326,13 @@
 //! | `sleep.policy` | `off` (the model); `stillness` in the production preset | see *Sleeping grains* and BENCHMARKS.md, *Fast default* |
 //! | `sleep.policy.stillness` | `window` 100 sync points, `displacement` 0.01 l0, `contact_gap` 0.01 l0, `bounce_speed` 0.01 l0/t0 | 1 t0 of stillness; 2 % of a small diameter, far above TC rattling (≈ g·t_c² a bounce) and far below a creeping grain's travel over the window; the gap ≥ a woken grain's fall over one Δt_d (6·10⁻⁴) so a wake reaches the next layer; the floor makes a resting grain's hops off sleepers 40× rarer at t_c = 10⁻⁵ ([`scenario::Stillness`]) |
 //! | `sleep.wake.speed` | 0.1 l0/t0 | far above what a rattling grain reaches (≈ g·t_c), low enough that a grain rolling over the frozen bed wakes it ([`scenario::WakeRule`]) |
-//! | `collision.elastic_speed` | 0 (off) | at the log sweep's settings (5 seeds × 100 t0 against `results/log`, `sweep compare`): 0.03 keeps q_sat, q_creep, q_saltation and the transient within 1σ at u* = 1–2 and saves 3–8× in events, but moves the resting grains' velocity PDF (the sign of their rattle) at u* = 1 and 1.25; 0.1 saves 5–24× and biases q_sat there (−30 % at u* = 1, ×6.7 at 1.25). Off in the model; what the production preset sets is in *Numerics presets* (docs/notes/sleeping.md, *The velocity floor at the issue's protocol*; BENCHMARKS.md, *Fast default*) |
-//! | `observe.flux_velocity` | `interval_mean` | a flux counts what crosses a line, i.e. the grains' net displacements; the instant's v_x (`instant`) reads half a drag kick on a held bed (+0.019 at log u* = 1 where the bed is at rest), *Observables*. |
+//! | `collision.elastic_speed` | 0 (off) | off in the model: a floor changes every slow contact, moving grains' included. The production preset's value and what it costs and moves are in *Numerics presets* and BENCHMARKS.md, *Fast default* (its story: docs/notes/sleeping.md, *The velocity floor at the issue's protocol*) |
+//! | `observe.flux_velocity` | `interval_mean` | a flux counts what crosses a line, i.e. the grains' net displacements; the instant's v_x (`instant`) reads half a drag kick on a held bed, a spurious flux where the bed is at rest (*Observables*). |
 //! | `observe.regimes.rest_speed` | 0.05 l0/t0 | the sleeping shortcut's notion of rest: 10 t0 to move one small diameter (the old slowness criterion's rest speed), while a one-diameter hop starts at √(2 g d) ≈ 3.5 and TC rattling is ≈ g·t_c |
 //! | `observe.regimes.surface_fraction` | ½ | the issue's half-density surface; a parameter because the surface of a sheared, dilating bed is not sharp |
 //! | `observe.regimes.saltation_height` | 1 mean diameter | reptation hops are of order one diameter (Durán et al. 2011); higher flights are saltation in MODEL.md's restricted sense |
 //! | `observe.regimes.criterion` | `hop` | MODEL.md (*Regimes and the flux split*): a collision between two airborne grains puts neither back on the bed, so a hop ends on the bed, not at any contact; `free_flight` keeps the contact-free reading as an option ([`hops`], docs/notes/hops.md) |
-//! | `observe.regimes.hop_reference` | `take_off` | a hop is saltation if its apex rises `saltation_height` above the centre height of the bed contact that began it; with the bed surface y_s instead (`bed_surface`), the bed's rise in sheet flow hides saltation: at log u* = 10, 31 % of q instead of 97 % (one seed, 30 t0; docs/notes/hops.md) |
+//! | `observe.regimes.hop_reference` | `take_off` | a hop is saltation if its apex rises `saltation_height` above the centre height of the bed contact that began it; with the bed surface y_s instead (`bed_surface`), the bed's rise in sheet flow hides most of the saltation (measured in docs/notes/hops.md) |
 //! | `observe.regimes.bed_contact_time`, `bed_speed` | 0.1 t0, 1 l0/t0 | what "in the bed" means for a hop: touched the bed that recently and that slow (why each, and what they move: [`scenario::RegimesConfig`], docs/notes/hops.md) |
 //! | `observe.frames` | the last 120 samples, every sample | an 8-second loop at 15 frames a second of the steady end of the run, about 13 bytes a grain a frame ([`scenario::FramesConfig`]) |
 //!
@@ -346,21 +345,9 @@
 //! and an explicit field always wins over the preset. **Production** is t_c = 10⁻⁵, the
 //! velocity floor 0.03 l0/t0 and sleeping under the stillness policy.
 //!
-//! **Its measured bias** (BENCHMARKS.md, *Fast default*; 100 t0 × 5 seeds a point): against
-//! t_c = 10⁻⁵ with no shortcut (the committed sweeps before 2026-12-21), q_sat, q_creep and
-//! q_saltation lie within 1.4σ at the seven near-threshold points (log u* = 1, 1.25, 1.5,
-//! 2; parabolic 0.05, 0.1, 0.2), and the transient is shorter where the bed rests (log 1:
-//! 15 ± 2 against 28 ± 6 t0, z = −2.1: MSER's cut on the rattling bed's last excursion,
-//! which the frozen bed does not have). Against the converged model (t_c = 10⁻⁶, no
-//! shortcut), measured so far only where the bed rests, one model seed a point over 20
-//! t0: at log u* = 1 the model's q_sat is −8.4·10⁻⁴ ± 3.8·10⁻⁴ and production's 3·10⁻⁷,
-//! within that bound; at parabolic 0.05 the model bed bursts (q_sat 0.013 ± 0.007) where
-//! production's freezes (0 in all five seeds), so production may read the parabolic
-//! threshold slightly high. The converged reference where the bed moves is still to be run
-//! (`sweeps/reference-moving.json`; issue #23). **Beyond those points**, at parabolic u* =
-//! 0.3 (a creeping bed) production reads q_sat 1.8 % below bare over 30 seeds each (26.61
-//! ± 0.17 against 27.11 ± 0.13, z = −2.3), the floor and sleeping together (neither alone
-//! is resolved; a stiller sleep criterion does not remove it). Not yet corrected.
+//! What production costs and moves, point by point against the converged model and
+//! against bare t_c = 10⁻⁵, is measured in BENCHMARKS.md, *Fast default* (how the preset
+//! was chosen: docs/notes/fast-default.md).
 //!
 //! ## Known cost: resting contacts under the TC model
 //! Inelastic grains resting on each other (and on the elastic plate) under gravity collide
@@ -414,8 +401,9 @@ pub use harness::{inspect, perf, stress};
 pub use observers::{
     displacement, frames, hops, observe, regimes, segregation, steady, stopping, surface,
 };
-pub use physics::{bed, cells, collision, drag, event_queue, flight, fluid, grain, roots};
+pub use physics::{bed, cells, collision, drag, event, event_queue, flight, fluid, grain, roots};
 
+pub use event::Contact;
 pub use frames::FrameClass;
 pub use hops::HopNow;
 pub use numerics::Numerics;
@@ -426,8 +414,7 @@ pub use output::{
 pub use regimes::{GrainClass, RegimeNow, RegimeSnapshot};
 pub use scenario::{Profile, Scenario, ScenarioError};
 pub use simulation::{
-    Checkpoint, EnergyLedger, EventBudget, EventHandler, MomentumLedger, PhysicalEvent, SimError,
-    Simulation,
+    Checkpoint, EnergyLedger, EventBudget, EventHandler, MomentumLedger, SimError, Simulation,
 };
 
 /// Version of the engine, stored in every job file.

@@ -1,7 +1,7 @@
 //! The engine's next event equals the one found by checking every pair and wall.
 
 mod common;
-use sediment_core::{EventHandler, PhysicalEvent, Simulation};
+use sediment_core::{Contact, EventHandler, Simulation};
 use std::ops::ControlFlow;
 
 /// Before each event, the engine's next event equals the brute-force one. The engine
@@ -17,7 +17,7 @@ impl EventHandler for AgainstBruteForce {
         &mut self,
         sim: &Simulation,
         t: f64,
-        event: Option<PhysicalEvent>,
+        event: Option<Contact>,
     ) -> ControlFlow<()> {
         let Some(event) = event else {
             return ControlFlow::Continue(());
@@ -32,7 +32,11 @@ impl EventHandler for AgainstBruteForce {
         );
         // Exact ties may be reported in a different order; times must agree regardless.
         if (t - brute.0).abs() != 0.0 {
-            assert_eq!(event, brute.1, "event {checked} at t = {t}");
+            assert_eq!(
+                event.unordered(),
+                brute.1.unordered(),
+                "event {checked} at t = {t}"
+            );
         }
         self.checked += 1;
         ControlFlow::Continue(())

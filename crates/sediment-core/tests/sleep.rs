@@ -399,9 +399,9 @@ fn plate_grains_thrown(s: &Scenario, vx: f64, vy: f64, t_end: f64) -> Vec<(usize
         .collect()
 }
 
-/// `examples/trapped.rs` as a test: every grain of the plate layer of the sleeping still
-/// bed, thrown up at 1 l0/t0, comes to rest and sleeps again within 4 t0. A grain wedged
-/// between the plate and a sleeper, every contact inside t_c and so elastic, would bounce
+/// `examples/trapped.rs` (deleted in issue 25) as a test: every grain of the plate layer
+/// of the sleeping still bed, thrown up at 1 l0/t0, comes to rest and sleeps again within
+/// 4 t0. A grain wedged between the plate and a sleeper, every contact inside t_c and so elastic, would bounce
 /// on at 0.07–0.36 l0/t0 for ever, were the pinned rule not to catch a sleeper beside a
 /// fast grain on the plate.
 #[test]
@@ -455,7 +455,7 @@ impl<F: FnMut(&Simulation)> sediment_core::EventHandler for BeforeEach<F> {
         &mut self,
         sim: &Simulation,
         _: f64,
-        _: Option<sediment_core::PhysicalEvent>,
+        _: Option<sediment_core::Contact>,
     ) -> std::ops::ControlFlow<()> {
         (self.0)(sim);
         std::ops::ControlFlow::Continue(())
@@ -465,7 +465,7 @@ impl<F: FnMut(&Simulation)> sediment_core::EventHandler for BeforeEach<F> {
 /// A sleeper woken under the sleeping bed wakes the load above it, up the bed, so that no
 /// sleeper is left resting on a grain that wakes: squeezed between the plate and the
 /// sleepers on it, such a column rattled at up to 3·10⁷ events per t0 a grain (the
-/// parabolic bed at u* = 0.05, seed 4, `examples/awake.rs`). With an impact waking one
+/// parabolic bed at u* = 0.05, seed 4, `sweep diagnose awake`). With an impact waking one
 /// level only, the sleepers on the woken grains stay asleep and this fails.
 #[test]
 fn a_sleeper_woken_under_the_bed_wakes_what_rests_on_it() {
@@ -543,7 +543,7 @@ impl sediment_core::EventHandler for SleepBesideMotion {
         &mut self,
         sim: &Simulation,
         _: f64,
-        _: Option<sediment_core::PhysicalEvent>,
+        _: Option<sediment_core::Contact>,
     ) -> std::ops::ControlFlow<()> {
         if std::mem::take(&mut self.pass_done) {
             self.look(sim);

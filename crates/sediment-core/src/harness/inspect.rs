@@ -9,8 +9,9 @@
 //! [`crate::EventHandler`] to [`Simulation::step_with`].
 
 use crate::collision::min_image;
+use crate::event::Contact;
 use crate::flight::vertical_at;
-use crate::simulation::{PhysicalEvent, Simulation};
+use crate::simulation::Simulation;
 
 impl Simulation {
     /// Largest overlap of any pair at the current time, as a fraction of the pair's contact
@@ -49,9 +50,9 @@ impl Simulation {
             .sum()
     }
 
-    /// The brute-force next physical event from the current state: every pair (nearest
-    /// image) and every wall, O(N²).
-    pub fn brute_force_next_event(&self) -> Option<(f64, PhysicalEvent)> {
+    /// The brute-force next contact from the current state: every pair (nearest image) and
+    /// every wall, O(N²).
+    pub fn brute_force_next_event(&self) -> Option<(f64, Contact)> {
         let t = self.time();
         let s = self.scenario();
         let (l, h, gravity) = (s.domain.width, s.domain.height, s.gravity);
@@ -63,8 +64,8 @@ impl Simulation {
                 (gr.x + gr.vx * (t - gr.t), y, gr.vx, vy, gr.radius)
             })
             .collect();
-        let mut best: Option<(f64, PhysicalEvent)> = None;
-        let mut consider = |tau: Option<f64>, e: PhysicalEvent| {
+        let mut best: Option<(f64, Contact)> = None;
+        let mut consider = |tau: Option<f64>, e: Contact| {
             if let Some(tau) = tau {
                 if best.is_none_or(|(bt, _)| t + tau < bt) {
                     best = Some((t + tau, e));
@@ -74,11 +75,11 @@ impl Simulation {
         for (i, &(x, y, vx, vy, r)) in state.iter().enumerate() {
             consider(
                 crate::flight::fall_time(y, vy, gravity, r),
-                PhysicalEvent::Plate(i),
+                Contact::Plate(i),
             );
             consider(
                 crate::flight::rise_time(y, vy, gravity, h - r),
-                PhysicalEvent::Surface(i),
+                Contact::TopWall(i),
             );
             for (j, &(xj, yj, vxj, vyj, rj)) in state.iter().enumerate().skip(i + 1) {
                 let dx = min_image((xj - x).rem_euclid(l), l);
@@ -92,9 +93,19 @@ impl Simulation {
                     v_scale,
                     f64::INFINITY,
                 );
-                consider(tau, PhysicalEvent::Pair(i, j));
+                consider(tau, contact_between(g, i, j));
             }
         }
         best
+    }
+}
+
+/// The contact of grains `i < j`, as the loop reports it: a sleeper contact (flyer first)
+/// when one of them sleeps.
+fn contact_between(g: &[crate::grain::Grain], i: usize, j: usize) -> Contact {
+    match (g[i].asleep, g[j].asleep) {
+        (false, true) => Contact::Sleeper(i, j),
+        (true, false) => Contact::Sleeper(j, i),
+        _ => Contact::Pair(i, j),
     }
 }

@@ -10,6 +10,7 @@
 //! happen (see [`crate::simulation`]).
 
 use crate::displacement::Displacements;
+use crate::event::Contact;
 use crate::flight::vertical_at;
 use crate::frames::FrameRecorder;
 use crate::grain::GrainSet;
@@ -18,7 +19,7 @@ use crate::output::MovieFrames;
 use crate::output::{
     EnergySeries, FluxSeries, HeightProfiles, RegimeSeries, SegregationSeries, VelocityPdf,
 };
-use crate::regimes::{Contact, PdfSplit, RegimeSnapshot, RegimesAccumulator};
+use crate::regimes::{PdfSplit, RegimeSnapshot, RegimesAccumulator};
 use crate::scenario::{FluxVelocity, PdfConfig, Scenario, SteadyConfig};
 use crate::segregation::{large_above, SegregationAccumulator};
 use serde::{Deserialize, Serialize};

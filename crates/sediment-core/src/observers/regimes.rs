@@ -62,6 +62,7 @@
 //! two populations — the second, cruder split above. MODEL.md's "saltation" is restricted
 //! in the same sense: trajectories several diameters high in a 32-diameter deep box.
 
+use crate::event::Contact;
 use crate::flight::vertical_at;
 use crate::frames::FrameClass;
 use crate::grain::{GrainId, GrainSet};
@@ -74,20 +75,6 @@ use crate::segregation::mean_diameter;
 use crate::steady;
 use crate::surface::{self, Slabs};
 use serde::{Deserialize, Serialize};
-
-/// A contact the event loop reports, at the instant it is applied and before the grains'
-/// velocities change.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Contact {
-    /// Collision of two awake grains.
-    Pair(GrainId, GrainId),
-    /// A flying grain (first) meets a sleeper (second).
-    Sleeper(GrainId, GrainId),
-    /// A grain touches the bottom plate.
-    Plate(GrainId),
-    /// A grain is reflected by the top wall: counted, and part of the flight.
-    TopWall(GrainId),
-}
 
 /// The class of a grain sample.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

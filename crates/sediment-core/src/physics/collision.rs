@@ -359,7 +359,7 @@ impl Contacts {
     }
 }
 
-/// A flying grain meeting a sleeper ([`Contacts::sleeper_contact`]).
+/// A flying grain meeting a sleeper (`Contacts::sleeper_contact`).
 #[derive(Debug, Clone, Copy)]
 pub struct SleeperContact {
     /// Unit normal from the grain to the sleeper.

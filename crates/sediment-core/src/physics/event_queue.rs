@@ -6,26 +6,32 @@
 //! is stale when that counter has moved on. Ties in time go to the lower grain id, so the
 //! order is deterministic. It does not predict events (see [`crate::simulation`]).
 
+#[cfg(doc)]
+use crate::event::Contact;
 use crate::grain::GrainId;
 
-/// What a grain's next event is.
+/// What a grain's next event is: a [`Contact`] of the grain that owns the entry, in the
+/// compact form an entry keeps (the variants are the contact's, the partner a `u32` with
+/// its counter for lazy invalidation, so an [`Event`] stays 16 bytes), or a cell crossing.
+/// The loop turns an entry into its [`Contact`] when it executes it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum EventKind {
     /// No event predicted.
     None,
-    /// Collision with `partner`, valid while the partner's counter equals `partner_count`.
-    DiskDisk {
+    /// [`Contact::Pair`] (or [`Contact::Sleeper`], if the partner sleeps) with `partner`,
+    /// valid while the partner's counter equals `partner_count`.
+    Pair {
         /// The other grain.
         partner: u32,
         /// The partner's event counter when the event was predicted.
         partner_count: u32,
     },
-    /// Contact with the bottom plate.
-    DiskPlate,
-    /// Contact with the fluid surface.
-    DiskSurface,
-    /// Leaving the current cell through the given face.
-    CellCrossing(Face),
+    /// [`Contact::Plate`].
+    Plate,
+    /// [`Contact::TopWall`].
+    TopWall,
+    /// Leaving the current cell through the given face: bookkeeping, not a contact.
+    Crossing(Face),
 }
 
 /// A face of a cell.
@@ -187,7 +193,7 @@ mod tests {
     fn at(t: f64) -> Event {
         Event {
             t,
-            kind: EventKind::DiskPlate,
+            kind: EventKind::Plate,
         }
     }
 

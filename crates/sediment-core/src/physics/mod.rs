@@ -10,6 +10,7 @@ pub mod bed;
 pub mod cells;
 pub mod collision;
 pub mod drag;
+pub mod event;
 pub mod event_queue;
 pub mod flight;
 pub mod fluid;

@@ -29,12 +29,20 @@ pub enum Profile {
 }
 
 impl Profile {
+    /// Every profile, in the order files and messages list them.
+    pub const ALL: [Profile; 2] = [Profile::Log, Profile::Parabolic];
+
     /// The name used in files and on the command line.
     pub fn name(self) -> &'static str {
         match self {
             Profile::Log => "log",
             Profile::Parabolic => "parabolic",
         }
+    }
+
+    /// The profile of that name, if there is one.
+    pub fn from_name(name: &str) -> Option<Profile> {
+        Profile::ALL.into_iter().find(|p| p.name() == name)
     }
 }
 

@@ -140,7 +140,7 @@ impl Simulation {
                 break;
             }
             let kind = match ev.kind {
-                EventKind::DiskDisk {
+                EventKind::Pair {
                     partner,
                     partner_count,
                 } if self.scratch.sched.count[partner as usize] == partner_count => {
@@ -152,10 +152,10 @@ impl Simulation {
                     };
                     format!("{what} #{i}-#{j}")
                 }
-                EventKind::DiskDisk { .. } => format!("stale #{i}"),
-                EventKind::DiskPlate => format!("plate #{i}"),
-                EventKind::DiskSurface => format!("surface #{i}"),
-                EventKind::CellCrossing(_) => format!("crossing #{i}"),
+                EventKind::Pair { .. } => format!("stale #{i}"),
+                EventKind::Plate => format!("plate #{i}"),
+                EventKind::TopWall => format!("surface #{i}"),
+                EventKind::Crossing(_) => format!("crossing #{i}"),
                 EventKind::None => break,
             };
             *seen.entry(kind).or_default() += 1;

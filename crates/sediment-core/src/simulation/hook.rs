@@ -7,20 +7,10 @@
 //! changes it.
 
 use super::Simulation;
+use crate::event::Contact;
 use crate::event_queue::{Event, EventKind};
 use crate::grain::GrainId;
 use std::ops::ControlFlow;
-
-/// A physical event: a collision or a wall contact.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum PhysicalEvent {
-    /// Grains `a < b` collide (one of them may be a sleeper).
-    Pair(usize, usize),
-    /// Grain touches the plate.
-    Plate(usize),
-    /// Grain touches the surface.
-    Surface(usize),
-}
 
 /// Shown every event of [`Simulation::step_with`] before it is executed. Both methods do
 /// nothing by default.
@@ -29,7 +19,7 @@ pub trait EventHandler {
     /// does not even classify its events.
     const SEES_EVENTS: bool = true;
 
-    /// The loop is about to execute the event due at `t`: a physical event, or `None` for
+    /// The loop is about to execute the event due at `t`: a contact, or `None` for
     /// bookkeeping (a cell crossing, a stale queue entry). `sim` is the state just before
     /// it (the grains on their own clocks, [`Simulation::time`] the previous event's
     /// instant). `Break` stops the loop before the event.
@@ -38,7 +28,7 @@ pub trait EventHandler {
         &mut self,
         sim: &Simulation,
         t: f64,
-        event: Option<PhysicalEvent>,
+        event: Option<Contact>,
     ) -> ControlFlow<()> {
         let _ = (sim, t, event);
         ControlFlow::Continue(())
@@ -64,12 +54,7 @@ pub struct EventBudget(pub u64);
 
 impl EventHandler for EventBudget {
     #[inline]
-    fn before_event(
-        &mut self,
-        _: &Simulation,
-        _: f64,
-        _: Option<PhysicalEvent>,
-    ) -> ControlFlow<()> {
+    fn before_event(&mut self, _: &Simulation, _: f64, _: Option<Contact>) -> ControlFlow<()> {
         if self.0 == 0 {
             return ControlFlow::Break(());
         }
@@ -79,21 +64,25 @@ impl EventHandler for EventBudget {
 }
 
 impl Simulation {
-    /// What the queue entry `ev` of grain `i` is, physically: `None` for a crossing or a
-    /// stale pair entry.
+    /// The contact the queue entry `ev` of grain `i` stands for: `None` for a crossing or
+    /// a stale pair entry.
     #[inline]
-    pub(super) fn physical(&self, i: GrainId, ev: Event) -> Option<PhysicalEvent> {
+    pub(super) fn contact_of(&self, i: GrainId, ev: Event) -> Option<Contact> {
         match ev.kind {
-            EventKind::DiskDisk {
+            EventKind::Pair {
                 partner,
                 partner_count,
             } if self.scratch.sched.count[partner as usize] == partner_count => {
                 let j = partner as usize;
-                Some(PhysicalEvent::Pair(i.min(j), i.max(j)))
+                Some(if self.state.grains.grains[j].asleep {
+                    Contact::Sleeper(i, j)
+                } else {
+                    Contact::Pair(i, j)
+                })
             }
-            EventKind::DiskPlate => Some(PhysicalEvent::Plate(i)),
-            EventKind::DiskSurface => Some(PhysicalEvent::Surface(i)),
-            _ => None,
+            EventKind::Plate => Some(Contact::Plate(i)),
+            EventKind::TopWall => Some(Contact::TopWall(i)),
+            EventKind::Pair { .. } | EventKind::Crossing(_) | EventKind::None => None,
         }
     }
 }

@@ -16,7 +16,7 @@ mod sleep;
 
 pub use checkpoint::Checkpoint;
 pub use guard::{TrapReport, TrappedGrain};
-pub use hook::{EventBudget, EventHandler, PhysicalEvent};
+pub use hook::{EventBudget, EventHandler};
 
 use predict::earlier;
 
@@ -24,13 +24,14 @@ use crate::bed::initial_grains;
 use crate::cells::CellList;
 use crate::collision::{kinetic, pair_mut, Contacts, Restitution};
 use crate::drag::Drag;
+use crate::event::Contact;
 use crate::event_queue::{Event, EventKind, EventQueue, Face};
 use crate::flight::stream;
 use crate::fluid::FluidProfile;
 use crate::grain::{GrainId, GrainSet};
 use crate::observe::Observers;
 use crate::output::{Counters, RunOutput};
-use crate::regimes::{Contact, RegimeSnapshot};
+use crate::regimes::RegimeSnapshot;
 use crate::scenario::{KickScheme, Scenario, ScenarioError, Sleep};
 use crate::steady;
 use crate::stopping;
@@ -445,7 +446,7 @@ impl Simulation {
             }
             if H::SEES_EVENTS
                 && handler
-                    .before_event(self, ev.t, self.physical(i, ev))
+                    .before_event(self, ev.t, self.contact_of(i, ev))
                     .is_break()
             {
                 return Ok(false);
@@ -465,7 +466,7 @@ impl Simulation {
 
     fn execute(&mut self, i: GrainId, ev: Event) {
         match ev.kind {
-            EventKind::DiskDisk {
+            EventKind::Pair {
                 partner,
                 partner_count,
             } => {
@@ -477,7 +478,7 @@ impl Simulation {
                     self.predict(i);
                 }
             }
-            EventKind::DiskPlate => {
+            EventKind::Plate => {
                 let now = self.state.t_now;
                 self.state
                     .observers
@@ -489,7 +490,7 @@ impl Simulation {
                 self.state.counters.plate_contacts += 1;
                 self.after_change(i);
             }
-            EventKind::DiskSurface => {
+            EventKind::TopWall => {
                 let now = self.state.t_now;
                 self.state
                     .observers
@@ -499,7 +500,7 @@ impl Simulation {
                 self.state.counters.surface_contacts += 1;
                 self.after_change(i);
             }
-            EventKind::CellCrossing(face) => {
+            EventKind::Crossing(face) => {
                 self.cross(i, face);
                 self.state.counters.cell_crossings += 1;
                 self.predict_after_crossing(i, face);

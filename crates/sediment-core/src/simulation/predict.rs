@@ -73,7 +73,7 @@ impl Simulation {
                 if now + tau < best.t {
                     best = Event {
                         t: now + tau,
-                        kind: EventKind::CellCrossing(face),
+                        kind: EventKind::Crossing(face),
                     };
                 }
             }
@@ -121,7 +121,7 @@ impl Simulation {
             if let Some(tau) = p.contacts.surface_time(g) {
                 best = Event {
                     t: now + tau,
-                    kind: EventKind::DiskSurface,
+                    kind: EventKind::TopWall,
                 };
             }
         }
@@ -131,7 +131,7 @@ impl Simulation {
                     best,
                     Event {
                         t: now + tau,
-                        kind: EventKind::DiskPlate,
+                        kind: EventKind::Plate,
                     },
                 );
             }
@@ -217,7 +217,7 @@ fn pair_candidate(
 fn pair_event(t: f64, partner: GrainId, partner_count: u32) -> Event {
     Event {
         t,
-        kind: EventKind::DiskDisk {
+        kind: EventKind::Pair {
             partner: partner as u32,
             partner_count,
         },

@@ -10,9 +10,9 @@
 
 use super::Simulation;
 use crate::collision::{kinetic, min_image};
+use crate::event::Contact;
 use crate::flight::stream;
 use crate::grain::GrainId;
-use crate::regimes::Contact;
 use crate::scenario::Stillness;
 
 /// Cosine below which two contact normals of a grain with sleepers count as opposite
@@ -190,9 +190,9 @@ impl Simulation {
     /// ([`Self::rests_on_sleepers`]), no sleeper rests on an awake grain. Why: a sleeper
     /// left resting on a woken grain is the pinned case of [`Self::hit_sleeper`] one layer
     /// up. Measured on the parabolic bed that never fell asleep (u* = 0.05, seed 4,
-    /// `examples/awake.rs`): a grain driven round a cavity by the fluid woke the cavity's
-    /// walls one level deep, and the woken column, squeezed between the plate and the
-    /// sleepers still resting on it, rattled at up to 3·10⁷ events per t0 a grain until it
+    /// `examples/awake.rs`, now `sweep diagnose awake`): a grain driven round a cavity by
+    /// the fluid woke the cavity's walls one level deep, and the woken column, squeezed
+    /// between the plate and the sleepers still resting on it, rattled at up to 3·10⁷ events per t0 a grain until it
     /// slept again a t0 later, to be woken again (with the load woken: 10⁶ events per t0 in
     /// all).
     fn wake(&mut self, j: GrainId, woken: &mut Vec<GrainId>) {
@@ -291,8 +291,10 @@ impl Simulation {
     /// gap (measured in the 30-layer stress scene: 3·10⁻¹¹ t0 a cycle at a gap of 10⁻¹⁶).
     /// Any path between the plate and a sleeper beside it retraces itself the same way, and
     /// with every contact inside t_c (elastic) a grain wedged there keeps its energy for
-    /// ever (`examples/trapped.rs`: 0.07–0.36 l0/t0 for 8 t0); a grain merely rattling
-    /// beside a sleeper on the plate is slower than [`PINNED_SPEED`] and leaves it asleep.
+    /// ever (0.07–0.36 l0/t0 for 8 t0, measured by the deleted `examples/trapped.rs`, now
+    /// the test `a_grain_thrown_up_…_sleeps_again` of `tests/sleep.rs`); a grain merely
+    /// rattling beside a sleeper on the plate is slower than [`PINNED_SPEED`] and leaves it
+    /// asleep.
     /// A fixed disk reflects only the normal component, so only a sleeper opposite traps the
     /// grain; in an ordinary pocket of the sleeping surface (normals about 60° apart) the
     /// reflections turn the grain out of it, and gravity and the g·t_c floor keep its bounces
