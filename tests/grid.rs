@@ -158,7 +158,13 @@ fn every_shipped_definition_expands() {
         );
         names.push(stem);
     }
-    for shipped in ["quick", "log", "parabolic", "sleeping-log-floor", "tc-time-fine"] {
+    for shipped in [
+        "quick",
+        "log",
+        "parabolic",
+        "sleeping-log-floor",
+        "tc-time-fine",
+    ] {
         assert!(
             names.iter().any(|n| n == shipped),
             "sweeps/{shipped}.json missing"

@@ -5,6 +5,7 @@
 //! library modules. Nothing here computes results.
 
 use crate::analyze::{aggregate, compare};
+use crate::arg_values::{parse_numerics, parse_profile};
 use crate::define::cost;
 use crate::define::{self, Expanded};
 use crate::execute::runner::{self, RunOptions};
@@ -71,6 +72,8 @@ pub enum Command {
     Movie(MovieArgs),
     /// Engine benchmarks.
     Bench(crate::bench::BenchArgs),
+    /// Diagnostics of single runs: events by height, sleeping and waking, the stop rule, observers.
+    Diagnose(crate::diagnose::DiagnoseArgs),
     /// Submit a sweep as a Slurm job array.
     Slurm(crate::slurm::SlurmArgs),
 }
@@ -163,7 +166,7 @@ overnight sweep keeps only summary.h5) is read from its summary.h5, which gives 
 test and no event ratio.
 
 Example:
-  sweep run sweeps/bench-floor-v01-log.json && sweep compare results/log results/bench-floor-v01-log"
+  sweep run sweeps/bench/sleeping-floor-v01-log.json && sweep compare results/log results/sleeping-floor-v01-log"
 )]
 pub struct CompareArgs {
     /// The reference sweep's results directory.
@@ -262,21 +265,6 @@ pub struct MovieArgs {
     pub xyz: Option<PathBuf>,
 }
 
-fn parse_profile(s: &str) -> Result<Profile, String> {
-    serde_json::from_value(serde_json::Value::String(s.to_string()))
-        .map_err(|_| format!("unknown profile {s:?}; allowed: log, parabolic"))
-}
-
-fn parse_numerics(s: &str) -> Result<Numerics, String> {
-    Numerics::from_name(s).ok_or_else(|| {
-        let names: Vec<&str> = Numerics::ALL.iter().map(|n| n.name()).collect();
-        format!(
-            "unknown numerics preset {s:?}; allowed: {}",
-            names.join(", ")
-        )
-    })
-}
-
 /// Runs the parsed command; returns what to print on stdout.
 pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
@@ -306,6 +294,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Single(a) => cmd_single(&a),
         Command::Movie(a) => cmd_movie(&a),
         Command::Bench(a) => crate::bench::run(&a),
+        Command::Diagnose(a) => crate::diagnose::run(&a),
         Command::Slurm(a) => crate::slurm::run(&a),
     }
 }

@@ -14,7 +14,9 @@
 //! - [`figures`]: `sweep plot`, drawn from `summary.h5` alone;
 //! - [`movie`]: `sweep movie`, a job replayed from its scenario and drawn as a GIF / XYZ;
 //! - [`report`]: `sweep report`, one self-contained HTML page of the summary and figures;
-//! - [`slurm`], [`bench`], [`cli`]: the Slurm glue, the engine benchmarks, the command line;
+//! - [`slurm`], [`bench`], [`cli`]: the Slurm glue, the engine benchmarks, the command line
+//!   ([`arg_values`]: its parsers of the engine's named choices);
+//! - [`diagnose`]: `sweep diagnose`, diagnostics of single runs (events by height, sleeping);
 //! - [`output`]: the one stdout sink of every command (text or JSON; quiet on a closed pipe).
 //! - [`atomic`]: how every file is created (temporary name, fsync, rename).
 //!
@@ -22,10 +24,12 @@
 //! [`results::sweep_dir::load`], [`results::status::scan`], and `sweep run-job DIR --index I`.
 
 pub mod analyze;
+pub mod arg_values;
 pub mod atomic;
 pub mod bench;
 pub mod cli;
 pub mod define;
+pub mod diagnose;
 pub mod execute;
 pub mod figures;
 pub mod laws;

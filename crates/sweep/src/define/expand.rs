@@ -280,9 +280,9 @@ fn check_unique(jobs: &[SweepJob]) -> Result<(), DefError> {
 
 #[cfg(test)]
 mod tests {
+    use super::parse;
     use super::*;
     use crate::define::canonical::{sha256_hex, to_canonical};
-    use super::parse;
 
     const DEF: &str = r#"{"name": "t", "seed": 7, "seeds": 2,
         "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}},

@@ -70,7 +70,7 @@ pub(super) fn check_no_grid_fields(
 }
 
 pub(super) fn parse_profile(name: &str) -> Result<Profile, DefError> {
-    serde_json::from_value(Value::String(name.to_string())).map_err(|_| {
+    Profile::from_name(name).ok_or_else(|| {
         field_err(
             format!("profiles.{name}"),
             "unknown profile; allowed: `log`, `parabolic`",
