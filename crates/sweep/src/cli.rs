@@ -5,11 +5,10 @@
 //! library modules. Nothing here computes results.
 
 use crate::analyze::{aggregate, compare};
-use crate::arg_values::{parse_numerics, parse_profile};
 use crate::define::cost;
 use crate::define::{self, Expanded};
 use crate::execute::runner::{self, RunOptions};
-use crate::execute::single::{self, Overrides, SingleConfig};
+use crate::execute::single::{self, SingleConfig};
 use crate::execute::{interrupt, progress};
 use crate::figures;
 use crate::movie::{self, MovieRequest};
@@ -17,9 +16,10 @@ use crate::output;
 use crate::results::lock::{self, LockMode};
 use crate::results::status;
 use crate::results::sweep_dir::{self, Prepared, SweepDir};
+use crate::scene_args::SceneArgs;
 use anyhow::{bail, Context};
 use clap::{Args, Parser, Subcommand};
-use sediment_core::{Numerics, Profile};
+use sediment_core::Numerics;
 use std::path::{Path, PathBuf};
 
 /// The built-in quick sweep (`sweep run` without a file).
@@ -184,29 +184,11 @@ pub struct CompareArgs {
   sweep single --profile log --u-star 20 --seed 1 --t-end 100 --out run.h5
   sweep single --scenario my.json --set box.width=16 --set drag.scheme=lie --out run.h5")]
 pub struct SingleArgs {
-    /// Numerics preset applied over the engine defaults before anything else: `production`
-    /// (what the shipped sweeps run: t_c = 1e-5, velocity floor 0.03, sleeping), `model`
-    /// (MODEL.md's t_c = 1e-6, no shortcut) or `bare` (t_c = 1e-5, no shortcut).
-    #[arg(long, value_parser = parse_numerics, default_value = "production")]
-    pub numerics: Numerics,
-    /// Scenario file (JSON, any subset of the fields); applied over the preset.
-    #[arg(long)]
-    pub scenario: Option<PathBuf>,
-    /// Fluid profile.
-    #[arg(long, value_parser = parse_profile)]
-    pub profile: Option<Profile>,
-    /// Shear velocity u*.
-    #[arg(long, allow_negative_numbers = true)]
-    pub u_star: Option<f64>,
-    /// Engine seed (run.seed).
-    #[arg(long)]
-    pub seed: Option<u64>,
+    #[command(flatten)]
+    pub scene: SceneArgs,
     /// Simulated duration (run.t_end).
     #[arg(long, allow_negative_numbers = true)]
     pub t_end: Option<f64>,
-    /// Set any scenario field: path.to.field=value (value parsed as JSON, else a string).
-    #[arg(long = "set", value_name = "PATH=VALUE")]
-    pub sets: Vec<String>,
     /// Job file to write.
     #[arg(long)]
     pub out: PathBuf,
@@ -472,15 +454,7 @@ fn cmd_plot(a: &DirArgs) -> anyhow::Result<()> {
 }
 
 fn cmd_single(a: &SingleArgs) -> anyhow::Result<()> {
-    let overrides = Overrides {
-        numerics: a.numerics,
-        file: a.scenario.clone(),
-        profile: a.profile,
-        u_star: a.u_star,
-        seed: a.seed,
-        t_end: a.t_end,
-        sets: a.sets.clone(),
-    };
+    let overrides = a.scene.overrides(Numerics::Production, a.t_end, &[]);
     let cfg = SingleConfig {
         scenario: single::build_scenario(&overrides)?,
         out: a.out.clone(),

@@ -15,7 +15,7 @@
 //! - [`movie`]: `sweep movie`, a job replayed from its scenario and drawn as a GIF / XYZ;
 //! - [`report`]: `sweep report`, one self-contained HTML page of the summary and figures;
 //! - [`slurm`], [`bench`], [`cli`]: the Slurm glue, the engine benchmarks, the command line
-//!   ([`arg_values`]: its parsers of the engine's named choices);
+//!   ([`scene_args`]: the flags that build one scene, for `single` and `diagnose`);
 //! - [`diagnose`]: `sweep diagnose`, diagnostics of single runs (events by height, sleeping);
 //! - [`output`]: the one stdout sink of every command (text or JSON; quiet on a closed pipe).
 //! - [`atomic`]: how every file is created (temporary name, fsync, rename).
@@ -24,7 +24,6 @@
 //! [`results::sweep_dir::load`], [`results::status::scan`], and `sweep run-job DIR --index I`.
 
 pub mod analyze;
-pub mod arg_values;
 pub mod atomic;
 pub mod bench;
 pub mod cli;
@@ -38,6 +37,7 @@ pub mod output;
 pub mod quote;
 pub mod report;
 pub mod results;
+pub mod scene_args;
 pub mod slurm;
 pub mod store;
 

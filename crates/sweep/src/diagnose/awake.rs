@@ -102,7 +102,7 @@ pub struct Neighbour {
 pub fn run(a: &AwakeArgs) -> Result<()> {
     let t_end = positive("t-end", a.t_end)?;
     let every = positive("every", a.every)?;
-    let s = a.scene.scenario(t_end, &[])?;
+    let s = scene::scenario(&a.scene, t_end, &[])?;
     let mut sim = Simulation::new(&s)?;
     let mut tally = PerGrain::new(sim.n_grains());
     let (mut next, mut last, mut t_last) = (every, *sim.counters(), 0.0);

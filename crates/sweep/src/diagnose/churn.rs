@@ -192,7 +192,7 @@ pub fn run(a: &ChurnArgs) -> Result<()> {
     if a.no_sleep {
         base.push(r#"sleep.policy="off""#.to_string());
     }
-    let s = a.scene.scenario(t_end, &base)?;
+    let s = scene::scenario(&a.scene, t_end, &base)?;
     let mut sim = Simulation::new(&s)?;
     let n = sim.n_grains();
     let (mut tally, mut churn) = (PerGrain::new(n), Churn::new(n, settle));

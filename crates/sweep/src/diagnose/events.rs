@@ -181,7 +181,7 @@ struct Start {
 fn measure(a: &EventsArgs) -> Result<EventsReport> {
     let warmup = non_negative("warmup", a.warmup)?;
     let window = positive("window", a.window)?;
-    let s = a.scene.scenario(warmup + window, &[])?;
+    let s = scene::scenario(&a.scene, warmup + window, &[])?;
     let mut sim = Simulation::new(&s)?;
     while sim.time() < warmup - 1e-9 && !sim.is_finished() {
         sim.step()?;

@@ -153,7 +153,7 @@ fn one(mean: f64, sem: f64) -> MeanSem {
 }
 
 fn summary(a: &SummaryArgs) -> Result<()> {
-    let s = a.scene.scenario(positive("t-end", a.t_end)?, &[])?;
+    let s = scene::scenario(&a.scene, positive("t-end", a.t_end)?, &[])?;
     let out = run_out(&s)?;
     let (r, g) = observed(&out)?;
     let st = out
@@ -233,7 +233,7 @@ fn cost(a: &CostArgs) -> Result<()> {
     let warmup = non_negative("warmup", a.warmup)?;
     let window = positive("window", a.window)?;
     anyhow::ensure!(a.repeats >= 1, "--repeats {}: must be >= 1", a.repeats);
-    let with = a.scene.scenario(warmup + window, &[])?;
+    let with = scene::scenario(&a.scene, warmup + window, &[])?;
     let mut without = with.clone();
     without.observe.regimes = None;
     without.observe.segregation = false;
@@ -317,7 +317,7 @@ pub struct SegregationReport {
 fn segregation(a: &SegregationArgs) -> Result<()> {
     let t_end = positive("t-end", a.t_end)?;
     anyhow::ensure!(a.seeds >= 1, "--seeds {}: must be >= 1", a.seeds);
-    let mut s = a.scene.scenario(t_end, &[])?;
+    let mut s = scene::scenario(&a.scene, t_end, &[])?;
     let first = a.scene.first_seed();
     let mut seeds = Vec::new();
     for seed in first..first + a.seeds {

@@ -1,66 +1,18 @@
-//! The scene flags every diagnostic shares, and the scenario they build.
+//! The scenario of a diagnostic from the scene flags ([`SceneArgs`], shared with `sweep
+//! single`), the checks of the diagnostics' own numeric flags, and a scene's label.
 //!
-//! Owns only the flags' shape: the scenario itself is built as `sweep single` builds it
-//! ([`single::build_scenario`]: the `--numerics` preset over the engine defaults, the
-//! `--scenario` file, the named flags, then every `--set` in order), so a diagnostic and a
-//! job run the same scene for the same flags. The default preset is `bare` (t_c = 10⁻⁵, no
-//! shortcut): MODEL.md's standard scene at the speed table's t_c, which the diagnostics
-//! were measured on.
+//! The default preset is `bare` (t_c = 10⁻⁵, no shortcut): MODEL.md's standard scene at the
+//! speed table's t_c, which the diagnostics were measured on.
 
-use crate::arg_values::{parse_numerics, parse_profile};
-use crate::execute::single::{self, Overrides};
+use crate::execute::single;
+pub use crate::scene_args::SceneArgs;
 use anyhow::Result;
-use sediment_core::{Numerics, Profile, Scenario};
-use std::path::PathBuf;
+use sediment_core::{Numerics, Scenario};
 
-/// The scene of a diagnostic.
-#[derive(clap::Args, Debug, Clone)]
-pub struct SceneArgs {
-    /// Numerics preset applied over the engine defaults first: `bare` (t_c = 1e-5, no
-    /// shortcut), `production` (bare plus the velocity floor and sleeping) or `model`
-    /// (t_c = 1e-6).
-    #[arg(long, value_parser = parse_numerics, default_value = "bare")]
-    pub numerics: Numerics,
-    /// Scenario file (JSON, any subset of the fields, e.g. a job's scenario from a
-    /// prepared sweep.json); applied over the preset.
-    #[arg(long, value_name = "FILE")]
-    pub scenario: Option<PathBuf>,
-    /// Fluid profile [default: the scenario's, log].
-    #[arg(long, value_parser = parse_profile)]
-    pub profile: Option<Profile>,
-    /// Shear velocity u* [default: the scenario's, 10].
-    #[arg(long, allow_negative_numbers = true)]
-    pub u_star: Option<f64>,
-    /// Engine seed (run.seed); the first seed of a command that runs several [default: the
-    /// scenario's, 1].
-    #[arg(long)]
-    pub seed: Option<u64>,
-    /// Set any scenario field: path.to.field=value (value parsed as JSON, else a string),
-    /// e.g. `--set collision.t_c=1e-4 --set 'sleep.policy={"stillness":{}}'`.
-    #[arg(long = "set", value_name = "PATH=VALUE")]
-    pub sets: Vec<String>,
-}
-
-impl SceneArgs {
-    /// The scenario for a run to `t_end`, with `base` (`PATH=VALUE` settings of the
-    /// diagnostic itself) applied before the user's `--set`s, so the user's win.
-    pub fn scenario(&self, t_end: f64, base: &[String]) -> Result<Scenario> {
-        let sets = base.iter().chain(&self.sets).cloned().collect();
-        single::build_scenario(&Overrides {
-            numerics: self.numerics,
-            file: self.scenario.clone(),
-            profile: self.profile,
-            u_star: self.u_star,
-            seed: self.seed,
-            t_end: Some(t_end),
-            sets,
-        })
-    }
-
-    /// The first seed of a command that runs several.
-    pub fn first_seed(&self) -> u64 {
-        self.seed.unwrap_or(1)
-    }
+/// The scenario of a diagnostic run to `t_end`: the scene flags under the `bare` default,
+/// with `base` (`PATH=VALUE` settings of the diagnostic itself) before the user's `--set`s.
+pub fn scenario(scene: &SceneArgs, t_end: f64, base: &[String]) -> Result<Scenario> {
+    single::build_scenario(&scene.overrides(Numerics::Bare, Some(t_end), base))
 }
 
 /// `--NAME VALUE` must be finite and > 0.

@@ -99,7 +99,7 @@ pub fn run(a: &StopArgs) -> Result<()> {
     let t_max = positive("t-max", a.t_max)?;
     let target = positive("target-rel-err", a.target_rel_err)?;
     anyhow::ensure!(a.seeds >= 1, "--seeds {}: must be >= 1", a.seeds);
-    let mut fixed = a.scene.scenario(t_max, &[])?;
+    let mut fixed = scene::scenario(&a.scene, t_max, &[])?;
     fixed.stop.enabled = false;
     let mut adaptive = fixed.clone();
     adaptive.stop.enabled = true;
