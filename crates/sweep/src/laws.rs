@@ -18,19 +18,27 @@ pub enum Law {
     Bagnold,
     /// q = a (u* − u_t)^n.
     Power,
+    /// q = a (u* − u_t)(u*² + u_t²) + q0 above u_t: the DEM saltation law of Carneiro,
+    /// Pähtz & Herrmann (PRL 107, 098001, 2011), whose q0 is the jump of the flux at onset.
+    /// The jump pins u_t between two grid points, which the fit's linearised errors do not
+    /// see (they take the smooth part's slope): its errors are upper bounds (they cover the
+    /// truth in every draw of the fit tests, where the other laws' cover 68 %).
+    Carneiro,
 }
 
 impl Law {
-    /// Every law, in MODEL.md's order.
-    pub const ALL: [Law; 5] = [
+    /// Every law: MODEL.md's five in its order, then Carneiro's.
+    pub const ALL: [Law; 6] = [
         Law::Quadratic,
         Law::QuadraticShifted,
         Law::Cubic,
         Law::Bagnold,
         Law::Power,
+        Law::Carneiro,
     ];
 
-    /// Name used in files: "quadratic" "quadratic_shifted" "cubic" "bagnold" "power".
+    /// Name used in files: "quadratic" "quadratic_shifted" "cubic" "bagnold" "power"
+    /// "carneiro".
     pub fn name(self) -> &'static str {
         match self {
             Law::Quadratic => "quadratic",
@@ -38,6 +46,7 @@ impl Law {
             Law::Cubic => "cubic",
             Law::Bagnold => "bagnold",
             Law::Power => "power",
+            Law::Carneiro => "carneiro",
         }
     }
 
@@ -49,6 +58,7 @@ impl Law {
             Law::Cubic => "q = a (u* - u_t) (u*^2 + b u* + c)",
             Law::Bagnold => "q = a u*^3",
             Law::Power => "q = a (u* - u_t)^n",
+            Law::Carneiro => "q = a (u* - u_t) (u*^2 + u_t^2) + q0",
         }
     }
 
@@ -60,12 +70,14 @@ impl Law {
             Law::Cubic => &["a", "u_t", "b", "c"],
             Law::Bagnold => &["a"],
             Law::Power => &["a", "u_t", "n"],
+            Law::Carneiro => &["a", "u_t", "q0"],
         }
     }
 
     /// q at `u_star` for the given parameters (in `param_names` order). Laws with a
     /// threshold are 0 for u* ≤ u_t: no transport below threshold, and no fractional
-    /// power of a negative number in the free-exponent law.
+    /// power of a negative number in the free-exponent law (Carneiro's jumps to q0 just
+    /// above it).
     ///
     /// # Panics
     /// If `params` is shorter than `param_names()`.
@@ -83,6 +95,7 @@ impl Law {
             Law::QuadraticShifted => p[0] * x * (u_star + p[2]),
             Law::Cubic => p[0] * x * (u_star * u_star + p[2] * u_star + p[3]),
             Law::Power => p[0] * x.powf(p[2]),
+            Law::Carneiro => p[0] * x * (u_star * u_star + p[1] * p[1]) + p[2],
             Law::Bagnold => unreachable!("handled above"),
         }
     }
@@ -121,6 +134,13 @@ impl Law {
                 out[0] = xn;
                 out[1] = -p[0] * p[2] * xn / x;
                 out[2] = p[0] * xn * x.ln();
+            }
+            Law::Carneiro => {
+                // The jump at u_t has no derivative; the fit's grid over u_t finds it.
+                let w = u * u + p[1] * p[1];
+                out[0] = x * w;
+                out[1] = p[0] * (2.0 * p[1] * x - w);
+                out[2] = 1.0;
             }
             Law::Bagnold => unreachable!("handled above"),
         }

@@ -339,7 +339,7 @@ fn factor_roots(law: Law, p: &[f64]) -> Vec<f64> {
             let root = disc.sqrt();
             vec![(-p[2] - root) / 2.0, (-p[2] + root) / 2.0]
         }
-        Law::Quadratic | Law::Bagnold | Law::Power => Vec::new(),
+        Law::Quadratic | Law::Bagnold | Law::Power | Law::Carneiro => Vec::new(),
     }
 }
 
@@ -399,6 +399,10 @@ fn linear_basis(law: Law, u: f64, u_t: f64, n: f64) -> Vec<f64> {
         Law::Cubic => vec![x * u * u, x * u, x],
         Law::Bagnold => vec![u.powi(3)],
         Law::Power => vec![if x > 0.0 { x.powf(n) } else { 0.0 }],
+        Law::Carneiro => {
+            let above = if x > 0.0 { 1.0 } else { 0.0 };
+            vec![x * (u * u + u_t * u_t), above]
+        }
     }
 }
 
@@ -432,6 +436,7 @@ fn solver_start(law: Law, coeffs: &[f64], u_t: f64, n: f64) -> Vec<f64> {
         Law::Cubic => vec![coeffs[0], u_t, coeffs[1], coeffs[2]],
         Law::Bagnold => vec![coeffs[0]],
         Law::Power => vec![coeffs[0], u_t, n],
+        Law::Carneiro => vec![coeffs[0], u_t, coeffs[1]],
     }
 }
 
@@ -444,6 +449,7 @@ fn neutral_params(law: Law, data: &Data) -> Vec<f64> {
         Law::Cubic => vec![1.0, u_t, 0.0, 0.0],
         Law::Bagnold => vec![1.0],
         Law::Power => vec![1.0, u_t, 2.0],
+        Law::Carneiro => vec![1.0, u_t, 0.0],
     }
 }
 
@@ -666,6 +672,7 @@ mod tests {
             Law::Cubic => vec![0.8, 0.3, 0.5, 0.2],
             Law::Bagnold => vec![1.2],
             Law::Power => vec![2.0, 0.3, 1.5],
+            Law::Carneiro => vec![1.2, 0.3, 0.1],
         }
     }
 
@@ -706,6 +713,13 @@ mod tests {
             }
             let fraction = within as f64 / total as f64;
             let tol = 3.0 * (0.683 * 0.317 / DRAWS as f64).sqrt();
+            if law == Law::Carneiro {
+                // Its jump pins u_t between two data points, which the linearised
+                // covariance (the smooth part's slope only) does not see: its errors are
+                // upper bounds, so they must cover at least 68 % (see Law::Carneiro).
+                assert!(fraction > 0.683 - tol, "carneiro: {fraction} within 1σ");
+                continue;
+            }
             assert!(
                 (fraction - 0.683).abs() < tol,
                 "{}: {fraction} within 1σ",
@@ -931,9 +945,31 @@ mod tests {
         }
     }
 
+    /// The jump of Carneiro's law is found between the two grid points that bracket it,
+    /// and its height within its error, in every draw.
+    #[test]
+    fn carneiro_locates_the_jump_between_the_points_that_bracket_it() {
+        let truth = [1.2, 0.3, 0.1];
+        let spacing = (U_HI - U_LO) / 49.0;
+        for seed in 0..20 {
+            let [u, q, s] = synthetic(Law::Carneiro, &truth, U_LO, U_HI, 50, 500 + seed);
+            let f = fit(Law::Carneiro, &u, &q, &s).unwrap();
+            assert!(
+                (f.values[1] - truth[1]).abs() < spacing,
+                "seed {seed}: u_t {} against {} (points {spacing} apart)",
+                f.values[1],
+                truth[1]
+            );
+            assert!(
+                (f.values[2] - truth[2]).abs() < 3.0 * f.stderr[2],
+                "seed {seed}: {f:?}"
+            );
+        }
+    }
+
     #[test]
     fn names_formulas_and_parameter_lists_agree() {
-        let counts = [2, 3, 4, 1, 3];
+        let counts = [2, 3, 4, 1, 3, 3];
         for (law, n) in Law::ALL.into_iter().zip(counts) {
             assert_eq!(law.param_names().len(), n, "{}", law.name());
             assert!(law.formula().starts_with("q = a"));

@@ -459,9 +459,12 @@ impl Page<'_> {
                     &rows,
                 ));
             }
+            // A law no ensemble has was not in the code that aggregated this summary (a
+            // summary committed before the law existed); only the others failed to fit.
             let absent: Vec<&str> = Law::ALL
                 .iter()
                 .map(|l| l.name())
+                .filter(|n| self.summary.fits.iter().any(|f| f.law == *n))
                 .filter(|n| !mine.iter().any(|f| f.law == *n))
                 .collect();
             if !absent.is_empty() {
