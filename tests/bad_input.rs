@@ -220,3 +220,37 @@ fn help_has_examples() {
         );
     }
 }
+
+/// The log profile's open choices (issue 26): a κ or a C_D ρ_f/ρ_p out of range, in `base`
+/// or in a `vary` list, is one line naming the field and its allowed range.
+#[test]
+fn kappa_and_cd_out_of_range_are_refused_by_name() {
+    let base = tiny_def("x", 1.0, &[2.0], &[], 1);
+    let cases = [
+        (
+            "kappa-base",
+            base.replace(r#""run": {"#, r#""fluid": {"kappa": 0}, "run": {"#),
+            "fluid.kappa",
+        ),
+        (
+            "cd-base",
+            base.replace(r#""run": {"#, r#""drag": {"cd_rho": -0.65}, "run": {"#),
+            "drag.cd_rho",
+        ),
+        (
+            "kappa-vary",
+            base.replace(
+                r#""profiles": {"log""#,
+                r#""vary": {"fluid.kappa": [0.4, -0.921]}, "profiles": {"log""#,
+            ),
+            "fluid.kappa",
+        ),
+    ];
+    for (name, def, field) in cases {
+        let msg = run_refused(name, &def);
+        assert!(
+            msg.contains(field) && msg.contains("must be") && msg.lines().count() == 1,
+            "{name}: {msg}"
+        );
+    }
+}
