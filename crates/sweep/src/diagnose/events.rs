@@ -4,8 +4,8 @@
 //!
 //! Runs the scene for `--warmup` t0, then over `--window` t0 measures the thread CPU
 //! seconds and the events per t0; the share of contacts and of q by height (bins of
-//! 0.5 l0, a contact counted at its first grain: the lower id of a pair, the flyer at a
-//! sleeper); by starting height, how many grains stayed within 0.01 l0 of where the window
+//! 0.5 l0, a contact counted at its first grain, [`Contact::first`]: a pair's queue
+//! owner, the flyer at a sleeper); by starting height, how many grains stayed within 0.01 l0 of where the window
 //! began; and the window's flux four ways: from the grains' displacements, from the flux
 //! observer's samples, from Σ v_x just before each sync point and half-way between them.
 //! The events of grains that stay still bound what any scheme that leaves moving grains
