@@ -122,27 +122,27 @@ const QUOTES: &[Quote] = &[
     Quote {
         sweep: "sensitivity-log",
         source: Source::Fit("log;fluid.kappa=0.921", "quadratic_shifted", "u_t"),
-        text: "2.891 ± 0.091",
+        text: "2.927 ± 0.064",
     },
     Quote {
         sweep: "sensitivity-log",
         source: Source::Fit("log;drag.cd_rho=0.65", "quadratic_shifted", "u_t"),
-        text: "0.4197 ± 0.0015",
+        text: "0.4190 ± 0.0011",
     },
     Quote {
         sweep: "sensitivity-log",
         source: Source::Flux("log;grains.init.layers=12", 5.0),
-        text: "341.61 ± 0.21",
+        text: "341.22 ± 0.41",
     },
     Quote {
         sweep: "sensitivity-log",
         source: Source::Flux("log;drag.cd_rho=0.65", 20.0),
-        text: "983.50 ± 0.18",
+        text: "983.62 ± 0.15",
     },
     Quote {
         sweep: "sensitivity-log",
         source: Source::Hop("log;fluid.y0=0.25", "onset"),
-        text: "1.863 ± 0.018",
+        text: "1.910 ± 0.052",
     },
 ];
 
