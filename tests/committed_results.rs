@@ -26,7 +26,7 @@ const COMMITTED: [&str; 6] = [
 /// Sweeps in progress across sessions: only their `sweep.json`, finished job files and
 /// checkpoints are let through, so the next session resumes them (they join COMMITTED,
 /// without their job files, when their summary is committed).
-const IN_PROGRESS: [&str; 0] = [];
+const IN_PROGRESS: [&str; 1] = ["reference-moving"];
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
