@@ -93,19 +93,9 @@ impl Simulation {
                     v_scale,
                     f64::INFINITY,
                 );
-                consider(tau, contact_between(g, i, j));
+                consider(tau, Contact::between(i, j, g[i].asleep, g[j].asleep));
             }
         }
         best
-    }
-}
-
-/// The contact of grains `i < j`, as the loop reports it: a sleeper contact (flyer first)
-/// when one of them sleeps.
-fn contact_between(g: &[crate::grain::Grain], i: usize, j: usize) -> Contact {
-    match (g[i].asleep, g[j].asleep) {
-        (false, true) => Contact::Sleeper(i, j),
-        (true, false) => Contact::Sleeper(j, i),
-        _ => Contact::Pair(i, j),
     }
 }

@@ -26,6 +26,18 @@ pub enum Contact {
 }
 
 impl Contact {
+    /// The contact of grains `i` (first) and `j`, given which of them sleeps: a sleeper
+    /// contact, flyer first, when one does. The one rule the loop and the brute-force
+    /// search both classify a two-grain contact by.
+    #[inline]
+    pub fn between(i: GrainId, j: GrainId, i_asleep: bool, j_asleep: bool) -> Self {
+        match (i_asleep, j_asleep) {
+            (false, true) => Contact::Sleeper(i, j),
+            (true, false) => Contact::Sleeper(j, i),
+            _ => Contact::Pair(i, j),
+        }
+    }
+
     /// The same contact with a pair's grains in id order: what two readings of one
     /// collision (the loop's and a brute-force search's) agree on.
     #[inline]

@@ -74,11 +74,8 @@ impl Simulation {
                 partner_count,
             } if self.scratch.sched.count[partner as usize] == partner_count => {
                 let j = partner as usize;
-                Some(if self.state.grains.grains[j].asleep {
-                    Contact::Sleeper(i, j)
-                } else {
-                    Contact::Pair(i, j)
-                })
+                let g = &self.state.grains.grains;
+                Some(Contact::between(i, j, g[i].asleep, g[j].asleep))
             }
             EventKind::Plate => Some(Contact::Plate(i)),
             EventKind::TopWall => Some(Contact::TopWall(i)),
