@@ -71,6 +71,27 @@ fn negative_u_star_is_refused_with_its_position() {
 }
 
 #[test]
+fn a_burst_rule_out_of_range_is_refused_by_name() {
+    let with = |rule: &str| {
+        tiny_def("x", 1.0, &[2.0], &[], 1).replacen('{', &format!(r#"{{"bursts": {rule}, "#), 1)
+    };
+    let msg = run_refused("bursts-k0", &with(r#"{"k": 0}"#));
+    assert!(
+        msg.contains("def.json") && msg.contains("`bursts.k`: 0: must be finite and > 0"),
+        "{msg}"
+    );
+    let msg = run_refused("bursts-kneg", &with(r#"{"k": -2}"#));
+    assert!(msg.contains("`bursts.k`: -2"), "{msg}");
+    let msg = run_refused("bursts-floor", &with(r#"{"q_floor": -0.1}"#));
+    assert!(
+        msg.contains("`bursts.q_floor`") && msg.contains(">= 0"),
+        "{msg}"
+    );
+    let msg = run_refused("bursts-field", &with(r#"{"kk": 5}"#));
+    assert!(msg.contains("bursts") && msg.contains("kk"), "{msg}");
+}
+
+#[test]
 fn invalid_scenario_value_names_the_field() {
     let def = tiny_def("x", 1.0, &[2.0], &[], 1).replace(r#""t_end": 1"#, r#""t_end": -1"#);
     let msg = run_refused("bad-value", &def);

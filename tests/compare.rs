@@ -1,8 +1,9 @@
 //! `sweep compare REF DIR`: a sweep compared with itself run again agrees exactly (z = 0,
 //! PDF p = 1, the same events: the engine is deterministic); one whose physics differs
 //! (doubled gravity) is flagged; a reference whose job files are gone is read from its
-//! summary.h5 and gives the same z for every statistic a summary keeps; sweeps without a
-//! common point, or with neither job files nor a summary, give a one-line error.
+//! summary.h5 and gives the same z for every statistic a summary keeps; `--until` reads a
+//! longer run's prefix as the shorter run itself; sweeps without a common point, or with
+//! neither job files nor a summary, give a one-line error.
 
 #[path = "support.rs"]
 mod support;
@@ -15,11 +16,16 @@ fn run_sweep(dir: &Path, name: &str, text: &str) -> PathBuf {
 }
 
 fn compare_json(reference: &Path, test: &Path) -> serde_json::Value {
+    compare_json_with(reference, test, &[])
+}
+
+fn compare_json_with(reference: &Path, test: &Path, extra: &[&str]) -> serde_json::Value {
     let text = ok(sweep()
         .arg("compare")
         .arg(reference)
         .arg(test)
-        .arg("--json"));
+        .arg("--json")
+        .args(extra));
     serde_json::from_str(&text).unwrap()
 }
 
@@ -109,6 +115,85 @@ fn a_reference_without_job_files_is_read_from_its_summary() {
     let table = ok(sweep().arg("compare").arg(&a).arg(&c));
     assert!(table.contains("(read from its summary.h5)"), "{table}");
     assert!(table.contains("events not recorded"), "{table}");
+}
+
+#[test]
+fn until_reads_a_longer_run_as_the_shorter_run_itself() {
+    // The engine is deterministic and samples before an interval ends, so the first 3 t0
+    // of a 6 t0 job are that job's scenario run to 3 t0: read up to 3, every scalar is
+    // what the engine found for the shorter run, bit for bit.
+    let d = scratch("compare-until");
+    let def = write(&d, "long.json", &tiny_def("long", 6.0, &[6.0], &[], 2));
+    let long = d.join("long");
+    ok(sweep().arg("run").arg(&def).arg("--out").arg(&long));
+    let expanded = sweep::define::read_definition(&def).unwrap();
+    let job = &expanded.jobs[0];
+    let path = long.join("jobs").join(format!("{}.h5", job.id));
+    let record = sweep::store::read_job(&path).unwrap();
+    let mut scenario: serde_json::Value = serde_json::from_str(&record.meta.scenario_json).unwrap();
+    scenario["run"]["t_end"] = 3.0.into();
+    let scenario_file = write(&d, "short.json", &scenario.to_string());
+    let short_h5 = d.join("short.h5");
+    ok(sweep()
+        .args(["single", "--scenario"])
+        .arg(&scenario_file)
+        .arg("--out")
+        .arg(&short_h5));
+    let short = sweep::store::read_job(&short_h5).unwrap();
+    let read = sweep::analyze::window::until(job, &record, &path, 3.0).unwrap();
+    let pairs = [
+        (read.q_sat, short.q_sat),
+        (read.q_sat_stderr, short.q_sat_stderr),
+        (read.transient_length, short.transient_length),
+        (read.q_creep_sat, short.q_creep_sat),
+        (read.q_saltation_sat, short.q_saltation_sat),
+    ];
+    for (k, (a, b)) in pairs.iter().enumerate() {
+        assert_eq!(
+            a.to_bits(),
+            b.to_bits(),
+            "statistic {k}: {a} read up to 3, {b} run to 3"
+        );
+    }
+    assert_ne!(
+        read.q_sat, record.q_sat,
+        "a window that changes nothing tests nothing"
+    );
+
+    // Through the command: --until past the end is the whole run, as the engine read it.
+    let past = compare_json_with(&long, &long, &["--until", "100"]);
+    let whole = compare_json(&long, &long);
+    assert_eq!(
+        scalar(&past["points"][0], "q_sat"),
+        scalar(&whole["points"][0], "q_sat"),
+        "{past}"
+    );
+    let err = fails(
+        sweep()
+            .arg("compare")
+            .arg(&long)
+            .arg(&long)
+            .args(["--until", "0"]),
+    );
+    assert!(err.contains("--until must be > 0 (got 0)"), "{err}");
+    let published = d.join("published");
+    std::fs::create_dir_all(&published).unwrap();
+    ok(sweep().arg("aggregate").arg(&long));
+    for f in ["sweep.json", "summary.h5"] {
+        std::fs::copy(long.join(f), published.join(f)).unwrap();
+    }
+    let err = fails(
+        sweep()
+            .arg("compare")
+            .arg(&published)
+            .arg(&long)
+            .args(["--until", "3"]),
+    );
+    assert!(
+        err.contains("--until") && err.contains("no job files"),
+        "{err}"
+    );
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
 }
 
 #[test]

@@ -260,7 +260,93 @@ fn the_report_holds_every_figure_and_fit_and_nothing_from_outside() {
         "a temporary is left"
     );
 
+    // Runs of 2 t0 end before the burst rule's default settle time of 5 t0: no job has a
+    // sample to look for bursts in, so no burst figure, and the page says why.
+    let bursts = doc.select(&sel("h2#bursts + p.note")).next().map(text_of);
+    assert!(
+        bursts
+            .as_deref()
+            .is_some_and(|t| t.starts_with("No burst figure: no job is intermittent")),
+        "{bursts:?}"
+    );
+    assert!(!out.join("plots/bursts.svg").exists());
+
     browser_renders(&path, &d);
+}
+
+#[test]
+fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
+    // k = 1 so that the noise of these 3 t0 runs has bursts; settle 0.5 leaves 25 samples.
+    let d = scratch("report-bursts");
+    let text = tiny_def("bursty", 3.0, &[1.0, 2.0, 8.0], &[], 2).replacen(
+        '{',
+        r#"{"bursts": {"k": 1, "settle": 0.5}, "#,
+        1,
+    );
+    let out = run_definition(&d, "bursty", &text, "out");
+    let table = ok(sweep().arg("aggregate").arg(&out));
+    let line = table
+        .lines()
+        .find(|l| l.starts_with("bursts (q > max(0.02, median + 1 s) after t = 0.5): "))
+        .unwrap_or_else(|| panic!("no burst line in:\n{table}"));
+    assert!(line.contains(" of 6 jobs; per t0 at u* "), "{line}");
+
+    let s = sweep::store::read_summary(&out.join("summary.h5")).unwrap();
+    let b = s.bursts.as_ref().expect("burst tables");
+    assert_eq!((b.k, b.q_floor, b.settle), (1.0, 0.02, 0.5));
+    assert_eq!(b.waiting_edges.len(), 25);
+    let j = &b.jobs;
+    assert_eq!(j.count.len(), 6);
+    assert!(j.count.iter().any(|&c| c > 0), "no burst at k = 1: {j:?}");
+    for k in 0..6 {
+        assert!(
+            j.threshold[k].is_finite() && j.threshold[k] >= 0.02,
+            "{j:?}"
+        );
+        // 25 samples of 0.1 t0 after t = 0.5.
+        assert!((j.rate[k] * 2.5 - j.count[k] as f64).abs() < 1e-9, "{j:?}");
+        assert!((0.0..0.5).contains(&j.time_fraction[k]), "{j:?}");
+        assert_eq!(j.intermittent[k], 1, "k >= 0.675 keeps bursts under half");
+        assert_eq!(j.mean_duration[k].is_nan(), j.count[k] == 0, "{j:?}");
+    }
+    let (e, p) = (&s.ensembles[0], &b.ensembles[0]);
+    let bins = b.waiting_edges.len() - 1;
+    for i in 0..e.u_star.len() {
+        let at: Vec<usize> = (0..6)
+            .filter(|&k| s.jobs.u_star[k] == e.u_star[i])
+            .collect();
+        assert_eq!(p.n_intermittent[i], at.len() as u64);
+        assert_eq!(p.count[i], at.iter().map(|&k| j.count[k]).sum::<u64>());
+        let mean = at.iter().map(|&k| j.rate[k]).sum::<f64>() / at.len() as f64;
+        assert!((p.rate_mean[i] - mean).abs() < 1e-12, "{p:?}");
+        let waits: u64 = at.iter().map(|&k| j.count[k].saturating_sub(1)).sum();
+        let hist = &p.waiting_hist[i * bins..(i + 1) * bins];
+        assert_eq!(hist.iter().sum::<f64>(), waits as f64, "{p:?}");
+    }
+
+    // The figure, in `sweep plot`'s output and on the page with the rule under it.
+    ok(sweep().arg("report").arg(&out));
+    assert!(out.join("plots/bursts.svg").exists() && out.join("plots/bursts.png").exists());
+    let page = Html::parse_document(&std::fs::read_to_string(out.join("report.html")).unwrap());
+    let fig = page
+        .select(&sel("h2#bursts + figure#fig-bursts"))
+        .next()
+        .expect("the burst figure under its heading");
+    let labels: Vec<String> = fig.select(&sel("text")).map(text_of).collect();
+    assert!(
+        labels.iter().any(|t| t.contains("burst rate")),
+        "{labels:?}"
+    );
+    let reading = page
+        .select(&sel("figure#fig-bursts + p.note"))
+        .next()
+        .map(text_of)
+        .unwrap();
+    assert!(
+        reading.contains("k = 1, q_floor = 0.02") && reading.contains("after t = 0.5 t0"),
+        "{reading}"
+    );
+    assert_eq!(page.select(&sel("figure[id=\"fig-bursts\"]")).count(), 1);
 }
 
 /// Renders the page in headless Chromium: its DOM after load holds the sections and the

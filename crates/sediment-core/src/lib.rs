@@ -127,6 +127,40 @@
 //! (grains with their clocks and TC stamps, RNG, schedule indices, observers, counters);
 //! [`Simulation::restore`] rebuilds the scratch exactly as the uninterrupted run does, so
 //! a resumed run is bit-identical to one that never stopped (`tests/checkpoint.rs`).
+//! The last sync point of a run has no opening half kick (there is no next interval), so
+//! under Strang a run ends on the state its last sample read.
+//!
+//! ## Starting from another run's bed ([`BedState`])
+//! A fresh run builds its initial state from `grains.init` and the seed ([`bed`]).
+//! [`Simulation::from_bed`] starts a run from the grains another run ended with instead
+//! (continuation: the run at the next u* of a chain starts where the one before stopped).
+//! [`Simulation::bed_state`], taken at the end of a run before [`Simulation::finish`],
+//! holds what carries over: each grain's position, velocity and radius, and the box
+//! (serde; a JSON round trip with `float_roundtrip` keeps every bit). Everything else is
+//! the new run's own:
+//! - **its scenario**: u*, profile, drag, observers, run length and seed are the new
+//!   scenario's, and the run starts at t = 0 with its own t = 0 sample, counters and
+//!   ledgers. The seed draws nothing: it only builds fresh beds, so a run from a bed is
+//!   the same for every seed;
+//! - **clocks**: every grain's clock restarts at t = 0, and its TC clock as never
+//!   collided. A grain that collided less than t_c before the end of the old run has its
+//!   next contact inelastic where the old run would have made it elastic: one contact per
+//!   resting pair, within the first t_c;
+//! - **sleep**: every grain starts awake, with no rest spell behind it. The next run's
+//!   fluid differs, so a grain still under the old fluid may not be still under the new
+//!   one: the stillness policy re-establishes sleep within one window (1 t0 by default)
+//!   wherever the bed stays still;
+//! - **velocities are kept exactly**. The old run ended on its closing half kick (Lie:
+//!   its full kick), and the new run opens with its own half kick (Lie: none), so the
+//!   junction is one ordinary step whose two halves use the old and the new fluid: at the
+//!   same u*, the grains after the new run's opening kick are bit for bit those of a run
+//!   that never stopped (`tests/from_bed.rs`).
+//!
+//! The bed must fit the scenario ([`BedState::check_fits`], [`SimError::Bed`] naming the
+//! mismatch): the same box, the grain count and sizes a fresh state of its `grains`
+//! section has (in any order), every grain finite and inside the box, no overlap beyond
+//! round-off ([`BED_MAX_OVERLAP`], the stress suite's 10⁻⁹ of a contact distance). The
+//! same scenario and bed give the same run bit for bit.
 //!
 //! ## Sleeping grains: the quiescent-bed shortcut (`sleep`, off in the model)
 //! A bed at rest costs events at rates near 1/t_c per contact and carries no flux. The
@@ -414,7 +448,8 @@ pub use output::{
 pub use regimes::{GrainClass, RegimeNow, RegimeSnapshot};
 pub use scenario::{Profile, Scenario, ScenarioError};
 pub use simulation::{
-    Checkpoint, EnergyLedger, EventBudget, EventHandler, MomentumLedger, SimError, Simulation,
+    BedGrain, BedMismatch, BedState, Checkpoint, EnergyLedger, EventBudget, EventHandler,
+    MomentumLedger, SimError, Simulation, BED_MAX_OVERLAP,
 };
 
 /// Version of the engine, stored in every job file.

@@ -163,16 +163,21 @@ transient length as z = (test - ref) / combined standard error over seeds (|z| >
 velocity PDF by a permutation test on the seeds' PDFs (p < 0.05 flagged), and the cost as events \
 and wall seconds per job. The test sweep needs its job files; a reference without any (a committed \
 overnight sweep keeps only summary.h5) is read from its summary.h5, which gives every z but no PDF \
-test and no event ratio.
+test and no event ratio. With --until T every job of both sweeps is read as if its run had ended at T (its steady state found again by the engine's estimator over the samples up to T; the PDF stays the whole run's): runs of different lengths compare on equal windows.
 
-Example:
-  sweep run sweeps/bench/sleeping-floor-v01-log.json && sweep compare results/log results/sleeping-floor-v01-log"
+Examples:
+  sweep run sweeps/bench/sleeping-floor-v01-log.json && sweep compare results/log results/sleeping-floor-v01-log
+  sweep compare results/reference-moving results/fast-default-front-v01 --until 60"
 )]
 pub struct CompareArgs {
     /// The reference sweep's results directory.
     pub reference: PathBuf,
     /// The sweep to test against it.
     pub test: PathBuf,
+    /// Read both sweeps' jobs as if every run had ended at this time (t0), > 0: equal
+    /// windows for runs of different lengths (needs both sweeps' job files).
+    #[arg(long, value_name = "T")]
+    pub until: Option<f64>,
     /// One JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -182,7 +187,8 @@ pub struct CompareArgs {
 #[derive(Args, Debug)]
 #[command(after_help = "Examples:
   sweep single --profile log --u-star 20 --seed 1 --t-end 100 --out run.h5
-  sweep single --scenario my.json --set box.width=16 --set drag.scheme=lie --out run.h5")]
+  sweep single --scenario my.json --set box.width=16 --set drag.scheme=lie --out run.h5
+  sweep single --u-star 2 --t-end 50 --start-from run.h5 --out next.h5   # continue run.h5's bed at u* = 2")]
 pub struct SingleArgs {
     #[command(flatten)]
     pub scene: SceneArgs,
@@ -192,6 +198,12 @@ pub struct SingleArgs {
     /// Job file to write.
     #[arg(long)]
     pub out: PathBuf,
+    /// Start from the final bed of this job file (of `sweep single` or a sweep) instead of
+    /// a fresh one: the grains' positions, velocities and radii carry over, everything else
+    /// is this command's scenario from t = 0 (its u*, t_end, observers). The bed must fit
+    /// the scenario: the same box, grain count and sizes.
+    #[arg(long, value_name = "JOB.h5")]
+    pub start_from: Option<PathBuf>,
     /// Wall seconds between checkpoints (kept in <out>.ckpt.json).
     #[arg(long, default_value_t = define::DEFAULT_CHECKPOINT_SECONDS)]
     pub checkpoint_seconds: f64,
@@ -265,7 +277,14 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
             Ok(())
         }
         Command::Compare(a) => {
-            let c = compare::run(&SweepDir::new(&a.reference), &SweepDir::new(&a.test))?;
+            if let Some(t) = a.until {
+                anyhow::ensure!(t.is_finite() && t > 0.0, "--until must be > 0 (got {t})");
+            }
+            let c = compare::run(
+                &SweepDir::new(&a.reference),
+                &SweepDir::new(&a.test),
+                a.until,
+            )?;
             if a.json {
                 output::json(&c);
             } else {
@@ -455,8 +474,19 @@ fn cmd_plot(a: &DirArgs) -> anyhow::Result<()> {
 
 fn cmd_single(a: &SingleArgs) -> anyhow::Result<()> {
     let overrides = a.scene.overrides(Numerics::Production, a.t_end, &[]);
+    let scenario = single::build_scenario(&overrides)?;
+    let start = match &a.start_from {
+        Some(path) if a.movie.is_some() => bail!(
+            "--movie replays the run from the scenario's fresh bed, which a --start-from run \
+             ({}) did not start from: leave one of them out",
+            path.display()
+        ),
+        Some(path) => Some((path.clone(), single::start_bed(path, &scenario)?)),
+        None => None,
+    };
     let cfg = SingleConfig {
-        scenario: single::build_scenario(&overrides)?,
+        scenario,
+        start,
         out: a.out.clone(),
         checkpoint_seconds: check_seconds(a.checkpoint_seconds)?,
         interactive: progress::interactive(),

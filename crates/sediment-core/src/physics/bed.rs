@@ -38,9 +38,23 @@ pub fn bed_size(s: &Scenario, layers: u32) -> usize {
     layers as usize * (s.domain.width / s.mean_diameter()).round().max(1.0) as usize
 }
 
-fn radii(s: &Scenario, n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
+/// The radii a fresh initial state of the scenario has, sorted ascending: what a bed handed
+/// on from another run must hold ([`crate::BedState`]). No RNG is drawn: the seed only
+/// shuffles which grain gets which size.
+pub fn initial_radii(s: &Scenario) -> Vec<f64> {
+    let mut r = match s.grains.init {
+        InitialState::Bed { layers, .. } => size_mix(s, bed_size(s, layers)),
+        InitialState::Lattice { n, .. } => size_mix(s, n as usize),
+        InitialState::Explicit { ref grains } => grains.iter().map(|e| 0.5 * e.d).collect(),
+    };
+    r.sort_by(f64::total_cmp);
+    r
+}
+
+/// `n` radii, exactly round(n × large_fraction) large ones first.
+fn size_mix(s: &Scenario, n: usize) -> Vec<f64> {
     let n_large = (n as f64 * s.grains.large_fraction).round() as usize;
-    let mut r: Vec<f64> = (0..n)
+    (0..n)
         .map(|k| {
             let d = if k < n_large {
                 s.grains.d_large
@@ -49,7 +63,11 @@ fn radii(s: &Scenario, n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
             };
             0.5 * d
         })
-        .collect();
+        .collect()
+}
+
+fn radii(s: &Scenario, n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    let mut r = size_mix(s, n);
     r.shuffle(rng);
     r
 }
@@ -167,6 +185,25 @@ mod tests {
         // Six layers of ~0.5 diameters: compact means the top is well below 2× that.
         let top = a.grains.iter().map(|g| g.y).fold(0.0, f64::max);
         assert!(top < 6.0 * 0.52 * 1.3, "bed top at {top}");
+    }
+
+    #[test]
+    fn initial_radii_are_the_fresh_states_radii_for_every_seed() {
+        let mut s = Scenario::default();
+        for seed in [1, 2] {
+            let mut a: Vec<f64> = initial_grains(&s, &mut ChaCha8Rng::seed_from_u64(seed))
+                .grains
+                .iter()
+                .map(|g| g.radius)
+                .collect();
+            a.sort_by(f64::total_cmp);
+            assert_eq!(a, initial_radii(&s));
+        }
+        s.grains.init = InitialState::Lattice { n: 10, speed: 0.0 };
+        assert_eq!(
+            initial_radii(&s),
+            [[0.25; 8].as_slice(), &[0.3; 2]].concat()
+        );
     }
 
     #[test]

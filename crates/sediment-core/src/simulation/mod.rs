@@ -8,12 +8,14 @@
 //! grains involved to now, execute, bump their counters, re-predict them. Stale entries are
 //! re-predicted when they reach the top.
 
+mod bed_state;
 mod checkpoint;
 mod guard;
 mod hook;
 mod predict;
 mod sleep;
 
+pub use bed_state::{BedGrain, BedMismatch, BedState, BED_MAX_OVERLAP};
 pub use checkpoint::Checkpoint;
 pub use guard::{TrapReport, TrappedGrain};
 pub use hook::{EventBudget, EventHandler};
@@ -50,6 +52,10 @@ pub enum SimError {
     /// A checkpoint does not describe a consistent state.
     #[error("checkpoint rejected: {0}")]
     Checkpoint(String),
+    /// A bed handed on from another run does not fit the scenario
+    /// ([`Simulation::from_bed`]).
+    #[error("bed state rejected: {0}")]
+    Bed(#[from] BedMismatch),
     /// An invariant broke (NaN, grain outside the box, event in the past).
     #[error("numerical failure at t = {t}: {what}")]
     Numerical {
@@ -249,8 +255,18 @@ impl Simulation {
     /// Validates the scenario, builds the initial state and takes the t = 0 sample.
     pub fn new(scenario: &Scenario) -> Result<Self, SimError> {
         scenario.validate()?;
-        let mut rng = ChaCha8Rng::seed_from_u64(scenario.run.seed);
+        let mut rng = Self::rng(scenario);
         let grains = initial_grains(scenario, &mut rng);
+        Ok(Simulation::start_with(scenario, grains, rng))
+    }
+
+    /// The run's RNG, seeded from `run.seed`; only a fresh initial state draws from it.
+    fn rng(scenario: &Scenario) -> ChaCha8Rng {
+        ChaCha8Rng::seed_from_u64(scenario.run.seed)
+    }
+
+    /// A run of the (validated) `scenario` from `grains` at t = 0, its t = 0 sample taken.
+    fn start_with(scenario: &Scenario, grains: GrainSet, rng: ChaCha8Rng) -> Self {
         let state = State {
             scenario: scenario.clone(),
             grains,
@@ -268,7 +284,7 @@ impl Simulation {
         };
         let mut sim = Simulation::from_state(state);
         sim.start();
-        Ok(sim)
+        sim
     }
 
     fn from_state(state: State) -> Self {
@@ -596,23 +612,29 @@ impl Simulation {
         }
         self.check_state()?;
         let dt = p.dt_drag;
-        match p.scheme {
-            KickScheme::Lie => {
-                self.take_samples_at_sync(t_sync);
-                self.kick(dt);
-            }
-            KickScheme::Strang if self.sample_due_at(t_sync) => {
-                self.kick(0.5 * dt);
-                self.take_samples_at_sync(t_sync);
-                self.kick(0.5 * dt);
-            }
-            KickScheme::Strang => self.kick(dt),
+        // Strang: the closing half kick of the interval that ends here, then the samples
+        // (where none is due, it merges with the next opening half below).
+        let sample_due = self.sample_due_at(t_sync);
+        if p.scheme == KickScheme::Strang && sample_due {
+            self.kick(0.5 * dt);
         }
-        self.state.counters.kicks += 1;
+        self.take_samples_at_sync(t_sync);
         self.state.syncs += 1;
         let (scenario, flux) = (&self.state.scenario, self.state.observers.flux());
         self.state.stopped = stopping::at_sync(scenario, self.state.syncs, t_sync >= p.t_end, flux);
-        if t_sync >= p.t_end || self.state.stopped.is_some() {
+        let last = t_sync >= p.t_end || self.state.stopped.is_some();
+        // Lie: the interval's full kick, after its samples. Strang: the next interval's
+        // opening half, which the last sync point does not have: a run ends on the state
+        // its last sample read, which a run started from its bed opens with its own half
+        // kick (`Simulation::from_bed`).
+        match p.scheme {
+            KickScheme::Lie => self.kick(dt),
+            KickScheme::Strang if sample_due && last => {}
+            KickScheme::Strang if sample_due || last => self.kick(0.5 * dt),
+            KickScheme::Strang => self.kick(dt),
+        }
+        self.state.counters.kicks += 1;
+        if last {
             self.state.finished = true;
             return Ok(());
         }

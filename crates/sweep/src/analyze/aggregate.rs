@@ -2,8 +2,8 @@
 //! weighted by the standard errors, the printed table and `DIR/summary.h5`.
 //!
 //! Owns the statistics (mean, standard error of the mean, transient mean, mean PDF) and
-//! which points go to the fitter. The least-squares fitting itself is [`crate::analyze::fit`]; the
-//! file format is [`crate::store`].
+//! which points go to the fitter. The least-squares fitting itself is [`crate::analyze::fit`],
+//! the bursts in q(t) [`crate::analyze::bursts`]; the file format is [`crate::store`].
 //!
 //! Standard error per u*: with n ≥ 2 seeds, the sample standard deviation of the seeds'
 //! saturated fluxes over √n (it includes the seed-to-seed spread, which the per-run batch
@@ -13,7 +13,7 @@
 
 use crate::analyze::fit::{self, FitResult};
 use crate::analyze::stats;
-use crate::analyze::{headline, movies, regimes};
+use crate::analyze::{bursts, headline, movies, regimes};
 use crate::define::{Expanded, FitRange, SweepJob};
 use crate::laws::Law;
 use crate::results::status::{self, JobState};
@@ -55,6 +55,7 @@ pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
     let ensembles = ensembles(&records)?;
     let fits = fit_all(&ensembles, &expanded, &records);
     let fit_records: Vec<FitRecord> = fits.iter().filter_map(fit_record).collect();
+    let bursts = bursts::tables(&expanded.def.bursts, &records, &ensembles);
     let summary = Summary {
         headline: headline::rows(&ensembles, &fit_records),
         sweep_name: expanded.def.name.clone(),
@@ -63,6 +64,7 @@ pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
         jobs: job_columns(&records),
         ensembles,
         fits: fit_records,
+        bursts: Some(bursts),
     };
     Ok(Aggregate {
         summary,
@@ -380,6 +382,7 @@ pub fn table(agg: &Aggregate) -> String {
         }
         out.push_str(&pdf_range_warning(e));
         out.push_str(&regimes_lines(e));
+        out.push_str(&burst_line(&agg.summary, e));
         out.push_str("fits (weighted by q_sem):\n");
         for a in agg.fits.iter().filter(|a| a.ensemble == e.label) {
             out.push_str(&fit_line(a));
@@ -389,6 +392,57 @@ pub fn table(agg: &Aggregate) -> String {
         out.push_str(&headline_lines(&agg.summary.headline));
     }
     out
+}
+
+/// One line on the ensemble's bursts (empty without any): how many, in how many jobs,
+/// the rule, and the mean rate per t0 at each u* that has some.
+fn burst_line(sm: &Summary, e: &EnsembleTable) -> String {
+    let Some(b) = &sm.bursts else {
+        return String::new();
+    };
+    let mine: Vec<usize> = (0..sm.jobs.ensemble.len())
+        .filter(|&k| sm.jobs.ensemble[k] == e.label)
+        .collect();
+    let count: u64 = mine.iter().map(|&k| b.jobs.count[k]).sum();
+    if count == 0 {
+        return String::new();
+    }
+    let with = mine.iter().filter(|&&k| b.jobs.count[k] > 0).count();
+    let flagged = mine
+        .iter()
+        .filter(|&&k| b.jobs.intermittent[k] == 0)
+        .count();
+    let p = sm
+        .ensembles
+        .iter()
+        .position(|x| x.label == e.label)
+        .map(|i| &b.ensembles[i]);
+    let rates: Vec<String> = p.map_or(Vec::new(), |p| {
+        (0..e.u_star.len())
+            .filter(|&i| p.count[i] > 0)
+            .map(|i| {
+                format!(
+                    "{}: {}",
+                    e.u_star[i],
+                    crate::quote::pm(p.rate_mean[i], p.rate_sem[i])
+                )
+            })
+            .collect()
+    });
+    let left_out = if flagged > 0 {
+        format!(", {flagged} not intermittent and left out")
+    } else {
+        String::new()
+    };
+    format!(
+        "bursts (q > max({}, median + {} s) after t = {}, gaps < {} joined): {count} in {with} of {} jobs{left_out}; per t0 at u* {}\n",
+        b.q_floor,
+        b.k,
+        b.settle,
+        b.merge_gap,
+        mine.len(),
+        rates.join(", ")
+    )
 }
 
 /// The headline figures of every ensemble, a line each (`headline` of summary.h5).

@@ -23,9 +23,14 @@
 //! and q_saltation moments and its wall seconds. From a summary there is no PDF test (it
 //! keeps only the ensemble PDF) and no event ratio (it keeps no event counts). It writes
 //! nothing.
+//!
+//! `until`: both sweeps read over the same window, every job's scalars as if its run had
+//! ended at t = `until` ([`super::window`]); it needs both sweeps' job files. Runs of
+//! different lengths compare only this way where q still relaxes.
 
 use super::aggregate::{self, grouped};
 use super::stats::{self, MeanSem};
+use super::window;
 use crate::results::sweep_dir::SweepDir;
 use crate::store::{self, JobRecord, Summary};
 use anyhow::{bail, Context};
@@ -136,19 +141,29 @@ struct SeedPdfs {
 type Points = BTreeMap<String, Vec<(f64, Side)>>;
 
 /// Compares the finished jobs of `test` with those of `reference` (or, when `reference`
-/// has no job files but a summary.h5, with that).
-pub fn run(reference: &SweepDir, test: &SweepDir) -> anyhow::Result<Comparison> {
-    let (test_name, test_points) = from_job_files(test)?;
-    let (ref_name, ref_points, reference_source) =
-        if has_job_files(reference) || !reference.summary().exists() {
-            let (name, points) = from_job_files(reference)?;
-            (name, points, "job files")
-        } else {
-            let path = reference.summary();
-            let sm = store::read_summary(&path)
-                .with_context(|| format!("reading the reference's {}", path.display()))?;
-            (sm.sweep_name.clone(), from_summary(&sm), "summary.h5")
-        };
+/// has no job files but a summary.h5, with that), each job read up to `until` if given.
+pub fn run(
+    reference: &SweepDir,
+    test: &SweepDir,
+    until: Option<f64>,
+) -> anyhow::Result<Comparison> {
+    let (test_name, test_points) = from_job_files(test, until)?;
+    let (ref_name, ref_points, reference_source) = if has_job_files(reference)
+        || !reference.summary().exists()
+    {
+        let (name, points) = from_job_files(reference, until)?;
+        (name, points, "job files")
+    } else if until.is_some() {
+        bail!(
+            "--until reads every job's q(t) again, and {} has no job files (only its summary.h5)",
+            reference.root.display()
+        );
+    } else {
+        let path = reference.summary();
+        let sm = store::read_summary(&path)
+            .with_context(|| format!("reading the reference's {}", path.display()))?;
+        (sm.sweep_name.clone(), from_summary(&sm), "summary.h5")
+    };
     let mut points = Vec::new();
     for (label, test_at) in &test_points {
         let Some(ref_at) = ref_points.get(label) else {
@@ -185,9 +200,14 @@ fn has_job_files(dir: &SweepDir) -> bool {
     })
 }
 
-/// A sweep's points from its finished job files.
-fn from_job_files(dir: &SweepDir) -> anyhow::Result<(String, Points)> {
-    let (def, records) = aggregate::finished_records(dir)?;
+/// A sweep's points from its finished job files, each read up to `until` if given.
+fn from_job_files(dir: &SweepDir, until: Option<f64>) -> anyhow::Result<(String, Points)> {
+    let (def, mut records) = aggregate::finished_records(dir)?;
+    if let Some(t) = until {
+        for (job, record) in &mut records {
+            *record = window::until(job, record, &dir.job_h5(&job.id), t)?;
+        }
+    }
     let points = grouped(&records)
         .into_iter()
         .map(|(label, at)| {

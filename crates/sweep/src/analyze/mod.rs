@@ -1,16 +1,18 @@
 //! From job files to numbers: the small statistics every caller shares ([`stats`]),
 //! ensembles over seeds and the `sweep aggregate` command ([`aggregate`]), the flux-law
-//! fits ([`fit`]), each ensemble's headline figures ([`headline`]), the creep/saltation split across u* ([`regimes`]), the movie clips a
-//! report shows ([`movies`]) and the point-by-point
+//! fits ([`fit`]), each ensemble's headline figures ([`headline`]), the creep/saltation split across u* ([`regimes`]), the bursts in each
+//! job's q(t) ([`bursts`]), the movie clips a report shows ([`movies`]) and the point-by-point
 //! comparison of two sweeps, the bias test of a numerical shortcut ([`compare`]).
 //!
 //! Reads job files through [`crate::store`] and writes `summary.h5` through it; draws
 //! nothing (that is [`crate::figures`], which reads the summary).
 
 pub mod aggregate;
+pub mod bursts;
 pub mod compare;
 pub mod fit;
 pub mod headline;
 pub mod movies;
 pub mod regimes;
 pub mod stats;
+pub mod window;

@@ -123,6 +123,7 @@ impl Expanded {
 /// in list order, last key fastest), then seed index.
 pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
     check_header(&def)?;
+    def.bursts.check()?;
     let base = scenario_value_with(&effective_base(&def), "base")?;
     let combos = vary_combinations(&def.vary, def.vary_mode)?;
     let mut jobs = Vec::new();
@@ -487,6 +488,26 @@ mod tests {
         assert_ne!(ranged.fingerprint, plain.fingerprint);
         let ids = |e: &Expanded| e.jobs.iter().map(|j| j.id.clone()).collect::<Vec<_>>();
         assert_eq!(ids(&ranged), ids(&plain), "a fit range is no job parameter");
+    }
+
+    #[test]
+    fn a_burst_rule_enters_the_fingerprint_and_no_job_id() {
+        let plain = parse(DEF).unwrap();
+        let with = |rule: &str| DEF.replacen('{', &format!(r#"{{"bursts": {rule}, "#), 1);
+        // The defaults spelled out are no change at all (as if the section were absent).
+        let spelled = parse(&with(r#"{"k": 5, "q_floor": 0.02, "settle": 5}"#)).unwrap();
+        assert_eq!(spelled.fingerprint, plain.fingerprint);
+        let other = parse(&with(r#"{"settle": 1}"#)).unwrap();
+        assert_ne!(other.fingerprint, plain.fingerprint);
+        assert_eq!(other.def.bursts.settle, 1.0);
+        let ids = |e: &Expanded| e.jobs.iter().map(|j| j.id.clone()).collect::<Vec<_>>();
+        assert_eq!(ids(&other), ids(&plain), "a burst rule is no job parameter");
+        let msg = err_of(&with(r#"{"k": 0}"#));
+        assert!(
+            msg.contains("`bursts.k`: 0: must be finite and > 0"),
+            "{msg}"
+        );
+        assert!(err_of(&with(r#"{"q_flor": 1}"#)).contains("q_flor"));
     }
 
     const RANGED: &str = r#"{"name": "t", "seed": 7, "seeds": 1,

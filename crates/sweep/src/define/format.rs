@@ -3,10 +3,11 @@
 //! file into an expanded definition.
 //!
 //! Owns what a definition may say. What it means is [`super::expand`]'s (jobs), whether
-//! it is consistent is [`super::validate`]'s and [`super::fit_ranges`]'s, and what
-//! identifies it is [`super::identity`]'s. Touches no file but the definition it is asked
-//! to read.
+//! it is consistent is [`super::validate`]'s, [`super::fit_ranges`]'s and
+//! [`super::bursts`]'s, and what identifies it is [`super::identity`]'s. Touches no file
+//! but the definition it is asked to read.
 
+use super::bursts::BurstRule;
 use super::canonical::deep_merge;
 use sediment_core::Numerics;
 use serde::{Deserialize, Serialize};
@@ -62,6 +63,11 @@ pub struct SweepDef {
     /// when empty, so definitions without it keep their fingerprint.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub fits: BTreeMap<String, FitRange>,
+    /// The rule bursts in q(t) are found by at aggregation (analysis only, no job
+    /// parameter). Left out of the serialised form at its default, so definitions without
+    /// it keep their fingerprint.
+    #[serde(default, skip_serializing_if = "BurstRule::is_default")]
+    pub bursts: BurstRule,
 }
 
 /// How a definition's `vary` lists combine into ensembles.

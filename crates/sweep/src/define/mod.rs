@@ -7,6 +7,7 @@
 //! → [`crate::analyze`] (summary) → [`crate::figures`]. Nothing here touches a results
 //! directory or HDF5.
 
+pub mod bursts;
 pub mod canonical;
 pub mod cost;
 pub mod expand;
@@ -16,6 +17,7 @@ pub mod identity;
 pub mod scenario;
 pub mod validate;
 
+pub use bursts::BurstRule;
 pub use expand::{ensemble_label, expand, parse, read_definition, Expanded, SweepJob};
 pub use format::{
     from_json, DefError, FitRange, ProfileGrid, SweepDef, VaryMode, DEFAULT_CHECKPOINT_SECONDS,

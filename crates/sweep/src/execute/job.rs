@@ -1,5 +1,6 @@
-//! One job: scenario → simulation → `RunOutput`, with checkpoints every N wall seconds and
-//! resume from the last one.
+//! One job: scenario (and, for a continued run, the bed it starts from) → simulation →
+//! `RunOutput` and the final bed, with checkpoints every N wall seconds and resume from the
+//! last one.
 //!
 //! Owns the checkpoint file (`<id>.ckpt.json`: a small header, then the engine's
 //! `Checkpoint`, serialised with serde_json whose `float_roundtrip` keeps every f64
@@ -7,8 +8,9 @@
 //! [`crate::store`]) and knows nothing of terminals: progress goes to a callback.
 
 use crate::atomic;
+use crate::define::canonical::sha256_hex;
 use crate::execute::interrupt;
-use sediment_core::{Checkpoint, RunOutput, Scenario, SimError, Simulation};
+use sediment_core::{BedState, Checkpoint, RunOutput, Scenario, SimError, Simulation};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -30,6 +32,19 @@ pub struct JobSpec<'a> {
     pub ckpt_path: PathBuf,
     /// Wall seconds between checkpoints (0: after every engine step).
     pub checkpoint_seconds: f64,
+    /// The bed to start from instead of the scenario's fresh one (a continued run: another
+    /// job's final bed); a checkpoint of a run from another start is never resumed.
+    pub start: Option<&'a BedState>,
+}
+
+/// A finished job: its run and the bed it ended with (what the job file keeps so that a
+/// run can be continued from it).
+#[derive(Debug, Clone)]
+pub struct FinishedJob {
+    /// The run.
+    pub run: JobRun,
+    /// The grains at the end of the run ([`Simulation::bed_state`]).
+    pub final_bed: BedState,
 }
 
 /// A finished run.
@@ -85,19 +100,28 @@ pub struct Tick {
 struct CheckpointFile {
     job_id: String,
     params_hash: String,
+    /// [`start_digest`] of the bed the run started from; absent for a fresh start (so
+    /// checkpoints of fresh runs are as they were before continued runs existed).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
     sim_time: f64,
     t_end: f64,
     wall_seconds: f64,
     checkpoint: Checkpoint,
 }
 
-/// Runs a job to its end, resuming from its checkpoint if one of the same parameters
-/// exists; a stop signal checkpoints it and returns [`JobError::Interrupted`]. A checkpoint that does not parse, is of other parameters, or that the engine
-/// rejects is moved aside (`.rejected-N`) and the job starts from t = 0.
-pub fn run(spec: &JobSpec, on_tick: &mut dyn FnMut(Tick)) -> Result<JobRun, JobError> {
+/// Runs a job to its end, from the scenario's fresh bed or from `spec.start`, resuming
+/// from its checkpoint if one of the same parameters and start exists; a stop signal
+/// checkpoints it and returns [`JobError::Interrupted`]. A checkpoint that does not parse,
+/// is of other parameters or another start, or that the engine rejects is moved aside
+/// (`.rejected-N`) and the job starts from t = 0.
+pub fn run(spec: &JobSpec, on_tick: &mut dyn FnMut(Tick)) -> Result<FinishedJob, JobError> {
     let (mut sim, prior_wall) = match resume(spec) {
         Some(r) => r,
-        None => (Simulation::new(spec.scenario)?, 0.0),
+        None => match spec.start {
+            Some(bed) => (Simulation::from_bed(spec.scenario, bed)?, 0.0),
+            None => (Simulation::new(spec.scenario)?, 0.0),
+        },
     };
     let resumed_from = sim.time();
     let t_end = spec.scenario.run.t_end;
@@ -127,13 +151,24 @@ pub fn run(spec: &JobSpec, on_tick: &mut dyn FnMut(Tick)) -> Result<JobRun, JobE
     }
     on_tick(tick(&sim, t_end));
     let events = sim.counters().events();
+    let final_bed = sim.bed_state();
     let output = sim.finish();
-    Ok(JobRun {
+    let run = JobRun {
         output,
         wall_seconds: prior_wall + start.elapsed().as_secs_f64(),
         events,
         resumed_from,
         prior_wall_seconds: prior_wall,
+    };
+    Ok(FinishedJob { run, final_bed })
+}
+
+/// What identifies the bed a run started from in its checkpoint: sha256 of its JSON
+/// (every f64 exact), `None` for the scenario's fresh bed.
+fn start_digest(spec: &JobSpec) -> Option<String> {
+    spec.start.map(|bed| {
+        let text = serde_json::to_string(bed).expect("a bed state serialises");
+        sha256_hex(&text)
     })
 }
 
@@ -149,6 +184,7 @@ fn write_checkpoint(spec: &JobSpec, sim: &Simulation, wall_seconds: f64) -> Resu
     let file = CheckpointFile {
         job_id: spec.id.to_string(),
         params_hash: spec.params_hash.to_string(),
+        start: start_digest(spec),
         sim_time: sim.time(),
         t_end: spec.scenario.run.t_end,
         wall_seconds,
@@ -165,7 +201,7 @@ fn resume(spec: &JobSpec) -> Option<(Simulation, f64)> {
     let text = std::fs::read(&spec.ckpt_path).ok()?;
     let restored = serde_json::from_slice::<CheckpointFile>(&text)
         .ok()
-        .filter(|f| f.params_hash == spec.params_hash)
+        .filter(|f| f.params_hash == spec.params_hash && f.start == start_digest(spec))
         .and_then(|f| Some((Simulation::restore(f.checkpoint).ok()?, f.wall_seconds)));
     if restored.is_none() {
         reject(&spec.ckpt_path);
@@ -177,4 +213,109 @@ fn reject(path: &Path) {
     // Keep the evidence, but never resume it; failing to move it would only mean the next
     // run rejects it again.
     let _ = atomic::move_aside(path, "rejected");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("sweep-job-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    /// The engine's small bed (L = 8, three layers, log u* = 6) for 1 t0.
+    fn scenario() -> Scenario {
+        sediment_core::stress::small_bed(1.0)
+    }
+
+    fn spec<'a>(s: &'a Scenario, ckpt: PathBuf, start: Option<&'a BedState>) -> JobSpec<'a> {
+        JobSpec {
+            id: "0123456789abcdef",
+            params_hash: "abc",
+            scenario: s,
+            ckpt_path: ckpt,
+            checkpoint_seconds: 1e9,
+            start,
+        }
+    }
+
+    fn finished(spec: &JobSpec) -> (BedState, String) {
+        let f = run(spec, &mut |_| {}).unwrap();
+        (f.final_bed, serde_json::to_string(&f.run.output).unwrap())
+    }
+
+    /// A checkpoint of `spec`'s run (or of a run from `from`, when given) after `steps`.
+    fn checkpoint_after(spec: &JobSpec, from: Option<Option<&BedState>>, steps: usize) {
+        let start = from.unwrap_or(spec.start);
+        let mut sim = match start {
+            Some(bed) => Simulation::from_bed(spec.scenario, bed).unwrap(),
+            None => Simulation::new(spec.scenario).unwrap(),
+        };
+        for _ in 0..steps {
+            sim.step().unwrap();
+        }
+        let as_written = JobSpec {
+            start,
+            ..spec.clone()
+        };
+        write_checkpoint(&as_written, &sim, 0.5).unwrap();
+    }
+
+    #[test]
+    fn a_resumed_job_ends_on_the_same_bed_and_output_as_an_uninterrupted_one() {
+        let d = scratch("resume");
+        let s = scenario();
+        let spec = spec(&s, d.join("j.ckpt.json"), None);
+        let reference = finished(&spec);
+        assert_eq!(reference.0.t, 1.0);
+        // A checkpoint after every step, and a resume from one in the middle.
+        let every_step = JobSpec {
+            checkpoint_seconds: 0.0,
+            ..spec.clone()
+        };
+        assert_eq!(finished(&every_step), reference);
+        checkpoint_after(&spec, None, 37);
+        let resumed = run(&spec, &mut |_| {}).unwrap();
+        assert_eq!(resumed.run.resumed_from, 37.0 * s.drag.interval);
+        assert_eq!(resumed.run.prior_wall_seconds, 0.5);
+        let output = serde_json::to_string(&resumed.run.output).unwrap();
+        assert_eq!((resumed.final_bed, output), reference);
+    }
+
+    #[test]
+    fn a_job_from_a_bed_resumes_bit_identically_and_never_from_another_starts_checkpoint() {
+        let d = scratch("resume-bed");
+        let s = scenario();
+        let first = finished(&spec(&s, d.join("a.ckpt.json"), None)).0;
+        let mut next = s.clone();
+        next.fluid.u_star = 3.0;
+        let spec = spec(&next, d.join("b.ckpt.json"), Some(&first));
+        let reference = finished(&spec);
+        assert_ne!(reference.0, first);
+        // Its checkpoints name the start; a resume from one is bit-identical.
+        checkpoint_after(&spec, None, 50);
+        let header = || -> serde_json::Value {
+            serde_json::from_str(&std::fs::read_to_string(&spec.ckpt_path).unwrap()).unwrap()
+        };
+        assert_eq!(header()["start"], start_digest(&spec).unwrap());
+        let resumed = run(&spec, &mut |_| {}).unwrap();
+        assert_eq!(resumed.run.resumed_from, 50.0 * next.drag.interval);
+        assert_eq!(resumed.final_bed, reference.0);
+        // A checkpoint of the same scenario run from the fresh bed is set aside, not resumed.
+        checkpoint_after(&spec, Some(None), 50);
+        let fresh = run(&spec, &mut |_| {}).unwrap();
+        assert_eq!(fresh.run.resumed_from, 0.0);
+        assert_eq!(fresh.final_bed, reference.0);
+        assert!(d.join("b.ckpt.json.rejected-1").exists());
+        // A fresh run's checkpoint has no start field: as they were before.
+        let fresh_spec = JobSpec {
+            start: None,
+            ..spec.clone()
+        };
+        checkpoint_after(&fresh_spec, None, 1);
+        assert!(header().get("start").is_none(), "{}", header());
+    }
 }

@@ -10,7 +10,7 @@ use crate::atomic;
 use crate::define::cost::{self, Eta, Standing};
 use crate::define::SweepJob;
 use crate::execute::interrupt;
-use crate::execute::job::{self, JobError, JobRun, JobSpec};
+use crate::execute::job::{self, FinishedJob, JobError, JobRun, JobSpec};
 use crate::execute::progress::{Planned, Progress};
 use crate::results::lock::DirLock;
 use crate::results::status::{self, JobState};
@@ -68,7 +68,7 @@ pub struct RunReport {
 }
 
 enum Message {
-    Finished(usize, Box<JobRun>),
+    Finished(usize, Box<FinishedJob>),
     Failed(usize, String),
     Interrupted(usize, f64),
 }
@@ -220,6 +220,7 @@ fn run_one(
         scenario: &j.scenario,
         ckpt_path: dir.job_ckpt(&j.id),
         checkpoint_seconds: opts.checkpoint_seconds,
+        start: None,
     };
     // An engine panic is a failed job, not a lost sweep.
     let result = panic::catch_unwind(AssertUnwindSafe(|| {
@@ -263,7 +264,7 @@ fn write_results(
     let mut ended = Ended::default();
     for msg in rx {
         let (k, outcome) = match msg {
-            Message::Finished(k, run) => (k, write_job_file(dir, todo[k], &run).map(|()| run)),
+            Message::Finished(k, f) => (k, write_job_file(dir, todo[k], &f).map(|()| f.run)),
             Message::Failed(k, reason) => (k, Err(reason)),
             Message::Interrupted(k, t) => {
                 let j = todo[k];
@@ -324,8 +325,11 @@ pub fn job_meta(j: &SweepJob, run: &JobRun) -> JobMeta {
     }
 }
 
-fn write_job_file(dir: &SweepDir, j: &SweepJob, run: &JobRun) -> Result<(), String> {
-    store::write_job(&dir.job_h5(&j.id), &job_meta(j, run), &run.output)
+/// The job file of a finished job, with the bed it ended with (so any finished job can be
+/// continued).
+fn write_job_file(dir: &SweepDir, j: &SweepJob, f: &FinishedJob) -> Result<(), String> {
+    let meta = job_meta(j, &f.run);
+    store::write_job_with_bed(&dir.job_h5(&j.id), &meta, &f.run.output, &f.final_bed)
         .map_err(|e| format!("cannot write job file: {e}"))?;
     // The job file is safely in place; the checkpoint and any old failure are obsolete.
     let _ = remove_if_exists(&dir.job_ckpt(&j.id));

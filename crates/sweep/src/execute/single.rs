@@ -2,8 +2,10 @@
 //!
 //! Owns building a scenario from the command line (the `--numerics` preset over the
 //! defaults, then the `--scenario` file, the named flags, then every `--set path=value` in
-//! order, values parsed as JSON with a fallback to a string). Running and writing reuse [`crate::execute::job`] and [`crate::store`]; the checkpoint
-//! lives beside the output (`<out>.ckpt.json`), so an interrupted `single` resumes too.
+//! order, values parsed as JSON with a fallback to a string) and reading the bed a
+//! `--start-from` run starts from ([`start_bed`]). Running and writing reuse
+//! [`crate::execute::job`] and [`crate::store`]; the checkpoint lives beside the output
+//! (`<out>.ckpt.json`), so an interrupted `single` resumes too.
 
 use crate::define::canonical::{deep_merge, set_path};
 use crate::define::identity;
@@ -14,7 +16,7 @@ use crate::execute::progress::{Planned, Progress};
 use crate::execute::runner;
 use crate::store;
 use anyhow::{bail, Context};
-use sediment_core::{Numerics, Profile, Scenario};
+use sediment_core::{BedState, Numerics, Profile, Scenario};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -24,6 +26,9 @@ use std::path::{Path, PathBuf};
 pub struct SingleConfig {
     /// The scenario to run.
     pub scenario: Scenario,
+    /// `--start-from`: the job file and the final bed it holds, checked against the
+    /// scenario ([`start_bed`]); `None` starts from the scenario's fresh bed.
+    pub start: Option<(PathBuf, BedState)>,
     /// The job file to write.
     pub out: PathBuf,
     /// Wall seconds between checkpoints.
@@ -119,6 +124,21 @@ fn finite_or(x: f64, path: &'static str, later: &mut Vec<(&'static str, f64)>) -
     }
 }
 
+/// The final bed of the job file `path` (`--start-from`), checked against the scenario the
+/// run will have. Each error is one line naming `--start-from` and the file: the file has no
+/// final bed (or is no job file), or the bed does not fit the scenario (another box, grain
+/// count or sizes: the engine's [`sediment_core::BedMismatch`]).
+pub fn start_bed(path: &Path, scenario: &Scenario) -> anyhow::Result<BedState> {
+    let bed = store::read_job_bed(path).map_err(|e| anyhow::anyhow!("--start-from {e}"))?;
+    bed.check_fits(scenario).map_err(|e| {
+        anyhow::anyhow!(
+            "--start-from {}: its final bed does not fit this scenario: {e}",
+            path.display()
+        )
+    })?;
+    Ok(bed)
+}
+
 /// The checkpoint path of a `single` output.
 pub fn ckpt_path(out: &Path) -> PathBuf {
     let mut name = out.file_name().unwrap_or_default().to_os_string();
@@ -157,6 +177,7 @@ pub fn run(cfg: &SingleConfig) -> anyhow::Result<String> {
         scenario: s,
         ckpt_path: ckpt_path(&cfg.out),
         checkpoint_seconds: cfg.checkpoint_seconds,
+        start: cfg.start.as_ref().map(|(_, bed)| bed),
     };
     let plan = Planned {
         projected: crate::define::cost::projected(&job),
@@ -165,10 +186,12 @@ pub fn run(cfg: &SingleConfig) -> anyhow::Result<String> {
     };
     let progress = Progress::new(vec![plan], 1, cfg.interactive);
     progress.job_started(0, &job.label());
-    let run = job::run(&spec, &mut |t| progress.job_tick(0, t))?;
-    store::write_job(&cfg.out, &runner::job_meta(&job, &run), &run.output)?;
+    let finished = job::run(&spec, &mut |t| progress.job_tick(0, t))?;
+    let run = &finished.run;
+    let meta = runner::job_meta(&job, run);
+    store::write_job_with_bed(&cfg.out, &meta, &run.output, &finished.final_bed)?;
     let _ = std::fs::remove_file(&spec.ckpt_path);
-    let note = runner::stop_note(&run);
+    let note = runner::stop_note(run);
     progress.job_done(
         0,
         &job.label(),
@@ -185,8 +208,11 @@ pub fn run(cfg: &SingleConfig) -> anyhow::Result<String> {
             format!("q_sat = {:.5e} ± {:.2e}", st.q_sat, st.q_sat_stderr)
         });
     let stop = note.map(|n| format!(" ({n})")).unwrap_or_default();
+    let from = cfg.start.as_ref().map_or(String::new(), |(p, _)| {
+        format!(" from the final bed of {}", p.display())
+    });
     Ok(format!(
-        "{}: {} grains, t_end = {}{stop}, {q}; wrote {}\n",
+        "{}: {} grains{from}, t_end = {}{stop}, {q}; wrote {}\n",
         job.label(),
         run.output.n_grains,
         run.output.t_end,

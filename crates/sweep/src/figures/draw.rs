@@ -116,6 +116,22 @@ pub struct PointSets<'a> {
 
 /// Draws [`PointSets`] to `<stem>.svg` and `<stem>.png`.
 pub fn point_sets(stem: &Path, title: &str, p: &PointSets) -> anyhow::Result<()> {
+    write_both(stem, &points_figure(title, p)?)
+}
+
+/// Panels of [`PointSets`] side by side, each `(caption, sets)`, under one `title`, to
+/// `<stem>.svg` and `<stem>.png` (each panel as wide as [`SIZE`] is high).
+pub fn point_panels(stem: &Path, title: &str, panels: &[(&str, PointSets)]) -> anyhow::Result<()> {
+    let figures = panels
+        .iter()
+        .map(|(caption, p)| points_figure(caption, p))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let size = (SIZE.1 * panels.len().max(1) as u32, SIZE.1 + 40);
+    write_sized(stem, &PanelsFigure { title, figures }, size)
+}
+
+/// [`PointSets`] reduced to what can be drawn.
+fn points_figure<'a>(title: &'a str, p: &'a PointSets) -> anyhow::Result<PointsFigure<'a>> {
     let mut sets = Vec::with_capacity(p.sets.len());
     for (label, pts) in &p.sets {
         if pts.x.len() != pts.y.len() || pts.y.len() != pts.err.len() {
@@ -142,7 +158,7 @@ pub fn point_sets(stem: &Path, title: &str, p: &PointSets) -> anyhow::Result<()>
         .filter(|m| drawable(m.1, p.log_x))
         .cloned()
         .collect();
-    let fig = PointsFigure {
+    Ok(PointsFigure {
         title,
         x_label: p.x_label,
         y_label: p.y_label,
@@ -150,8 +166,7 @@ pub fn point_sets(stem: &Path, title: &str, p: &PointSets) -> anyhow::Result<()>
         markers,
         log_x: p.log_x,
         log_y: p.log_y,
-    };
-    write_both(stem, &fig)
+    })
 }
 
 /// Mean flux against u* with error bars and fitted curves; when `log_log`, a log u* axis
@@ -647,6 +662,24 @@ impl PointsFigure<'_> {
         }
         let any = !self.sets.is_empty() || !self.markers.is_empty();
         draw_legend(&mut chart, any, SeriesLabelPosition::UpperLeft)
+    }
+}
+
+/// Point figures side by side under one title ([`point_panels`]).
+struct PanelsFigure<'a> {
+    title: &'a str,
+    figures: Vec<PointsFigure<'a>>,
+}
+
+impl Figure for PanelsFigure<'_> {
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        root.fill(&WHITE)?;
+        let root = root.titled(self.title, ("sans-serif", 24))?;
+        let areas = root.split_evenly((1, self.figures.len().max(1)));
+        for (f, area) in self.figures.iter().zip(&areas) {
+            f.draw_on(area)?;
+        }
+        Ok(())
     }
 }
 

@@ -12,13 +12,17 @@
 //! the 90 %-saltation u* marked where the grid reaches them) and `segregation_<ensemble>`
 //! (steady segregation index against u*); and, for a profile with several ensembles (a
 //! `vary` sweep), `sensitivity_<profile>` (each ensemble's headline figures, a panel per
-//! figure: threshold, b, n, q at the two reference u*, their ratio, the hop onsets).
+//! figure: threshold, b, n, q at the two reference u*, their ratio, the hop onsets); and
+//! `bursts` (the burst rate and the bursts' share of the flux against u*, every ensemble
+//! on one pair of panels; none where the summary has no burst tables or no intermittent
+//! job).
 //!
 //! A summary that is missing, of an older layout, or stale (another definition, or not
 //! the jobs finished now) is refused with a one-line error that says to run
 //! `sweep aggregate`. A directory without job files at all (the committed
 //! `results/NAME/`) is read from its summary alone, if that holds every job.
 
+pub mod bursts;
 pub mod dot_panels;
 pub mod draw;
 pub mod symlog;
@@ -57,6 +61,7 @@ pub fn run(dir: &SweepDir) -> anyhow::Result<Vec<PathBuf>> {
         stems.extend(regime_figures(&out, e)?);
     }
     stems.extend(sensitivity_figures(&out, &summary.headline)?);
+    stems.extend(bursts::figure(&out, &summary)?);
     Ok(stems)
 }
 

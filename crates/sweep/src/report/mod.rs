@@ -1,7 +1,7 @@
 //! `sweep report DIR`: one self-contained page, `DIR/report.html`, with everything a
 //! reader needs about a finished (or partly finished) sweep: the definition and its
 //! fingerprint, provenance (engine version, git commit), every job's state and wall time,
-//! the ensemble table, the regime splits' onsets, every fitted law, every figure of
+//! the ensemble table, the regime splits' onsets, the bursts in q(t), every fitted law, every figure of
 //! `sweep plot` inlined as SVG, and the movie clips of `movies.h5` as looping GIFs.
 //!
 //! Owns what the page says and in which order. Reads what the pipeline stored and
@@ -140,7 +140,7 @@ impl Page<'_> {
         }
         b.push_str(
             "<nav><a href=\"#overview\">Overview</a><a href=\"#headline\">Headline</a>\
-             <a href=\"#regimes\">Regimes</a>\
+             <a href=\"#regimes\">Regimes</a><a href=\"#bursts\">Bursts</a>\
              <a href=\"#ensembles\">Ensembles</a><a href=\"#fits\">Fitted laws</a>\
              <a href=\"#movies\">Movies</a><a href=\"#figures\">Figures</a>\
              <a href=\"#jobs\">Jobs</a><a href=\"#definition\">Definition</a></nav>\n",
@@ -148,6 +148,7 @@ impl Page<'_> {
         self.overview(&mut b);
         self.headline(&mut b);
         self.regimes(&mut b);
+        self.bursts(&mut b);
         self.ensembles(&mut b);
         self.fits(&mut b);
         self.movies(&mut b);
@@ -364,6 +365,35 @@ impl Page<'_> {
         }
     }
 
+    /// The burst figure with the rule under it, or why there is none.
+    fn bursts(&self, b: &mut String) {
+        b.push_str("<h2 id=\"bursts\">Bursts</h2>\n");
+        let tables = match figures::bursts::drawable(self.summary) {
+            Ok(t) => t,
+            Err(why) => {
+                let _ = writeln!(b, "<p class=\"note\">No burst figure: {}.</p>", esc(why));
+                return;
+            }
+        };
+        let stem = figures::bursts::STEM;
+        if let Some((_, svg)) = self.figures.iter().find(|(s, _)| s == stem) {
+            figure(b, stem, svg);
+        }
+        let j = &tables.jobs;
+        let with = j.count.iter().filter(|&&c| c > 0).count();
+        let used = j.intermittent.iter().filter(|&&i| i == 1).count();
+        let _ = writeln!(
+            b,
+            "<p class=\"note\">A burst is a maximal run of q(t) samples above q_b = max(q_floor, m + k·s) with k = {}, q_floor = {} l0²/t0, over the samples after t = {} t0 (settle), m and s the median and 1.4826 × the median absolute deviation of each job's samples there, runs closer than {} t0 joined into one burst; {with} of {} jobs have bursts ({} in all). Per u*: mean ± standard error over the {used} intermittent jobs (at rest, q ≤ q_floor, in at least half the samples) of the rate per t0 and of the bursts' share of Σ q Δt; the <code>burst_*</code> columns of the ensemble tables, <code>jobs/burst_*</code> per job (docs/sweep.md, <em>Bursts</em>).</p>",
+            num(tables.k),
+            num(tables.q_floor),
+            num(tables.settle),
+            num(tables.merge_gap),
+            j.count.len(),
+            j.count.iter().sum::<u64>(),
+        );
+    }
+
     /// The clips of `movies.h5`, each a looping GIF inlined as a `data:` URI.
     fn movies(&self, b: &mut String) {
         b.push_str("<h2 id=\"movies\">Movies</h2>\n");
@@ -519,6 +549,7 @@ impl Page<'_> {
             .figures
             .iter()
             .filter(|(stem, _)| !stem.starts_with(SENSITIVITY))
+            .filter(|(stem, _)| stem != figures::bursts::STEM)
             .filter(|(stem, _)| {
                 !known.iter().any(|k| stem.starts_with(k))
                     || !self.summary.ensembles.iter().any(|e| {

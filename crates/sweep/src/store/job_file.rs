@@ -1,6 +1,7 @@
 //! Job files (`jobs/<id>.h5`, and what `sweep single` writes): writing one from an engine
-//! `RunOutput`, validating one against [`schema::JOB_FILE`], reading back what aggregation
-//! needs.
+//! `RunOutput` and the bed the run ended with, validating one against
+//! [`schema::JOB_FILE`], reading back what aggregation needs and the final bed a continued
+//! run starts from ([`read_job_bed`]).
 //!
 //! Object names come from [`schema::job`]; this module decides only what value goes into
 //! each (an observable switched off gives empty datasets, so the layout is always complete).
@@ -14,7 +15,8 @@ use super::{
 use crate::atomic;
 use hdf5::File;
 use sediment_core::{
-    HopSplit, MovieFrames, RegimeSeries, RunOutput, SegregationSeries, StopReason, StopRecord,
+    BedGrain, BedState, HopSplit, MovieFrames, RegimeSeries, RunOutput, SegregationSeries,
+    StopReason, StopRecord,
 };
 use std::path::Path;
 
@@ -121,11 +123,36 @@ pub struct SplitShares {
     pub pdf: f64,
 }
 
-/// Writes a job file atomically at `path`.
+/// Writes a job file atomically at `path`, without a final bed state (as job files were
+/// written before it existed: such a file cannot be continued). The runner writes
+/// [`write_job_with_bed`].
 pub fn write_job(path: &Path, meta: &JobMeta, out: &RunOutput) -> Result<(), StoreError> {
+    write_file(path, meta, out, None)
+}
+
+/// Writes a job file atomically at `path`, with `bed`, the grains the run ended with
+/// (group `final_state`), so that a run can be continued from it.
+pub fn write_job_with_bed(
+    path: &Path,
+    meta: &JobMeta,
+    out: &RunOutput,
+    bed: &BedState,
+) -> Result<(), StoreError> {
+    write_file(path, meta, out, Some(bed))
+}
+
+fn write_file(
+    path: &Path,
+    meta: &JobMeta,
+    out: &RunOutput,
+    bed: Option<&BedState>,
+) -> Result<(), StoreError> {
     atomic::write_with(path, |tmp| -> Result<(), StoreError> {
         let file = create_file(tmp).map_err(h5(path))?;
         write_contents(&file, meta, out).map_err(h5(path))?;
+        if let Some(bed) = bed {
+            write_final_state(&file, bed).map_err(h5(path))?;
+        }
         file.close().map_err(h5(path))
     })
     .map_err(|e| match e {
@@ -197,6 +224,107 @@ pub(crate) fn get_frames(g: &hdf5::Group) -> hdf5::Result<MovieFrames> {
         bed_surface: get_f64s(g, &s::FRAMES_BED_SURFACE)?,
         criterion: get_str(g, &s::FRAMES_CRITERION)?,
     })
+}
+
+/// The bed the run ended with, one array per quantity indexed by grain id.
+fn write_final_state(file: &File, bed: &BedState) -> hdf5::Result<()> {
+    let g = schema_group(file, &s::FINAL_STATE)?;
+    let column = |f: fn(&BedGrain) -> f64| bed.grains.iter().map(f).collect::<Vec<f64>>();
+    put_f64s(&g, &s::FINAL_STATE_X, &column(|g| g.x))?;
+    put_f64s(&g, &s::FINAL_STATE_Y, &column(|g| g.y))?;
+    put_f64s(&g, &s::FINAL_STATE_VX, &column(|g| g.vx))?;
+    put_f64s(&g, &s::FINAL_STATE_VY, &column(|g| g.vy))?;
+    put_f64s(&g, &s::FINAL_STATE_RADIUS, &column(|g| g.radius))?;
+    put_f64(&g, &s::FINAL_STATE_WIDTH, bed.width)?;
+    put_f64(&g, &s::FINAL_STATE_HEIGHT, bed.height)?;
+    put_f64(&g, &s::FINAL_STATE_T, bed.t)
+}
+
+/// Reads the bed a job's run ended with (group `final_state`), exactly as the engine
+/// handed it over: what a continued run starts from. A file without it (written before
+/// job files kept it, or by [`write_job`]) is [`StoreError::Invalid`] saying so.
+pub fn read_job_bed(path: &Path) -> Result<BedState, StoreError> {
+    let file = File::open(path).map_err(h5(path))?;
+    let Ok(g) = file.group(s::FINAL_STATE.path) else {
+        return Err(StoreError::Invalid {
+            path: path.to_path_buf(),
+            reason: format!(
+                "holds no final bed state (group `{}`): not a job file, or one written \
+                 before job files kept it, so it cannot be continued",
+                s::FINAL_STATE.path
+            ),
+        });
+    };
+    let read = || -> hdf5::Result<(Vec<Vec<f64>>, [f64; 3])> {
+        let columns = [
+            &s::FINAL_STATE_X,
+            &s::FINAL_STATE_Y,
+            &s::FINAL_STATE_VX,
+            &s::FINAL_STATE_VY,
+            &s::FINAL_STATE_RADIUS,
+        ]
+        .into_iter()
+        .map(|o| get_f64s(&g, o))
+        .collect::<hdf5::Result<Vec<_>>>()?;
+        let scalars = [
+            get_f64(&g, &s::FINAL_STATE_WIDTH)?,
+            get_f64(&g, &s::FINAL_STATE_HEIGHT)?,
+            get_f64(&g, &s::FINAL_STATE_T)?,
+        ];
+        Ok((columns, scalars))
+    };
+    let (c, [width, height, t]) = read().map_err(h5(path))?;
+    let n = c[0].len();
+    if c.iter().any(|col| col.len() != n) {
+        let lens: Vec<usize> = c.iter().map(Vec::len).collect();
+        return Err(StoreError::Invalid {
+            path: path.to_path_buf(),
+            reason: format!(
+                "`{}` arrays differ in length (x, y, vx, vy, radius: {lens:?})",
+                s::FINAL_STATE.path
+            ),
+        });
+    }
+    let grains = (0..n)
+        .map(|i| BedGrain {
+            x: c[0][i],
+            y: c[1][i],
+            vx: c[2][i],
+            vy: c[3][i],
+            radius: c[4][i],
+        })
+        .collect();
+    Ok(BedState {
+        width,
+        height,
+        t,
+        grains,
+    })
+}
+
+/// A job file's per-sample flux split: the sample instants and q_creep, q_saltation at
+/// each (the `regimes` group; empty where the observer was off).
+pub struct RegimeFlux {
+    /// Sample instants (t0).
+    pub t: Vec<f64>,
+    /// Flux of resting and creeping grains per sample (l0²/t0).
+    pub q_creep: Vec<f64>,
+    /// Flux of saltating grains per sample (l0²/t0).
+    pub q_saltation: Vec<f64>,
+}
+
+/// Reads a job file's per-sample flux split.
+pub fn read_job_regime_flux(path: &Path) -> Result<RegimeFlux, StoreError> {
+    let read = || -> hdf5::Result<RegimeFlux> {
+        let file = File::open(path)?;
+        let g = file.group(s::REGIMES.path)?;
+        Ok(RegimeFlux {
+            t: get_f64s(&g, &s::REGIMES_T)?,
+            q_creep: get_f64s(&g, &s::REGIMES_Q_CREEP)?,
+            q_saltation: get_f64s(&g, &s::REGIMES_Q_SALTATION)?,
+        })
+    };
+    read().map_err(h5(path))
 }
 
 /// Reads a job file's movie frames (`None`: the file has none, or they are empty).
@@ -636,6 +764,75 @@ pub(crate) mod tests {
             },
             counters: Counters::default(),
         }
+    }
+
+    /// A final bed of two grains whose values need every bit of an f64.
+    pub(crate) fn bed() -> BedState {
+        BedState {
+            width: 4.0,
+            height: 8.0,
+            t: 1.0,
+            grains: vec![
+                BedGrain {
+                    x: 0.1 + 0.2,
+                    y: 1.0 / 3.0,
+                    vx: -1e-300,
+                    vy: std::f64::consts::PI,
+                    radius: 0.25,
+                },
+                BedGrain {
+                    x: 3.999_999_999_999_999,
+                    y: 7.0,
+                    vx: 5e-324,
+                    vy: -0.0,
+                    radius: 0.3,
+                },
+            ],
+        }
+    }
+
+    #[test]
+    fn the_final_bed_is_written_and_read_back_bit_for_bit() {
+        let d = scratch("bed");
+        let p = d.join("j.h5");
+        write_job_with_bed(&p, &meta(), &output(), &bed()).unwrap();
+        validate_job(&p, "abc").unwrap();
+        read_job(&p).unwrap();
+        let back = read_job_bed(&p).unwrap();
+        let bits = |b: &BedState| -> Vec<u64> {
+            let mut v = vec![b.width.to_bits(), b.height.to_bits(), b.t.to_bits()];
+            for g in &b.grains {
+                v.extend([g.x, g.y, g.vx, g.vy, g.radius].map(f64::to_bits));
+            }
+            v
+        };
+        assert_eq!(bits(&back), bits(&bed()));
+    }
+
+    #[test]
+    fn a_job_file_without_a_final_bed_validates_reads_and_says_it_cannot_be_continued() {
+        // What `write_job` writes is what job files were before the final state.
+        let d = scratch("nobed");
+        let p = d.join("j.h5");
+        write_job(&p, &meta(), &output()).unwrap();
+        validate_job(&p, "abc").unwrap();
+        read_job(&p).unwrap();
+        let e = read_job_bed(&p).unwrap_err().to_string();
+        assert!(
+            e.contains("holds no final bed state (group `final_state`)"),
+            "{e}"
+        );
+        assert!(e.starts_with(&p.display().to_string()), "{e}");
+        // Arrays of different lengths are refused, not truncated.
+        write_job_with_bed(&p, &meta(), &output(), &bed()).unwrap();
+        {
+            let f = File::open_rw(&p).unwrap();
+            let g = f.group("final_state").unwrap();
+            g.unlink("vy").unwrap();
+            put_f64s(&g, &s::FINAL_STATE_VY, &[1.0]).unwrap();
+        }
+        let e = read_job_bed(&p).unwrap_err().to_string();
+        assert!(e.contains("differ in length"), "{e}");
     }
 
     #[test]

@@ -19,8 +19,8 @@ pub mod schema;
 pub mod summary;
 
 pub use job_file::{
-    read_job, read_job_frames, read_job_seconds, read_job_stop, validate_job, write_job, JobMeta,
-    JobRecord, SplitShares,
+    read_job, read_job_bed, read_job_frames, read_job_regime_flux, read_job_seconds, read_job_stop,
+    validate_job, write_job, write_job_with_bed, JobMeta, JobRecord, SplitShares,
 };
 pub use summary::{
     group_name, headline_col, read_summary, write_summary, EnsembleTable, FitRecord, HeadlineRow,
@@ -506,7 +506,7 @@ pub(crate) mod schema_tests {
     //! The schema is the layout: writers write exactly the declared objects, validation
     //! rejects a file missing any required one (naming it), what validates reads, and the
     //! README's tables list exactly the schema's names and kinds.
-    use super::job_file::tests::{meta, output, scratch};
+    use super::job_file::tests::{bed, meta, output, scratch};
     use super::schema::{self, GroupSchema};
     use super::summary::FluxSeriesTable;
     use super::*;
@@ -540,7 +540,7 @@ pub(crate) mod schema_tests {
         quiet.flux = None;
         for (i, out) in [output(), quiet].iter().enumerate() {
             let p = d.join(format!("j{i}.h5"));
-            write_job(&p, &meta(), out).unwrap();
+            write_job_with_bed(&p, &meta(), out, &bed()).unwrap();
             assert_all_declared(&p, schema::JOB_FILE);
             let have = present(&p);
             for g in schema::JOB_FILE {
@@ -572,7 +572,7 @@ pub(crate) mod schema_tests {
                 .map(|o| (o, true))
                 .chain(g.datasets.iter().map(|o| (o, false)))
             {
-                write_job(&p, &meta(), &output()).unwrap();
+                write_job_with_bed(&p, &meta(), &output(), &bed()).unwrap();
                 {
                     let f = File::open_rw(&p).unwrap();
                     let loc = if g.path.is_empty() {
@@ -750,6 +750,7 @@ pub(crate) mod schema_tests {
                 ensemble: "log;box.width=16".into(),
                 values: std::array::from_fn(|k| if k == 3 { nan } else { k as f64 * 0.5 }),
             }],
+            bursts: None,
         }
     }
 

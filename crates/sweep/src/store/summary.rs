@@ -289,6 +289,75 @@ pub struct Summary {
     pub fits: Vec<FitRecord>,
     /// Headline figures, one row per ensemble (empty: aggregated before them).
     pub headline: Vec<HeadlineRow>,
+    /// Bursts in the jobs' q(t) (`None`: aggregated before bursts were found).
+    pub bursts: Option<BurstTables>,
+}
+
+/// Bursts in the jobs' q(t), found by [`crate::analyze::bursts`] (README, *HDF5 layout*:
+/// the `burst_*` objects of the root, of `jobs` and of `ensemble/<e>`).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct BurstTables {
+    /// The rule's k (robust standard deviations above the median).
+    pub k: f64,
+    /// The rule's floor of the threshold (l0²/t0).
+    pub q_floor: f64,
+    /// The rule's settle time (t0).
+    pub settle: f64,
+    /// The rule's merge gap (t0).
+    pub merge_gap: f64,
+    /// Edges of the waiting-time histogram's bins (t0), shared by every ensemble.
+    pub waiting_edges: Vec<f64>,
+    /// Per job, in the order of [`SummaryJobs`].
+    pub jobs: BurstJobs,
+    /// Per ensemble, in the order of [`Summary::ensembles`].
+    pub ensembles: Vec<BurstPoints>,
+}
+
+/// Per-job burst columns (`jobs/burst_*`), in the order of [`SummaryJobs`].
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct BurstJobs {
+    /// Threshold q_b used (NaN: no sample after settle).
+    pub threshold: Vec<f64>,
+    /// Median of the considered samples.
+    pub noise_median: Vec<f64>,
+    /// 1.4826 × their median absolute deviation.
+    pub noise_sd: Vec<f64>,
+    /// Bursts.
+    pub count: Vec<u64>,
+    /// Bursts per t0 of considered time.
+    pub rate: Vec<f64>,
+    /// Mean duration (t0; NaN: none).
+    pub mean_duration: Vec<f64>,
+    /// Share of the considered Σ q Δt in bursts.
+    pub flux_share: Vec<f64>,
+    /// Share of the considered samples in bursts.
+    pub time_fraction: Vec<f64>,
+    /// 1: the bed rests (q ≤ q_floor) in at least half the samples (the job enters the
+    /// per-u* statistics).
+    pub intermittent: Vec<u64>,
+    /// 1: the last burst reaches the end of the series.
+    pub censored: Vec<u64>,
+}
+
+/// One ensemble's bursts per u* (`ensemble/<e>/burst_*`), over its intermittent seeds.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct BurstPoints {
+    /// Intermittent seeds.
+    pub n_intermittent: Vec<u64>,
+    /// Their bursts, summed.
+    pub count: Vec<u64>,
+    /// Mean rate (per t0).
+    pub rate_mean: Vec<f64>,
+    /// Its standard error.
+    pub rate_sem: Vec<f64>,
+    /// Mean flux share (seeds with a finite one).
+    pub flux_share_mean: Vec<f64>,
+    /// Its standard error.
+    pub flux_share_sem: Vec<f64>,
+    /// Mean duration of all their bursts (t0).
+    pub duration_mean: Vec<f64>,
+    /// Their waiting times pooled: counts, row-major u* × bins.
+    pub waiting_hist: Vec<f64>,
 }
 
 /// HDF5 group names may not contain `/`.
@@ -326,9 +395,17 @@ fn write_contents(file: &File, sm: &Summary) -> hdf5::Result<()> {
     put_f64s(&g, &s::WALL_SECONDS, &j.wall_seconds)?;
     put_strs(&g, &s::ENGINE_VERSION, &j.engine_version)?;
     put_strs(&g, &s::GIT_COMMIT, &j.git_commit)?;
+    let bursts = sm.bursts.as_ref();
+    if let Some(b) = bursts {
+        write_burst_rule(file, b)?;
+        write_burst_jobs(&g, &b.jobs)?;
+    }
     let ens = new_group(file, s::ENSEMBLES_PARENT)?;
-    for e in &sm.ensembles {
-        write_ensemble(&ens, e)?;
+    for (i, e) in sm.ensembles.iter().enumerate() {
+        let g = write_ensemble(&ens, e)?;
+        if let Some(b) = bursts {
+            write_burst_points(&g, &b.ensembles[i], b.waiting_edges.len().saturating_sub(1))?;
+        }
     }
     let fits = new_group(file, s::FITS_PARENT)?;
     for f in &sm.fits {
@@ -375,7 +452,82 @@ fn read_headline(file: &File) -> hdf5::Result<Vec<HeadlineRow>> {
     Ok(rows)
 }
 
-fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<()> {
+fn write_burst_rule(file: &File, b: &BurstTables) -> hdf5::Result<()> {
+    put_f64(file, &s::BURST_K, b.k)?;
+    put_f64(file, &s::BURST_Q_FLOOR, b.q_floor)?;
+    put_f64(file, &s::BURST_SETTLE, b.settle)?;
+    put_f64(file, &s::BURST_MERGE_GAP, b.merge_gap)?;
+    put_attr_f64s(file, &s::BURST_WAITING_EDGES, &b.waiting_edges)
+}
+
+fn write_burst_jobs(g: &Group, j: &BurstJobs) -> hdf5::Result<()> {
+    put_f64s(g, &s::JOB_BURST_THRESHOLD, &j.threshold)?;
+    put_f64s(g, &s::JOB_BURST_NOISE_MEDIAN, &j.noise_median)?;
+    put_f64s(g, &s::JOB_BURST_NOISE_SD, &j.noise_sd)?;
+    put_u64s(g, &s::JOB_BURST_COUNT, &j.count)?;
+    put_f64s(g, &s::JOB_BURST_RATE, &j.rate)?;
+    put_f64s(g, &s::JOB_BURST_MEAN_DURATION, &j.mean_duration)?;
+    put_f64s(g, &s::JOB_BURST_FLUX_SHARE, &j.flux_share)?;
+    put_f64s(g, &s::JOB_BURST_TIME_FRACTION, &j.time_fraction)?;
+    put_u64s(g, &s::JOB_BURST_INTERMITTENT, &j.intermittent)?;
+    put_u64s(g, &s::JOB_BURST_CENSORED, &j.censored)
+}
+
+fn write_burst_points(g: &Group, p: &BurstPoints, bins: usize) -> hdf5::Result<()> {
+    put_u64s(g, &s::ENS_BURST_N_INTERMITTENT, &p.n_intermittent)?;
+    put_u64s(g, &s::ENS_BURST_COUNT, &p.count)?;
+    put_f64s(g, &s::ENS_BURST_RATE_MEAN, &p.rate_mean)?;
+    put_f64s(g, &s::ENS_BURST_RATE_SEM, &p.rate_sem)?;
+    put_f64s(g, &s::ENS_BURST_FLUX_SHARE_MEAN, &p.flux_share_mean)?;
+    put_f64s(g, &s::ENS_BURST_FLUX_SHARE_SEM, &p.flux_share_sem)?;
+    put_f64s(g, &s::ENS_BURST_DURATION_MEAN, &p.duration_mean)?;
+    let rows = p.n_intermittent.len();
+    put_f64_matrix(g, &s::ENS_BURST_WAITING_HIST, rows, bins, &p.waiting_hist)
+}
+
+/// The burst objects of a summary; `None` where it predates them (no `burst_k`).
+fn read_bursts(file: &File, ensembles: &[Group]) -> hdf5::Result<Option<BurstTables>> {
+    if file.attr(s::BURST_K.name).is_err() {
+        return Ok(None);
+    }
+    let g = file.group(s::JOBS.path)?;
+    let jobs = BurstJobs {
+        threshold: get_f64s(&g, &s::JOB_BURST_THRESHOLD)?,
+        noise_median: get_f64s(&g, &s::JOB_BURST_NOISE_MEDIAN)?,
+        noise_sd: get_f64s(&g, &s::JOB_BURST_NOISE_SD)?,
+        count: get_u64s(&g, &s::JOB_BURST_COUNT)?,
+        rate: get_f64s(&g, &s::JOB_BURST_RATE)?,
+        mean_duration: get_f64s(&g, &s::JOB_BURST_MEAN_DURATION)?,
+        flux_share: get_f64s(&g, &s::JOB_BURST_FLUX_SHARE)?,
+        time_fraction: get_f64s(&g, &s::JOB_BURST_TIME_FRACTION)?,
+        intermittent: get_u64s(&g, &s::JOB_BURST_INTERMITTENT)?,
+        censored: get_u64s(&g, &s::JOB_BURST_CENSORED)?,
+    };
+    let mut points = Vec::new();
+    for e in ensembles {
+        points.push(BurstPoints {
+            n_intermittent: get_u64s(e, &s::ENS_BURST_N_INTERMITTENT)?,
+            count: get_u64s(e, &s::ENS_BURST_COUNT)?,
+            rate_mean: get_f64s(e, &s::ENS_BURST_RATE_MEAN)?,
+            rate_sem: get_f64s(e, &s::ENS_BURST_RATE_SEM)?,
+            flux_share_mean: get_f64s(e, &s::ENS_BURST_FLUX_SHARE_MEAN)?,
+            flux_share_sem: get_f64s(e, &s::ENS_BURST_FLUX_SHARE_SEM)?,
+            duration_mean: get_f64s(e, &s::ENS_BURST_DURATION_MEAN)?,
+            waiting_hist: get_f64_matrix(e, &s::ENS_BURST_WAITING_HIST)?.0,
+        });
+    }
+    Ok(Some(BurstTables {
+        k: get_f64(file, &s::BURST_K)?,
+        q_floor: get_f64(file, &s::BURST_Q_FLOOR)?,
+        settle: get_f64(file, &s::BURST_SETTLE)?,
+        merge_gap: get_f64(file, &s::BURST_MERGE_GAP)?,
+        waiting_edges: get_attr_f64s(file, &s::BURST_WAITING_EDGES)?,
+        jobs,
+        ensembles: points,
+    }))
+}
+
+fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<Group> {
     let g = new_group(parent, &group_name(&e.label))?;
     let rows = e.u_star.len();
     put_f64s(&g, &s::ENS_U_STAR, &e.u_star)?;
@@ -417,7 +569,8 @@ fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<()> {
     }
     put_f64s(&g, &s::ENS_PDF_HEIGHT_EDGES, &r.pdf_height_edges)?;
     let hp = r.pdf_height_edges.len().saturating_sub(1);
-    put_f64_matrix(&g, &s::ENS_PDF_BY_HEIGHT, rows * hp, bins, &r.pdf_by_height)
+    put_f64_matrix(&g, &s::ENS_PDF_BY_HEIGHT, rows * hp, bins, &r.pdf_by_height)?;
+    Ok(g)
 }
 
 fn write_split(g: &Group, t: &SplitTable, n: &s::SplitNames) -> hdf5::Result<()> {
@@ -538,8 +691,11 @@ fn read_contents(file: &File) -> hdf5::Result<Summary> {
     labels.sort();
     labels.dedup();
     let mut ensembles = Vec::new();
+    let mut groups = Vec::new();
     for label in &labels {
-        ensembles.push(read_ensemble(&ens.group(&group_name(label))?, label)?);
+        let g = ens.group(&group_name(label))?;
+        ensembles.push(read_ensemble(&g, label)?);
+        groups.push(g);
     }
     let fits_g = file.group(s::FITS_PARENT)?;
     let mut fits = Vec::new();
@@ -559,6 +715,7 @@ fn read_contents(file: &File) -> hdf5::Result<Summary> {
         ensembles,
         fits,
         headline: read_headline(file)?,
+        bursts: read_bursts(file, &groups)?,
     })
 }
 
@@ -626,4 +783,72 @@ fn read_fit(g: &Group, ensemble: &str, law: &str) -> hdf5::Result<FitRecord> {
         requested_u_star_min: get_f64(g, &s::FIT_REQUESTED_U_STAR_MIN)?,
         requested_u_star_max: get_f64(g, &s::FIT_REQUESTED_U_STAR_MAX)?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::job_file::tests::scratch;
+    use super::super::schema_tests::summary;
+    use super::*;
+
+    fn bursts() -> BurstTables {
+        let nan = f64::NAN;
+        BurstTables {
+            k: 5.0,
+            q_floor: 0.02,
+            settle: 5.0,
+            merge_gap: 1.0,
+            waiting_edges: vec![0.1, 1.0, 10.0],
+            jobs: BurstJobs {
+                threshold: vec![0.02, 0.4],
+                noise_median: vec![0.0, 0.1],
+                noise_sd: vec![0.0, 0.06],
+                count: vec![3, 0],
+                rate: vec![0.12, 0.0],
+                mean_duration: vec![2.0, nan],
+                flux_share: vec![0.99, 0.0],
+                time_fraction: vec![0.24, 0.0],
+                intermittent: vec![1, 1],
+                censored: vec![1, 0],
+            },
+            ensembles: vec![BurstPoints {
+                n_intermittent: vec![1, 1],
+                count: vec![3, 0],
+                rate_mean: vec![0.12, 0.0],
+                rate_sem: vec![nan, nan],
+                flux_share_mean: vec![0.99, 0.0],
+                flux_share_sem: vec![nan, nan],
+                duration_mean: vec![2.0, nan],
+                waiting_hist: vec![0.0, 2.0, 0.0, 0.0],
+            }],
+        }
+    }
+
+    #[test]
+    fn bursts_read_back_equal_and_a_summary_without_them_reads_as_none() {
+        let d = scratch("summary-bursts");
+        let p = d.join("summary.h5");
+        let mut sm = summary();
+        sm.bursts = Some(bursts());
+        write_summary(&p, &sm).unwrap();
+        let back = read_summary(&p).unwrap();
+        // NaN is not equal to itself: compare the printed forms.
+        assert_eq!(format!("{:?}", back.bursts), format!("{:?}", sm.bursts));
+        let names: Vec<String> = super::super::objects(&p)
+            .unwrap()
+            .into_iter()
+            .map(|(_, n, _)| n)
+            .collect();
+        assert!(names.iter().any(|n| n == "burst_waiting_hist"), "{names:?}");
+
+        // An older summary: no `burst_*` object at all, and it still reads.
+        sm.bursts = None;
+        write_summary(&p, &sm).unwrap();
+        let names = super::super::objects(&p).unwrap();
+        assert!(
+            !names.iter().any(|(_, n, _)| n.starts_with("burst")),
+            "{names:?}"
+        );
+        assert_eq!(read_summary(&p).unwrap().bursts, None);
+    }
 }

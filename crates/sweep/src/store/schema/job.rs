@@ -361,3 +361,36 @@ pub const STOP: GroupSchema = GroupSchema {
         STOP_RULE,
     ],
 };
+
+// The bed the run ended with (sediment_core::BedState): what a run continued from this job
+// starts from (`sweep single --start-from`, continuation sweeps). Exact f64s, one entry per
+// grain id. Optional, so the group may be absent: job files written before it still
+// validate and read, they only cannot be continued.
+/// Centre x (l0) in [0, width), per grain.
+pub const FINAL_STATE_X: Object = opt("x", F64s);
+/// Centre height (l0), per grain.
+pub const FINAL_STATE_Y: Object = opt("y", F64s);
+/// Horizontal velocity (l0/t0), per grain.
+pub const FINAL_STATE_VX: Object = opt("vx", F64s);
+/// Vertical velocity (l0/t0), per grain.
+pub const FINAL_STATE_VY: Object = opt("vy", F64s);
+/// Radius (l0), per grain.
+pub const FINAL_STATE_RADIUS: Object = opt("radius", F64s);
+/// Box width of the run (l0).
+pub const FINAL_STATE_WIDTH: Object = opt("width", F64);
+/// Box height of the run (l0).
+pub const FINAL_STATE_HEIGHT: Object = opt("height", F64);
+/// Simulated time the state was taken at (t0): the run's end.
+pub const FINAL_STATE_T: Object = opt("t", F64);
+/// `final_state`: the grains at the end of the run.
+pub const FINAL_STATE: GroupSchema = GroupSchema {
+    path: "final_state",
+    datasets: &[
+        FINAL_STATE_X,
+        FINAL_STATE_Y,
+        FINAL_STATE_VX,
+        FINAL_STATE_VY,
+        FINAL_STATE_RADIUS,
+    ],
+    attrs: &[FINAL_STATE_WIDTH, FINAL_STATE_HEIGHT, FINAL_STATE_T],
+};

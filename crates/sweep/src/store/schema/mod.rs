@@ -125,6 +125,7 @@ pub const JOB_FILE: &[GroupSchema] = &[
     job::STEADY,
     job::STOP,
     job::FRAMES,
+    job::FINAL_STATE,
 ];
 
 pub mod summary;

@@ -10,11 +10,34 @@ pub const FINGERPRINT: Object = req("fingerprint", Str);
 pub const JOBS_TOTAL: Object = req("jobs_total", U64);
 /// Finished jobs aggregated.
 pub const JOBS_DONE: Object = req("jobs_done", U64);
-/// Root: which sweep, how complete.
+// The burst rule the summary's `burst_*` objects were found by (the definition's `bursts`
+// section; `analyze/bursts.rs`). Optional: summaries aggregated before bursts lack every
+// `burst_*` object, and `BURST_K` tells which kind a file is.
+/// The rule's k: robust standard deviations above the median.
+pub const BURST_K: Object = opt("burst_k", F64);
+/// The rule's floor of the threshold (l0²/t0).
+pub const BURST_Q_FLOOR: Object = opt("burst_q_floor", F64);
+/// The rule's settle time (t0): samples up to it are left out.
+pub const BURST_SETTLE: Object = opt("burst_settle", F64);
+/// The rule's merge gap (t0): runs above the threshold closer than it are one burst.
+pub const BURST_MERGE_GAP: Object = opt("burst_merge_gap", F64);
+/// Edges of the waiting-time histogram's bins (t0), shared by every ensemble.
+pub const BURST_WAITING_EDGES: Object = opt("burst_waiting_edges", F64s);
+/// Root: which sweep, how complete, and the burst rule.
 pub const ROOT: GroupSchema = GroupSchema {
     path: "",
     datasets: &[],
-    attrs: &[SWEEP_NAME, FINGERPRINT, JOBS_TOTAL, JOBS_DONE],
+    attrs: &[
+        SWEEP_NAME,
+        FINGERPRINT,
+        JOBS_TOTAL,
+        JOBS_DONE,
+        BURST_K,
+        BURST_Q_FLOOR,
+        BURST_SETTLE,
+        BURST_MERGE_GAP,
+        BURST_WAITING_EDGES,
+    ],
 };
 
 /// Job ids.
@@ -45,6 +68,27 @@ pub const WALL_SECONDS: Object = req("wall_seconds", F64s);
 pub const ENGINE_VERSION: Object = req("engine_version", Strs);
 /// Git commit of the binary that ran each job.
 pub const GIT_COMMIT: Object = req("git_commit", Strs);
+/// The burst threshold q_b used per job (NaN: no sample after settle).
+pub const JOB_BURST_THRESHOLD: Object = opt("burst_threshold", F64s);
+/// The median m of each job's considered samples.
+pub const JOB_BURST_NOISE_MEDIAN: Object = opt("burst_noise_median", F64s);
+/// 1.4826 × their median absolute deviation about m.
+pub const JOB_BURST_NOISE_SD: Object = opt("burst_noise_sd", F64s);
+/// Bursts per job.
+pub const JOB_BURST_COUNT: Object = opt("burst_count", U64s);
+/// Bursts per t0 of considered time.
+pub const JOB_BURST_RATE: Object = opt("burst_rate", F64s);
+/// Mean burst duration (t0; NaN: none).
+pub const JOB_BURST_MEAN_DURATION: Object = opt("burst_mean_duration", F64s);
+/// Share of the considered Σ q Δt the bursts carry (NaN: that sum is 0).
+pub const JOB_BURST_FLUX_SHARE: Object = opt("burst_flux_share", F64s);
+/// Share of the considered samples inside bursts.
+pub const JOB_BURST_TIME_FRACTION: Object = opt("burst_time_fraction", F64s);
+/// 1 where the bed rests (q ≤ q_floor) in at least half the considered samples (the job enters the
+/// per-u* burst statistics), else 0.
+pub const JOB_BURST_INTERMITTENT: Object = opt("burst_intermittent", U64s);
+/// 1 where the last burst reaches the end of the series (its end not seen), else 0.
+pub const JOB_BURST_CENSORED: Object = opt("burst_censored", U64s);
 /// `jobs`: one column per quantity over the finished jobs.
 pub const JOBS: GroupSchema = GroupSchema {
     path: "jobs",
@@ -63,6 +107,16 @@ pub const JOBS: GroupSchema = GroupSchema {
         WALL_SECONDS,
         ENGINE_VERSION,
         GIT_COMMIT,
+        JOB_BURST_THRESHOLD,
+        JOB_BURST_NOISE_MEDIAN,
+        JOB_BURST_NOISE_SD,
+        JOB_BURST_COUNT,
+        JOB_BURST_RATE,
+        JOB_BURST_MEAN_DURATION,
+        JOB_BURST_FLUX_SHARE,
+        JOB_BURST_TIME_FRACTION,
+        JOB_BURST_INTERMITTENT,
+        JOB_BURST_CENSORED,
     ],
     attrs: &[],
 };
@@ -222,6 +276,23 @@ pub const ENS_PDF_HEIGHT_EDGES: Object = opt("pdf_height_edges", F64s);
 /// Ensemble PDF per height bin, (u* × height bins) × velocity bins, each u*'s block
 /// normalised over all heights (its rows sum to `pdf`).
 pub const ENS_PDF_BY_HEIGHT: Object = opt("pdf_by_height", F64Matrix);
+// Bursts per u*, over the seeds whose job is intermittent (`jobs/burst_intermittent`).
+/// Intermittent seeds per u* (those in the burst statistics).
+pub const ENS_BURST_N_INTERMITTENT: Object = opt("burst_n_intermittent", U64s);
+/// Their bursts, summed.
+pub const ENS_BURST_COUNT: Object = opt("burst_count", U64s);
+/// Mean burst rate over them (per t0).
+pub const ENS_BURST_RATE_MEAN: Object = opt("burst_rate_mean", F64s);
+/// Its standard error.
+pub const ENS_BURST_RATE_SEM: Object = opt("burst_rate_sem", F64s);
+/// Mean burst share of the flux over those with a finite share.
+pub const ENS_BURST_FLUX_SHARE_MEAN: Object = opt("burst_flux_share_mean", F64s);
+/// Its standard error.
+pub const ENS_BURST_FLUX_SHARE_SEM: Object = opt("burst_flux_share_sem", F64s);
+/// Mean duration of all their bursts (t0).
+pub const ENS_BURST_DURATION_MEAN: Object = opt("burst_duration_mean", F64s);
+/// Their waiting times pooled: counts, u* × bins of `burst_waiting_edges`.
+pub const ENS_BURST_WAITING_HIST: Object = opt("burst_waiting_hist", F64Matrix);
 /// The objects of one flux split in `ensemble/<e>` (datasets, then attributes).
 #[derive(Debug, Clone, Copy)]
 pub struct SplitNames {
@@ -365,6 +436,14 @@ pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         ENS_HOP_DENSITY_SALTATION,
         ENS_PDF_HEIGHT_EDGES,
         ENS_PDF_BY_HEIGHT,
+        ENS_BURST_N_INTERMITTENT,
+        ENS_BURST_COUNT,
+        ENS_BURST_RATE_MEAN,
+        ENS_BURST_RATE_SEM,
+        ENS_BURST_FLUX_SHARE_MEAN,
+        ENS_BURST_FLUX_SHARE_SEM,
+        ENS_BURST_DURATION_MEAN,
+        ENS_BURST_WAITING_HIST,
     ],
     attrs: &[
         ENS_SALTATION_ONSET_U_STAR,

@@ -1,0 +1,84 @@
+//! `bursts`: the bursts in q(t) against u*, in two panels, the burst rate (per t0) and the
+//! share of the flux the bursts carry, one series per ensemble with the seeds' standard
+//! errors as bars. Drawn from the summary's burst tables (`analyze/bursts.rs` has the rule).
+//!
+//! Owns which numbers go into the figure and when there is none; the drawing is
+//! [`draw::point_panels`].
+
+use super::draw::{self, ErrorPoints, PointSets};
+use crate::store::summary::BurstTables;
+use crate::store::Summary;
+use anyhow::Context;
+use std::path::{Path, PathBuf};
+
+/// The figure's file stem in `DIR/plots/`.
+pub const STEM: &str = "bursts";
+
+/// The burst tables of `sm` if they can be drawn, else why not (for the report's note).
+pub fn drawable(sm: &Summary) -> Result<&BurstTables, &'static str> {
+    let b = sm.bursts.as_ref().ok_or(
+        "this summary was aggregated before bursts were found (run `sweep aggregate` to add them)",
+    )?;
+    if !b.jobs.intermittent.contains(&1) {
+        return Err("no job is intermittent (no job has a sample after the settle time)");
+    }
+    Ok(b)
+}
+
+/// Writes `<out>/bursts.svg` and `.png`; `None` where [`drawable`] says there is nothing.
+pub fn figure(out: &Path, sm: &Summary) -> anyhow::Result<Option<PathBuf>> {
+    let Ok(b) = drawable(sm) else {
+        return Ok(None);
+    };
+    // A log u* axis as on the other figures against u*, unless the grid reaches 0.
+    let log_x = sm
+        .ensembles
+        .iter()
+        .all(|e| e.u_star.iter().all(|&u| u > 0.0));
+    let sets = |pick: fn(&crate::store::summary::BurstPoints) -> (&[f64], &[f64])| {
+        sm.ensembles
+            .iter()
+            .zip(&b.ensembles)
+            .map(|(e, p)| {
+                let (y, err) = pick(p);
+                (
+                    e.label.clone(),
+                    ErrorPoints {
+                        x: &e.u_star,
+                        y,
+                        err,
+                    },
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    let panel = |y_label, sets| PointSets {
+        x_label: "u*",
+        y_label,
+        sets,
+        markers: Vec::new(),
+        log_x,
+        log_y: false,
+    };
+    let panels = [
+        (
+            "burst rate",
+            panel("bursts per t0", sets(|p| (&p.rate_mean, &p.rate_sem))),
+        ),
+        (
+            "share of the flux in bursts",
+            panel(
+                "burst flux / flux",
+                sets(|p| (&p.flux_share_mean, &p.flux_share_sem)),
+            ),
+        ),
+    ];
+    let stem = out.join(STEM);
+    let title = format!(
+        "bursts in q(t): q > max({}, median + {} s) after t = {} t0, gaps < {} t0 joined, intermittent seeds",
+        b.q_floor, b.k, b.settle, b.merge_gap
+    );
+    draw::point_panels(&stem, &title, &panels)
+        .with_context(|| format!("plotting {}", stem.display()))?;
+    Ok(Some(stem))
+}
