@@ -1,5 +1,5 @@
-//! `sweep bench sleep` end to end, reduced forms: the issue's JSON schema, and the speed
-//! table's rows.
+//! `sweep bench sleep` end to end, reduced forms: the issue's JSON schema against the
+//! committed converged reference, and the speed table's rows.
 
 #[path = "support.rs"]
 mod support;
@@ -12,12 +12,25 @@ fn number(v: &Value, field: &str) -> f64 {
         .unwrap_or_else(|| panic!("{field} is not a number: {v}"))
 }
 
+/// `--reference` flags naming the committed converged reference.
+fn committed_reference() -> Vec<String> {
+    ["reference-moving", "reference-rest"]
+        .iter()
+        .flat_map(|d| {
+            let dir = repo_root().join("results").join(d);
+            ["--reference".to_string(), dir.display().to_string()]
+        })
+        .collect()
+}
+
 #[test]
 fn bench_sleep_reports_the_issue_schema_for_one_point() {
-    let out = ok(sweep().args([
-        "bench", "sleep", "--only", "log:2", "--seeds", "2", "--t-end", "0.3", "--window", "10",
-        "--json",
-    ]));
+    let out = ok(sweep()
+        .args([
+            "bench", "sleep", "--only", "log:2", "--seeds", "2", "--t-end", "0.3", "--window",
+            "10", "--json",
+        ])
+        .args(committed_reference()));
     let v: Value = serde_json::from_str(&out).expect("one JSON object");
     assert_eq!(
         v["default_on"].as_bool(),
@@ -46,6 +59,42 @@ fn bench_sleep_reports_the_issue_schema_for_one_point() {
     }
     let asleep = number(p, "asleep_fraction");
     assert!((0.0..=1.0).contains(&asleep), "{p}");
+    // The scheme on is the production preset, judged against the model's committed runs.
+    assert_eq!(number(&v, "elastic_speed"), 0.03);
+    assert_eq!(v["reference"].as_array().map(Vec::len), Some(2), "{v}");
+    assert_eq!(number(p, "reference_seeds"), 3.0, "{p}");
+    assert_eq!(p["reference_error"], "seed scatter");
+    let (q_ref, err) = (number(p, "q_reference"), number(p, "q_reference_err"));
+    assert!(
+        q_ref > 5.0 && err > 0.0,
+        "the model's q_sat at log u* = 2: {p}"
+    );
+    let expected = (number(p, "q_on") - q_ref) / number(p, "q_on_sem").hypot(err);
+    assert!(
+        (number(p, "bias_sigmas_reference") - expected).abs() < 1e-9,
+        "{p}"
+    );
+}
+
+#[test]
+fn bench_sleep_without_its_reference_names_the_missing_summary() {
+    let missing = scratch("no-reference");
+    let err = fails(sweep().args([
+        "bench",
+        "sleep",
+        "--only",
+        "log:2",
+        "--seeds",
+        "2",
+        "--t-end",
+        "0.1",
+        "--reference",
+        missing.to_str().unwrap(),
+    ]));
+    assert!(
+        err.contains("reading the converged reference") && err.contains("summary.h5"),
+        "{err}"
+    );
 }
 
 #[test]

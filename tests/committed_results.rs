@@ -26,20 +26,40 @@ const COMMITTED: [&str; 6] = [
 /// Sweeps in progress across sessions: only their `sweep.json`, finished job files and
 /// checkpoints are let through, so the next session resumes them (they join COMMITTED,
 /// without their job files, when their summary is committed).
-const IN_PROGRESS: [&str; 1] = ["reference-moving"];
+const IN_PROGRESS: [&str; 0] = [];
+
+/// The converged references of issue #23 (MODEL.md's numerics, no shortcut), which
+/// `sweep bench sleep` and `sweep compare` judge the shortcuts against: their summary,
+/// `sweep.json`, report and figures, and, where the engine that ran them still validates
+/// them, their job files (the PDF test needs each seed's PDF). A reference may hold fewer
+/// jobs than its definition expands to (at the resting points one seed of two finished:
+/// the model costs hours a job there); what it holds is stated in BENCHMARKS.md.
+const REFERENCES: [&str; 2] = ["reference-moving", "reference-rest"];
+
+/// References whose jobs ran under an earlier job identity: `reference-rest` ran on the
+/// engine of `21212a4`, before the sleep-policy redesign changed how a scenario spells its
+/// (unchanged, off) sleeping and so every job id; its jobs are those of the same
+/// definition under that engine. Only their fingerprint and count are checked.
+const EARLIER_IDENTITY: [&str; 1] = ["reference-rest"];
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
+/// `results/NAME`, its summary and the shipped definition `sweeps/NAME.json`.
+fn committed(name: &str) -> (PathBuf, store::Summary, sweep::define::Expanded) {
+    let dir = root().join("results").join(name);
+    let summary = store::read_summary(&dir.join("summary.h5"))
+        .unwrap_or_else(|e| panic!("results/{name}/summary.h5: {e}"));
+    let shipped = read_definition(&root().join(format!("sweeps/{name}.json")))
+        .unwrap_or_else(|e| panic!("sweeps/{name}.json: {e}"));
+    (dir, summary, shipped)
+}
+
 #[test]
 fn committed_summaries_are_current_and_match_the_shipped_definitions() {
     for name in COMMITTED {
-        let dir = root().join("results").join(name);
-        let summary = store::read_summary(&dir.join("summary.h5"))
-            .unwrap_or_else(|e| panic!("results/{name}/summary.h5: {e}"));
-        let shipped = read_definition(&root().join(format!("sweeps/{name}.json")))
-            .unwrap_or_else(|e| panic!("sweeps/{name}.json: {e}"));
+        let (dir, summary, shipped) = committed(name);
         assert_eq!(
             summary.fingerprint, shipped.fingerprint,
             "results/{name}/summary.h5 was aggregated from another definition than sweeps/{name}.json: rerun the sweep"
@@ -86,6 +106,7 @@ fn gitignore_lets_through_exactly_the_committed_results() {
     let mut committed: Vec<String> = COMMITTED
         .iter()
         .chain(&IN_PROGRESS)
+        .chain(&REFERENCES)
         .map(|s| s.to_string())
         .collect();
     committed.sort();
@@ -101,6 +122,57 @@ fn gitignore_lets_through_exactly_the_committed_results() {
             assert!(
                 ["", "sweep.json", "jobs/", "jobs/*.h5", "jobs/*.ckpt.json"].contains(&rest),
                 ".gitignore lets through {line} of the sweep in progress {name}"
+            );
+        }
+    }
+}
+
+#[test]
+fn committed_references_hold_only_jobs_of_their_definitions() {
+    for name in REFERENCES {
+        let (dir, summary, shipped) = committed(name);
+        assert_eq!(summary.fingerprint, shipped.fingerprint, "results/{name}");
+        let expected: Vec<&String> = shipped.jobs.iter().map(|j| &j.id).collect();
+        assert!(
+            !summary.jobs.job_id.is_empty(),
+            "results/{name} holds no job"
+        );
+        assert!(
+            summary.jobs.job_id.len() <= expected.len(),
+            "results/{name}"
+        );
+        assert_eq!(summary.jobs_total, expected.len() as u64, "results/{name}");
+        for id in &summary.jobs.job_id {
+            assert!(
+                EARLIER_IDENTITY.contains(&name) || expected.contains(&id),
+                "results/{name}/summary.h5 holds job {id}, not one of sweeps/{name}.json"
+            );
+        }
+        // Job files, where committed, are exactly the summary's.
+        let mut files: Vec<String> = std::fs::read_dir(dir.join("jobs"))
+            .map(|d| {
+                d.flatten()
+                    .filter_map(|e| {
+                        let p = e.path();
+                        (p.extension()? == "h5")
+                            .then(|| p.file_stem()?.to_str().map(String::from))?
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        if !files.is_empty() {
+            let mut held = summary.jobs.job_id.clone();
+            files.sort();
+            held.sort();
+            assert_eq!(files, held, "results/{name}/jobs against its summary");
+        }
+        // `sweep report` draws a published directory only when its summary holds every
+        // job; a partial reference is its summary alone.
+        if summary.jobs.job_id.len() == expected.len() {
+            let report = std::fs::read_to_string(dir.join("report.html")).expect("report.html");
+            assert!(
+                report.contains(&shipped.fingerprint),
+                "results/{name}: report of another run"
             );
         }
     }

@@ -12,6 +12,12 @@ pub fn sweep() -> Command {
     Command::new(env!("CARGO_BIN_EXE_sweep"))
 }
 
+/// The repository's root (the tests run in the sweep crate's directory).
+#[allow(dead_code)]
+pub fn repo_root() -> PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
 /// A fresh, empty directory for one test.
 pub fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir()

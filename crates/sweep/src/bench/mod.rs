@@ -5,13 +5,15 @@
 //! - [`accuracy`] (`sweep bench accuracy`): run time against error of every numerical knob,
 //!   measured against a converged reference.
 //! - [`stress`] (`sweep bench stress`): extreme scenes with every invariant checked.
-//! - [`sleep`] (`sweep bench sleep`): what skipping the bed's idle work saves and moves.
+//! - [`sleep`] (`sweep bench sleep`): what skipping the bed's idle work saves and moves,
+//!   against the committed converged [`reference`].
 //!
 //! This module owns only the command's shape (a subcommand, or the speed benchmark's own
 //! flags when there is none) and the dispatch.
 
 pub mod accuracy;
 mod points;
+pub mod reference;
 pub mod sleep;
 pub mod sleep_speed;
 pub mod speed;

@@ -8,10 +8,13 @@
 //! it per simulated t0, its flux the saturated flux after the MSER transient (or, in a run
 //! too short for one, the mean of the second half of q(t)). Off and on share seeds. The
 //! scheme under test is the stillness policy (`sleep.policy`, with the flags' parameters
-//! over its defaults) plus an optional velocity floor (`collision.elastic_speed`).
+//! over its defaults) plus the velocity floor (`collision.elastic_speed`, the preset's
+//! unless told): by default, the production preset itself. Both are judged against the
+//! committed converged reference ([`super::reference`]) as well as against each other.
 
 use super::accuracy::measure::thread_cpu_seconds;
 use super::points::{choose, point_name};
+use super::reference::{Reference, ReferencePoint};
 use super::speed_target::{self, shipped_t_c};
 use crate::analyze::stats;
 use anyhow::{Context, Result};
@@ -67,9 +70,14 @@ pub struct SleepArgs {
     /// >= 0 [default: the policy's].
     #[arg(long)]
     pub bounce_speed: Option<f64>,
-    /// Velocity floor of the scheme under test (collision.elastic_speed, l0/t0), >= 0.
-    #[arg(long, default_value_t = 0.0)]
-    pub elastic_speed: f64,
+    /// Velocity floor of the scheme under test (collision.elastic_speed, l0/t0), >= 0
+    /// [default: the production preset's, 0.03].
+    #[arg(long)]
+    pub elastic_speed: Option<f64>,
+    /// A converged reference's results directory (its summary.h5); repeatable
+    /// [default: results/reference-moving and results/reference-rest].
+    #[arg(long, value_name = "DIR")]
+    pub reference: Vec<std::path::PathBuf>,
     /// Worker threads (runs in parallel; each run's CPU time is its own thread's).
     #[arg(long, default_value_t = 2)]
     pub threads: usize,
@@ -110,6 +118,18 @@ pub struct SleepPoint {
     pub events_per_t0_on: f64,
     /// (q_on − q_off) / √(sem_off² + sem_on²).
     pub bias_sigmas: f64,
+    /// The converged reference's q_sat here (null: the reference lacks the point).
+    pub q_reference: Option<f64>,
+    /// Its error ([`ReferencePoint::q_err`]).
+    pub q_reference_err: Option<f64>,
+    /// The reference's seeds.
+    pub reference_seeds: Option<u64>,
+    /// What the reference's error is ([`ReferencePoint::error_kind`]).
+    pub reference_error: Option<&'static str>,
+    /// (q_on − q_reference) / √(sem_on² + err²).
+    pub bias_sigmas_reference: Option<f64>,
+    /// (q_off − q_reference) / √(sem_off² + err²).
+    pub bias_sigmas_reference_off: Option<f64>,
 }
 
 /// One run's figures.
@@ -136,6 +156,7 @@ pub fn run(args: &SleepArgs) -> Result<()> {
         "--t-end must be > 0 (got {t_end})"
     );
     let chosen = chosen_points(&args.only)?;
+    let reference = load_reference(args)?;
     let mut plan = Vec::new();
     for (k, &(profile, u)) in POINTS.iter().enumerate() {
         if !chosen.contains(&k) {
@@ -182,12 +203,17 @@ pub fn run(args: &SleepArgs) -> Result<()> {
         .iter()
         .enumerate()
         .filter(|(k, _)| chosen.contains(k))
-        .map(|(k, &(profile, u))| summarise(profile, u, k, &figures))
+        .map(|(k, &(profile, u))| {
+            let mut p = summarise(profile, u, k, &figures);
+            judge(&mut p, reference.at(profile, u));
+            p
+        })
         .collect();
     let default_on = speed_target::shipped_sleeps();
     if args.json {
         let mut out = scheme_json(args);
         out["default_on"] = default_on.into();
+        out["reference"] = reference.dirs().into();
         out["seeds"] = seeds.into();
         out["t_end"] = t_end.into();
         out["points"] = serde_json::to_value(&points)?;
@@ -217,12 +243,38 @@ fn scenario(
     s
 }
 
+/// The converged reference named by `--reference`, or the committed one.
+fn load_reference(args: &SleepArgs) -> Result<Reference> {
+    if args.reference.is_empty() {
+        Reference::load(&Reference::default_dirs(std::path::Path::new(".")))
+    } else {
+        Reference::load(&args.reference)
+    }
+}
+
+/// Sets `p`'s reference fields from the converged reference at its point.
+fn judge(p: &mut SleepPoint, r: Option<ReferencePoint>) {
+    let Some(r) = r else { return };
+    p.q_reference = Some(r.q);
+    p.q_reference_err = Some(r.q_err);
+    p.reference_seeds = Some(r.seeds);
+    p.reference_error = Some(r.error_kind());
+    p.bias_sigmas_reference = Some(r.z(p.q_on, p.q_on_sem));
+    p.bias_sigmas_reference_off = Some(r.z(p.q_off, p.q_off_sem));
+}
+
+/// The velocity floor of the scheme under test: the flag's, else the preset's.
+fn elastic_speed(args: &SleepArgs) -> f64 {
+    args.elastic_speed
+        .unwrap_or_else(|| speed_target::SHIPPED.scenario().collision.elastic_speed)
+}
+
 /// Checks the flags that set the scheme under test.
 fn check_scheme(args: &SleepArgs) -> Result<()> {
+    let v = elastic_speed(args);
     anyhow::ensure!(
-        args.elastic_speed.is_finite() && args.elastic_speed >= 0.0,
-        "--elastic-speed must be >= 0 (got {})",
-        args.elastic_speed
+        v.is_finite() && v >= 0.0,
+        "--elastic-speed must be >= 0 (got {v})"
     );
     if let Some(n) = args.window {
         anyhow::ensure!(n >= 1, "--window must be >= 1 (got {n})");
@@ -275,7 +327,7 @@ fn scheme_json(args: &SleepArgs) -> serde_json::Value {
     serde_json::json!({
         "t_c": shipped_t_c(),
         "criterion": "stillness",
-        "elastic_speed": args.elastic_speed,
+        "elastic_speed": elastic_speed(args),
         "sync_points": p.window,
         "displacement": p.displacement,
         "wake_speed": sleep.wake.speed,
@@ -287,7 +339,7 @@ fn scheme_json(args: &SleepArgs) -> serde_json::Value {
 /// Turns the scheme under test on in `s`.
 fn switch_on(s: &mut Scenario, args: &SleepArgs) {
     s.sleep = scheme(args);
-    s.collision.elastic_speed = args.elastic_speed;
+    s.collision.elastic_speed = elastic_speed(args);
 }
 
 /// `--speed-table`: the scheme's cost at the speed table's points.
@@ -377,6 +429,12 @@ fn summarise(profile: Profile, u: f64, k: usize, all: &[(usize, bool, RunFigures
         } else {
             0.0
         },
+        q_reference: None,
+        q_reference_err: None,
+        reference_seeds: None,
+        reference_error: None,
+        bias_sigmas_reference: None,
+        bias_sigmas_reference_off: None,
     }
 }
 
@@ -387,12 +445,29 @@ fn print_table(points: &[SleepPoint], seeds: u64, t_end: f64, default_on: bool) 
         shipped_t_c()
     ));
     crate::output::line(&format!(
-        "{:>10} {:>6} {:>10} {:>10} {:>7} {:>12} {:>12} {:>7} {:>7}",
-        "profile", "u*", "CPU off", "CPU on", "saved", "q off", "q on", "bias σ", "asleep"
+        "{:>10} {:>6} {:>10} {:>10} {:>7} {:>12} {:>12} {:>7} {:>7} {:>14} {:>8}",
+        "profile",
+        "u*",
+        "CPU off",
+        "CPU on",
+        "saved",
+        "q off",
+        "q on",
+        "bias σ",
+        "asleep",
+        "q model",
+        "on σ"
     ));
     for p in points {
+        let model = match (p.q_reference, p.q_reference_err) {
+            (Some(q), Some(e)) => format!("{q:.3}±{e:<.3}"),
+            _ => "-".into(),
+        };
+        let z = p
+            .bias_sigmas_reference
+            .map_or("-".into(), |z| format!("{z:.2}"));
         crate::output::line(&format!(
-            "{:>10} {:>6} {:>10.3} {:>10.3} {:>6.2}x {:>6.3}±{:<5.3} {:>6.3}±{:<5.3} {:>7.2} {:>7.2}",
+            "{:>10} {:>6} {:>10.3} {:>10.3} {:>6.2}x {:>6.3}±{:<5.3} {:>6.3}±{:<5.3} {:>7.2} {:>7.2} {model:>14} {z:>8}",
             p.profile,
             p.u_star,
             p.cpu_per_t0_off,
@@ -405,5 +480,12 @@ fn print_table(points: &[SleepPoint], seeds: u64, t_end: f64, default_on: bool) 
             p.bias_sigmas,
             p.asleep_fraction
         ));
+    }
+    if points.iter().any(|p| p.reference_seeds == Some(1)) {
+        crate::output::line(
+            "q model: the converged reference (t_c = 1e-6, no shortcut); where it has one seed its \
+             error is that run's batch means, 2-8x optimistic, so |on σ| there overstates the \
+             disagreement's significance",
+        );
     }
 }
