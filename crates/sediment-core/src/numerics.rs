@@ -31,10 +31,18 @@ pub enum Numerics {
     /// stillness policy at its defaults ([`crate::scenario::Stillness`], wake 0.1 l0/t0).
     /// Measured at the seven near-threshold points (BENCHMARKS.md, *Fast default*): a
     /// resting bed costs 50–270× fewer events than at t_c = 10⁻⁵ with no shortcut, and
-    /// q_sat, q_creep and q_saltation stay within 1.4σ of that setting there; against the
-    /// converged model (the `Model` preset) only the resting points are measured so far. At
-    /// parabolic u* = 0.3, a creeping bed, q_sat reads 1.8 % low (z = −2.3 over 30 seeds),
-    /// not yet located.
+    /// q_sat, q_creep and q_saltation stay within 1.4σ of that setting there. Against the
+    /// converged model (the `Model` preset; `results/reference-moving`, 3 seeds × 60 t0):
+    /// q_sat within 1.9σ at the four moving points over the overnight sweeps' 100 t0 (log
+    /// u* = 1.5: +17 %, z = +1.86; log 2: −6 %, −1.34; parabolic 0.1 and 0.2: −4 % and
+    /// −1 %, within 0.4σ), and on the model's own 60 t0 (`sweep compare --until 60`) within
+    /// 1.3σ except at log 1.5, +23 %, z = +2.4 (3 model seeds: not resolved); the contact-free
+    /// split's q_saltation at log 2, under 0.2 % of q_sat, reads 2.4× the model's (z =
+    /// +2.45). At the resting points production freezes beds the model lets creep or
+    /// burst (`results/reference-rest`: log 1.25 creeps for 18 t0, parabolic 0.05 bursts to
+    /// q_sat = 0.013 ± 0.007), so it may read the threshold high by a few hundredths of u*.
+    /// At parabolic u* = 0.3 it read 1.8 % below no-shortcut over 30 seeds; the 25 seeds
+    /// measured after the 5 that raised it read −1.2 %, z ≈ −1.4.
     #[default]
     Production,
     /// t_c = 10⁻⁵ with no shortcut: the production preset until 2026-12-21, kept as the
