@@ -7,8 +7,27 @@
 //! definition's fingerprint when it differs from the defaults (so a definition without it
 //! keeps the fingerprint it had before bursts existed) and never a job's id or params hash.
 
-use super::format::{field_err, DefError};
 use serde::{Deserialize, Serialize};
+
+/// A field of the rule out of its range: which (`k`, without the section's name), its
+/// value and the range allowed. The expansion reports it as a definition error naming
+/// `bursts.<field>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutOfRange {
+    /// The field.
+    pub field: &'static str,
+    /// Its value.
+    pub value: f64,
+    /// The range allowed, in words (`> 0`).
+    pub range: &'static str,
+}
+
+impl OutOfRange {
+    /// What is wrong, in the definition errors' words.
+    pub fn reason(&self) -> String {
+        format!("{}: must be finite and {}", self.value, self.range)
+    }
+}
 
 /// The rule a burst is found by: q above max(`q_floor`, median + `k` · robust sd) after
 /// `settle` (the rule in full: [`crate::analyze::bursts`]).
@@ -50,8 +69,8 @@ impl BurstRule {
         *self == BurstRule::default()
     }
 
-    /// Each field in its range; the error names the field (`bursts.k`) and the range.
-    pub(super) fn check(&self) -> Result<(), DefError> {
+    /// Each field in its range; the error names the field and the range.
+    pub(super) fn check(&self) -> Result<(), OutOfRange> {
         let fields = [
             ("k", self.k, "> 0", self.k > 0.0),
             ("q_floor", self.q_floor, ">= 0", self.q_floor >= 0.0),
@@ -60,10 +79,11 @@ impl BurstRule {
         ];
         for (name, v, range, ok) in fields {
             if !(v.is_finite() && ok) {
-                return Err(field_err(
-                    format!("bursts.{name}"),
-                    format!("{v}: must be finite and {range}"),
-                ));
+                return Err(OutOfRange {
+                    field: name,
+                    value: v,
+                    range,
+                });
             }
         }
         Ok(())
@@ -88,26 +108,31 @@ mod tests {
 
     #[test]
     fn out_of_range_fields_are_named_with_their_range() {
-        let msg = |r: BurstRule| r.check().unwrap_err().to_string();
+        let err = |r: BurstRule| r.check().unwrap_err();
         let d = BurstRule::default();
+        let e = err(BurstRule { k: 0.0, ..d });
+        assert_eq!((e.field, e.range), ("k", "> 0"));
+        assert_eq!(e.reason(), "0: must be finite and > 0");
+        assert_eq!(err(BurstRule { k: -1.0, ..d }).value, -1.0);
+        let e = err(BurstRule { q_floor: -0.1, ..d });
+        assert_eq!(e.reason(), "-0.1: must be finite and >= 0");
+        assert_eq!(err(BurstRule { settle: -5.0, ..d }).field, "settle");
         assert_eq!(
-            msg(BurstRule { k: 0.0, ..d }),
-            "sweep field `bursts.k`: 0: must be finite and > 0"
+            err(BurstRule {
+                merge_gap: -1.0,
+                ..d
+            })
+            .field,
+            "merge_gap"
         );
-        assert!(msg(BurstRule { k: -1.0, ..d }).contains("`bursts.k`: -1"));
-        assert!(msg(BurstRule { q_floor: -0.1, ..d })
-            .contains("`bursts.q_floor`: -0.1: must be finite and >= 0"));
-        assert!(msg(BurstRule { settle: -5.0, ..d }).contains("`bursts.settle`"));
-        assert!(msg(BurstRule {
-            merge_gap: -1.0,
-            ..d
-        })
-        .contains("`bursts.merge_gap`: -1: must be finite and >= 0"));
-        assert!(msg(BurstRule {
-            k: f64::INFINITY,
-            ..d
-        })
-        .contains("`bursts.k`"));
+        assert_eq!(
+            err(BurstRule {
+                k: f64::INFINITY,
+                ..d
+            })
+            .field,
+            "k"
+        );
         // The ends of the allowed ranges pass.
         BurstRule {
             q_floor: 0.0,

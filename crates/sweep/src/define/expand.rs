@@ -123,7 +123,9 @@ impl Expanded {
 /// in list order, last key fastest), then seed index.
 pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
     check_header(&def)?;
-    def.bursts.check()?;
+    def.bursts
+        .check()
+        .map_err(|e| field_err(format!("bursts.{}", e.field), e.reason()))?;
     let base = scenario_value_with(&effective_base(&def), "base")?;
     let combos = vary_combinations(&def.vary, def.vary_mode)?;
     let mut jobs = Vec::new();
