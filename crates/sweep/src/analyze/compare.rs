@@ -148,16 +148,16 @@ pub fn run(
     until: Option<f64>,
 ) -> anyhow::Result<Comparison> {
     let (test_name, test_points) = from_job_files(test, until)?;
-    let (ref_name, ref_points, reference_source) = if has_job_files(reference)
-        || !reference.summary().exists()
-    {
-        let (name, points) = from_job_files(reference, until)?;
-        (name, points, "job files")
-    } else if until.is_some() {
+    let from_jobs = has_job_files(reference) || !reference.summary().exists();
+    if until.is_some() && !from_jobs {
         bail!(
-            "--until reads every job's q(t) again, and {} has no job files (only its summary.h5)",
+            "--until reads every job's q(t) again, and {} has only its summary.h5, no job files",
             reference.root.display()
         );
+    }
+    let (ref_name, ref_points, reference_source) = if from_jobs {
+        let (name, points) = from_job_files(reference, until)?;
+        (name, points, "job files")
     } else {
         let path = reference.summary();
         let sm = store::read_summary(&path)
