@@ -287,13 +287,21 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
     let table = ok(sweep().arg("aggregate").arg(&out));
     let line = table
         .lines()
-        .find(|l| l.starts_with("bursts (q > max(0.02, median + 1 s) after t = 0.5): "))
+        .find(|l| {
+            l.starts_with("bursts (q > max(0.02, median + 1 s) after t = 0.5, gaps < 1 joined): ")
+        })
         .unwrap_or_else(|| panic!("no burst line in:\n{table}"));
-    assert!(line.contains(" of 6 jobs; per t0 at u* "), "{line}");
+    assert!(
+        line.contains(" of 6 jobs") && line.contains("; per t0 at u* "),
+        "{line}"
+    );
 
     let s = sweep::store::read_summary(&out.join("summary.h5")).unwrap();
     let b = s.bursts.as_ref().expect("burst tables");
-    assert_eq!((b.k, b.q_floor, b.settle), (1.0, 0.02, 0.5));
+    assert_eq!(
+        (b.k, b.q_floor, b.settle, b.merge_gap),
+        (1.0, 0.02, 0.5, 1.0)
+    );
     assert_eq!(b.waiting_edges.len(), 25);
     let j = &b.jobs;
     assert_eq!(j.count.len(), 6);
@@ -305,16 +313,34 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
         );
         // 25 samples of 0.1 t0 after t = 0.5.
         assert!((j.rate[k] * 2.5 - j.count[k] as f64).abs() < 1e-9, "{j:?}");
-        assert!((0.0..0.5).contains(&j.time_fraction[k]), "{j:?}");
-        assert_eq!(j.intermittent[k], 1, "k >= 0.675 keeps bursts under half");
+        // Joined runs take their dips with them, so bursts may fill more than half.
+        assert!((0.0..=1.0).contains(&j.time_fraction[k]), "{j:?}");
+        // Intermittent: at rest (q <= q_floor) in at least half the samples after settle,
+        // counted here from the job file itself.
+        let r = sweep::store::read_job(&out.join("jobs").join(format!("{}.h5", s.jobs.job_id[k])))
+            .unwrap();
+        let after: Vec<f64> = (0..r.flux_t.len())
+            .filter(|&i| r.flux_t[i] > 0.5)
+            .map(|i| r.flux_q[i])
+            .collect();
+        let moving = after.iter().filter(|&&q| q > 0.02).count();
+        assert_eq!(
+            j.intermittent[k],
+            u64::from(2 * moving <= after.len()),
+            "job {k}"
+        );
         assert_eq!(j.mean_duration[k].is_nan(), j.count[k] == 0, "{j:?}");
     }
     let (e, p) = (&s.ensembles[0], &b.ensembles[0]);
     let bins = b.waiting_edges.len() - 1;
     for i in 0..e.u_star.len() {
         let at: Vec<usize> = (0..6)
-            .filter(|&k| s.jobs.u_star[k] == e.u_star[i])
+            .filter(|&k| s.jobs.u_star[k] == e.u_star[i] && j.intermittent[k] == 1)
             .collect();
+        if at.is_empty() {
+            assert_eq!(p.n_intermittent[i], 0);
+            continue;
+        }
         assert_eq!(p.n_intermittent[i], at.len() as u64);
         assert_eq!(p.count[i], at.iter().map(|&k| j.count[k]).sum::<u64>());
         let mean = at.iter().map(|&k| j.rate[k]).sum::<f64>() / at.len() as f64;

@@ -32,8 +32,8 @@
 //!    considered samples: then the median and the noise are the resting bed's. A bed that
 //!    moves most of the time is not intermittent; its numbers are kept but flagged. (A
 //!    flag from the bursts' own share of the samples would never trip: for k ≥ 1/1.4826
-//!    the threshold lies at or above the upper middle sample, so bursts always fill less
-//!    than half.)
+//!    the threshold lies at or above the upper middle sample, so the samples above it are
+//!    always fewer than half; only the dips that joined runs take with them add to that.)
 //! 6. Per u*: the jobs that are not intermittent are left out. Over the rest, the mean and
 //!    standard error over seeds of the rate and of the flux share (seeds with a finite
 //!    share), the mean duration of all their bursts, and all their waiting times pooled in
