@@ -20,7 +20,7 @@ use crate::analyze::stats;
 use anyhow::{Context, Result};
 use rayon::prelude::*;
 use sediment_core::scenario::{DragLawChoice, Sleep, SleepPolicy, Stillness};
-use sediment_core::{Profile, Scenario, Simulation};
+use sediment_core::{Numerics, Profile, Scenario, Simulation};
 use serde::Serialize;
 
 /// The seven points: (profile, u*).
@@ -232,11 +232,9 @@ fn scenario(
     on: bool,
     args: &SleepArgs,
 ) -> Scenario {
-    let mut s = speed_target::scene(profile, DragLawChoice::Auto, u);
+    let mut s = speed_target::scene_under(Numerics::Bare, profile, DragLawChoice::Auto, u);
     s.run.seed = seed;
     s.run.t_end = t_end;
-    s.sleep = Sleep::default();
-    s.collision.elastic_speed = 0.0;
     if on {
         switch_on(&mut s, args);
     }

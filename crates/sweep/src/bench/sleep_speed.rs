@@ -16,7 +16,7 @@ use crate::analyze::stats;
 use anyhow::{Context, Result};
 use rayon::prelude::*;
 use sediment_core::scenario::DragLawChoice;
-use sediment_core::{Profile, Scenario, Simulation};
+use sediment_core::{Numerics, Profile, Scenario, Simulation};
 use serde::Serialize;
 
 /// How long each measurement runs.
@@ -178,9 +178,11 @@ fn row(
     })
 }
 
-/// The speed table's scene ([`speed_target::scene`]) with a seed and no end within any plan.
+/// The speed table's scene with the scheme off (the bare numerics: the shipped t_c, no
+/// shortcut; until 2026-12-23 this was the shipped preset itself, which sleeps, so "off"
+/// and "on" measured the same scheme), a seed and no end within any plan.
 fn scene(profile: Profile, law: DragLawChoice, u: f64, seed: u64) -> Scenario {
-    let mut s = speed_target::scene(profile, law, u);
+    let mut s = speed_target::scene_under(Numerics::Bare, profile, law, u);
     s.run.seed = seed;
     s.run.t_end = 1e6;
     s
@@ -317,6 +319,14 @@ mod tests {
         assert_eq!(m.mean, 2.0);
         assert!((m.sem - (1.0f64 / 3.0).sqrt()).abs() < 1e-15);
         assert!(stats::mean_sem(&[1.0]).sem.is_nan(), "one seed: no error");
+    }
+
+    #[test]
+    fn the_scheme_off_is_the_bare_numerics_whatever_ships() {
+        let s = scene(Profile::Log, DragLawChoice::Auto, 1.0, 1);
+        assert!(!s.sleep.enabled(), "off must not sleep");
+        assert_eq!(s.collision.elastic_speed, 0.0, "off has no velocity floor");
+        assert_eq!(s.collision.t_c, speed_target::shipped_t_c());
     }
 
     #[test]

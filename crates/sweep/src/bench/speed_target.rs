@@ -138,9 +138,15 @@ fn point(
 /// without the PDF and the profiles (what the overnight sweeps' jobs cost, less their
 /// histograms).
 pub fn scene(profile: Profile, law: DragLawChoice, u: f64) -> Scenario {
+    scene_under(SHIPPED, profile, law, u)
+}
+
+/// The same scene under the `numerics` preset: [`Numerics::Bare`] is the idle-work
+/// benchmarks' "off" (the shipped t_c with no shortcut), whatever [`SHIPPED`] is.
+pub fn scene_under(numerics: Numerics, profile: Profile, law: DragLawChoice, u: f64) -> Scenario {
     let mut s = perf::standard_scene(profile, u);
     s.drag.law = law;
-    SHIPPED.apply(&mut s);
+    numerics.apply(&mut s);
     s.observe.pdf = None;
     s.observe.profiles = None;
     s
