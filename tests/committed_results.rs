@@ -30,8 +30,8 @@ const IN_PROGRESS: [&str; 0] = [];
 
 /// The converged references of issue #23 (MODEL.md's numerics, no shortcut), which
 /// `sweep bench sleep` and `sweep compare` judge the shortcuts against: their summary,
-/// `sweep.json`, report and figures, and, where the engine that ran them still validates
-/// them, their job files (the PDF test needs each seed's PDF). A reference may hold fewer
+/// `sweep.json`, report and figures, no job files (so `sweep compare` reads them from their
+/// summaries: every z, no PDF test). A reference may hold fewer
 /// jobs than its definition expands to (at the resting points one seed of two finished:
 /// the model costs hours a job there); what it holds is stated in BENCHMARKS.md.
 const REFERENCES: [&str; 2] = ["reference-moving", "reference-rest"];
