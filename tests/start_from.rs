@@ -30,30 +30,14 @@ fn single(out: &Path, u_star: f64, t_end: f64) -> std::process::Command {
     c
 }
 
-/// A private copy of the job file `p`, to read in this process: HDF5 opens files without
-/// close-on-exec, so a `sweep` child another test spawns while this process holds `p` open
-/// would inherit its lock (see `support::open_h5_copy`).
-fn copy_of(p: &Path) -> PathBuf {
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    static N: AtomicUsize = AtomicUsize::new(0);
-    let dir = std::env::temp_dir()
-        .join("sweep-cli-tests")
-        .join(format!("start-from-copies-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let n = N.fetch_add(1, Ordering::Relaxed);
-    let copy = dir.join(format!("{n}-{}", p.file_name().unwrap().to_string_lossy()));
-    std::fs::copy(p, &copy).unwrap();
-    copy
-}
-
 /// The final bed a job file holds.
 fn bed_of(job: &Path) -> BedState {
-    sweep::store::read_job_bed(&copy_of(job)).unwrap()
+    sweep::store::read_job_bed(&private_copy(job)).unwrap()
 }
 
 /// What aggregation reads from a job file.
 fn record_of(job: &Path) -> sweep::store::JobRecord {
-    sweep::store::read_job(&copy_of(job)).unwrap()
+    sweep::store::read_job(&private_copy(job)).unwrap()
 }
 
 /// The scenario a job file ran, from its `scenario_json`.
@@ -121,7 +105,7 @@ fn a_single_run_started_from_a_job_file_starts_on_its_final_bed() {
     // The same command again gives the same job file.
     let again = d.join("again.h5");
     ok(single(&again, 3.0, 0.3).arg("--start-from").arg(&a));
-    let dump = |p: &Path| sweep::store::dump(&copy_of(p), &["wall_seconds"]).unwrap();
+    let dump = |p: &Path| sweep::store::dump(&private_copy(p), &["wall_seconds"]).unwrap();
     assert_eq!(dump(&again), dump(&b));
 }
 
@@ -178,11 +162,8 @@ fn a_file_without_a_final_bed_or_a_bed_that_does_not_fit_is_refused_in_one_line(
     // A job file written before job files kept the final bed.
     let old = d.join("old.h5");
     std::fs::copy(&a, &old).unwrap();
-    hdf5::File::open_rw(&old)
-        .unwrap()
-        .unlink("final_state")
-        .unwrap();
-    let copy = copy_of(&old);
+    edit_h5(&old, |f| f.unlink("final_state").unwrap());
+    let copy = private_copy(&old);
     sweep::store::validate_job(&copy, &record_of(&old).meta.params_hash).unwrap();
     let line = refused(&old, &[]);
     assert!(line.contains("holds no final bed state"), "{line}");

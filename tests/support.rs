@@ -162,8 +162,9 @@ pub fn edit_h5(path: &Path, edit: impl FnOnce(&hdf5::File)) {
     std::fs::copy(&copy, path).unwrap();
 }
 
-/// A copy of `path` in this process's own directory of copies, under a fresh name.
-fn private_copy(path: &Path) -> PathBuf {
+/// A copy of `path` in this process's own directory of copies, under a fresh name (see
+/// [`open_h5_copy`] for why tests read copies).
+pub fn private_copy(path: &Path) -> PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};
     static NEXT: AtomicUsize = AtomicUsize::new(0);
     let dir = std::env::temp_dir()
