@@ -531,3 +531,45 @@ fn failed_task_is_rerun_by_one_resume_into_the_local_summary() {
     );
     assert_eq!(comparable(&dir.join("summary.h5")), local_summary());
 }
+
+/// [`SWEEP`] as continuation chains (up over u* = 2, 4): one chain per seed.
+fn chained_definition(dir: &Path) -> PathBuf {
+    let p = dir.join("slurmchain.json");
+    let text = SWEEP
+        .replace(r#""name": "slurmtest""#, r#""name": "slurmchain""#)
+        .replace(r#""run": {"t_end": 15}"#, r#""run": {"t_end": 3}"#)
+        .replace(
+            r#""numerics": "bare","#,
+            r#""numerics": "bare", "continuation": {"direction": "up"},"#,
+        );
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn continuation_chains_run_one_array_task_each_into_the_local_summary() {
+    let scratch = Scratch::new("chains");
+    let cluster = Cluster::start(&scratch.0.join("cluster"));
+    let def = chained_definition(&scratch.0);
+    let local = scratch.0.join("local");
+    sweep(&[
+        "run".as_ref(),
+        def.as_os_str(),
+        "--out".as_ref(),
+        local.as_os_str(),
+    ]);
+    sweep(&["aggregate".as_ref(), local.as_os_str()]);
+
+    let dir = scratch.0.join("onslurm");
+    // Jobs 0, 1 are seed 0's chain, 2, 3 seed 1's: one task from each chain's first link.
+    let (array, agg, indices) = cluster.submit(&def, &dir, &[]);
+    assert_eq!(indices, [0, 2]);
+    let array = array.expect("an array job");
+    assert_eq!(cluster.wait_for_job(agg), "COMPLETED", "{}", cluster.logs());
+    assert_eq!(cluster.job_states(&array.to_string()), ["COMPLETED"; 2]);
+    assert_eq!(job_states(&dir), [JobState::Done; 4]);
+    assert_eq!(
+        comparable(&dir.join("summary.h5")),
+        comparable(&local.join("summary.h5"))
+    );
+}

@@ -110,7 +110,8 @@ pub struct RunArgs {
 pub struct RunJobArgs {
     /// A directory prepared by `sweep prepare` or `sweep run`.
     pub dir: PathBuf,
-    /// Job number in DIR/sweep.json (0-based).
+    /// Job number in DIR/sweep.json (0-based); in a continuation sweep the rest of its
+    /// chain runs after it, link by link.
     #[arg(long)]
     pub index: usize,
     /// Wall seconds between checkpoints [default: the definition's, else 180].
@@ -410,8 +411,15 @@ fn finish_run(dir: &SweepDir, r: &runner::RunReport) -> anyhow::Result<()> {
         );
     }
     if let Some((label, reason)) = r.failed.first() {
+        let waiting = match r.chain_stopped {
+            0 => String::new(),
+            n => format!(
+                ", and {} of their chains wait for them",
+                cost::count(n, "later link")
+            ),
+        };
         bail!(
-            "{} of {} jobs failed (first: {label}: {reason}); `sweep status {}` lists them, `sweep run` again retries them",
+            "{} of {} jobs failed (first: {label}: {reason}){waiting}; `sweep status {}` lists them, `sweep run` again retries them",
             r.failed.len(),
             r.total,
             dir.root.display()
@@ -439,7 +447,9 @@ fn cmd_run_job(a: &RunJobArgs) -> anyhow::Result<()> {
     };
     let held = lock::lock(&dir, LockMode::Shared)?;
     interrupt::install().context("installing the SIGINT/SIGTERM handler")?;
-    let report = runner::run_jobs(&dir, std::slice::from_ref(job), &opts, &held)?;
+    // In a continuation sweep the task runs the job's chain from this link on.
+    let chain: Vec<_> = e.chain_from(job.index).into_iter().cloned().collect();
+    let report = runner::run_jobs(&dir, &chain, &opts, &held)?;
     finish_run(&dir, &report)
 }
 

@@ -1,7 +1,9 @@
 //! `sweep slurm`: a sweep as a Slurm job array plus one aggregation job.
 //!
 //! Boundary: this module writes batch scripts and calls `sbatch` and `squeue`; it never
-//! runs a job itself. Each array task is `sweep run-job DIR --index $SLURM_ARRAY_TASK_ID`,
+//! runs a job itself. Each array task is `sweep run-job DIR --index $SLURM_ARRAY_TASK_ID`
+//! (in a continuation sweep, one task per chain: the index of its first unfinished link,
+//! and `run-job` runs the chain's links from there in order),
 //! the same code path (checkpoints, temporary name and rename) as a local run, and the
 //! aggregation job is `sweep aggregate DIR`. So job ids, seeds and files are those of a
 //! local run, and a sweep may be run partly here, partly there.
@@ -76,16 +78,24 @@ pub fn run(args: &SlurmArgs) -> Result<()> {
     let expanded = glue::prepare(&args.sweep, &plan.dir, args.extend)?;
     let jobs = expanded.jobs.len();
     let (not_done, states) = glue::not_done(&plan.dir, &expanded);
-    let indices = select_indices(&plan, jobs, not_done)?;
+    let to_run = select_indices(&plan, jobs, not_done)?;
+    // One array task per chain, from its first unfinished link (every job, without
+    // continuation).
+    let indices = expanded.chain_heads(&to_run);
     plan.write_scripts(&indices)?;
     if indices.is_empty() {
         crate::output::line(&format!(
             "all {jobs} jobs are done; only the aggregation job is needed"
         ));
     } else {
+        let tasks = if indices.len() < to_run.len() {
+            format!(", in {} chains (one array task each)", indices.len())
+        } else {
+            String::new()
+        };
         crate::output::line(&format!(
-            "{} of {jobs} jobs to run ({states})",
-            indices.len()
+            "{} of {jobs} jobs to run ({states}){tasks}",
+            to_run.len()
         ));
     }
     if args.submit {

@@ -13,8 +13,8 @@
 
 use crate::analyze::fit::{self, FitResult};
 use crate::analyze::stats;
-use crate::analyze::{bursts, headline, movies, regimes};
-use crate::define::{Expanded, FitRange, SweepJob};
+use crate::analyze::{bursts, headline, movies, regimes, thresholds};
+use crate::define::{Branch, Expanded, FitRange, SweepJob};
 use crate::laws::Law;
 use crate::results::status::{self, JobState};
 use crate::results::sweep_dir::{self, SweepDir};
@@ -56,12 +56,14 @@ pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
     let fits = fit_all(&ensembles, &expanded, &records);
     let fit_records: Vec<FitRecord> = fits.iter().filter_map(fit_record).collect();
     let bursts = bursts::tables(&expanded.def.bursts, &records, &ensembles);
+    let jobs = job_columns(&records);
     let summary = Summary {
+        thresholds: thresholds::rows(&jobs, expanded.def.bursts.q_floor),
         headline: headline::rows(&ensembles, &fit_records),
         sweep_name: expanded.def.name.clone(),
         fingerprint: expanded.fingerprint.clone(),
         jobs_total: expanded.jobs.len() as u64,
-        jobs: job_columns(&records),
+        jobs,
         ensembles,
         fits: fit_records,
         bursts: Some(bursts),
@@ -383,6 +385,7 @@ pub fn table(agg: &Aggregate) -> String {
         out.push_str(&pdf_range_warning(e));
         out.push_str(&regimes_lines(e));
         out.push_str(&burst_line(&agg.summary, e));
+        out.push_str(&threshold_line(&agg.summary, e));
         out.push_str("fits (weighted by q_sem):\n");
         for a in agg.fits.iter().filter(|a| a.ensemble == e.label) {
             out.push_str(&fit_line(a));
@@ -392,6 +395,23 @@ pub fn table(agg: &Aggregate) -> String {
         out.push_str(&headline_lines(&agg.summary.headline));
     }
     out
+}
+
+/// One line on a branch ensemble's threshold (empty for any other ensemble): the mean
+/// crossing over seeds with its error, the grid's half step, and the censored seeds.
+fn threshold_line(sm: &Summary, e: &EnsembleTable) -> String {
+    let Some(t) = sm.thresholds.iter().find(|t| t.ensemble == e.label) else {
+        return String::new();
+    };
+    let what = match Branch::of_label(&e.label) {
+        Some(Branch::Down) => "transport stops (down branch reaches q <= q_floor)",
+        _ => "transport starts (up branch leaves q <= q_floor)",
+    };
+    format!(
+        "threshold, {what}: u* = {:.4} +- {:.4} over {} seeds (grid half step {:.4}); \
+         censored: {} across at the first point, {} never\n",
+        t.u_star, t.u_star_err, t.crossed, t.half_step, t.censored_start, t.censored_end
+    )
 }
 
 /// One line on the ensemble's bursts (empty without any): how many, in how many jobs,

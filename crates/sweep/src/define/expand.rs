@@ -7,12 +7,13 @@
 //! and [`super::fit_ranges`]'s; ids, seeds and hashes are [`super::identity`]'s.
 
 use super::canonical::{deep_merge, set_path};
+use super::continuation::{self, Branch, Continuation};
 use super::fit_ranges::{check_fits, fit_range_of};
 use super::format::{
-    effective_base, field_err, from_json, DefError, FitRange, SweepDef, VaryMode,
+    effective_base, field_err, from_json, DefError, FitRange, ProfileGrid, SweepDef, VaryMode,
     DEFAULT_CHECKPOINT_SECONDS,
 };
-use super::identity::{engine_seed, fingerprint, job_id, params_hash, scenario_canonical};
+use super::identity::{engine_seed, fingerprint, job_id_after, params_hash, scenario_canonical};
 use super::scenario::scenario_from_value;
 use super::validate::{
     check_header, check_no_grid_fields, check_u_stars, check_vary_lists, parse_profile,
@@ -43,6 +44,11 @@ pub struct SweepJob {
     pub vary: BTreeMap<String, Value>,
     /// The full scenario, defaults included.
     pub scenario: Scenario,
+    /// In a continuation sweep: the link's branch (it names the ensemble).
+    pub branch: Option<Branch>,
+    /// In a continuation sweep: the id of the job whose final bed this link starts from
+    /// (`None`: the fresh bed).
+    pub after: Option<String>,
 }
 
 impl SweepJob {
@@ -51,10 +57,15 @@ impl SweepJob {
         scenario_canonical(&self.scenario)
     }
 
-    /// The ensemble this job belongs to: the profile, plus the `vary` values if any
-    /// (`log` or `log;box.width=16`). Used as a group name in summary.h5.
+    /// The ensemble this job belongs to: the profile, plus the `vary` values if any, plus
+    /// the branch of a continuation (`log`, `log;box.width=16`, `log;branch=up`). Used as a
+    /// group name in summary.h5.
     pub fn ensemble(&self) -> String {
-        ensemble_label(self.profile, &self.vary)
+        let mut s = ensemble_label(self.profile, &self.vary);
+        if let Some(b) = self.branch {
+            s.push_str(&format!(";branch={}", b.name()));
+        }
+        s
     }
 
     /// Human label: `log u*=2 seed#0`.
@@ -67,6 +78,9 @@ impl SweepJob {
         );
         for (k, v) in &self.vary {
             s.push_str(&format!(" {k}={v}"));
+        }
+        if let Some(b) = self.branch {
+            s.push_str(&format!(" branch={}", b.name()));
         }
         s
     }
@@ -111,6 +125,35 @@ impl Expanded {
             .unwrap_or(DEFAULT_CHECKPOINT_SECONDS)
     }
 
+    /// Job `index` and, in a continuation sweep, every later link of its chain, in the
+    /// order they run: what one worker (or one Slurm array task) runs from that link on.
+    pub fn chain_from(&self, index: usize) -> Vec<&SweepJob> {
+        let mut chain = vec![&self.jobs[index]];
+        for j in &self.jobs[index + 1..] {
+            if j.after.as_deref() == Some(chain[chain.len() - 1].id.as_str()) {
+                chain.push(j);
+            }
+        }
+        chain
+    }
+
+    /// Of the jobs `not_done` (indices, ascending), those that can start now: without
+    /// continuation all of them; in a continuation sweep each chain's first unfinished
+    /// link (its predecessor done, or none).
+    pub fn chain_heads(&self, not_done: &[usize]) -> Vec<usize> {
+        let waiting: BTreeSet<&str> = not_done.iter().map(|&i| self.jobs[i].id.as_str()).collect();
+        not_done
+            .iter()
+            .copied()
+            .filter(|&i| {
+                self.jobs[i]
+                    .after
+                    .as_deref()
+                    .is_none_or(|a| !waiting.contains(a))
+            })
+            .collect()
+    }
+
     /// The u* range `law` is fitted over in `profile`: the profile's own, else the
     /// sweep's, else the whole grid (both ends open).
     pub fn fit_range(&self, profile: &str, law: Law) -> FitRange {
@@ -129,6 +172,16 @@ pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
     let base = scenario_value_with(&effective_base(&def), "base")?;
     let combos = vary_combinations(&def.vary, def.vary_mode)?;
     let mut jobs = Vec::new();
+    if def.continuation.is_some() {
+        for (name, grid) in &def.profiles {
+            check_u_stars(name, &grid.u_star)?;
+        }
+        let grids = def
+            .profiles
+            .iter()
+            .map(|(n, g)| (n.clone(), g.u_star.clone()));
+        continuation::check(&grids.collect(), &def.vary)?;
+    }
     for (name, grid) in &def.profiles {
         let profile = parse_profile(name)?;
         check_u_stars(name, &grid.u_star)?;
@@ -136,25 +189,9 @@ pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
         check_no_grid_fields(&grid.base, &format!("profiles.{name}.base"))?;
         deep_merge(&mut pbase, &Value::Object(grid.base.clone()));
         to_scenario(&pbase, &format!("profiles.{name}.base"))?;
-        for &u_star in &grid.u_star {
-            let mut base_ids = BTreeSet::new();
-            for combo in &combos {
-                for seed_index in 0..def.seeds {
-                    let point = Point {
-                        profile,
-                        u_star,
-                        seed_index,
-                        vary: combo,
-                    };
-                    let job = make_job(&def, &pbase, &point, jobs.len())?;
-                    if combo.is_empty() {
-                        base_ids.insert(job.id.clone());
-                    } else if base_ids.contains(&job.id) {
-                        continue; // one at a time: this value is the base's own
-                    }
-                    jobs.push(job);
-                }
-            }
+        match &def.continuation {
+            None => grid_jobs(&def, &pbase, profile, grid, &combos, &mut jobs)?,
+            Some(c) => chain_jobs(&def, &pbase, profile, grid, c, &combos, &mut jobs)?,
         }
     }
     check_unique(&jobs)?;
@@ -167,6 +204,79 @@ pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
     })
 }
 
+/// The jobs of one profile's grid without continuation: u* in list order, then the `vary`
+/// combinations, then seed index.
+fn grid_jobs(
+    def: &SweepDef,
+    base: &Value,
+    profile: Profile,
+    grid: &ProfileGrid,
+    combos: &[BTreeMap<String, Value>],
+    jobs: &mut Vec<SweepJob>,
+) -> Result<(), DefError> {
+    for &u_star in &grid.u_star {
+        let mut base_ids = BTreeSet::new();
+        for combo in combos {
+            for seed_index in 0..def.seeds_of(grid) {
+                let point = Point {
+                    profile,
+                    u_star,
+                    seed_index,
+                    vary: combo,
+                };
+                let job = make_job(def, base, &point, jobs.len())?;
+                if combo.is_empty() {
+                    base_ids.insert(job.id.clone());
+                } else if base_ids.contains(&job.id) {
+                    continue; // one at a time: this value is the base's own
+                }
+                jobs.push(job);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The jobs of one profile's grid as continuation chains: per `vary` combination and
+/// seed index, one chain, its links in the order they run, each link's id naming its
+/// predecessor's.
+fn chain_jobs(
+    def: &SweepDef,
+    base: &Value,
+    profile: Profile,
+    grid: &ProfileGrid,
+    c: &Continuation,
+    combos: &[BTreeMap<String, Value>],
+    jobs: &mut Vec<SweepJob>,
+) -> Result<(), DefError> {
+    let links = c.links(&grid.u_star);
+    let mut base_firsts = BTreeSet::new();
+    for combo in combos {
+        for seed_index in 0..def.seeds_of(grid) {
+            let mut chain: Vec<SweepJob> = Vec::with_capacity(links.len());
+            for link in &links {
+                let point = Point {
+                    profile,
+                    u_star: link.u_star,
+                    seed_index,
+                    vary: combo,
+                };
+                let after = link.after.map(|k| chain[k].id.clone());
+                let mut job = make_link(def, base, &point, after, jobs.len() + chain.len())?;
+                job.branch = Some(link.branch);
+                chain.push(job);
+            }
+            if combo.is_empty() {
+                base_firsts.insert(chain[0].id.clone());
+            } else if base_firsts.contains(&chain[0].id) {
+                continue; // one at a time: this chain is the base's own
+            }
+            jobs.extend(chain);
+        }
+    }
+    Ok(())
+}
+
 struct Point<'a> {
     profile: Profile,
     u_star: f64,
@@ -175,6 +285,17 @@ struct Point<'a> {
 }
 
 fn make_job(def: &SweepDef, base: &Value, p: &Point, index: usize) -> Result<SweepJob, DefError> {
+    make_link(def, base, p, None, index)
+}
+
+/// A job that starts from the final bed of job `after` (`None`: the fresh bed).
+fn make_link(
+    def: &SweepDef,
+    base: &Value,
+    p: &Point,
+    after: Option<String>,
+    index: usize,
+) -> Result<SweepJob, DefError> {
     let mut v = base.clone();
     for (path, value) in p.vary {
         set_path(&mut v, path, value.clone()).map_err(|e| field_err(format!("vary.{path}"), e))?;
@@ -185,7 +306,7 @@ fn make_job(def: &SweepDef, base: &Value, p: &Point, index: usize) -> Result<Swe
     set_path(&mut v, "run.seed", 0.into()).expect("run is an object");
     let where_ = format!("job {} u*={}", p.profile.name(), p.u_star);
     let mut scenario = to_scenario(&v, &where_)?;
-    let id = job_id(&scenario, p.seed_index);
+    let id = job_id_after(&scenario, p.seed_index, after.as_deref());
     scenario.run.seed = engine_seed(def.seed, &id);
     scenario
         .validate()
@@ -200,6 +321,8 @@ fn make_job(def: &SweepDef, base: &Value, p: &Point, index: usize) -> Result<Swe
         engine_seed: scenario.run.seed,
         vary: p.vary.clone(),
         scenario,
+        branch: None,
+        after,
     })
 }
 
@@ -311,6 +434,105 @@ mod tests {
             ]
         );
         assert!(e.jobs.iter().enumerate().all(|(i, j)| j.index == i));
+    }
+
+    #[test]
+    fn a_profile_may_run_more_seeds_and_its_first_seeds_are_the_same_jobs() {
+        let base = parse(DEF).unwrap();
+        let more = parse(&DEF.replace(
+            r#""log": {"u_star": [2, 4]}"#,
+            r#""log": {"u_star": [2, 4], "seeds": 3}"#,
+        ))
+        .unwrap();
+        let seeds_at = |e: &Expanded, profile: &str| {
+            e.jobs
+                .iter()
+                .filter(|j| j.profile.name() == profile)
+                .map(|j| j.seed_index)
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(seeds_at(&more, "log"), [0, 1, 2, 0, 1, 2]);
+        assert_eq!(seeds_at(&more, "parabolic"), [0, 1]);
+        let ids = |e: &Expanded| e.jobs.iter().map(|j| j.id.clone()).collect::<BTreeSet<_>>();
+        assert!(ids(&base).is_subset(&ids(&more)));
+        assert_ne!(more.fingerprint, base.fingerprint);
+        let none = DEF.replace(
+            r#""log": {"u_star": [2, 4]}"#,
+            r#""log": {"u_star": [2, 4], "seeds": 0}"#,
+        );
+        let err = parse(&none).unwrap_err().to_string();
+        assert!(err.contains("`profiles.log.seeds`: must be >= 1"), "{err}");
+    }
+
+    const CHAINED: &str = r#"{"name": "t", "seed": 7, "seeds": 2,
+        "continuation": {"direction": "both"},
+        "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}},
+        "profiles": {"log": {"u_star": [4, 2, 3]}}}"#;
+
+    #[test]
+    fn a_continuation_expands_into_chains_whose_ids_name_their_predecessors() {
+        let e = parse(CHAINED).unwrap();
+        let got: Vec<(f64, u32, String)> = e
+            .jobs
+            .iter()
+            .map(|j| (j.u_star, j.seed_index, j.ensemble()))
+            .collect();
+        let up = "log;branch=up".to_string();
+        let down = "log;branch=down".to_string();
+        let chain = |k| {
+            vec![
+                (2.0, k, up.clone()),
+                (3.0, k, up.clone()),
+                (4.0, k, up.clone()),
+                (3.0, k, down.clone()),
+                (2.0, k, down.clone()),
+            ]
+        };
+        assert_eq!(got, [chain(0), chain(1)].concat());
+        for pair in e
+            .jobs
+            .windows(2)
+            .filter(|w| w[0].seed_index == w[1].seed_index)
+        {
+            assert_eq!(pair[1].after.as_deref(), Some(pair[0].id.as_str()));
+        }
+        // A chain's first link is the fresh job itself; the same u* one link on is not.
+        let fresh =
+            parse(&CHAINED.replace(r#""continuation": {"direction": "both"},"#, "")).unwrap();
+        let fresh_2 = fresh
+            .jobs
+            .iter()
+            .find(|j| j.u_star == 2.0 && j.seed_index == 0);
+        assert_eq!(e.jobs[0].id, fresh_2.unwrap().id);
+        assert_eq!(e.jobs[0].after, None);
+        assert_ne!(
+            e.jobs[4].id, e.jobs[0].id,
+            "log u*=2 down starts from another bed"
+        );
+        assert_eq!(e.chain_from(1).len(), 4);
+        assert_eq!(e.chain_heads(&[1, 2, 3, 4, 7, 8, 9]), [1, 7]);
+    }
+
+    #[test]
+    fn a_continuation_that_cannot_apply_is_refused_naming_the_field() {
+        let one = CHAINED.replace("[4, 2, 3]", "[2]");
+        let err = parse(&one).unwrap_err().to_string();
+        assert!(
+            err.contains("`profiles.log.u_star`: continuation needs at least 2"),
+            "{err}"
+        );
+        let bed = CHAINED.replace(
+            r#""profiles""#,
+            r#""vary": {"box.width": [6, 8]}, "profiles""#,
+        );
+        let err = parse(&bed).unwrap_err().to_string();
+        assert!(
+            err.contains("`vary.box.width`") && err.contains("one bed"),
+            "{err}"
+        );
+        let typo = CHAINED.replace(r#""direction": "both""#, r#""direction": "sideways""#);
+        let err = parse(&typo).unwrap_err().to_string();
+        assert!(err.contains("continuation.direction"), "{err}");
     }
 
     #[test]

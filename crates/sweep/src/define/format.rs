@@ -9,6 +9,7 @@
 
 use super::bursts::BurstRule;
 use super::canonical::deep_merge;
+use super::continuation::Continuation;
 use sediment_core::Numerics;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
@@ -68,6 +69,18 @@ pub struct SweepDef {
     /// it keep their fingerprint.
     #[serde(default, skip_serializing_if = "BurstRule::is_default")]
     pub bursts: BurstRule,
+    /// Optional continuation: each seed's jobs form a chain over u*, each link starting
+    /// from its predecessor's final bed ([`super::continuation`]). Left out of the
+    /// serialised form when absent, so definitions without it keep their fingerprint.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub continuation: Option<Continuation>,
+}
+
+impl SweepDef {
+    /// Replicas per grid point of `grid`: its own `seeds`, else the sweep's.
+    pub fn seeds_of(&self, grid: &ProfileGrid) -> u32 {
+        grid.seeds.unwrap_or(self.seeds)
+    }
 }
 
 /// How a definition's `vary` lists combine into ensembles.
@@ -128,6 +141,12 @@ pub struct ProfileGrid {
     /// Scenario overrides for this profile only, applied after the sweep's `base`.
     #[serde(default)]
     pub base: Map<String, Value>,
+    /// Replicas per grid point of this profile, overriding the sweep's `seeds` (seed
+    /// indices 0 .. seeds−1, so a profile's first seeds are the same jobs whatever the
+    /// count). Left out of the serialised form when absent, so definitions without it
+    /// keep their fingerprint.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seeds: Option<u32>,
     /// u* ranges of flux laws for this profile, overriding the sweep's `fits` per law.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub fits: BTreeMap<String, FitRange>,

@@ -66,10 +66,20 @@ pub fn identity_text(scenario: &Scenario) -> String {
 /// The stable id of a job: 16 hex digits of sha256(version ‖ `|` ‖ identity text ‖
 /// `#replica=<seed_index>`).
 pub fn job_id(scenario: &Scenario, seed_index: u32) -> String {
-    let text = format!(
+    job_id_after(scenario, seed_index, None)
+}
+
+/// The stable id of a link of a continuation chain: as [`job_id`], with `#after=<id>`
+/// appended when it starts from the final bed of job `after`. So a link's id names its
+/// whole chain back to the fresh bed, and a chain's first link is the fresh job itself.
+pub fn job_id_after(scenario: &Scenario, seed_index: u32, after: Option<&str>) -> String {
+    let mut text = format!(
         "{IDENTITY_VERSION}|{}#replica={seed_index}",
         identity_text(scenario)
     );
+    if let Some(id) = after {
+        text.push_str(&format!("#after={id}"));
+    }
     sha256_hex(&text)[..16].to_string()
 }
 

@@ -9,6 +9,7 @@
 
 pub mod bursts;
 pub mod canonical;
+pub mod continuation;
 pub mod cost;
 pub mod expand;
 pub mod fit_ranges;
@@ -18,6 +19,7 @@ pub mod scenario;
 pub mod validate;
 
 pub use bursts::BurstRule;
+pub use continuation::{Branch, Continuation};
 pub use expand::{ensemble_label, expand, parse, read_definition, Expanded, SweepJob};
 pub use format::{
     from_json, DefError, FitRange, ProfileGrid, SweepDef, VaryMode, DEFAULT_CHECKPOINT_SECONDS,

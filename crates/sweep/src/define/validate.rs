@@ -36,12 +36,21 @@ pub(super) fn check_header(def: &SweepDef) -> Result<(), DefError> {
             "the grid is empty: give at least one profile",
         ));
     }
-    let points: u128 = def.profiles.values().map(|g| g.u_star.len() as u128).sum();
+    for (name, grid) in &def.profiles {
+        if grid.seeds == Some(0) {
+            return Err(field_err(format!("profiles.{name}.seeds"), "must be >= 1"));
+        }
+    }
+    let runs: u128 = def
+        .profiles
+        .values()
+        .map(|g| g.u_star.len() as u128 * u128::from(def.seeds_of(g)))
+        .sum();
     let combos: u128 = match def.vary_mode {
         VaryMode::Product => def.vary.values().map(|v| v.len() as u128).product(),
         VaryMode::OneAtATime => 1 + def.vary.values().map(|v| v.len() as u128).sum::<u128>(),
     };
-    let jobs = points * combos * u128::from(def.seeds);
+    let jobs = runs * combos;
     if jobs > MAX_JOBS as u128 {
         return Err(field_err(
             "seeds",

@@ -1,6 +1,6 @@
 //! Running a set of jobs: triage of what is already there (skip validated job files, move
-//! invalid ones aside, retry failures, resume checkpoints), a rayon pool with one job per
-//! worker, and a single writer thread that receives finished runs over a channel and is
+//! invalid ones aside, retry failures, resume checkpoints), a rayon pool with one chain per
+//! worker (a job without continuation is a chain of one, see [`super::chains`]), and a single writer thread that receives finished runs over a channel and is
 //! the only thread writing job files (HDF5 serialises all calls anyway).
 //!
 //! Owns the order of those steps and the failure record (`<id>.failed.json`). It does
@@ -9,9 +9,9 @@
 use crate::atomic;
 use crate::define::cost::{self, Eta, Standing};
 use crate::define::SweepJob;
-use crate::execute::interrupt;
 use crate::execute::job::{self, FinishedJob, JobError, JobRun, JobSpec};
 use crate::execute::progress::{Planned, Progress};
+use crate::execute::{chains, interrupt};
 use crate::results::lock::DirLock;
 use crate::results::status::{self, JobState};
 use crate::results::sweep_dir::SweepDir;
@@ -19,6 +19,7 @@ use crate::store::{self, JobMeta};
 use rayon::prelude::*;
 use std::panic::{self, AssertUnwindSafe};
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
 
 /// Commit of the sources this binary was built from (or `unknown`).
@@ -54,6 +55,9 @@ pub struct RunReport {
     pub interrupted: Vec<(String, f64)>,
     /// Not started because a signal came first.
     pub not_started: usize,
+    /// Links of continuation chains not started because an earlier link of their chain
+    /// failed (they need its bed; the next run retries the chain from the failed link).
+    pub chain_stopped: usize,
     /// The cost model's projection of the jobs to run now (job seconds, the part left of
     /// resumed ones).
     pub projected_seconds: f64,
@@ -119,19 +123,18 @@ pub fn run_jobs(
     let (tx, rx) = mpsc::channel::<Message>();
     std::thread::scope(|scope| {
         let writer = scope.spawn(|| write_results(dir, &todo, &plan_copy, rx, &progress, lock));
+        let chains = chains::group(&todo);
+        let stopped = AtomicUsize::new(0);
         pool.install(|| {
-            todo.par_iter()
-                .enumerate()
+            chains
+                .par_iter()
                 .with_max_len(1)
-                .for_each_with(tx, |tx, (k, j)| {
-                    if interrupt::requested() {
-                        return;
-                    }
-                    lock.job_started(&j.id);
-                    let msg = run_one(dir, j, k, opts, &progress);
-                    let _ = tx.send(msg);
+                .for_each_with(tx, |tx, chain| {
+                    let left = run_chain(dir, &todo, chain, opts, &progress, lock, tx);
+                    stopped.fetch_add(left, Ordering::Relaxed);
                 });
         });
+        report.chain_stopped = stopped.into_inner();
         let ended = writer.join().expect("writer thread panicked");
         report.finished = ended.finished;
         report.measured_seconds = ended.measured_seconds;
@@ -140,8 +143,11 @@ pub fn run_jobs(
         report.failed = ended.failed;
         report.interrupted = ended.interrupted;
     });
-    report.not_started =
-        todo.len() - report.finished - report.failed.len() - report.interrupted.len();
+    report.not_started = todo.len()
+        - report.finished
+        - report.failed.len()
+        - report.interrupted.len()
+        - report.chain_stopped;
     report.wall_seconds = started.elapsed().as_secs_f64();
     progress.finish();
     Ok(report)
@@ -205,10 +211,49 @@ fn remove_if_exists(p: &std::path::Path) -> std::io::Result<()> {
     }
 }
 
+/// Runs the links of one chain in order (a job without continuation is a chain of one);
+/// a link that does not finish ends its chain, the rest waiting for the next run. Returns
+/// how many links a failed link left unstarted (0 if the chain ended or was interrupted).
+fn run_chain(
+    dir: &SweepDir,
+    todo: &[&SweepJob],
+    chain: &[usize],
+    opts: &RunOptions,
+    progress: &Progress,
+    lock: &DirLock,
+    tx: &mut mpsc::Sender<Message>,
+) -> usize {
+    let mut last: Option<(&str, sediment_core::BedState)> = None;
+    for (pos, &k) in chain.iter().enumerate() {
+        if interrupt::requested() {
+            return 0;
+        }
+        let j = todo[k];
+        lock.job_started(&j.id);
+        let start = chains::start_bed(dir, j, last.as_ref().map(|(id, b)| (*id, b)));
+        let msg = match start {
+            Ok(start) => run_one(dir, j, k, start.as_ref(), opts, progress),
+            Err(reason) => Message::Failed(k, reason),
+        };
+        last = match &msg {
+            Message::Finished(_, f) => Some((j.id.as_str(), f.final_bed.clone())),
+            _ => None,
+        };
+        let failed = matches!(msg, Message::Failed(..));
+        let finished = last.is_some();
+        let _ = tx.send(msg);
+        if !finished {
+            return if failed { chain.len() - pos - 1 } else { 0 };
+        }
+    }
+    0
+}
+
 fn run_one(
     dir: &SweepDir,
     j: &SweepJob,
     k: usize,
+    start: Option<&sediment_core::BedState>,
     opts: &RunOptions,
     progress: &Progress,
 ) -> Message {
@@ -220,7 +265,7 @@ fn run_one(
         scenario: &j.scenario,
         ckpt_path: dir.job_ckpt(&j.id),
         checkpoint_seconds: opts.checkpoint_seconds,
-        start: None,
+        start,
     };
     // An engine panic is a failed job, not a lost sweep.
     let result = panic::catch_unwind(AssertUnwindSafe(|| {

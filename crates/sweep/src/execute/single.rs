@@ -160,6 +160,8 @@ pub fn run(cfg: &SingleConfig) -> anyhow::Result<String> {
         engine_seed: s.run.seed,
         vary: BTreeMap::new(),
         scenario: s.clone(),
+        branch: None,
+        after: None,
     };
     if let Some(parent) = cfg.out.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent)

@@ -15,7 +15,8 @@
 //! figure: threshold, b, n, q at the two reference u*, their ratio, the hop onsets); and
 //! `bursts` (the burst rate and the bursts' share of the flux against u*, every ensemble
 //! on one pair of panels; none where the summary has no burst tables or no intermittent
-//! job).
+//! job); and, for a continuation sweep, `hysteresis_<profile>` (both branches on one
+//! q(u*) axis with the two thresholds marked, [`hysteresis`]).
 //!
 //! A summary that is missing, of an older layout, or stale (another definition, or not
 //! the jobs finished now) is refused with a one-line error that says to run
@@ -25,6 +26,7 @@
 pub mod bursts;
 pub mod dot_panels;
 pub mod draw;
+pub mod hysteresis;
 pub mod symlog;
 
 use crate::analyze::{aggregate, regimes};
@@ -62,6 +64,7 @@ pub fn run(dir: &SweepDir) -> anyhow::Result<Vec<PathBuf>> {
     }
     stems.extend(sensitivity_figures(&out, &summary.headline)?);
     stems.extend(bursts::figure(&out, &summary)?);
+    stems.extend(hysteresis::figures(&out, &summary)?);
     Ok(stems)
 }
 

@@ -141,6 +141,7 @@ impl Page<'_> {
         b.push_str(
             "<nav><a href=\"#overview\">Overview</a><a href=\"#headline\">Headline</a>\
              <a href=\"#regimes\">Regimes</a><a href=\"#bursts\">Bursts</a>\
+             <a href=\"#continuation\">Continuation</a>\
              <a href=\"#ensembles\">Ensembles</a><a href=\"#fits\">Fitted laws</a>\
              <a href=\"#movies\">Movies</a><a href=\"#figures\">Figures</a>\
              <a href=\"#jobs\">Jobs</a><a href=\"#definition\">Definition</a></nav>\n",
@@ -149,6 +150,7 @@ impl Page<'_> {
         self.headline(&mut b);
         self.regimes(&mut b);
         self.bursts(&mut b);
+        self.continuation(&mut b);
         self.ensembles(&mut b);
         self.fits(&mut b);
         self.movies(&mut b);
@@ -394,6 +396,42 @@ impl Page<'_> {
         );
     }
 
+    /// A continuation sweep's branches on one axis and its thresholds, or a note that the
+    /// sweep has none.
+    fn continuation(&self, b: &mut String) {
+        b.push_str("<h2 id=\"continuation\">Continuation</h2>\n");
+        let Some(c) = &self.expanded.def.continuation else {
+            b.push_str("<p class=\"note\">Not a continuation sweep: every job starts from the fresh bed (docs/sweep.md, <em>Continuation</em>).</p>\n");
+            return;
+        };
+        let prefix = figures::hysteresis::PREFIX;
+        for (stem, svg) in self.figures.iter().filter(|(s, _)| s.starts_with(prefix)) {
+            figure(b, stem, svg);
+        }
+        b.push_str("<table><tr><th>branch</th><th>threshold u*</th><th>± (seeds)</th><th>grid half step</th><th>seeds crossing</th><th>across at the first point</th><th>never across</th></tr>\n");
+        for t in &self.summary.thresholds {
+            let _ = writeln!(
+                b,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                esc(&t.ensemble),
+                num(t.u_star),
+                num(t.u_star_err),
+                num(t.half_step),
+                t.crossed,
+                t.censored_start,
+                t.censored_end
+            );
+        }
+        b.push_str("</table>\n");
+        let _ = writeln!(
+            b,
+            "<p class=\"note\">Direction <code>{:?}</code>, start <code>{:?}</code>: each seed's links run in order, each from the final bed of the one before. A seed's up branch crosses midway between its last point at q_sat ≤ q_floor and its first above ({} l0²/t0, the burst rule's floor), its down branch midway between its last point above and its first at or below; the threshold is the mean over the seeds that cross, ± their standard error (docs/sweep.md, <em>Continuation</em>).</p>",
+            c.direction,
+            c.start,
+            num(self.expanded.def.bursts.q_floor)
+        );
+    }
+
     /// The clips of `movies.h5`, each a looping GIF inlined as a `data:` URI.
     fn movies(&self, b: &mut String) {
         b.push_str("<h2 id=\"movies\">Movies</h2>\n");
@@ -550,6 +588,7 @@ impl Page<'_> {
             .iter()
             .filter(|(stem, _)| !stem.starts_with(SENSITIVITY))
             .filter(|(stem, _)| stem != figures::bursts::STEM)
+            .filter(|(stem, _)| !stem.starts_with(figures::hysteresis::PREFIX))
             .filter(|(stem, _)| {
                 !known.iter().any(|k| stem.starts_with(k))
                     || !self.summary.ensembles.iter().any(|e| {

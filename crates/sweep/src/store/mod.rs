@@ -751,6 +751,7 @@ pub(crate) mod schema_tests {
                 values: std::array::from_fn(|k| if k == 3 { nan } else { k as f64 * 0.5 }),
             }],
             bursts: None,
+            thresholds: Vec::new(),
         }
     }
 

@@ -291,6 +291,29 @@ pub struct Summary {
     pub headline: Vec<HeadlineRow>,
     /// Bursts in the jobs' q(t) (`None`: aggregated before bursts were found).
     pub bursts: Option<BurstTables>,
+    /// The thresholds of a continuation sweep's branches ([`crate::analyze::thresholds`];
+    /// empty without continuation).
+    pub thresholds: Vec<ThresholdRow>,
+}
+
+/// One branch's threshold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ThresholdRow {
+    /// The branch's ensemble label (`log;branch=up`).
+    pub ensemble: String,
+    /// Mean crossing u* over the seeds that cross (NaN: none).
+    pub u_star: f64,
+    /// Its standard error over those seeds (NaN with fewer than 2).
+    pub u_star_err: f64,
+    /// Seeds that cross inside the grid.
+    pub crossed: u64,
+    /// Seeds censored at the branch's start (moving at the first up point, resting at the
+    /// first down point).
+    pub censored_start: u64,
+    /// Seeds that never cross.
+    pub censored_end: u64,
+    /// Largest half grid step among the crossings (NaN: none).
+    pub half_step: f64,
 }
 
 /// Bursts in the jobs' q(t), found by [`crate::analyze::bursts`] (README, *HDF5 layout*:
@@ -415,7 +438,55 @@ fn write_contents(file: &File, sm: &Summary) -> hdf5::Result<()> {
         };
         write_fit(&parent, f)?;
     }
-    write_headline(file, &sm.headline)
+    write_headline(file, &sm.headline)?;
+    write_thresholds(file, &sm.thresholds)
+}
+
+fn write_thresholds(file: &File, rows: &[ThresholdRow]) -> hdf5::Result<()> {
+    if rows.is_empty() {
+        return Ok(());
+    }
+    let g = schema_group(file, &s::THRESHOLDS)?;
+    let f64s = |f: fn(&ThresholdRow) -> f64| rows.iter().map(f).collect::<Vec<_>>();
+    let u64s = |f: fn(&ThresholdRow) -> u64| rows.iter().map(f).collect::<Vec<_>>();
+    let labels: Vec<String> = rows.iter().map(|r| r.ensemble.clone()).collect();
+    put_strs(&g, &s::THRESHOLD_ENSEMBLE, &labels)?;
+    put_f64s(&g, &s::THRESHOLD_U_STAR, &f64s(|r| r.u_star))?;
+    put_f64s(&g, &s::THRESHOLD_U_STAR_ERR, &f64s(|r| r.u_star_err))?;
+    put_u64s(&g, &s::THRESHOLD_CROSSED, &u64s(|r| r.crossed))?;
+    put_u64s(
+        &g,
+        &s::THRESHOLD_CENSORED_START,
+        &u64s(|r| r.censored_start),
+    )?;
+    put_u64s(&g, &s::THRESHOLD_CENSORED_END, &u64s(|r| r.censored_end))?;
+    put_f64s(&g, &s::THRESHOLD_HALF_STEP, &f64s(|r| r.half_step))
+}
+
+fn read_thresholds(file: &File) -> hdf5::Result<Vec<ThresholdRow>> {
+    let Ok(g) = file.group(s::THRESHOLDS.path) else {
+        return Ok(Vec::new());
+    };
+    let labels = get_strs(&g, &s::THRESHOLD_ENSEMBLE)?;
+    let (u, err) = (
+        get_f64s(&g, &s::THRESHOLD_U_STAR)?,
+        get_f64s(&g, &s::THRESHOLD_U_STAR_ERR)?,
+    );
+    let crossed = get_u64s(&g, &s::THRESHOLD_CROSSED)?;
+    let start = get_u64s(&g, &s::THRESHOLD_CENSORED_START)?;
+    let end = get_u64s(&g, &s::THRESHOLD_CENSORED_END)?;
+    let half = get_f64s(&g, &s::THRESHOLD_HALF_STEP)?;
+    Ok((0..labels.len())
+        .map(|i| ThresholdRow {
+            ensemble: labels[i].clone(),
+            u_star: u[i],
+            u_star_err: err[i],
+            crossed: crossed[i],
+            censored_start: start[i],
+            censored_end: end[i],
+            half_step: half[i],
+        })
+        .collect())
 }
 
 fn write_headline(file: &File, rows: &[HeadlineRow]) -> hdf5::Result<()> {
@@ -716,6 +787,7 @@ fn read_contents(file: &File) -> hdf5::Result<Summary> {
         fits,
         headline: read_headline(file)?,
         bursts: read_bursts(file, &groups)?,
+        thresholds: read_thresholds(file)?,
     })
 }
 
@@ -822,6 +894,41 @@ mod tests {
                 waiting_hist: vec![0.0, 2.0, 0.0, 0.0],
             }],
         }
+    }
+
+    #[test]
+    fn thresholds_read_back_equal_and_are_absent_without_continuation() {
+        let d = scratch("summary-thresholds");
+        let p = d.join("summary.h5");
+        let mut sm = summary();
+        write_summary(&p, &sm).unwrap();
+        assert!(read_summary(&p).unwrap().thresholds.is_empty());
+        sm.thresholds = vec![
+            ThresholdRow {
+                ensemble: "log;branch=down".into(),
+                u_star: 1.25,
+                u_star_err: 0.02,
+                crossed: 9,
+                censored_start: 0,
+                censored_end: 1,
+                half_step: 0.025,
+            },
+            ThresholdRow {
+                ensemble: "log;branch=up".into(),
+                u_star: f64::NAN,
+                u_star_err: f64::NAN,
+                crossed: 0,
+                censored_start: 2,
+                censored_end: 8,
+                half_step: f64::NAN,
+            },
+        ];
+        write_summary(&p, &sm).unwrap();
+        let back = read_summary(&p).unwrap();
+        assert_eq!(
+            format!("{:?}", back.thresholds),
+            format!("{:?}", sm.thresholds)
+        );
     }
 
     #[test]

@@ -137,6 +137,7 @@ pub const SUMMARY_FILE: &[GroupSchema] = &[
     summary::ENSEMBLE_GROUP,
     summary::FIT,
     summary::HEADLINE,
+    summary::THRESHOLDS,
 ];
 
 /// Objects of `movies.h5`: the movie clips a report shows, copied from the job files

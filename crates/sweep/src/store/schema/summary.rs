@@ -545,6 +545,36 @@ pub const HEADLINE: GroupSchema = GroupSchema {
     ],
     attrs: &[],
 };
+/// The branch ensemble of each threshold row (`log;branch=up`).
+pub const THRESHOLD_ENSEMBLE: Object = opt("ensemble", Strs);
+/// Mean crossing u* over the seeds that cross (NaN: none).
+pub const THRESHOLD_U_STAR: Object = opt("u_star", F64s);
+/// Its standard error over those seeds (NaN with fewer than 2).
+pub const THRESHOLD_U_STAR_ERR: Object = opt("u_star_err", F64s);
+/// Seeds that cross inside the grid.
+pub const THRESHOLD_CROSSED: Object = opt("seeds_crossed", U64s);
+/// Seeds already across at the branch's first point.
+pub const THRESHOLD_CENSORED_START: Object = opt("seeds_censored_start", U64s);
+/// Seeds that never cross.
+pub const THRESHOLD_CENSORED_END: Object = opt("seeds_censored_end", U64s);
+/// Largest half grid step among the crossings (NaN: none).
+pub const THRESHOLD_HALF_STEP: Object = opt("half_step", F64s);
+/// `thresholds`: one row per branch of a continuation sweep, where the up branch leaves
+/// zero and the down branch reaches it, from the seeds' own crossings
+/// (`crate::analyze::thresholds`). Absent without continuation.
+pub const THRESHOLDS: GroupSchema = GroupSchema {
+    path: "thresholds",
+    datasets: &[
+        THRESHOLD_ENSEMBLE,
+        THRESHOLD_U_STAR,
+        THRESHOLD_U_STAR_ERR,
+        THRESHOLD_CROSSED,
+        THRESHOLD_CENSORED_START,
+        THRESHOLD_CENSORED_END,
+        THRESHOLD_HALF_STEP,
+    ],
+    attrs: &[],
+};
 /// The parent of every fit group.
 pub const FITS_PARENT: &str = "fits";
 /// Parameter names.
