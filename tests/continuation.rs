@@ -93,6 +93,15 @@ fn a_chain_of_three_links_equals_three_single_runs_each_from_the_last_bed() {
         );
         previous = Some(single);
     }
+    // The last link's movie replays it from its predecessor's bed: the replay's q(t) is
+    // checked against the stored one, which a replay from the fresh bed would miss.
+    let last = out.join("jobs").join(format!("{}.h5", jobs[2].id));
+    let text = ok(sweep()
+        .arg("movie")
+        .arg(&last)
+        .arg("--out")
+        .arg(d.join("last.gif")));
+    assert!(text.contains("bit-identical at 6/6"), "{text}");
 }
 
 #[test]

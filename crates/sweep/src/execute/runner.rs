@@ -367,6 +367,7 @@ pub fn job_meta(j: &SweepJob, run: &JobRun) -> JobMeta {
         events: run.events,
         n_grains: run.output.n_grains as u64,
         ensemble: j.ensemble(),
+        after_job: j.after.clone(),
     }
 }
 

@@ -13,7 +13,7 @@ use super::render::{FrameData, FrameGrain, MotionClass};
 use super::MovieError;
 use crate::store::{self, StoreError};
 use sediment_core::scenario::RegimeCriterion;
-use sediment_core::{HopNow, RegimeNow, Scenario, Simulation};
+use sediment_core::{BedState, HopNow, RegimeNow, Scenario, Simulation};
 use std::path::{Path, PathBuf};
 
 /// What the replay needs from a job file.
@@ -29,6 +29,9 @@ pub struct StoredJob {
     pub q: Vec<f64>,
     /// Commit of the build that made the job.
     pub git_commit: String,
+    /// The bed the run started from: a continuation link's predecessor's final bed
+    /// (`None`: the scenario's fresh bed).
+    pub start: Option<BedState>,
 }
 
 impl StoredJob {
@@ -93,12 +96,30 @@ pub fn load(path: &Path) -> Result<StoredJob, MovieError> {
             path.display()
         )));
     }
+    let start = match &rec.meta.after_job {
+        None => None,
+        Some(id) => Some(predecessor_bed(path, id)?),
+    };
     Ok(StoredJob {
         path: path.to_path_buf(),
         scenario,
         t: rec.flux_t,
         q: rec.flux_q,
         git_commit: rec.meta.git_commit,
+        start,
+    })
+}
+
+/// The final bed of job `id`, the predecessor of the continuation link at `path`: its job
+/// file lies next to the link's, in the sweep's `jobs/`.
+fn predecessor_bed(path: &Path, id: &str) -> Result<BedState, MovieError> {
+    let before = path.with_file_name(format!("{id}.h5"));
+    store::read_job_bed(&before).map_err(|e| {
+        MovieError::Input(format!(
+            "JOB.h5 {}: a continuation link, it started from the final bed of job {id}, \
+             which the replay needs next to it ({e})",
+            path.display()
+        ))
     })
 }
 
@@ -195,7 +216,10 @@ pub fn run(
     sched: Schedule,
     mut on_frame: impl FnMut(&FrameData) -> Result<(), MovieError>,
 ) -> Result<ReplayCheck, MovieError> {
-    let mut sim = Simulation::new(&job.scenario)?;
+    let mut sim = match &job.start {
+        Some(bed) => Simulation::from_bed(&job.scenario, bed)?,
+        None => Simulation::new(&job.scenario)?,
+    };
     let dt = job.dt_sample();
     let tol = 1e-9 * job.scenario.drag.interval;
     let indices: Vec<usize> = (0..sched.count)

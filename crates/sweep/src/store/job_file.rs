@@ -49,6 +49,8 @@ pub struct JobMeta {
     pub n_grains: u64,
     /// Ensemble label (profile plus `vary` values).
     pub ensemble: String,
+    /// The job whose final bed the run started from (a continuation link), if any.
+    pub after_job: Option<String>,
 }
 
 /// What aggregation needs from a job file.
@@ -353,7 +355,11 @@ fn write_meta(file: &File, m: &JobMeta) -> hdf5::Result<()> {
     put_f64(file, &s::WALL_SECONDS, m.wall_seconds)?;
     put_u64(file, &s::EVENTS, m.events)?;
     put_u64(file, &s::N_GRAINS, m.n_grains)?;
-    put_str(file, &s::ENSEMBLE, &m.ensemble)
+    put_str(file, &s::ENSEMBLE, &m.ensemble)?;
+    match &m.after_job {
+        Some(id) => put_str(file, &s::AFTER_JOB, id),
+        None => Ok(()),
+    }
 }
 
 fn write_pdf(file: &File, out: &RunOutput) -> hdf5::Result<()> {
@@ -567,6 +573,10 @@ fn read_meta(file: &File) -> hdf5::Result<JobMeta> {
         events: get_u64(file, &s::EVENTS)?,
         n_grains: get_u64(file, &s::N_GRAINS)?,
         ensemble: get_str(file, &s::ENSEMBLE)?,
+        after_job: match file.attr(s::AFTER_JOB.name) {
+            Ok(_) => Some(get_str(file, &s::AFTER_JOB)?),
+            Err(_) => None,
+        },
     })
 }
 
@@ -713,6 +723,7 @@ pub(crate) mod tests {
             events: 1234,
             n_grains: 60,
             ensemble: "log".into(),
+            after_job: Some("fedcba9876543210".into()),
         }
     }
 

@@ -28,6 +28,10 @@ pub const EVENTS: Object = req("events", U64);
 pub const N_GRAINS: Object = req("n_grains", U64);
 /// Ensemble label (profile plus `vary` values).
 pub const ENSEMBLE: Object = req("ensemble", Str);
+/// In a continuation sweep: the id of the job whose final bed this link started from
+/// (absent for a start from the fresh bed). `sweep movie` replays the link from that
+/// job's `final_state`, next to this file.
+pub const AFTER_JOB: Object = opt("after_job", Str);
 /// Root: identity and bookkeeping.
 pub const ROOT: GroupSchema = GroupSchema {
     path: "",
@@ -46,6 +50,7 @@ pub const ROOT: GroupSchema = GroupSchema {
         EVENTS,
         N_GRAINS,
         ENSEMBLE,
+        AFTER_JOB,
     ],
 };
 
