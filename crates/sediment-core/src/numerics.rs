@@ -82,7 +82,7 @@ impl Numerics {
                 deep_merge(
                     &mut v,
                     &json!({
-                        "collision": {"elastic_speed": 0.03},
+                        "collision": {"elastic_speed": 0.1},
                         "sleep": {"policy": {"stillness": {}}},
                     }),
                 );
@@ -149,7 +149,7 @@ mod tests {
             assert_eq!(Numerics::from_name(n.name()), Some(n));
         }
         let p = Numerics::Production.scenario();
-        assert_eq!((p.collision.t_c, p.collision.elastic_speed), (1e-5, 0.03));
+        assert_eq!((p.collision.t_c, p.collision.elastic_speed), (1e-5, 0.1));
         assert_eq!(
             p.sleep.stillness(),
             Some(&crate::scenario::Stillness::default())

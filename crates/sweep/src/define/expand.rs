@@ -699,7 +699,7 @@ mod tests {
             plain.fingerprint,
             sha256_hex(&to_canonical(&serde_json::json!({
                 "name": "t", "seed": 7, "seeds": 2,
-                "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}, "collision": {"t_c": 1e-5, "elastic_speed": 0.03}, "sleep": {"policy": {"stillness": {}}}},
+                "base": {"box": {"width": 6}, "grains": {"init": {"kind": "bed", "layers": 2, "speed": 0.01}}, "collision": {"t_c": 1e-5, "elastic_speed": 0.1}, "sleep": {"policy": {"stillness": {}}}},
                 "profiles": {"log": {"u_star": [2.0, 4.0], "base": {}}, "parabolic": {"u_star": [0.5], "base": {}}},
                 "vary": {}
             })))
