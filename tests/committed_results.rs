@@ -34,7 +34,7 @@ const IN_PROGRESS: [&str; 0] = [];
 /// summaries: every z, no PDF test). A reference may hold fewer
 /// jobs than its definition expands to (at the resting points one seed of two finished:
 /// the model costs hours a job there); what it holds is stated in BENCHMARKS.md.
-const REFERENCES: [&str; 2] = ["reference-moving", "reference-rest"];
+const REFERENCES: [&str; 3] = ["reference-moving", "reference-rest", "reference-saltating"];
 
 /// References whose jobs ran under an earlier job identity: `reference-rest` ran on the
 /// engine of `21212a4`, before the sleep-policy redesign changed how a scenario spells its

@@ -377,7 +377,7 @@
 //! t_c = 10⁻⁶, no shortcut): the converged reference. The `sweep` runner applies
 //! [`Numerics::Production`] unless a definition or `sweep single --numerics` names another,
 //! and an explicit field always wins over the preset. **Production** is t_c = 10⁻⁵, the
-//! velocity floor 0.03 l0/t0 and sleeping under the stillness policy.
+//! velocity floor 0.1 l0/t0 and sleeping under the stillness policy.
 //!
 //! What production costs and moves, point by point against the converged model and
 //! against bare t_c = 10⁻⁵, is measured in BENCHMARKS.md, *Fast default* (how the preset

@@ -27,22 +27,26 @@ pub enum Numerics {
     /// Strang splitting. The converged reference every shortcut is judged against.
     Model,
     /// What the shipped sweeps run: t_c = 10⁻⁵, the velocity floor
-    /// `collision.elastic_speed` = 0.03 l0/t0 and the quiescent-bed shortcut under the
+    /// `collision.elastic_speed` = 0.1 l0/t0 and the quiescent-bed shortcut under the
     /// stillness policy at its defaults ([`crate::scenario::Stillness`], wake 0.1 l0/t0).
-    /// Measured at the seven near-threshold points (BENCHMARKS.md, *Fast default*): a
-    /// resting bed costs 50–270× fewer events than at t_c = 10⁻⁵ with no shortcut, and
-    /// q_sat, q_creep and q_saltation stay within 1.4σ of that setting there. Against the
-    /// converged model (the `Model` preset; `results/reference-moving`, 3 seeds × 60 t0):
-    /// q_sat within 1.9σ at the four moving points over the overnight sweeps' 100 t0 (log
-    /// u* = 1.5: +17 %, z = +1.86; log 2: −6 %, −1.34; parabolic 0.1 and 0.2: −4 % and
-    /// −1 %, within 0.4σ), and on the model's own 60 t0 (`sweep compare --until 60`) within
-    /// 1.3σ except at log 1.5, +23 %, z = +2.4 (3 model seeds: not resolved); the contact-free
-    /// split's q_saltation at log 2, under 0.2 % of q_sat, reads 2.4× the model's (z =
-    /// +2.45). At the resting points production freezes beds the model lets creep or
-    /// burst (`results/reference-rest`: log 1.25 creeps for 18 t0, parabolic 0.05 bursts to
-    /// q_sat = 0.013 ± 0.007), so it may read the threshold high by a few hundredths of u*.
-    /// At parabolic u* = 0.3 it read 1.8 % below no-shortcut over 30 seeds; the 25 seeds
-    /// measured after the 5 that raised it read −1.2 %, z ≈ −1.4.
+    /// Chosen on a measured front (BENCHMARKS.md, *Fast default*; issue #23) against the
+    /// converged model (the `Model` preset; `results/reference-moving`: 5 seeds at log
+    /// u* = 1.5 and 2, 3 at parabolic 0.1 and 0.2, 60 t0), on the model's own window
+    /// (`sweep compare --until 60`): q_sat within 1.3σ at the four moving points (log
+    /// 1.5: +6 %, z = +0.91; log 2: −2 %, −1.25; parabolic 0.1: +18 %, +0.33 over the
+    /// model's bistable seeds; parabolic 0.2: +0.3 %, +0.08), q_creep, q_saltation and the
+    /// transient length within 1.7σ, the velocity PDF passing the permutation test (p ≥
+    /// 0.175 on equal windows). 26–40× fewer events than the model there. The floor 0.03
+    /// it replaced read q_sat +21 % at log 1.5 (z = +3.47) and failed the PDF test at log
+    /// 1.5 and 2. At the resting points production freezes beds the model lets creep or
+    /// burst (`results/reference-rest`, one seed × 20 t0: log 1.25 creeps for 18 t0,
+    /// parabolic 0.05 bursts to q_sat = 0.013 ± 0.007), so it may read the threshold high
+    /// by a few hundredths of u*. Where the bed saltates (`results/reference-saltating`,
+    /// log u* = 5, 6, 20, 5 seeds × 100 t0): q_sat within 0.9σ (the floor 0.03 read it
+    /// 0.2–1.2 % high, z up to +3.9), the contact-free split's q_saltation 20–25 % high
+    /// at 5 and 6 (under 1.3 % of q_sat; z = +3.1, +3.7, as under 0.03), the PDF flagged
+    /// at 6 (p = 0.016). At parabolic u* = 0.3, which no model run covers, it reads
+    /// 2.7 % below t_c = 10⁻⁵ without shortcut over 5 seeds (z = −1.6).
     #[default]
     Production,
     /// t_c = 10⁻⁵ with no shortcut: the production preset until 2026-12-21, kept as the

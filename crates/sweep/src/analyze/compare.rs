@@ -27,6 +27,10 @@
 //! `until`: both sweeps read over the same window, every job's scalars as if its run had
 //! ended at t = `until` ([`super::window`]); it needs both sweeps' job files. Runs of
 //! different lengths compare only this way where q still relaxes.
+//!
+//! A continuation sweep's branch ensembles (`log;branch=up`) are compared with the
+//! reference's ensemble of the same label, else with the fresh ensemble they continue
+//! (`log`): a continued sweep against the same grid run fresh.
 
 use super::aggregate::{self, grouped};
 use super::stats::{self, MeanSem};
@@ -166,7 +170,12 @@ pub fn run(
     };
     let mut points = Vec::new();
     for (label, test_at) in &test_points {
-        let Some(ref_at) = ref_points.get(label) else {
+        // A continuation's branch is compared with the reference's own branch, else with
+        // the fresh ensemble it continues (`log;branch=up` against `log`).
+        let Some(ref_at) = ref_points
+            .get(label)
+            .or_else(|| ref_points.get(without_branch(label)))
+        else {
             continue;
         };
         for (u, t) in test_at {
@@ -282,6 +291,14 @@ fn from_summary(sm: &Summary) -> Points {
         points.insert(e.label.clone(), at.collect());
     }
     points
+}
+
+/// An ensemble label without its continuation branch (`log;branch=up` → `log`).
+fn without_branch(label: &str) -> &str {
+    match label.rfind(";branch=") {
+        Some(k) => &label[..k],
+        None => label,
+    }
 }
 
 fn compare_point(label: &str, u_star: f64, reference: &Side, test: &Side) -> PointComparison {
@@ -495,6 +512,16 @@ pub fn table(c: &Comparison) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_branch_is_matched_with_the_fresh_ensemble_it_continues() {
+        assert_eq!(without_branch("log;branch=up"), "log");
+        assert_eq!(
+            without_branch("log;fluid.kappa=0.4;branch=down"),
+            "log;fluid.kappa=0.4"
+        );
+        assert_eq!(without_branch("log;fluid.kappa=0.4"), "log;fluid.kappa=0.4");
+    }
 
     #[test]
     fn equal_samples_give_z_zero_and_a_shift_is_flagged() {
