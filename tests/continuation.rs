@@ -248,4 +248,11 @@ fn a_run_job_task_runs_its_chain_from_that_link_on() {
             .all(|j| j["state"] == "done"),
         "{status}"
     );
+    let branches: Vec<&str> = status["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j["branch"].as_str().unwrap())
+        .collect();
+    assert_eq!(branches, ["lead", "down", "down", "down"]);
 }

@@ -53,6 +53,9 @@ pub struct JobStatus {
     pub id: String,
     /// Profile name.
     pub profile: String,
+    /// A continuation link's branch (`up`, `down`, `lead`); absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub branch: Option<&'static str>,
     /// Shear velocity.
     pub u_star: f64,
     /// Replica index.
@@ -98,6 +101,7 @@ pub fn from_summary(jobs: &[SweepJob], done_ids: &[String]) -> Vec<JobStatus> {
             index: j.index,
             id: j.id.clone(),
             profile: j.profile.name().to_string(),
+            branch: j.branch.map(|b| b.name()),
             u_star: j.u_star,
             seed_index: j.seed_index,
             state: if done_ids.contains(&j.id) {
@@ -135,6 +139,7 @@ pub fn job_status(dir: &SweepDir, job: &SweepJob) -> JobStatus {
         index: job.index,
         id: job.id.clone(),
         profile: job.profile.name().to_string(),
+        branch: job.branch.map(|b| b.name()),
         u_star: job.u_star,
         seed_index: job.seed_index,
         state: found.state,
@@ -320,7 +325,10 @@ pub fn to_table(statuses: &[JobStatus]) -> String {
             "{:>5}  {:16}  {:9}  {:>8}  {:>4}  {:11}  {}\n",
             s.index,
             s.id,
-            s.profile,
+            match s.branch {
+                Some(b) => format!("{} {b}", s.profile),
+                None => s.profile.clone(),
+            },
             s.u_star,
             s.seed_index,
             s.state.name(),
