@@ -14,7 +14,9 @@ use sweep::store;
 
 /// The sweeps whose results are committed. A sweep joins this list when its full run is
 /// committed (the `.gitignore` lets exactly these files through).
-const COMMITTED: [&str; 6] = [
+const COMMITTED: [&str; 8] = [
+    "hysteresis-log",
+    "hysteresis-parabolic",
     "log",
     "log-base10",
     "parabolic",
