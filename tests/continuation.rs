@@ -168,15 +168,7 @@ fn a_chain_killed_mid_link_resumes_at_its_first_unfinished_link_bit_identical() 
     let out = d.join("killed");
     let jobs = jobs_of(&reference);
     let second = out.join("jobs").join(format!("{}.ckpt.json", jobs[1].id));
-    let mut child = sweep()
-        .arg("run")
-        .arg(&def)
-        .arg("--out")
-        .arg(&out)
-        .args(["--threads", "1", "--checkpoint-seconds", "0.2"])
-        .stdout(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = spawn_killable_run(&def, &out);
     let start = Instant::now();
     while !second.exists() {
         assert!(

@@ -60,15 +60,7 @@ fn sigkill_mid_job_then_resume_matches_an_uninterrupted_run() {
     ok(sweep().arg("aggregate").arg(&reference));
 
     let out = d.join("killed");
-    let mut child = sweep()
-        .arg("run")
-        .arg(&def)
-        .arg("--out")
-        .arg(&out)
-        .args(["--threads", "1", "--checkpoint-seconds", "0.2"])
-        .stdout(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = spawn_killable_run(&def, &out);
     let id = sweep::results::sweep_dir::load(&sweep::results::sweep_dir::SweepDir::new(&reference))
         .unwrap()
         .jobs[0]

@@ -69,6 +69,20 @@ pub fn run_definition(dir: &Path, name: &str, text: &str, out: &str) -> PathBuf 
     out
 }
 
+/// Starts `sweep run DEF --out OUT` on one thread with a checkpoint every 0.2 s, as a child
+/// to be killed mid-job (the resume tests).
+pub fn spawn_killable_run(def: &Path, out: &Path) -> std::process::Child {
+    sweep()
+        .arg("run")
+        .arg(def)
+        .arg("--out")
+        .arg(out)
+        .args(["--threads", "1", "--checkpoint-seconds", "0.2"])
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap()
+}
+
 /// Writes `text` to `dir/file` and returns the path.
 pub fn write(dir: &Path, file: &str, text: &str) -> PathBuf {
     let p = dir.join(file);
