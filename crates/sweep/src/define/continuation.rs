@@ -6,7 +6,6 @@
 //! Owns what a chain is and which definitions may have one; making the jobs is
 //! [`super::expand`]'s, running a chain in order is [`crate::execute`]'s.
 
-use super::format::{field_err, DefError};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -135,6 +134,22 @@ impl Continuation {
     }
 }
 
+/// Why continuation does not apply to a definition: the field, and the reason.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct NotApplicable {
+    /// Dotted path inside the definition (`profiles.log.u_star`, `vary.grains.init`).
+    pub field: String,
+    /// What is wrong.
+    pub reason: String,
+}
+
+fn not_applicable(field: String, reason: impl Into<String>) -> NotApplicable {
+    NotApplicable {
+        field,
+        reason: reason.into(),
+    }
+}
+
 /// Whether a definition with `continuation` can run it: every profile needs two u*
 /// points or more (a chain of one link continues nothing), and `vary` may not change the
 /// bed (a continuation keeps one bed per definition: every chain starts from, and hands
@@ -145,10 +160,10 @@ impl Continuation {
 pub fn check(
     u_stars: &BTreeMap<String, Vec<f64>>,
     vary: &BTreeMap<String, Vec<Value>>,
-) -> Result<(), DefError> {
+) -> Result<(), NotApplicable> {
     for (name, list) in u_stars {
         if list.len() < 2 {
-            return Err(field_err(
+            return Err(not_applicable(
                 format!("profiles.{name}.u_star"),
                 format!(
                     "continuation needs at least 2 u* points per chain, got {}",
@@ -160,7 +175,7 @@ pub fn check(
     for path in vary.keys() {
         let section = path.split('.').next().unwrap_or(path);
         if BED_SECTIONS.contains(&section) {
-            return Err(field_err(
+            return Err(not_applicable(
                 format!("vary.{path}"),
                 "changes the bed (grain count, sizes or box), and continuation keeps one \
                  bed per definition (each link starts from its predecessor's grains): \
@@ -243,15 +258,12 @@ mod tests {
     #[test]
     fn one_point_chains_and_bed_varies_are_refused_naming_the_field() {
         let one = BTreeMap::from([("log".to_string(), vec![1.0])]);
-        let err = check(&one, &BTreeMap::new()).unwrap_err().to_string();
-        assert!(
-            err.contains("`profiles.log.u_star`") && err.contains("got 1"),
-            "{err}"
-        );
+        let err = check(&one, &BTreeMap::new()).unwrap_err();
+        assert_eq!(err.field, "profiles.log.u_star");
+        assert!(err.reason.contains("got 1"), "{err:?}");
         let two = BTreeMap::from([("log".to_string(), vec![1.0, 2.0])]);
         let bed = BTreeMap::from([("grains.init".to_string(), vec![Value::Null])]);
-        let err = check(&two, &bed).unwrap_err().to_string();
-        assert!(err.contains("`vary.grains.init`"), "{err}");
+        assert_eq!(check(&two, &bed).unwrap_err().field, "vary.grains.init");
         let fluid = BTreeMap::from([("collision.restitution".to_string(), vec![0.5.into()])]);
         check(&two, &fluid).unwrap();
     }

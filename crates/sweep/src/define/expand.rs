@@ -180,7 +180,8 @@ pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
             .profiles
             .iter()
             .map(|(n, g)| (n.clone(), g.u_star.clone()));
-        continuation::check(&grids.collect(), &def.vary)?;
+        continuation::check(&grids.collect(), &def.vary)
+            .map_err(|e| field_err(e.field, e.reason))?;
     }
     for (name, grid) in &def.profiles {
         let profile = parse_profile(name)?;
