@@ -60,9 +60,14 @@ fn bench_sleep_reports_the_issue_schema_for_one_point() {
     let asleep = number(p, "asleep_fraction");
     assert!((0.0..=1.0).contains(&asleep), "{p}");
     // The scheme on is the production preset, judged against the model's committed runs.
-    assert_eq!(number(&v, "elastic_speed"), 0.03);
+    let production = sediment_core::Numerics::Production.scenario();
+    assert_eq!(
+        number(&v, "elastic_speed"),
+        production.collision.elastic_speed
+    );
     assert_eq!(v["reference"].as_array().map(Vec::len), Some(2), "{v}");
-    assert_eq!(number(p, "reference_seeds"), 3.0, "{p}");
+    // sweeps/reference-moving.json runs 5 seeds on the log profile.
+    assert_eq!(number(p, "reference_seeds"), 5.0, "{p}");
     assert_eq!(p["reference_error"], "seed scatter");
     let (q_ref, err) = (number(p, "q_reference"), number(p, "q_reference_err"));
     assert!(
