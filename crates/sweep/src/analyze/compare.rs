@@ -35,6 +35,7 @@
 use super::aggregate::{self, grouped};
 use super::stats::{self, MeanSem};
 use super::window;
+use crate::define::Branch;
 use crate::results::sweep_dir::SweepDir;
 use crate::store::{self, JobRecord, Summary};
 use anyhow::{bail, Context};
@@ -174,7 +175,7 @@ pub fn run(
         // the fresh ensemble it continues (`log;branch=up` against `log`).
         let Some(ref_at) = ref_points
             .get(label)
-            .or_else(|| ref_points.get(without_branch(label)))
+            .or_else(|| ref_points.get(Branch::strip(label)))
         else {
             continue;
         };
@@ -291,14 +292,6 @@ fn from_summary(sm: &Summary) -> Points {
         points.insert(e.label.clone(), at.collect());
     }
     points
-}
-
-/// An ensemble label without its continuation branch (`log;branch=up` → `log`).
-fn without_branch(label: &str) -> &str {
-    match label.rfind(";branch=") {
-        Some(k) => &label[..k],
-        None => label,
-    }
 }
 
 fn compare_point(label: &str, u_star: f64, reference: &Side, test: &Side) -> PointComparison {
@@ -515,12 +508,12 @@ mod tests {
 
     #[test]
     fn a_branch_is_matched_with_the_fresh_ensemble_it_continues() {
-        assert_eq!(without_branch("log;branch=up"), "log");
+        assert_eq!(Branch::strip("log;branch=up"), "log");
         assert_eq!(
-            without_branch("log;fluid.kappa=0.4;branch=down"),
+            Branch::strip("log;fluid.kappa=0.4;branch=down"),
             "log;fluid.kappa=0.4"
         );
-        assert_eq!(without_branch("log;fluid.kappa=0.4"), "log;fluid.kappa=0.4");
+        assert_eq!(Branch::strip("log;fluid.kappa=0.4"), "log;fluid.kappa=0.4");
     }
 
     #[test]

@@ -71,6 +71,15 @@ impl Branch {
         }
     }
 
+    /// An ensemble label without its branch (`log;branch=up` → `log`): the fresh
+    /// ensemble a branch continues.
+    pub fn strip(label: &str) -> &str {
+        match label.rfind(";branch=") {
+            Some(k) => &label[..k],
+            None => label,
+        }
+    }
+
     /// The branch an ensemble label names (`log;branch=down` → `Down`), if any.
     pub fn of_label(label: &str) -> Option<Branch> {
         label.split(';').find_map(|part| match part {

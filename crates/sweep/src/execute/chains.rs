@@ -42,8 +42,7 @@ pub fn start_bed(
     let Some(after) = j.after.as_deref() else {
         return Ok(None);
     };
-    if let Some((id, bed)) = last.filter(|(id, _)| *id == after) {
-        debug_assert_eq!(id, after);
+    if let Some((_, bed)) = last.filter(|(id, _)| *id == after) {
         return Ok(Some(bed.clone()));
     }
     let h5 = dir.job_h5(after);

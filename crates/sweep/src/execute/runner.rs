@@ -235,12 +235,15 @@ fn run_chain(
             Ok(start) => run_one(dir, j, k, start.as_ref(), opts, progress),
             Err(reason) => Message::Failed(k, reason),
         };
+        let finished = matches!(msg, Message::Finished(..));
+        let failed = matches!(msg, Message::Failed(..));
+        // Only a link with a successor needs its bed kept (a plain job is a chain of one).
         last = match &msg {
-            Message::Finished(_, f) => Some((j.id.as_str(), f.final_bed.clone())),
+            Message::Finished(_, f) if pos + 1 < chain.len() => {
+                Some((j.id.as_str(), f.final_bed.clone()))
+            }
             _ => None,
         };
-        let failed = matches!(msg, Message::Failed(..));
-        let finished = last.is_some();
         let _ = tx.send(msg);
         if !finished {
             return if failed { chain.len() - pos - 1 } else { 0 };
