@@ -288,7 +288,9 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
     let line = table
         .lines()
         .find(|l| {
-            l.starts_with("bursts (q > max(0.02, median + 1 s) after t = 0.5, gaps < 1 joined): ")
+            l.starts_with(
+                "bursts (q > max(0.02, median + 1 s) after t = 0.5 from rest, gaps < 1 joined): ",
+            )
         })
         .unwrap_or_else(|| panic!("no burst line in:\n{table}"));
     assert!(
@@ -311,22 +313,26 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
             j.threshold[k].is_finite() && j.threshold[k] >= 0.02,
             "{j:?}"
         );
-        // 25 samples of 0.1 t0 after t = 0.5.
-        assert!((j.rate[k] * 2.5 - j.count[k] as f64).abs() < 1e-9, "{j:?}");
         // Joined runs take their dips with them, so bursts may fill more than half.
         assert!((0.0..=1.0).contains(&j.time_fraction[k]), "{j:?}");
-        // Intermittent: at rest (q <= q_floor) in at least half the samples after settle,
-        // counted here from the job file itself.
+        // The considered samples, counted here from the job file itself: the 25 of 0.1 t0
+        // after t = 0.5, from the first at or below the job's threshold on.
         let r = sweep::store::read_job(&out.join("jobs").join(format!("{}.h5", s.jobs.job_id[k])))
             .unwrap();
         let after: Vec<f64> = (0..r.flux_t.len())
             .filter(|&i| r.flux_t[i] > 0.5)
             .map(|i| r.flux_q[i])
             .collect();
-        let moving = after.iter().filter(|&&q| q > 0.02).count();
+        assert_eq!(after.len(), 25);
+        let rest = after.iter().position(|&q| q <= j.threshold[k]).unwrap();
+        let considered = &after[rest..];
+        let time = considered.len() as f64 * 0.1;
+        assert!((j.rate[k] * time - j.count[k] as f64).abs() < 1e-9, "{j:?}");
+        // Intermittent: at rest (q <= q_floor) in at least half the considered samples.
+        let moving = considered.iter().filter(|&&q| q > 0.02).count();
         assert_eq!(
             j.intermittent[k],
-            u64::from(2 * moving <= after.len()),
+            u64::from(2 * moving <= considered.len()),
             "job {k}"
         );
         assert_eq!(j.mean_duration[k].is_nan(), j.count[k] == 0, "{j:?}");

@@ -8,13 +8,20 @@
 //! The rule, for one job. Its q(t) is the job file's `flux/q` at the instants `flux/t`:
 //! t_i = i Δt (Δt = `run.sample_interval`), sample i the mean flux over the interval
 //! (t_i − Δt, t_i] that ends at t_i (the sample at t = 0 is an instant reading).
-//! 1. Samples considered: those with t_i > `settle` (the fresh bed's collapse and settling
-//!    is not a burst; the model's later creep transient is part of the job).
+//! 1. Samples after settling: those with t_i > `settle` (the fresh bed's collapse is not
+//!    a burst; the model's later creep transient is part of the job).
 //! 2. Noise of the resting bed: the median m of those samples and the robust standard
 //!    deviation s = 1.4826 · MAD (median absolute deviation about m). The quiet stretches
 //!    set both as long as the bed rests in at least half the samples (the flag in 5).
 //! 3. Threshold q_b = max(`q_floor`, m + `k` · s). A sleeping bed reads exactly 0 between
 //!    bursts, so s = 0 there and the floor decides.
+//! 3b. Samples considered: from the first sample after settling at or below q_b on. A bed
+//!    still moving when `settle` ends is the end of its transient, not a burst out of rest:
+//!    a burst is an excursion of a bed that has rested. (Under the first rule, which
+//!    counted from `settle` itself, most bursts of the committed fresh-bed sweeps started
+//!    at t = 5 exactly: docs/results.md, *Are the bursts the model's?*.) As q_b ≥ m, at
+//!    least half the samples after settling lie at or below q_b: the cut never takes more
+//!    than half of them.
 //! 4. A burst is a maximal run of consecutive samples with q > q_b, where runs separated
 //!    by fewer than `merge_gap` / Δt samples at or below q_b are one run (an event whose
 //!    flux dips for a sample is one burst; the dip's samples belong to it). It starts at
@@ -68,7 +75,7 @@ pub struct Burst {
 /// What the rule finds in one job's q(t).
 #[derive(Debug, Clone, PartialEq)]
 pub struct JobBursts {
-    /// Median of the considered samples (NaN: none considered).
+    /// Median of the samples after settling (NaN: none).
     pub median: f64,
     /// 1.4826 × their median absolute deviation.
     pub sd: f64,
@@ -162,6 +169,10 @@ pub fn detect(t: &[f64], q: &[f64], dt: f64, rule: &BurstRule) -> JobBursts {
     } else {
         rule.q_floor.max(m + rule.k * sd)
     };
+    // A run above q_b at the first samples is the bed still settling, not a burst out of
+    // rest: the considered samples start where the bed first rests.
+    let rest = q.iter().position(|&x| x <= threshold).unwrap_or(q.len());
+    let (t, q) = (&t[rest..], &q[rest..]);
     JobBursts {
         median: m,
         sd,
@@ -459,7 +470,10 @@ mod tests {
                 ..rule()
             },
         );
-        assert_eq!((cut.bursts[0].start, cut.bursts[0].samples), (4.5, 1));
+        // The collapse's last sample, at t = 5, is now after settle; the bed has not rested
+        // yet there, so it is the collapse's tail, not a burst: counting starts at 5.5.
+        assert_eq!((cut.samples, cut.bursts.len()), (50, 3));
+        assert_eq!((cut.bursts[0].start, cut.bursts[0].samples), (6.5, 3));
         // A run no longer than settle has nothing to say.
         let none = detect(
             &t,
@@ -653,6 +667,33 @@ mod tests {
         assert_eq!(h[at(1.0)], 2.0, "1 and 1.5 share [1, 1.78)");
         assert_eq!((h[0], h[23]), (1.0, 1.0), "outside: the end bins");
         assert_eq!(h[at(8.0)] + h[at(13.5)], 2.0);
+    }
+
+    #[test]
+    fn a_bed_still_settling_after_settle_counts_from_its_first_rest() {
+        // Moving (q = 1) up to t = 12, at rest after, one burst of 1 t0 at t = 20–21.
+        let (t, mut q) = sleeping(61);
+        for x in &mut q[..=24] {
+            *x = 1.0;
+        }
+        for x in &mut q[41..=42] {
+            *x = 3.0;
+        }
+        let b = detect(&t, &q, DT, &rule());
+        // The noise is that of the 50 samples after t = 5 (14 moving, 36 resting).
+        assert_eq!((b.median, b.threshold), (0.0, 0.02));
+        // Considered from t = 12.5, the first sample at rest: 36 samples, 18 t0.
+        assert_eq!((b.samples, b.time, b.above_floor), (36, 18.0, 2));
+        let got: Vec<(f64, usize)> = b.bursts.iter().map(|x| (x.start, x.samples)).collect();
+        assert_eq!(got, [(20.0, 2)]);
+        assert_eq!(b.rate(), 1.0 / 18.0);
+        assert!(b.intermittent() && !b.censored());
+        // A bed moving throughout sits at its own median, below q_b: nothing is cut, no
+        // burst, and it is not intermittent.
+        let (t, q) = (t.clone(), vec![1.0; t.len()]);
+        let moving = detect(&t, &q, DT, &rule());
+        assert_eq!((moving.samples, moving.bursts.len()), (50, 0));
+        assert!(!moving.intermittent());
     }
 
     #[test]

@@ -386,7 +386,7 @@ impl Page<'_> {
         let used = j.intermittent.iter().filter(|&&i| i == 1).count();
         let _ = writeln!(
             b,
-            "<p class=\"note\">A burst is a maximal run of q(t) samples above q_b = max(q_floor, m + k·s) with k = {}, q_floor = {} l0²/t0, over the samples after t = {} t0 (settle), m and s the median and 1.4826 × the median absolute deviation of each job's samples there, runs closer than {} t0 joined into one burst; {with} of {} jobs have bursts ({} in all). Per u*: mean ± standard error over the {used} intermittent jobs (at rest, q ≤ q_floor, in at least half the samples) of the rate per t0 and of the bursts' share of Σ q Δt; the <code>burst_*</code> columns of the ensemble tables, <code>jobs/burst_*</code> per job (docs/sweep.md, <em>Bursts</em>).</p>",
+            "<p class=\"note\">A burst is a maximal run of q(t) samples above q_b = max(q_floor, m + k·s) with k = {}, q_floor = {} l0²/t0, over the samples after t = {} t0 (settle) from the first at or below q_b on (a bed still moving then is settling, not bursting), m and s the median and 1.4826 × the median absolute deviation of each job's samples after settle, runs closer than {} t0 joined into one burst; {with} of {} jobs have bursts ({} in all). Per u*: mean ± standard error over the {used} intermittent jobs (at rest, q ≤ q_floor, in at least half the samples) of the rate per t0 and of the bursts' share of Σ q Δt; the <code>burst_*</code> columns of the ensemble tables, <code>jobs/burst_*</code> per job (docs/sweep.md, <em>Bursts</em>).</p>",
             num(tables.k),
             num(tables.q_floor),
             num(tables.settle),
