@@ -441,8 +441,13 @@ fn burst_line(sm: &Summary, e: &EnsembleTable) -> String {
         (0..e.u_star.len())
             .filter(|&i| p.count[i] > 0)
             .map(|i| {
+                // The pooled count and time: for rare bursts the honest error is √count.
+                let pooled = p
+                    .time
+                    .get(i)
+                    .map_or(String::new(), |t| format!(" ({} in {t:.0} t0)", p.count[i]));
                 format!(
-                    "{}: {}",
+                    "{}: {}{pooled}",
                     e.u_star[i],
                     crate::quote::pm(p.rate_mean[i], p.rate_sem[i])
                 )

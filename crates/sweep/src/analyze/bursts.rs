@@ -15,7 +15,7 @@
 //!    set both as long as the bed rests in at least half the samples (the flag in 5).
 //! 3. Threshold q_b = max(`q_floor`, m + `k` · s). A sleeping bed reads exactly 0 between
 //!    bursts, so s = 0 there and the floor decides.
-//! 3b. Samples considered: from the first sample after settling at or below q_b on. A bed
+//!    Samples considered: from the first sample after settling at or below q_b on. A bed
 //!    still moving when `settle` ends is the end of its transient, not a burst out of rest:
 //!    a burst is an excursion of a bed that has rested. (Under the first rule, which
 //!    counted from `settle` itself, most bursts of the committed fresh-bed sweeps started
@@ -260,6 +260,8 @@ pub struct PointStats {
     pub n_intermittent: u64,
     /// Their bursts.
     pub count: u64,
+    /// Their considered time, summed (t0).
+    pub time: f64,
     /// Their burst rates.
     pub rate: stats::MeanSem,
     /// Their finite flux shares.
@@ -287,6 +289,7 @@ pub fn point(jobs: &[&JobBursts], edges: &[f64]) -> PointStats {
     PointStats {
         n_intermittent: used.len() as u64,
         count: durations.len() as u64,
+        time: used.iter().map(|j| j.time).sum(),
         rate: stats::mean_sem(&rates),
         flux_share: stats::mean_sem(&shares),
         duration_mean: stats::mean(&durations),
@@ -330,6 +333,7 @@ fn job_columns(found: &[JobBursts]) -> BurstJobs {
         noise_sd: col(|b| b.sd),
         count: found.iter().map(|b| b.bursts.len() as u64).collect(),
         rate: col(JobBursts::rate),
+        time: col(|b| b.time),
         mean_duration: col(JobBursts::mean_duration),
         flux_share: col(JobBursts::flux_share),
         time_fraction: col(JobBursts::time_fraction),
@@ -367,6 +371,7 @@ fn columns(points: &[PointStats]) -> BurstPoints {
     BurstPoints {
         n_intermittent: points.iter().map(|p| p.n_intermittent).collect(),
         count: points.iter().map(|p| p.count).collect(),
+        time: col(|p| p.time),
         rate_mean: col(|p| p.rate.mean),
         rate_sem: col(|p| p.rate.sem),
         flux_share_mean: col(|p| p.flux_share.mean),
@@ -711,6 +716,8 @@ mod tests {
         assert_eq!((p.n_intermittent, p.count), (3, 4));
         let rates = [3.0 / 25.0, 1.0 / 25.0, 0.0];
         assert_eq!(p.rate, stats::mean_sem(&rates));
+        // Pooled: every intermittent seed's 25 considered t0.
+        assert_eq!(p.time, 75.0);
         // The quiet bed carries no flux: its share is NaN and left out.
         assert_eq!(p.flux_share.n, 2);
         assert_eq!(p.duration_mean, (1.5 + 2.5 + 2.0 + 0.5) / 4.0);

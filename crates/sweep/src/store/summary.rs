@@ -349,6 +349,8 @@ pub struct BurstJobs {
     pub count: Vec<u64>,
     /// Bursts per t0 of considered time.
     pub rate: Vec<f64>,
+    /// Considered time (t0; empty in a summary that predates it).
+    pub time: Vec<f64>,
     /// Mean duration (t0; NaN: none).
     pub mean_duration: Vec<f64>,
     /// Share of the considered Σ q Δt in bursts.
@@ -369,6 +371,8 @@ pub struct BurstPoints {
     pub n_intermittent: Vec<u64>,
     /// Their bursts, summed.
     pub count: Vec<u64>,
+    /// Their considered time, summed (t0; empty in a summary that predates it).
+    pub time: Vec<f64>,
     /// Mean rate (per t0).
     pub rate_mean: Vec<f64>,
     /// Its standard error.
@@ -537,6 +541,7 @@ fn write_burst_jobs(g: &Group, j: &BurstJobs) -> hdf5::Result<()> {
     put_f64s(g, &s::JOB_BURST_NOISE_SD, &j.noise_sd)?;
     put_u64s(g, &s::JOB_BURST_COUNT, &j.count)?;
     put_f64s(g, &s::JOB_BURST_RATE, &j.rate)?;
+    put_f64s(g, &s::JOB_BURST_TIME, &j.time)?;
     put_f64s(g, &s::JOB_BURST_MEAN_DURATION, &j.mean_duration)?;
     put_f64s(g, &s::JOB_BURST_FLUX_SHARE, &j.flux_share)?;
     put_f64s(g, &s::JOB_BURST_TIME_FRACTION, &j.time_fraction)?;
@@ -547,6 +552,7 @@ fn write_burst_jobs(g: &Group, j: &BurstJobs) -> hdf5::Result<()> {
 fn write_burst_points(g: &Group, p: &BurstPoints, bins: usize) -> hdf5::Result<()> {
     put_u64s(g, &s::ENS_BURST_N_INTERMITTENT, &p.n_intermittent)?;
     put_u64s(g, &s::ENS_BURST_COUNT, &p.count)?;
+    put_f64s(g, &s::ENS_BURST_TIME, &p.time)?;
     put_f64s(g, &s::ENS_BURST_RATE_MEAN, &p.rate_mean)?;
     put_f64s(g, &s::ENS_BURST_RATE_SEM, &p.rate_sem)?;
     put_f64s(g, &s::ENS_BURST_FLUX_SHARE_MEAN, &p.flux_share_mean)?;
@@ -568,6 +574,7 @@ fn read_bursts(file: &File, ensembles: &[Group]) -> hdf5::Result<Option<BurstTab
         noise_sd: get_f64s(&g, &s::JOB_BURST_NOISE_SD)?,
         count: get_u64s(&g, &s::JOB_BURST_COUNT)?,
         rate: get_f64s(&g, &s::JOB_BURST_RATE)?,
+        time: opt_f64s(&g, &s::JOB_BURST_TIME)?,
         mean_duration: get_f64s(&g, &s::JOB_BURST_MEAN_DURATION)?,
         flux_share: get_f64s(&g, &s::JOB_BURST_FLUX_SHARE)?,
         time_fraction: get_f64s(&g, &s::JOB_BURST_TIME_FRACTION)?,
@@ -579,6 +586,7 @@ fn read_bursts(file: &File, ensembles: &[Group]) -> hdf5::Result<Option<BurstTab
         points.push(BurstPoints {
             n_intermittent: get_u64s(e, &s::ENS_BURST_N_INTERMITTENT)?,
             count: get_u64s(e, &s::ENS_BURST_COUNT)?,
+            time: opt_f64s(e, &s::ENS_BURST_TIME)?,
             rate_mean: get_f64s(e, &s::ENS_BURST_RATE_MEAN)?,
             rate_sem: get_f64s(e, &s::ENS_BURST_RATE_SEM)?,
             flux_share_mean: get_f64s(e, &s::ENS_BURST_FLUX_SHARE_MEAN)?,
@@ -877,6 +885,7 @@ mod tests {
                 noise_sd: vec![0.0, 0.06],
                 count: vec![3, 0],
                 rate: vec![0.12, 0.0],
+                time: vec![25.0, 12.5],
                 mean_duration: vec![2.0, nan],
                 flux_share: vec![0.99, 0.0],
                 time_fraction: vec![0.24, 0.0],
@@ -886,6 +895,7 @@ mod tests {
             ensembles: vec![BurstPoints {
                 n_intermittent: vec![1, 1],
                 count: vec![3, 0],
+                time: vec![25.0, 12.5],
                 rate_mean: vec![0.12, 0.0],
                 rate_sem: vec![nan, nan],
                 flux_share_mean: vec![0.99, 0.0],

@@ -78,6 +78,8 @@ pub const JOB_BURST_NOISE_SD: Object = opt("burst_noise_sd", F64s);
 pub const JOB_BURST_COUNT: Object = opt("burst_count", U64s);
 /// Bursts per t0 of considered time.
 pub const JOB_BURST_RATE: Object = opt("burst_rate", F64s);
+/// Considered time (t0): from the bed's first rest after settle to the end of the run.
+pub const JOB_BURST_TIME: Object = opt("burst_time", F64s);
 /// Mean burst duration (t0; NaN: none).
 pub const JOB_BURST_MEAN_DURATION: Object = opt("burst_mean_duration", F64s);
 /// Share of the considered Σ q Δt the bursts carry (NaN: that sum is 0).
@@ -112,6 +114,7 @@ pub const JOBS: GroupSchema = GroupSchema {
         JOB_BURST_NOISE_SD,
         JOB_BURST_COUNT,
         JOB_BURST_RATE,
+        JOB_BURST_TIME,
         JOB_BURST_MEAN_DURATION,
         JOB_BURST_FLUX_SHARE,
         JOB_BURST_TIME_FRACTION,
@@ -281,6 +284,8 @@ pub const ENS_PDF_BY_HEIGHT: Object = opt("pdf_by_height", F64Matrix);
 pub const ENS_BURST_N_INTERMITTENT: Object = opt("burst_n_intermittent", U64s);
 /// Their bursts, summed.
 pub const ENS_BURST_COUNT: Object = opt("burst_count", U64s);
+/// Their considered time, summed (t0): `burst_count / burst_time` is the pooled rate.
+pub const ENS_BURST_TIME: Object = opt("burst_time", F64s);
 /// Mean burst rate over them (per t0).
 pub const ENS_BURST_RATE_MEAN: Object = opt("burst_rate_mean", F64s);
 /// Its standard error.
@@ -438,6 +443,7 @@ pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         ENS_PDF_BY_HEIGHT,
         ENS_BURST_N_INTERMITTENT,
         ENS_BURST_COUNT,
+        ENS_BURST_TIME,
         ENS_BURST_RATE_MEAN,
         ENS_BURST_RATE_SEM,
         ENS_BURST_FLUX_SHARE_MEAN,
