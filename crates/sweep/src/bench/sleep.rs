@@ -71,7 +71,7 @@ pub struct SleepArgs {
     #[arg(long)]
     pub bounce_speed: Option<f64>,
     /// Velocity floor of the scheme under test (collision.elastic_speed, l0/t0), >= 0
-    /// [default: the production preset's, 0.03].
+    /// [default: the production preset's, `Numerics::Production`].
     #[arg(long)]
     pub elastic_speed: Option<f64>,
     /// A converged reference's results directory (its summary.h5); repeatable
