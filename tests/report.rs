@@ -297,6 +297,8 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
         line.contains(" of 6 jobs") && line.contains("; per t0 at u* "),
         "{line}"
     );
+    // Beside each mean rate, the pooled count and considered time.
+    assert!(line.contains(" t0)"), "{line}");
 
     let s = sweep::store::read_summary(&out.join("summary.h5")).unwrap();
     let b = s.bursts.as_ref().expect("burst tables");
@@ -328,6 +330,7 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
         let considered = &after[rest..];
         let time = considered.len() as f64 * 0.1;
         assert!((j.rate[k] * time - j.count[k] as f64).abs() < 1e-9, "{j:?}");
+        assert!((j.time[k] - time).abs() < 1e-9, "{j:?}");
         // Intermittent: at rest (q <= q_floor) in at least half the considered samples.
         let moving = considered.iter().filter(|&&q| q > 0.02).count();
         assert_eq!(
@@ -349,6 +352,9 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
         }
         assert_eq!(p.n_intermittent[i], at.len() as u64);
         assert_eq!(p.count[i], at.iter().map(|&k| j.count[k]).sum::<u64>());
+        // The pooled time: the intermittent seeds' considered time, summed.
+        let time: f64 = at.iter().map(|&k| j.time[k]).sum();
+        assert!((p.time[i] - time).abs() < 1e-9, "{p:?}");
         let mean = at.iter().map(|&k| j.rate[k]).sum::<f64>() / at.len() as f64;
         assert!((p.rate_mean[i] - mean).abs() < 1e-12, "{p:?}");
         let waits: u64 = at.iter().map(|&k| j.count[k].saturating_sub(1)).sum();
