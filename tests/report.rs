@@ -289,7 +289,7 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
         .lines()
         .find(|l| {
             l.starts_with(
-                "bursts (q > max(0.02, median + 1 s) after t = 0.5 from rest, gaps < 1 joined): ",
+                "bursts (q > max(0.02, median + 1 s) after t = 0.5 t0 from rest, gaps < 1 t0 joined): ",
             )
         })
         .unwrap_or_else(|| panic!("no burst line in:\n{table}"));

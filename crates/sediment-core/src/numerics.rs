@@ -38,8 +38,8 @@ pub enum Numerics {
     /// transient length within 1.7σ, the velocity PDF passing the permutation test (p ≥
     /// 0.175 on equal windows). 26–40× fewer events than the model there. The floor 0.03
     /// it replaced read q_sat +21 % at log 1.5 (z = +3.47) and failed the PDF test at log
-    /// 1.5 and 2. At the resting points, on the model's own window (`results/reference-rest`,
-    /// one seed × 20 t0 a point), production's mean q is within 1.1–1.9σ of the model's at
+    /// 1.5 and 2. At the resting points, on the model's own window
+    /// (`results/reference-rest`, one seed × 20 t0 a point), production's mean q is within 1.1–1.9σ of the model's at
     /// log 1 and parabolic 0.05 and at −1.2σ and −2.3σ (two samples of 5 seeds) at log
     /// 1.25, where its fresh beds creep as the model's does and then rest; from an aged
     /// resting bed the model, the bare numerics and production all hold it at rest.
@@ -47,10 +47,10 @@ pub enum Numerics {
     /// resting bed creeping (q = 0.30 over 10 t0 from an aged bed at log 1.25), because a
     /// collision below the floor is elastic and a resting bed's contacts keep their
     /// energy until sleeping stops them. Bursts near threshold are the same from
-    /// t_c = 10⁻⁵ to 10⁻⁶ (docs/results.md, *Are the bursts the model's?*). Where the bed saltates (`results/reference-saltating`,
-    /// log u* = 5, 6, 20, 5 seeds × 100 t0): q_sat within 0.9σ (the floor 0.03 read it
-    /// 0.2–1.2 % high, z up to +3.9), the contact-free split's q_saltation 20–25 % high
-    /// at 5 and 6 (under 1.3 % of q_sat; z = +3.1, +3.7, as under 0.03), the PDF flagged
+    /// t_c = 10⁻⁵ to 10⁻⁶ (docs/results.md, *Are the bursts the model's?*). Where the bed
+    /// saltates (`results/reference-saltating`, log u* = 5, 6, 20, 5 seeds × 100 t0):
+    /// q_sat within 0.9σ (the floor 0.03 read it 0.2–1.2 % high, z up to +3.9), the
+    /// contact-free split's q_saltation 20–25 % high at 5 and 6 (under 1.3 % of q_sat; z = +3.1, +3.7, as under 0.03), the PDF flagged
     /// at 6 (p = 0.016). At parabolic u* = 0.3, which no model run covers, it reads
     /// 2.7 % below t_c = 10⁻⁵ without shortcut over 5 seeds (z = −1.6).
     #[default]

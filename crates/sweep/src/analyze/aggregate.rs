@@ -460,11 +460,8 @@ fn burst_line(sm: &Summary, e: &EnsembleTable) -> String {
         String::new()
     };
     format!(
-        "bursts (q > max({}, median + {} s) after t = {} from rest, gaps < {} joined): {count} in {with} of {} jobs{left_out}; per t0 at u* {}\n",
-        b.q_floor,
-        b.k,
-        b.settle,
-        b.merge_gap,
+        "bursts ({}): {count} in {with} of {} jobs{left_out}; per t0 at u* {}\n",
+        bursts::rule_text(b),
         mine.len(),
         rates.join(", ")
     )

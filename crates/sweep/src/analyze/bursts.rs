@@ -220,6 +220,16 @@ fn runs_above(t: &[f64], q: &[f64], dt: f64, threshold: f64, min_gap: usize) -> 
     out
 }
 
+/// The rule a summary's bursts were found by, in one line (what `sweep aggregate` and the
+/// burst figure print): `q > max(0.02, median + 5 s) after t = 5 t0 from rest, gaps < 1 t0
+/// joined`.
+pub fn rule_text(b: &BurstTables) -> String {
+    format!(
+        "q > max({}, median + {} s) after t = {} t0 from rest, gaps < {} t0 joined",
+        b.q_floor, b.k, b.settle, b.merge_gap
+    )
+}
+
 /// Edges (t0) of the waiting-time histogram: four log-spaced bins a decade from 10⁻³ to
 /// 10³ t0, the same for every sweep so that histograms compare. A waiting time is at least
 /// two sample intervals and at most a run long, so every one of a run shorter than 1000 t0

@@ -75,8 +75,8 @@ pub fn figure(out: &Path, sm: &Summary) -> anyhow::Result<Option<PathBuf>> {
     ];
     let stem = out.join(STEM);
     let title = format!(
-        "bursts in q(t): q > max({}, median + {} s) after t = {} t0 from rest, gaps < {} t0 joined, intermittent seeds",
-        b.q_floor, b.k, b.settle, b.merge_gap
+        "bursts in q(t): {}, intermittent seeds",
+        crate::analyze::bursts::rule_text(b)
     );
     draw::point_panels(&stem, &title, &panels)
         .with_context(|| format!("plotting {}", stem.display()))?;
