@@ -33,6 +33,7 @@ pub mod execute;
 pub mod figures;
 pub mod laws;
 pub mod movie;
+pub mod one_line;
 pub mod output;
 pub mod quote;
 pub mod report;

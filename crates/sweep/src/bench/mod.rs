@@ -7,11 +7,13 @@
 //! - [`stress`] (`sweep bench stress`): extreme scenes with every invariant checked.
 //! - [`sleep`] (`sweep bench sleep`): what skipping the bed's idle work saves and moves,
 //!   against the committed converged [`reference`].
+//! - [`checksum`] (`sweep bench checksum DIR`): what verifying the files' digests costs.
 //!
 //! This module owns only the command's shape (a subcommand, or the speed benchmark's own
 //! flags when there is none) and the dispatch.
 
 pub mod accuracy;
+pub mod checksum;
 mod points;
 pub mod reference;
 pub mod sleep;
@@ -31,7 +33,8 @@ use anyhow::Result;
   sweep bench accuracy --quick             # run time against error, about 2 minutes
   sweep bench accuracy --json > acc.json   # the full accuracy benchmark (hours)
   sweep bench stress --long                # extreme scenes, invariants checked (minutes)
-  sweep bench sleep --quick                # idle-work scheme off and on near threshold"
+  sweep bench sleep --quick                # idle-work scheme off and on near threshold
+  sweep bench checksum results/quick       # what verifying the files' checksums costs"
 )]
 pub struct BenchArgs {
     /// Which benchmark [default: speed].
@@ -53,6 +56,8 @@ pub enum BenchCommand {
     Stress(stress::StressArgs),
     /// Cost and flux with the quiescent-bed scheme off and on, at the near-threshold points.
     Sleep(sleep::SleepArgs),
+    /// What the content checksums of a results directory's files cost to verify.
+    Checksum(checksum::ChecksumArgs),
 }
 
 /// Runs the chosen benchmark.
@@ -63,5 +68,6 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         Some(BenchCommand::Accuracy(a)) => accuracy::run(a),
         Some(BenchCommand::Stress(a)) => stress::run(a),
         Some(BenchCommand::Sleep(a)) => sleep::run(a),
+        Some(BenchCommand::Checksum(a)) => checksum::run(a),
     }
 }

@@ -2,17 +2,17 @@
 //! `RunOutput` and the final bed, with checkpoints every N wall seconds and resume from the
 //! last one.
 //!
-//! Owns the checkpoint file (`<id>.ckpt.json`: a small header, then the engine's
-//! `Checkpoint`, serialised with serde_json whose `float_roundtrip` keeps every f64
-//! bit-exact). It does not write job files (the writer thread does, through
+//! Decides when a checkpoint is written and whether one is resumed; its format
+//! ([`checkpoint_file`]: a header, the engine's `Checkpoint` and their digest) is not
+//! this module's. It does not write job files (the writer thread does, through
 //! [`crate::store`]) and knows nothing of terminals: progress goes to a callback.
 
 use crate::atomic;
 use crate::define::canonical::sha256_hex;
+use crate::execute::checkpoint_file::{self, CheckpointFile};
 use crate::execute::interrupt;
-use sediment_core::{BedState, Checkpoint, RunOutput, Scenario, SimError, Simulation};
-use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use sediment_core::{BedState, RunOutput, Scenario, SimError, Simulation};
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use thiserror::Error;
 
@@ -96,27 +96,17 @@ pub struct Tick {
     pub events: u64,
 }
 
-#[derive(Serialize, Deserialize)]
-struct CheckpointFile {
-    job_id: String,
-    params_hash: String,
-    /// [`start_digest`] of the bed the run started from; absent for a fresh start (so
-    /// checkpoints of fresh runs are as they were before continued runs existed).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    start: Option<String>,
-    sim_time: f64,
-    t_end: f64,
-    wall_seconds: f64,
-    checkpoint: Checkpoint,
-}
-
 /// Runs a job to its end, from the scenario's fresh bed or from `spec.start`, resuming
 /// from its checkpoint if one of the same parameters and start exists; a stop signal
 /// checkpoints it and returns [`JobError::Interrupted`]. A checkpoint that does not parse,
 /// is of other parameters or another start, or that the engine rejects is moved aside
-/// (`.rejected-N`) and the job starts from t = 0.
-pub fn run(spec: &JobSpec, on_tick: &mut dyn FnMut(Tick)) -> Result<FinishedJob, JobError> {
-    let (mut sim, prior_wall) = match resume(spec) {
+/// (`.rejected-N`) and the job starts from t = 0; `on_note` is told so in one line.
+pub fn run(
+    spec: &JobSpec,
+    on_tick: &mut dyn FnMut(Tick),
+    on_note: &mut dyn FnMut(String),
+) -> Result<FinishedJob, JobError> {
+    let (mut sim, prior_wall) = match resume(spec, on_note) {
         Some(r) => r,
         None => match spec.start {
             Some(bed) => (Simulation::from_bed(spec.scenario, bed)?, 0.0),
@@ -190,29 +180,46 @@ fn write_checkpoint(spec: &JobSpec, sim: &Simulation, wall_seconds: f64) -> Resu
         wall_seconds,
         checkpoint: sim.checkpoint(),
     };
-    let text = serde_json::to_vec(&file).expect("checkpoint serialises");
-    atomic::write_bytes(&spec.ckpt_path, &text).map_err(|error| JobError::Checkpoint {
-        path: spec.ckpt_path.clone(),
-        error,
+    atomic::write_bytes(&spec.ckpt_path, &checkpoint_file::encode(&file)).map_err(|error| {
+        JobError::Checkpoint {
+            path: spec.ckpt_path.clone(),
+            error,
+        }
     })
 }
 
-fn resume(spec: &JobSpec) -> Option<(Simulation, f64)> {
-    let text = std::fs::read(&spec.ckpt_path).ok()?;
-    let restored = serde_json::from_slice::<CheckpointFile>(&text)
-        .ok()
-        .filter(|f| f.params_hash == spec.params_hash && f.start == start_digest(spec))
-        .and_then(|f| Some((Simulation::restore(f.checkpoint).ok()?, f.wall_seconds)));
-    if restored.is_none() {
-        reject(&spec.ckpt_path);
+fn resume(spec: &JobSpec, on_note: &mut dyn FnMut(String)) -> Option<(Simulation, f64)> {
+    let bytes = std::fs::read(&spec.ckpt_path).ok()?;
+    match restore(spec, &bytes) {
+        Ok(r) => Some(r),
+        Err(why) => {
+            // Keep the evidence, but never resume it; failing to move it would only mean
+            // the next run rejects it again.
+            let aside = atomic::move_aside(&spec.ckpt_path, "rejected")
+                .map(|p| format!("moved to {}", p.display()))
+                .unwrap_or_else(|e| format!("could not be moved aside: {e}"));
+            on_note(format!(
+                "job {}: checkpoint {} rejected ({why}); {aside}; the job restarts from t = 0",
+                spec.id,
+                spec.ckpt_path.display()
+            ));
+            None
+        }
     }
-    restored
 }
 
-fn reject(path: &Path) {
-    // Keep the evidence, but never resume it; failing to move it would only mean the next
-    // run rejects it again.
-    let _ = atomic::move_aside(path, "rejected");
+/// The simulation and prior wall seconds a checkpoint holds, or why it cannot be resumed.
+fn restore(spec: &JobSpec, bytes: &[u8]) -> Result<(Simulation, f64), String> {
+    let f = checkpoint_file::decode(bytes)?;
+    if f.params_hash != spec.params_hash {
+        return Err("a checkpoint of other parameters".into());
+    }
+    if f.start != start_digest(spec) {
+        return Err("a checkpoint of a run from another start".into());
+    }
+    let sim = Simulation::restore(f.checkpoint)
+        .map_err(|e| format!("the engine refuses its state: {e}"))?;
+    Ok((sim, f.wall_seconds))
 }
 
 #[cfg(test)]
@@ -243,7 +250,7 @@ mod tests {
     }
 
     fn finished(spec: &JobSpec) -> (BedState, String) {
-        let f = run(spec, &mut |_| {}).unwrap();
+        let f = run(spec, &mut |_| {}, &mut |_| {}).unwrap();
         (f.final_bed, serde_json::to_string(&f.run.output).unwrap())
     }
 
@@ -278,7 +285,7 @@ mod tests {
         };
         assert_eq!(finished(&every_step), reference);
         checkpoint_after(&spec, None, 37);
-        let resumed = run(&spec, &mut |_| {}).unwrap();
+        let resumed = run(&spec, &mut |_| {}, &mut |_| {}).unwrap();
         assert_eq!(resumed.run.resumed_from, 37.0 * s.drag.interval);
         assert_eq!(resumed.run.prior_wall_seconds, 0.5);
         let output = serde_json::to_string(&resumed.run.output).unwrap();
@@ -298,15 +305,17 @@ mod tests {
         // Its checkpoints name the start; a resume from one is bit-identical.
         checkpoint_after(&spec, None, 50);
         let header = || -> serde_json::Value {
-            serde_json::from_str(&std::fs::read_to_string(&spec.ckpt_path).unwrap()).unwrap()
+            let v: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(&spec.ckpt_path).unwrap()).unwrap();
+            v["body"].clone()
         };
         assert_eq!(header()["start"], start_digest(&spec).unwrap());
-        let resumed = run(&spec, &mut |_| {}).unwrap();
+        let resumed = run(&spec, &mut |_| {}, &mut |_| {}).unwrap();
         assert_eq!(resumed.run.resumed_from, 50.0 * next.drag.interval);
         assert_eq!(resumed.final_bed, reference.0);
         // A checkpoint of the same scenario run from the fresh bed is set aside, not resumed.
         checkpoint_after(&spec, Some(None), 50);
-        let fresh = run(&spec, &mut |_| {}).unwrap();
+        let fresh = run(&spec, &mut |_| {}, &mut |_| {}).unwrap();
         assert_eq!(fresh.run.resumed_from, 0.0);
         assert_eq!(fresh.final_bed, reference.0);
         assert!(d.join("b.ckpt.json.rejected-1").exists());

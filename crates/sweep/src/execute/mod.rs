@@ -7,6 +7,7 @@
 //! statistics.
 
 pub mod chains;
+pub mod checkpoint_file;
 pub mod interrupt;
 pub mod job;
 pub mod progress;

@@ -295,7 +295,11 @@ impl Progress {
         if let Mode::Bars { overall, .. } = &self.mode {
             overall.inc(1);
         }
-        self.println(&format!("[{n}/{}] FAILED {label}: {reason}", self.total));
+        self.println(&format!(
+            "[{n}/{}] FAILED {label}: {}",
+            self.total,
+            crate::one_line::flatten(reason)
+        ));
     }
 
     /// Removes the bars.

@@ -272,7 +272,9 @@ fn run_one(
     };
     // An engine panic is a failed job, not a lost sweep.
     let result = panic::catch_unwind(AssertUnwindSafe(|| {
-        job::run(&spec, &mut |t| progress.job_tick(k, t))
+        job::run(&spec, &mut |t| progress.job_tick(k, t), &mut |note| {
+            progress.println(&note)
+        })
     }));
     match result {
         Ok(Ok(run)) => Message::Finished(k, Box::new(run)),
@@ -391,7 +393,7 @@ fn record_failure(dir: &SweepDir, j: &SweepJob, reason: &str) -> std::io::Result
         "job_id": j.id,
         "label": j.label(),
         "params_hash": j.params_hash,
-        "reason": reason,
+        "reason": crate::one_line::flatten(reason),
     });
     atomic::write_bytes(&dir.job_failed(&j.id), record.to_string().as_bytes())
 }

@@ -188,7 +188,9 @@ pub fn run(cfg: &SingleConfig) -> anyhow::Result<String> {
     };
     let progress = Progress::new(vec![plan], 1, cfg.interactive);
     progress.job_started(0, &job.label());
-    let finished = job::run(&spec, &mut |t| progress.job_tick(0, t))?;
+    let finished = job::run(&spec, &mut |t| progress.job_tick(0, t), &mut |note| {
+        progress.println(&note)
+    })?;
     let run = &finished.run;
     let meta = runner::job_meta(&job, run);
     store::write_job_with_bed(&cfg.out, &meta, &run.output, &finished.final_bed)?;

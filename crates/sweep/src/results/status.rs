@@ -9,6 +9,7 @@
 
 use crate::define::cost::{self, Eta, Standing};
 use crate::define::SweepJob;
+use crate::execute::checkpoint_file::{self, CheckpointHead};
 use crate::results::sweep_dir::SweepDir;
 use crate::store;
 use serde::Serialize;
@@ -78,16 +79,6 @@ pub struct JobStatus {
 }
 
 /// Header of a checkpoint file that status reads (the checkpoint itself is skipped).
-#[derive(serde::Deserialize)]
-struct CheckpointHead {
-    sim_time: f64,
-    t_end: f64,
-    #[serde(default)]
-    params_hash: String,
-    #[serde(default)]
-    wall_seconds: f64,
-}
-
 #[derive(serde::Deserialize)]
 struct FailedFile {
     reason: String,
@@ -194,16 +185,18 @@ fn state_of(dir: &SweepDir, job: &SweepJob) -> Found {
         return Found::new(JobState::Failed, Some(reason));
     }
     let ckpt = dir.job_ckpt(&job.id);
-    if let Ok(text) = std::fs::read_to_string(&ckpt) {
-        let head = serde_json::from_str::<CheckpointHead>(&text)
+    if let Ok(bytes) = std::fs::read(&ckpt) {
+        let head = checkpoint_file::decode_head(&bytes);
+        let usable = head
+            .as_ref()
             .ok()
             .filter(|h| h.params_hash == job.params_hash);
         return Found {
-            t_reached: head.as_ref().map_or(0.0, |h| h.sim_time),
-            job_seconds: head.as_ref().map_or(0.0, |h| h.wall_seconds),
+            t_reached: usable.map_or(0.0, |h| h.sim_time),
+            job_seconds: usable.map_or(0.0, |h| h.wall_seconds),
             ..Found::new(
                 JobState::Interrupted,
-                Some(checkpoint_reason(&ckpt, &text, job)),
+                Some(checkpoint_reason(&ckpt, &head, job)),
             )
         };
     }
@@ -219,14 +212,18 @@ fn done_reason(h5: &std::path::Path) -> Option<String> {
     }
 }
 
-fn checkpoint_reason(path: &std::path::Path, text: &str, job: &SweepJob) -> String {
+fn checkpoint_reason(
+    path: &std::path::Path,
+    head: &Result<CheckpointHead, String>,
+    job: &SweepJob,
+) -> String {
     let age = std::fs::metadata(path)
         .and_then(|m| m.modified())
         .ok()
         .and_then(|t| t.elapsed().ok())
         .map(|d| format!(", written {:.0} s ago", d.as_secs_f64()))
         .unwrap_or_default();
-    match serde_json::from_str::<CheckpointHead>(text) {
+    match head {
         Ok(h) if h.params_hash == job.params_hash => {
             let of = if job.scenario.stop.enabled {
                 "of at most"
@@ -235,8 +232,11 @@ fn checkpoint_reason(path: &std::path::Path, text: &str, job: &SweepJob) -> Stri
             };
             format!("checkpoint at t = {:.2} {of} {}{age}", h.sim_time, h.t_end)
         }
-        Ok(_) => "checkpoint of other parameters (stale); it will be discarded".into(),
-        Err(_) => "checkpoint unreadable; the job will restart from t = 0".into(),
+        Ok(_) => "checkpoint of other parameters (stale); `sweep run` sets it aside".into(),
+        Err(why) => format!(
+            "checkpoint unreadable ({why}); `sweep run` sets it aside and restarts the job \
+             from t = 0"
+        ),
     }
 }
 
@@ -332,7 +332,7 @@ pub fn to_table(statuses: &[JobStatus]) -> String {
             s.u_star,
             s.seed_index,
             s.state.name(),
-            s.reason.as_deref().unwrap_or("")
+            crate::one_line::flatten(s.reason.as_deref().unwrap_or(""))
         ));
     }
     let c = counts(statuses);

@@ -7,7 +7,6 @@
 
 use super::schema::{self, Kind};
 use super::{get_f64s, get_strs, get_u64s, group_name, h5, StoreError};
-use hdf5::File;
 use std::path::Path;
 
 /// The values of one column.
@@ -53,7 +52,7 @@ pub struct Column {
 /// other per-bin arrays are left out by that). Groups and optional datasets the file does
 /// not hold are skipped. In schema order.
 pub fn ensemble_columns(path: &Path, label: &str, rows: usize) -> Result<Vec<Column>, StoreError> {
-    let file = File::open(path).map_err(h5(path))?;
+    let file = super::open_verified(path)?;
     let mut out = Vec::new();
     for g in schema::SUMMARY_FILE {
         let parts: Vec<&str> = g.path.split('/').collect();

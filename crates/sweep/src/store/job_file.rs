@@ -8,9 +8,9 @@
 
 use super::schema::{self, job as s};
 use super::{
-    create_file, get_f64, get_f64_matrix, get_f64s, get_matrix, get_str, get_u64, get_u64s, h5,
-    put_f64, put_f64_matrix, put_f64s, put_matrix, put_str, put_u64, put_u64s, schema_group,
-    validate_layout, StoreError,
+    create_file, digest, get_f64, get_f64_matrix, get_f64s, get_matrix, get_str, get_u64, get_u64s,
+    h5, open_verified, put_f64, put_f64_matrix, put_f64s, put_matrix, put_str, put_u64, put_u64s,
+    schema_group, validate_layout, StoreError,
 };
 use crate::atomic;
 use hdf5::File;
@@ -155,6 +155,7 @@ fn write_file(
         if let Some(bed) = bed {
             write_final_state(&file, bed).map_err(h5(path))?;
         }
+        super::digest::stamp(&file).map_err(h5(path))?;
         file.close().map_err(h5(path))
     })
     .map_err(|e| match e {
@@ -246,7 +247,7 @@ fn write_final_state(file: &File, bed: &BedState) -> hdf5::Result<()> {
 /// handed it over: what a continued run starts from. A file without it (written before
 /// job files kept it, or by [`write_job`]) is [`StoreError::Invalid`] saying so.
 pub fn read_job_bed(path: &Path) -> Result<BedState, StoreError> {
-    let file = File::open(path).map_err(h5(path))?;
+    let file = open_verified(path)?;
     let Ok(g) = file.group(s::FINAL_STATE.path) else {
         return Err(StoreError::Invalid {
             path: path.to_path_buf(),
@@ -317,8 +318,8 @@ pub struct RegimeFlux {
 
 /// Reads a job file's per-sample flux split.
 pub fn read_job_regime_flux(path: &Path) -> Result<RegimeFlux, StoreError> {
+    let file = open_verified(path)?;
     let read = || -> hdf5::Result<RegimeFlux> {
-        let file = File::open(path)?;
         let g = file.group(s::REGIMES.path)?;
         Ok(RegimeFlux {
             t: get_f64s(&g, &s::REGIMES_T)?,
@@ -331,8 +332,8 @@ pub fn read_job_regime_flux(path: &Path) -> Result<RegimeFlux, StoreError> {
 
 /// Reads a job file's movie frames (`None`: the file has none, or they are empty).
 pub fn read_job_frames(path: &Path) -> Result<Option<MovieFrames>, StoreError> {
+    let file = open_verified(path)?;
     let read = || -> hdf5::Result<Option<MovieFrames>> {
-        let file = File::open(path)?;
         let Ok(g) = file.group(s::FRAMES.path) else {
             return Ok(None);
         };
@@ -545,17 +546,14 @@ fn read_stop(file: &File) -> hdf5::Result<StopRecord> {
 
 /// Reads the `stop` group of a job file.
 pub fn read_job_stop(path: &Path) -> Result<StopRecord, StoreError> {
-    File::open(path)
-        .and_then(|f| read_stop(&f))
-        .map_err(h5(path))
+    read_stop(&open_verified(path)?).map_err(h5(path))
 }
 
 /// Reads a job file's `wall_seconds`: the job seconds it took, resumed sessions included
 /// (the cost model's measurement).
 pub fn read_job_seconds(path: &Path) -> Result<f64, StoreError> {
-    File::open(path)
-        .and_then(|f| get_f64(&f, &s::WALL_SECONDS))
-        .map_err(h5(path))
+    let file = open_verified(path)?;
+    get_f64(&file, &s::WALL_SECONDS).map_err(h5(path))
 }
 
 fn read_meta(file: &File) -> hdf5::Result<JobMeta> {
@@ -588,8 +586,14 @@ pub fn validate_job(path: &Path, params_hash: &str) -> Result<(), StoreError> {
         path: path.to_path_buf(),
         reason,
     };
-    let file = File::open(path).map_err(|e| invalid(format!("does not open as HDF5 ({e})")))?;
+    let file = File::open(path).map_err(|e| {
+        invalid(format!(
+            "does not open as HDF5 ({})",
+            crate::one_line::hdf5_brief(&e.to_string())
+        ))
+    })?;
     validate_layout(&file, schema::JOB_FILE).map_err(invalid)?;
+    digest::verify(&file).map_err(invalid)?;
     let stored = get_str(&file, &s::PARAMS_HASH).map_err(h5(path))?;
     if stored != params_hash {
         return Err(invalid(format!(
@@ -601,8 +605,8 @@ pub fn validate_job(path: &Path, params_hash: &str) -> Result<(), StoreError> {
 
 /// Reads what aggregation needs from a job file.
 pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
+    let file = open_verified(path)?;
     let read = || -> hdf5::Result<JobRecord> {
-        let file = File::open(path)?;
         let steady = file.group(s::STEADY.path)?;
         let flux = file.group(s::FLUX.path)?;
         let pdf = file.group(s::PDF.path)?;
@@ -841,6 +845,7 @@ pub(crate) mod tests {
             let g = f.group("final_state").unwrap();
             g.unlink("vy").unwrap();
             put_f64s(&g, &s::FINAL_STATE_VY, &[1.0]).unwrap();
+            digest::stamp(&f).unwrap();
         }
         let e = read_job_bed(&p).unwrap_err().to_string();
         assert!(e.contains("differ in length"), "{e}");

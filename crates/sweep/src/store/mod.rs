@@ -13,6 +13,7 @@
 //! [`schema::Object`], so a name comes from the schema and its kind is checked.
 
 pub mod columns;
+pub mod digest;
 pub mod job_file;
 pub mod movies;
 pub mod schema;
@@ -39,7 +40,7 @@ pub enum StoreError {
     /// The HDF5 library refused.
     // Messages show the underlying error, so it is not also a `source` (anyhow's `{:#}`
     // would print it twice).
-    #[error("{path}: {error}")]
+    #[error("{}: {}", path.display(), crate::one_line::hdf5_brief(&error.to_string()))]
     Hdf5 {
         /// The file.
         path: PathBuf,
@@ -78,6 +79,18 @@ pub(crate) fn h5(path: &Path) -> impl Fn(hdf5::Error) -> StoreError + '_ {
         path: path.to_path_buf(),
         error,
     }
+}
+
+/// Opens a file the project wrote for reading, after checking its content digest
+/// ([`digest`]): a file whose values changed after it was written is
+/// [`StoreError::Invalid`] with the reason, never read. Legacy files without a digest open.
+pub(crate) fn open_verified(path: &Path) -> Result<File, StoreError> {
+    let file = File::open(path).map_err(h5(path))?;
+    digest::verify(&file).map_err(|reason| StoreError::Invalid {
+        path: path.to_path_buf(),
+        reason,
+    })?;
+    Ok(file)
 }
 
 pub(crate) fn create_file(path: &Path) -> hdf5::Result<File> {
@@ -425,7 +438,8 @@ pub fn objects(path: &Path) -> Result<Vec<(String, String, bool)>, StoreError> {
 
 /// Every group, dataset and attribute of an HDF5 file as sorted `path = value` lines,
 /// floats as exact bit patterns: two files with equal dumps hold identical numbers.
-/// Entries whose last path component is in `skip` (e.g. `wall_seconds`) are left out.
+/// Entries whose last path component is in `skip` (e.g. `wall_seconds`) are left out, and
+/// then so is the root's `content_sha256`, which covers them.
 pub fn dump(path: &Path, skip: &[&str]) -> Result<Vec<String>, StoreError> {
     let file = File::open(path).map_err(h5(path))?;
     let mut lines = Vec::new();
@@ -461,7 +475,9 @@ fn dump_attrs(
     lines: &mut Vec<String>,
 ) -> hdf5::Result<()> {
     for name in loc.attr_names()? {
-        if skip.contains(&name.as_str()) {
+        let digest_of_skipped =
+            prefix.is_empty() && !skip.is_empty() && name == schema::CONTENT_SHA256.name;
+        if skip.contains(&name.as_str()) || digest_of_skipped {
             continue;
         }
         let a = loc.attr(&name)?;
@@ -584,6 +600,11 @@ pub(crate) mod schema_tests {
                         loc.delete_attr(o.name).unwrap();
                     } else {
                         loc.unlink(o.name).unwrap();
+                    }
+                    // As if written without it (not altered after writing), but for the
+                    // checksum itself, whose absence is a legacy file.
+                    if o.name != schema::CONTENT_SHA256.name {
+                        digest::stamp(&f).unwrap();
                     }
                 }
                 let shown = object_path(g.path, o.name, false);
@@ -774,6 +795,8 @@ pub(crate) mod schema_tests {
             .unwrap()
             .unlink("flux_t")
             .unwrap();
+        // A file of an older layout (written so, not altered after).
+        f.as_group().unwrap().delete_attr("content_sha256").unwrap();
         drop(f);
         let e = read_summary(&p).unwrap_err().to_string();
         assert!(

@@ -13,7 +13,7 @@ use super::{
     validate_layout, StoreError,
 };
 use crate::atomic;
-use hdf5::{File, Group};
+use hdf5::Group;
 use sediment_core::MovieFrames;
 use std::path::Path;
 
@@ -61,6 +61,7 @@ pub fn write_movies(path: &Path, clips: &[MovieClip]) -> Result<(), StoreError> 
         for c in clips {
             write_clip(&parent, c).map_err(h5(path))?;
         }
+        super::digest::stamp(&file).map_err(h5(path))?;
         file.close().map_err(h5(path))
     })
 }
@@ -82,7 +83,7 @@ pub fn read_movies(path: &Path) -> Result<Vec<MovieClip>, StoreError> {
     if !path.exists() {
         return Ok(Vec::new());
     }
-    let file = File::open(path).map_err(h5(path))?;
+    let file = super::open_verified(path)?;
     validate_layout(&file, schema::MOVIES_FILE).map_err(|reason| StoreError::Invalid {
         path: path.to_path_buf(),
         reason,

@@ -397,6 +397,7 @@ pub fn write_summary(path: &Path, sm: &Summary) -> Result<(), StoreError> {
     atomic::write_with(path, |tmp| -> Result<(), StoreError> {
         let file = create_file(tmp).map_err(h5(path))?;
         write_contents(&file, sm).map_err(h5(path))?;
+        super::digest::stamp(&file).map_err(h5(path))?;
         file.close().map_err(h5(path))
     })
 }
@@ -737,7 +738,7 @@ fn write_fit(parent: &Group, f: &FitRecord) -> hdf5::Result<()> {
 /// Reads summary.h5 back whole, after checking it against [`schema::SUMMARY_FILE`]
 /// (a file of an older layout is refused with the object it lacks).
 pub fn read_summary(path: &Path) -> Result<Summary, StoreError> {
-    let file = File::open(path).map_err(h5(path))?;
+    let file = super::open_verified(path)?;
     validate_layout(&file, schema::SUMMARY_FILE).map_err(|reason| StoreError::Invalid {
         path: path.to_path_buf(),
         reason,

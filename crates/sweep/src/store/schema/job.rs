@@ -51,6 +51,7 @@ pub const ROOT: GroupSchema = GroupSchema {
         N_GRAINS,
         ENSEMBLE,
         AFTER_JOB,
+        super::CONTENT_SHA256,
     ],
 };
 

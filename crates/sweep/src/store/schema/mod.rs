@@ -111,6 +111,10 @@ impl GroupSchema {
     }
 }
 
+/// The root attribute every file the project writes carries: the SHA-256 of all its other
+/// objects (`store::digest`). Optional: files written before checksums lack it.
+pub const CONTENT_SHA256: Object = opt("content_sha256", Kind::Str);
+
 pub mod job;
 
 /// Every group of a job file, in the order they are written.
@@ -144,7 +148,7 @@ pub const SUMMARY_FILE: &[GroupSchema] = &[
 pub mod movies;
 
 /// Every group of `movies.h5`.
-pub const MOVIES_FILE: &[GroupSchema] = &[movies::CLIP];
+pub const MOVIES_FILE: &[GroupSchema] = &[movies::ROOT, movies::CLIP];
 
 /// Whether a path segment is a placeholder (`<e>`, `<law>`).
 pub fn is_placeholder(segment: &str) -> bool {

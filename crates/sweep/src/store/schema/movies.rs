@@ -26,6 +26,12 @@ pub const JOB_ID: Object = req("job_id", Str);
 pub const SEED_INDEX: Object = req("seed_index", U64);
 /// Its scenario (canonical JSON): the box, grains and fluid the picture needs.
 pub const SCENARIO_JSON: Object = req("scenario_json", Str);
+/// Root: only the file's checksum.
+pub const ROOT: GroupSchema = GroupSchema {
+    path: "",
+    datasets: &[],
+    attrs: &[super::CONTENT_SHA256],
+};
 /// `movie/<m>`: one clip, its frames as in a job file's `frames` group.
 pub const CLIP: GroupSchema = GroupSchema {
     path: "movie/<m>",

@@ -37,6 +37,7 @@ pub const ROOT: GroupSchema = GroupSchema {
         BURST_SETTLE,
         BURST_MERGE_GAP,
         BURST_WAITING_EDGES,
+        super::CONTENT_SHA256,
     ],
 };
 
