@@ -126,3 +126,37 @@ fn a_second_run_is_refused_naming_the_holder_and_a_killed_run_leaves_no_lock() {
     let _second = start_run(&def, &out);
     assert_eq!(states(&status_json(&out))[0], "running");
 }
+
+#[test]
+fn every_writer_is_refused_under_a_live_run_and_sweep_json_is_untouched() {
+    let d = scratch("lock-writers");
+    let text = tiny_def("writers", T_END, &[2.0, 4.0], &[], 1).replace(TC_DEFAULT.0, TC_DEFAULT.1);
+    let def = write(&d, "w.json", &text);
+    // The same sweep with one more u*: what `prepare --extend` would add.
+    let more = write(
+        &d,
+        "more.json",
+        &text.replace("[2.0, 4.0]", "[2.0, 4.0, 6.0]"),
+    );
+    let out = d.join("out");
+    let first = start_run(&def, &out);
+    let stored = std::fs::read(out.join("sweep.json")).unwrap();
+    let o = out.display().to_string();
+    let m = more.display().to_string();
+    for args in [
+        vec!["prepare", &m, "--out", &o, "--extend"],
+        vec!["aggregate", &o],
+        vec!["plot", &o],
+        vec!["report", &o],
+        vec!["slurm", &m, "--out", &o, "--extend"],
+    ] {
+        let msg = fails(sweep().args(&args));
+        assert!(
+            msg.contains("in use") && msg.contains(&format!("pid {}", first.0.id())),
+            "{args:?}: {msg}"
+        );
+    }
+    assert_eq!(std::fs::read(out.join("sweep.json")).unwrap(), stored);
+    // A reader needs no lock.
+    assert!(ok(sweep().arg("status").arg(&out)).contains("1 running"));
+}

@@ -53,7 +53,7 @@ impl EventHandler for AgainstBruteForce {
 }
 
 fn check_against_brute_force(mut s: sediment_core::Scenario, events: usize) {
-    s.run.t_end = 1e9;
+    s.run.t_end = sediment_core::scenario::MAX_T_END;
     let mut sim = Simulation::new(&s).unwrap();
     let mut check = AgainstBruteForce { checked: 0 };
     while check.checked < events {

@@ -42,6 +42,10 @@ pub const QUICK_SWEEP: &str = include_str!("../../../sweeps/quick.json");
   sweep movie run.h5 --from 10 --to 40 --color regime --out run.gif"
 )]
 pub struct Cli {
+    /// On an error, also print the full text of every cause (HDF5's diagnostics included),
+    /// after the one-line message.
+    #[arg(long, global = true)]
+    pub verbose: bool,
     /// The command.
     #[command(subcommand)]
     pub command: Command,
@@ -268,12 +272,16 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Prepare(a) => cmd_prepare(&a),
         Command::Status(a) => cmd_status(&a),
         Command::Aggregate(a) => {
-            output::text(&aggregate::run(&SweepDir::new(&a.dir))?);
+            let dir = SweepDir::new(&a.dir);
+            let _held = writer_lock(&dir)?;
+            output::text(&aggregate::run(&dir)?);
             Ok(())
         }
         Command::Plot(a) => cmd_plot(&a),
         Command::Report(a) => {
-            let path = crate::report::run(&SweepDir::new(&a.dir))?;
+            let dir = SweepDir::new(&a.dir);
+            let _held = writer_lock(&dir)?;
+            let path = crate::report::run(&dir)?;
             output::line(&format!("wrote {}", path.display()));
             Ok(())
         }
@@ -299,6 +307,17 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Diagnose(a) => crate::diagnose::run(&a),
         Command::Slurm(a) => crate::slurm::run(&a),
     }
+}
+
+/// The lock a command that writes into an existing results directory holds while it
+/// writes (`prepare`, `aggregate`, `plot`, `report`, `slurm`): exclusive, so none of them
+/// writes under a live `sweep run` or another writer. A directory that does not exist yet
+/// is the command's own error to report.
+pub(crate) fn writer_lock(dir: &SweepDir) -> anyhow::Result<Option<lock::DirLock>> {
+    if !dir.root.is_dir() {
+        return Ok(None);
+    }
+    Ok(Some(lock::lock(dir, LockMode::Exclusive)?))
 }
 
 fn check_seconds(s: f64) -> anyhow::Result<f64> {
@@ -404,7 +423,7 @@ fn finish_run(dir: &SweepDir, r: &runner::RunReport) -> anyhow::Result<()> {
     }
     if !r.interrupted.is_empty() || r.not_started > 0 {
         bail!(
-            "interrupted by a signal: {} running jobs checkpointed, {} not started; the same `sweep run` (or `sweep status {}`) resumes them",
+            "interrupted by a signal: {} running jobs checkpointed, {} not started; the same `sweep run` resumes them (`sweep status {}` shows where each stands)",
             r.interrupted.len(),
             r.not_started,
             dir.root.display()
@@ -455,7 +474,11 @@ fn cmd_run_job(a: &RunJobArgs) -> anyhow::Result<()> {
 
 fn cmd_prepare(a: &PrepareArgs) -> anyhow::Result<()> {
     let e = define::read_definition(&a.sweep)?;
-    prepare(&SweepDir::new(&a.out), &e, a.extend)
+    let dir = SweepDir::new(&a.out);
+    std::fs::create_dir_all(&dir.root)
+        .with_context(|| format!("creating {}", dir.root.display()))?;
+    let _held = writer_lock(&dir)?;
+    prepare(&dir, &e, a.extend)
 }
 
 fn cmd_status(a: &StatusArgs) -> anyhow::Result<()> {
@@ -473,6 +496,7 @@ fn cmd_status(a: &StatusArgs) -> anyhow::Result<()> {
 
 fn cmd_plot(a: &DirArgs) -> anyhow::Result<()> {
     let dir = SweepDir::new(&a.dir);
+    let _held = writer_lock(&dir)?;
     let stems = figures::run(&dir)?;
     output::line(&format!(
         "wrote {} figures (.svg and .png) in {}",

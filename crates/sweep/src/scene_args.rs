@@ -33,7 +33,7 @@ pub struct SceneArgs {
     pub u_star: Option<f64>,
     /// Engine seed (run.seed); the first seed of a command that runs several [default: the
     /// scenario's, 1].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = parse_seed)]
     pub seed: Option<u64>,
     /// Set any scenario field: path.to.field=value (value parsed as JSON, else a string),
     /// e.g. `--set collision.t_c=1e-4 --set 'sleep.policy={"stillness":{}}'`.
@@ -79,4 +79,11 @@ pub fn parse_numerics(s: &str) -> Result<Numerics, String> {
             names.join(", ")
         )
     })
+}
+
+/// A seed: an unsigned 64-bit integer (the engine's `run.seed`), said so when it is not.
+pub fn parse_seed(s: &str) -> Result<u64, String> {
+    s.trim()
+        .parse::<u64>()
+        .map_err(|_| format!("{s:?} is not a seed: an integer from 0 to {}", u64::MAX))
 }

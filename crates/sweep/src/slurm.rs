@@ -18,6 +18,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use crate::results::sweep_dir::SweepDir;
 use anyhow::{ensure, Context, Result};
 
 /// Arguments of `sweep slurm`.
@@ -75,6 +76,9 @@ pub struct SlurmArgs {
 /// Prepares the sweep, writes the batch scripts and submits or prints them.
 pub fn run(args: &SlurmArgs) -> Result<()> {
     let plan = Plan::from_args(args)?;
+    // Held while sweep.json and the scripts are written; the array tasks take it shared
+    // when they run, after this command has ended.
+    let _held = crate::cli::writer_lock(&SweepDir::new(&plan.dir))?;
     let expanded = glue::prepare(&args.sweep, &plan.dir, args.extend)?;
     let jobs = expanded.jobs.len();
     let (not_done, states) = glue::not_done(&plan.dir, &expanded);

@@ -28,7 +28,7 @@ pub fn elastic_gas_scenario(n: u32, phi: f64, dt: f64) -> Scenario {
     s.collision.restitution = 1.0;
     s.drag.law = DragLawChoice::None;
     s.drag.interval = dt;
-    s.run.t_end = 1e12;
+    s.run.t_end = crate::scenario::MAX_T_END;
     s.run.sample_interval = dt;
     s.observe.flux = false;
     s.observe.energy = false;
@@ -94,7 +94,7 @@ pub fn standard_scene(profile: Profile, u_star: f64) -> Scenario {
     let mut s = Scenario::default();
     s.fluid.profile = profile;
     s.fluid.u_star = u_star;
-    s.run.t_end = 1e12;
+    s.run.t_end = crate::scenario::MAX_T_END;
     s
 }
 

@@ -57,6 +57,12 @@ impl Default for Fluid {
     }
 }
 
+/// The fastest fluid a scenario may ask for: the profile's speed at the surface, in l0/t0.
+/// Far beyond any studied scene (log u* = 30 gives 260, parabolic u* = 5 gives 600 in the
+/// standard box), it keeps every grain speed, energy and event time finite: u* = 1e308
+/// would otherwise run until a grain's velocity overflows.
+pub const MAX_SURFACE_SPEED: f64 = 1e4;
+
 impl Fluid {
     /// `height`: the box's depth, which y0 must lie below.
     pub(super) fn validate(&self, height: f64) -> Result<(), ScenarioError> {
@@ -71,6 +77,28 @@ impl Fluid {
         if self.profile == Profile::Log && self.y0 <= 0.0 {
             return Err(err("fluid.y0", self.y0, "> 0 for the log profile".into()));
         }
-        positive("fluid.kappa", self.kappa)
+        positive("fluid.kappa", self.kappa)?;
+        let max = self.max_u_star(height);
+        if self.u_star > max {
+            return Err(err(
+                "fluid.u_star",
+                self.u_star,
+                format!(
+                    "in [0, {max:.4e}] for this {} profile (its speed at the surface, \
+                     u* f(box.height), at most {MAX_SURFACE_SPEED:e} l0/t0)",
+                    self.profile.name()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The largest u* whose profile stays below [`MAX_SURFACE_SPEED`] at the surface.
+    fn max_u_star(&self, height: f64) -> f64 {
+        let shape_at_surface = match self.profile {
+            Profile::Log => (height / self.y0).ln() / self.kappa,
+            Profile::Parabolic => (height - self.y0) * (height - self.y0) / 2.0,
+        };
+        MAX_SURFACE_SPEED / shape_at_surface
     }
 }

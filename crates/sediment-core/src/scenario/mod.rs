@@ -34,13 +34,14 @@ pub use drag::{
     Drag, DragLaw, DragLawChoice, KickScheme, DEFAULT_CD_MODEL, DEFAULT_DENSITY_RATIO,
     DEFAULT_VISCOSITY,
 };
+pub use fluid::MAX_SURFACE_SPEED;
 pub use fluid::{Fluid, Profile};
 pub use grains::{ExplicitGrain, Grains, InitialState};
 pub use observe::{
     FluxVelocity, FramesConfig, HopReference, Observe, PdfConfig, ProfilesConfig, RegimeCriterion,
     RegimesConfig,
 };
-pub use run::Run;
+pub use run::{Run, MAX_T_END};
 pub use sleep::{Sleep, SleepPolicy, Stillness, WakeRule};
 pub use steady::SteadyConfig;
 pub use stop::Stop;
@@ -166,8 +167,17 @@ pub(super) fn err(
 ) -> ScenarioError {
     ScenarioError {
         field,
-        value: value.to_string(),
+        value: short_number(value.to_string()),
         allowed,
+    }
+}
+
+/// A value as the message shows it: a number too long to read (1e308 printed in full is
+/// 309 digits) in scientific notation, anything else as it was given.
+fn short_number(text: String) -> String {
+    match text.parse::<f64>() {
+        Ok(v) if text.len() > 16 => format!("{v:e}"),
+        _ => text,
     }
 }
 
@@ -230,6 +240,38 @@ mod tests {
         let mut s = Scenario::default();
         mutate(&mut s);
         s.validate().unwrap_err().field
+    }
+
+    #[test]
+    fn the_fluid_speed_and_the_run_length_are_bounded_at_their_stated_maxima() {
+        // The log profile at h = 16, y0 = 0.5, κ = 0.4: u_f(h) = u* ln(32) / 0.4.
+        let log_max = MAX_SURFACE_SPEED * 0.4 / 32f64.ln();
+        let ok = |f: &dyn Fn(&mut Scenario)| {
+            let mut s = Scenario::default();
+            f(&mut s);
+            s.validate()
+        };
+        ok(&|s| s.fluid.u_star = log_max * (1.0 - 1e-12)).unwrap();
+        let e = ok(&|s| s.fluid.u_star = log_max * (1.0 + 1e-12)).unwrap_err();
+        assert_eq!(e.field, "fluid.u_star");
+        let e = ok(&|s| s.fluid.u_star = 1e308).unwrap_err();
+        assert_eq!((e.field, e.value.as_str()), ("fluid.u_star", "1e308"));
+        // Parabolic: u_f(h) = u* (h − y0)² / 2.
+        let par_max = MAX_SURFACE_SPEED / (15.5f64 * 15.5 / 2.0);
+        let parabolic = |u: f64| {
+            move |s: &mut Scenario| {
+                s.fluid.profile = Profile::Parabolic;
+                s.fluid.u_star = u;
+            }
+        };
+        ok(&parabolic(par_max * (1.0 - 1e-12))).unwrap();
+        assert_eq!(
+            ok(&parabolic(par_max * (1.0 + 1e-12))).unwrap_err().field,
+            "fluid.u_star"
+        );
+        ok(&|s| s.run.t_end = MAX_T_END).unwrap();
+        let e = ok(&|s| s.run.t_end = 1e308).unwrap_err();
+        assert_eq!((e.field, e.value.as_str()), ("run.t_end", "1e308"));
     }
 
     #[test]

@@ -14,6 +14,7 @@
 use crate::analyze::fit::{self, FitResult};
 use crate::analyze::stats;
 use crate::analyze::{bursts, headline, movies, regimes, thresholds};
+use crate::define::cost;
 use crate::define::{Branch, Expanded, FitRange, SweepJob};
 use crate::laws::Law;
 use crate::results::status::{self, JobState};
@@ -45,13 +46,17 @@ pub struct Aggregate {
     pub fits: Vec<FitAttempt>,
     /// The finished jobs and their records, in expansion order.
     pub records: Vec<(SweepJob, JobRecord)>,
-    /// Jobs of the sweep not done (left out).
-    pub missing: usize,
+    /// Jobs of the sweep not done (left out), by state.
+    pub not_done: BTreeMap<&'static str, usize>,
 }
 
 /// Reads every finished job of `dir` and computes ensembles and fits.
 pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
-    let (expanded, records) = finished_records(dir)?;
+    let Finished {
+        expanded,
+        records,
+        not_done,
+    } = finished_records(dir)?;
     let ensembles = ensembles(&records)?;
     let fits = fit_all(&ensembles, &expanded, &records);
     let fit_records: Vec<FitRecord> = fits.iter().filter_map(fit_record).collect();
@@ -71,16 +76,31 @@ pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
     Ok(Aggregate {
         summary,
         fits,
-        missing: expanded.jobs.len() - records.len(),
+        not_done,
         records,
     })
 }
 
 /// The sweep of `dir` and the records of its finished jobs, in expansion order; an error
-/// if none has finished.
-pub fn finished_records(dir: &SweepDir) -> anyhow::Result<(Expanded, Vec<(SweepJob, JobRecord)>)> {
+/// if none has finished, or if a job file exists that does not validate (a corrupt or
+/// altered result is never summarised, nor silently left out).
+pub fn finished_records(dir: &SweepDir) -> anyhow::Result<Finished> {
     let expanded = sweep_dir::load(dir)?;
     let statuses = status::scan(dir, &expanded.jobs);
+    let bad: Vec<_> = expanded
+        .jobs
+        .iter()
+        .zip(&statuses)
+        .filter(|(j, s)| s.state == JobState::Failed && dir.job_h5(&j.id).exists())
+        .collect();
+    if let Some((j, s)) = bad.first() {
+        bail!(
+            "{} do not validate, so nothing is summarised; first, job {}: {}",
+            cost::count(bad.len(), "job file"),
+            j.id,
+            s.reason.as_deref().unwrap_or("invalid job file")
+        );
+    }
     let mut records = Vec::new();
     for (j, s) in expanded.jobs.iter().zip(&statuses) {
         if s.state == JobState::Done {
@@ -95,7 +115,23 @@ pub fn finished_records(dir: &SweepDir) -> anyhow::Result<(Expanded, Vec<(SweepJ
             dir.root.display()
         );
     }
-    Ok((expanded, records))
+    let mut not_done = status::counts(&statuses);
+    not_done.retain(|state, n| *n > 0 && !matches!(*state, "done" | "total"));
+    Ok(Finished {
+        expanded,
+        records,
+        not_done,
+    })
+}
+
+/// What [`finished_records`] found.
+pub struct Finished {
+    /// The sweep.
+    pub expanded: Expanded,
+    /// The finished jobs and their records, in expansion order.
+    pub records: Vec<(SweepJob, JobRecord)>,
+    /// How many jobs are in each state other than done (`pending`, `interrupted`, ...).
+    pub not_done: BTreeMap<&'static str, usize>,
 }
 
 /// Computes, writes `DIR/summary.h5` and returns the printed table.
@@ -336,10 +372,17 @@ fn fit_record(a: &FitAttempt) -> Option<FitRecord> {
 /// The printed table: per ensemble and u*, then the fits.
 pub fn table(agg: &Aggregate) -> String {
     let mut out = String::new();
-    if agg.missing > 0 {
+    let missing: usize = agg.not_done.values().sum();
+    if missing > 0 {
+        let states: Vec<String> = agg
+            .not_done
+            .iter()
+            .map(|(s, n)| format!("{n} {s}"))
+            .collect();
         out.push_str(&format!(
-            "note: {} of {} jobs are not done and are left out\n",
-            agg.missing, agg.summary.jobs_total
+            "note: {missing} of {} jobs are not done ({}) and are left out (`sweep status` says why)\n",
+            agg.summary.jobs_total,
+            states.join(", ")
         ));
     }
     for e in &agg.summary.ensembles {

@@ -212,7 +212,11 @@ fn has_job_files(dir: &SweepDir) -> bool {
 
 /// A sweep's points from its finished job files, each read up to `until` if given.
 fn from_job_files(dir: &SweepDir, until: Option<f64>) -> anyhow::Result<(String, Points)> {
-    let (def, mut records) = aggregate::finished_records(dir)?;
+    let aggregate::Finished {
+        expanded: def,
+        mut records,
+        ..
+    } = aggregate::finished_records(dir)?;
     if let Some(t) = until {
         for (job, record) in &mut records {
             *record = window::until(job, record, &dir.job_h5(&job.id), t)?;

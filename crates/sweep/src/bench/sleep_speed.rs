@@ -184,7 +184,7 @@ fn row(
 fn scene(profile: Profile, law: DragLawChoice, u: f64, seed: u64) -> Scenario {
     let mut s = speed_target::scene_under(Numerics::Bare, profile, law, u);
     s.run.seed = seed;
-    s.run.t_end = 1e6;
+    s.run.t_end = sediment_core::scenario::MAX_T_END;
     s
 }
 

@@ -378,10 +378,24 @@ pub fn parse(text: &str) -> Result<Expanded, DefError> {
 
 /// Reads and expands a definition file; errors name the file.
 pub fn read_definition(path: &std::path::Path) -> Result<Expanded, DefError> {
-    let text = std::fs::read_to_string(path).map_err(|error| DefError::Read {
+    let read_err = |error| DefError::Read {
         path: path.to_path_buf(),
         error,
-    })?;
+    };
+    let bytes = std::fs::metadata(path).map_err(read_err)?.len();
+    if bytes > super::format::MAX_DEFINITION_BYTES {
+        return Err(DefError::InFile {
+            path: path.to_path_buf(),
+            error: Box::new(field_err(
+                "(file)",
+                format!(
+                    "{bytes} bytes: a definition is at most {} bytes",
+                    super::format::MAX_DEFINITION_BYTES
+                ),
+            )),
+        });
+    }
+    let text = std::fs::read_to_string(path).map_err(read_err)?;
     parse(&text).map_err(|e| DefError::InFile {
         path: path.to_path_buf(),
         error: Box::new(e),

@@ -25,6 +25,15 @@ pub const DEFAULT_CHECKPOINT_SECONDS: f64 = 180.0;
 pub const MAX_JOBS: usize = 100_000;
 
 /// Fields the grid itself sets; a definition may not set them in `base` or `vary`.
+/// The largest definition file read (bytes): the shipped ones are under 10 kB.
+pub const MAX_DEFINITION_BYTES: u64 = 1 << 20;
+
+/// The longest `name` (characters): it becomes a directory name.
+pub const MAX_NAME_CHARS: usize = 64;
+
+/// The longest `description` (characters): it is copied into every `sweep.json` and report.
+pub const MAX_DESCRIPTION_CHARS: usize = 4096;
+
 pub(super) const GRID_FIELDS: [&str; 3] = ["fluid.profile", "fluid.u_star", "run.seed"];
 
 /// A sweep definition as written in `sweeps/*.json`.
@@ -201,6 +210,22 @@ pub(super) fn field_err(field: impl Into<String>, reason: impl Into<String>) -> 
 /// Deserialises a definition from JSON text: its shape only (an unknown field, a wrong
 /// type, naming the field); what it means is checked as it expands ([`super::expand`]).
 pub fn from_json(text: &str) -> Result<SweepDef, DefError> {
+    let shape: Value = serde_json::from_str(text)?;
+    if !shape.is_object() {
+        let found = match shape {
+            Value::Array(_) => "an array",
+            Value::String(_) => "a string",
+            Value::Number(_) => "a number",
+            Value::Bool(_) => "a boolean",
+            _ => "null",
+        };
+        return Err(field_err(
+            "(top level)",
+            format!(
+                "a definition is a JSON object ({{\"name\": ..., \"profiles\": ...}}), not {found}"
+            ),
+        ));
+    }
     let mut de = serde_json::Deserializer::from_str(text);
     let def: SweepDef = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let field = e.path().to_string();

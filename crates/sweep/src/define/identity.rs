@@ -115,11 +115,46 @@ pub fn scenario_canonical(scenario: &Scenario) -> String {
 /// in `base` or left to the preset that holds it gives the same fingerprint, and a preset
 /// whose values change changes every fingerprint that uses it.
 pub fn fingerprint(def: &SweepDef) -> String {
+    sha256_hex(&to_canonical(&fingerprinted(def)))
+}
+
+/// Whether two definitions are the same sweep when numbers compare as numbers (`5.0` and
+/// `5` in `base` alike). The fingerprint itself hashes the JSON as written, and stays so:
+/// changing it would change every stored fingerprint. So a results directory made for
+/// one spelling accepts the other through this test instead.
+pub fn same_by_value(a: &SweepDef, b: &SweepDef) -> bool {
+    let by_value = |d| integral_floats_as_integers(fingerprinted(d));
+    by_value(a) == by_value(b)
+}
+
+fn fingerprinted(def: &SweepDef) -> Value {
     let mut v = serde_json::to_value(def).expect("a definition always serialises");
     remove_path(&mut v, "checkpoint_seconds");
     remove_path(&mut v, "numerics");
     v["base"] = Value::Object(effective_base(def));
-    sha256_hex(&to_canonical(&v))
+    v
+}
+
+/// Every float with an integral value below 2^53 (where f64 holds integers exactly) as that
+/// integer; other numbers, integers included, as they are (a u64 seed above 2^53 must not
+/// round).
+fn integral_floats_as_integers(v: Value) -> Value {
+    const EXACT: f64 = 9_007_199_254_740_992.0;
+    match v {
+        Value::Number(n) if n.is_f64() => match n.as_f64() {
+            Some(x) if x.fract() == 0.0 && x.abs() < EXACT => Value::from(x as i64),
+            _ => Value::Number(n),
+        },
+        Value::Array(items) => {
+            Value::Array(items.into_iter().map(integral_floats_as_integers).collect())
+        }
+        Value::Object(map) => Value::Object(
+            map.into_iter()
+                .map(|(k, x)| (k, integral_floats_as_integers(x)))
+                .collect(),
+        ),
+        other => other,
+    }
 }
 
 #[cfg(test)]

@@ -3,7 +3,10 @@
 //! field (`profiles.log.u_star[2]`) and what is allowed.
 
 use super::canonical::{get_path, to_canonical};
-use super::format::{field_err, DefError, SweepDef, VaryMode, GRID_FIELDS, MAX_JOBS};
+use super::format::{
+    field_err, DefError, SweepDef, VaryMode, GRID_FIELDS, MAX_DESCRIPTION_CHARS, MAX_JOBS,
+    MAX_NAME_CHARS,
+};
 use sediment_core::Profile;
 use serde_json::{Map, Value};
 use std::collections::{BTreeMap, BTreeSet};
@@ -18,6 +21,24 @@ pub(super) fn check_header(def: &SweepDef) -> Result<(), DefError> {
                 def.name
             ),
         ));
+    }
+    if def.name.chars().count() > MAX_NAME_CHARS {
+        return Err(field_err(
+            "name",
+            format!(
+                "{} characters: at most {MAX_NAME_CHARS}",
+                def.name.chars().count()
+            ),
+        ));
+    }
+    if let Some(d) = &def.description {
+        let n = d.chars().count();
+        if n > MAX_DESCRIPTION_CHARS {
+            return Err(field_err(
+                "description",
+                format!("{n} characters: at most {MAX_DESCRIPTION_CHARS}"),
+            ));
+        }
     }
     if def.seeds < 1 {
         return Err(field_err("seeds", "must be >= 1"));

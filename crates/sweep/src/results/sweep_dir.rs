@@ -194,7 +194,15 @@ pub fn prepare(
 ) -> Result<Prepared, SweepDirError> {
     let outcome = match read_stored(dir)? {
         None => Prepared::Created,
-        Some(old) => compare(dir, &old, expanded, extend)?,
+        Some(old) => {
+            let outcome = compare(dir, &old, expanded, extend)?;
+            if outcome == Prepared::Unchanged && old.fingerprint != expanded.fingerprint {
+                // The same sweep spelled otherwise (5.0 for 5): the directory keeps the
+                // definition and fingerprint it was made with.
+                return Ok(outcome);
+            }
+            outcome
+        }
     };
     std::fs::create_dir_all(dir.jobs_dir()).map_err(io_err(&dir.root))?;
     write_stored(dir, expanded)?;
@@ -220,7 +228,9 @@ fn compare(
         .collect();
     let added = new_keys.difference(&old_keys).count();
     let lost = old_keys.difference(&new_keys).count();
-    if old.fingerprint == new.fingerprint && added == 0 && lost == 0 {
+    let same = old.fingerprint == new.fingerprint
+        || crate::define::identity::same_by_value(&old.definition, &new.def);
+    if same && added == 0 && lost == 0 {
         return Ok(Prepared::Unchanged);
     }
     if extend && lost == 0 {
