@@ -505,7 +505,7 @@ fn join(items: impl Iterator<Item = String>) -> String {
 pub(crate) mod schema_tests {
     //! The schema is the layout: writers write exactly the declared objects, validation
     //! rejects a file missing any required one (naming it), what validates reads, and the
-    //! README's tables list exactly the schema's names and kinds.
+    //! tables of docs/layout.md list exactly the schema's names and kinds.
     use super::job_file::tests::{bed, meta, output, scratch};
     use super::schema::{self, GroupSchema};
     use super::summary::FluxSeriesTable;
@@ -782,36 +782,81 @@ pub(crate) mod schema_tests {
         );
     }
 
-    /// `(group, name, is attribute, kind as written)` of the README's table after `heading`.
-    fn readme_table(readme: &str, heading: &str) -> BTreeSet<(String, String, bool, String)> {
-        let start = readme
-            .find(heading)
-            .unwrap_or_else(|| panic!("README lacks {heading}"));
-        let mut rows = BTreeSet::new();
-        for line in readme[start..]
-            .lines()
+    /// A table row's cells, split at the `|` that are not escaped as `\|`.
+    fn cells(line: &str) -> Vec<String> {
+        let mut cells = vec![String::new()];
+        let mut chars = line.chars().peekable();
+        while let Some(c) = chars.next() {
+            match c {
+                '\\' if chars.peek() == Some(&'|') => {
+                    chars.next();
+                    cells.last_mut().unwrap().push('|');
+                }
+                '|' => cells.push(String::new()),
+                _ => cells.last_mut().unwrap().push(c),
+            }
+        }
+        cells.into_iter().map(|c| c.trim().to_string()).collect()
+    }
+
+    /// `(group, name, is attribute, kind as written)` of the table under the heading
+    /// `## {heading}` of docs/layout.md: one row per object, `| group | name | kind |
+    /// meaning |`, the kind written `dataset `f64[]`` or `attribute `str?``. A row in
+    /// another form, without a meaning, or listed twice fails here.
+    fn layout_table(doc: &str, heading: &str) -> BTreeSet<(String, String, bool, String)> {
+        let mut lines = doc.lines();
+        lines
+            .find(|l| l.trim_end() == format!("## {heading}"))
+            .unwrap_or_else(|| panic!("docs/layout.md lacks the heading `## {heading}`"));
+        let table: Vec<&str> = lines
             .skip_while(|l| !l.starts_with('|'))
             .take_while(|l| l.starts_with('|'))
-            .skip(2)
-        {
-            let cells: Vec<&str> = line.split('|').map(str::trim).collect();
-            let group = cells[1]
-                .trim_matches('`')
-                .trim_start_matches('/')
-                .to_string();
-            for (col, attr) in [(2, false), (3, true)] {
-                for entry in cells[col].split(", ").filter(|e| !e.is_empty()) {
-                    let mut parts = entry.splitn(3, '`');
-                    let (_, name, kind) = (parts.next(), parts.next(), parts.next());
-                    let name = name.unwrap_or_else(|| panic!("README entry {entry:?}"));
-                    rows.insert((
-                        group.clone(),
-                        name.to_string(),
-                        attr,
-                        kind.unwrap_or("").trim().to_string(),
-                    ));
+            .collect();
+        assert!(
+            table.len() > 2,
+            "docs/layout.md: no table under `## {heading}`"
+        );
+        assert_eq!(
+            cells(table[0])[1..5],
+            ["group", "name", "kind", "meaning"],
+            "docs/layout.md: the table under `## {heading}` must have the columns group, name, kind, meaning"
+        );
+        let mut rows = BTreeSet::new();
+        for line in &table[2..] {
+            let c = cells(line);
+            assert!(
+                c.len() == 6 && c[0].is_empty() && c[5].is_empty(),
+                "docs/layout.md, `## {heading}`: not a four-cell row: {line}"
+            );
+            let code = |cell: &str| -> String {
+                cell.strip_prefix('`')
+                    .and_then(|x| x.strip_suffix('`'))
+                    .unwrap_or_else(|| {
+                        panic!("docs/layout.md: `{cell}` is not in backticks: {line}")
+                    })
+                    .to_string()
+            };
+            let group = code(&c[1]);
+            let group = group.trim_start_matches('/').to_string();
+            let name = code(&c[2]);
+            let (what, kind) = c[3]
+                .split_once(' ')
+                .unwrap_or_else(|| panic!("docs/layout.md: kind `{}` in {line}", c[3]));
+            let attr = match what {
+                "dataset" => false,
+                "attribute" => true,
+                other => {
+                    panic!("docs/layout.md: `{other}` is neither dataset nor attribute: {line}")
                 }
-            }
+            };
+            assert!(
+                !c[4].is_empty(),
+                "docs/layout.md: a row without a meaning: {line}"
+            );
+            assert!(
+                rows.insert((group, name, attr, code(kind.trim()))),
+                "docs/layout.md, `## {heading}`: listed twice: {line}"
+            );
         }
         rows
     }
@@ -834,20 +879,59 @@ pub(crate) mod schema_tests {
         rows
     }
 
+    /// docs/layout.md, where the layout is documented for users.
+    const LAYOUT_DOC: &str = include_str!("../../../../docs/layout.md");
+
     #[test]
-    fn the_readme_tables_list_exactly_the_schema() {
-        let readme = include_str!("../../../../README.md");
-        assert_eq!(
-            readme_table(readme, "**`jobs/<id>.h5`**"),
-            schema_table(schema::JOB_FILE)
+    fn the_layout_tables_list_exactly_the_schema() {
+        let mut wrong = Vec::new();
+        for (heading, layout) in [
+            ("Job files: `jobs/<id>.h5`", schema::JOB_FILE),
+            ("`summary.h5`", schema::SUMMARY_FILE),
+            ("`movies.h5`", schema::MOVIES_FILE),
+        ] {
+            let doc = layout_table(LAYOUT_DOC, heading);
+            let schema = schema_table(layout);
+            let missing: Vec<_> = schema.difference(&doc).collect();
+            let extra: Vec<_> = doc.difference(&schema).collect();
+            if !(missing.is_empty() && extra.is_empty()) {
+                wrong.push(format!(
+                    "`## {heading}` (group, name, is attribute, kind):\n  in the schema, not in the doc: \
+                     {missing:?}\n  in the doc, not in the schema: {extra:?}"
+                ));
+            }
+        }
+        assert!(
+            wrong.is_empty(),
+            "docs/layout.md against crates/sweep/src/store/schema/:\n{}",
+            wrong.join("\n")
         );
-        assert_eq!(
-            readme_table(readme, "**`summary.h5`**"),
-            schema_table(schema::SUMMARY_FILE)
+    }
+
+    #[test]
+    fn the_layout_parser_reads_rows_and_sees_a_changed_kind() {
+        let doc = "## `t.h5`\n\ntext\n\n| group | name | kind | meaning |\n| --- | --- | --- | --- |\n\
+                   | `/` | `a` | attribute `str?` | a \\| b |\n| `g/<e>` | `d` | dataset `f64[][]` | d |\n\nafter\n| x |\n";
+        let rows = layout_table(doc, "`t.h5`");
+        let want: BTreeSet<_> = [
+            ("".to_string(), "a".to_string(), true, "str?".to_string()),
+            (
+                "g/<e>".to_string(),
+                "d".to_string(),
+                false,
+                "f64[][]".to_string(),
+            ),
+        ]
+        .into();
+        assert_eq!(rows, want);
+        let changed = doc.replace("attribute `str?`", "attribute `str`");
+        assert_ne!(layout_table(&changed, "`t.h5`"), want);
+        let twice = doc.replace(
+            "| d |\n",
+            "| d |\n| `g/<e>` | `d` | dataset `f64[][]` | again |\n",
         );
-        assert_eq!(
-            readme_table(readme, "**`movies.h5`**"),
-            schema_table(schema::MOVIES_FILE)
-        );
+        assert!(std::panic::catch_unwind(|| layout_table(&twice, "`t.h5`")).is_err());
+        let no_meaning = doc.replace("| d |\n", "|  |\n");
+        assert!(std::panic::catch_unwind(|| layout_table(&no_meaning, "`t.h5`")).is_err());
     }
 }
