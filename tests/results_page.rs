@@ -1,8 +1,10 @@
-//! docs/results.md against the committed summaries: each headline figure the page quotes
-//! (flux-law thresholds and exponents, q_sat at named points, the saltation onsets) is
-//! read again from `results/NAME/summary.h5` and must print, at the page's own precision,
-//! exactly as the page has it. So a rerun that moves a figure, or an edit of the page
-//! that mistypes one, fails here instead of drifting apart.
+//! docs/results.md and the README against the committed summaries: each headline figure
+//! the pages quote (flux-law thresholds and exponents, q_sat at named points, the saltation
+//! onsets, the thresholds) is read again from `results/NAME/summary.h5` and must print, at
+//! the page's own precision, exactly as the page has it. So a rerun that moves a figure, or
+//! an edit of a page that mistypes one, fails here instead of drifting apart. The README is
+//! also scanned for every `a ± b` figure: one that no quote covers fails, so a new
+//! unchecked number cannot slip into the front page.
 
 use std::path::{Path, PathBuf};
 use sweep::store::{self, Summary};
@@ -19,9 +21,18 @@ enum Source {
     Flux(&'static str, f64),
     /// The hop split's crossing of `ensemble`: `onset`, `all`, `onset_n`, `all_n`.
     Hop(&'static str, &'static str),
+    /// A continuation branch's threshold (`thresholds` of summary.h5, e.g. `log;branch=up`):
+    /// the mean of the seeds' crossings and its standard error.
+    Threshold(&'static str),
+    /// Where half the fresh beds of `ensemble` flow (a job's `q_sat` above the level given):
+    /// the flowing share per u* from the summary's per-job columns, linear between the two
+    /// grid points that bracket one half, with the binomial errors of both shares carried
+    /// through (docs/results.md, *The threshold*).
+    HalfFlowing(&'static str, f64),
 }
 
-/// One figure of the page: the sweep, where it comes from, and the text quoted (`a ± b`).
+/// One figure of a page: the sweep, where it comes from, and the text quoted: `a ± b`, or
+/// `a` alone where the page gives no error (then only the value is checked).
 struct Quote {
     sweep: &'static str,
     source: Source,
@@ -178,7 +189,52 @@ fn value(s: &Summary, source: &Source) -> (f64, f64) {
                 other => panic!("unknown crossing {other}"),
             }
         }
+        Source::Threshold(label) => {
+            let t = s
+                .thresholds
+                .iter()
+                .find(|t| t.ensemble == label)
+                .unwrap_or_else(|| panic!("{}: no threshold row {label}", s.sweep_name));
+            (t.u_star, t.u_star_err)
+        }
+        Source::HalfFlowing(label, level) => half_flowing(s, label, level),
     }
+}
+
+/// [`Source::HalfFlowing`]: (u* where the flowing share first reaches one half, its error).
+fn half_flowing(s: &Summary, label: &str, level: f64) -> (f64, f64) {
+    let mut grid: Vec<(f64, usize, usize)> = Vec::new(); // (u*, flowing, jobs)
+    for k in 0..s.jobs.job_id.len() {
+        if s.jobs.ensemble[k] != label {
+            continue;
+        }
+        let u = s.jobs.u_star[k];
+        let flows = usize::from(s.jobs.q_sat[k] > level);
+        match grid.iter_mut().find(|g| g.0 == u) {
+            Some(g) => {
+                g.1 += flows;
+                g.2 += 1;
+            }
+            None => grid.push((u, flows, 1)),
+        }
+    }
+    grid.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let share = |g: &(f64, usize, usize)| g.1 as f64 / g.2 as f64;
+    let sd = |g: &(f64, usize, usize)| (share(g) * (1.0 - share(g)) / g.2 as f64).sqrt();
+    let k = grid
+        .windows(2)
+        .position(|w| share(&w[0]) < 0.5 && share(&w[1]) >= 0.5)
+        .unwrap_or_else(|| panic!("{}: no half-flowing crossing in {label}", s.sweep_name));
+    let (a, b) = (&grid[k], &grid[k + 1]);
+    let (pa, pb) = (share(a), share(b));
+    let du = b.0 - a.0;
+    let u = a.0 + (0.5 - pa) / (pb - pa) * du;
+    // ∂u/∂pa and ∂u/∂pb of the linear interpolation.
+    let (da, db) = (
+        -du * (pb - 0.5) / (pb - pa).powi(2),
+        -du * (0.5 - pa) / (pb - pa).powi(2),
+    );
+    (u, ((da * sd(a)).powi(2) + (db * sd(b)).powi(2)).sqrt())
 }
 
 /// `v` printed with as many decimals as `like` has.
@@ -187,27 +243,164 @@ fn as_quoted(v: f64, like: &str) -> String {
     format!("{v:.decimals$}")
 }
 
-#[test]
-fn every_quoted_figure_is_on_the_page_and_in_its_summary() {
-    let page = std::fs::read_to_string(root().join("docs/results.md")).unwrap();
+/// What the summary prints for a quote, in the quote's own form and precision.
+fn printed(q: &Quote) -> String {
+    let path = root().join("results").join(q.sweep).join("summary.h5");
+    let s = store::read_summary(&path).unwrap();
+    let (v, e) = value(&s, &q.source);
+    match q.text.split_once(" ± ") {
+        Some((qv, qe)) => format!("{} ± {}", as_quoted(v, qv), as_quoted(e, qe)),
+        None => as_quoted(v, q.text),
+    }
+}
+
+/// Each quote must be on `page` and print as the page has it.
+fn check_quotes(page_name: &str, page: &str, quotes: &[Quote]) {
     let mut wrong = Vec::new();
-    for q in QUOTES {
-        assert!(
-            page.contains(q.text),
-            "docs/results.md does not quote {}",
-            q.text
-        );
-        let path = root().join("results").join(q.sweep).join("summary.h5");
-        let s = store::read_summary(&path).unwrap();
-        let (v, e) = value(&s, &q.source);
-        let (qv, qe) = q.text.split_once(" ± ").unwrap();
-        let got = format!("{} ± {}", as_quoted(v, qv), as_quoted(e, qe));
+    for q in quotes {
+        if !page.contains(q.text) {
+            wrong.push(format!("{page_name} does not quote {}", q.text));
+            continue;
+        }
+        let got = printed(q);
         if got != q.text {
             wrong.push(format!(
-                "{}: the page says {}, the summary {got}",
+                "{}: {page_name} says {}, the summary {got}",
                 q.sweep, q.text
             ));
         }
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+#[test]
+fn every_quoted_figure_is_on_the_page_and_in_its_summary() {
+    let page = std::fs::read_to_string(root().join("docs/results.md")).unwrap();
+    check_quotes("docs/results.md", &page, QUOTES);
+}
+
+/// The README's result figures and where each comes from. A README figure may also be one
+/// of [`QUOTES`] (docs/results.md's), at the same precision.
+const README_QUOTES: &[Quote] = &[
+    Quote {
+        sweep: "log",
+        source: Source::Fit("log", "quadratic_shifted", "u_t"),
+        text: "1.268 ± 0.014",
+    },
+    Quote {
+        sweep: "log",
+        source: Source::Hop("log", "onset"),
+        text: "2.60 ± 0.01",
+    },
+    Quote {
+        sweep: "parabolic",
+        source: Source::Fit("parabolic", "cubic", "u_t"),
+        text: "0.087 ± 0.002",
+    },
+    Quote {
+        sweep: "threshold",
+        source: Source::HalfFlowing("log", 0.1),
+        text: "1.35 ± 0.03",
+    },
+    Quote {
+        sweep: "threshold",
+        source: Source::HalfFlowing("parabolic", 0.1),
+        text: "0.098",
+    },
+    Quote {
+        sweep: "hysteresis-log",
+        source: Source::Threshold("log;branch=up"),
+        text: "1.375 ± 0.030",
+    },
+    Quote {
+        sweep: "hysteresis-log",
+        source: Source::Threshold("log;branch=down"),
+        text: "1.367 ± 0.020",
+    },
+    Quote {
+        sweep: "hysteresis-parabolic",
+        source: Source::Threshold("parabolic;branch=up"),
+        text: "0.0960 ± 0.0027",
+    },
+    Quote {
+        sweep: "hysteresis-parabolic",
+        source: Source::Threshold("parabolic;branch=down"),
+        text: "0.0912 ± 0.0018",
+    },
+    Quote {
+        sweep: "log-base10",
+        source: Source::Hop("log", "onset"),
+        text: "3.79 ± 0.08",
+    },
+];
+
+/// Every `a ± b` figure of `text` (both numbers written with digits and an optional
+/// point and sign), with its line; `Err` for a `±` whose sides are not such numbers.
+fn pm_figures(text: &str) -> Vec<(usize, Result<String, String>)> {
+    let number = |s: &str, from_end: bool| -> String {
+        let ok = |c: char| c.is_ascii_digit() || c == '.';
+        if from_end {
+            let tail: String = s.chars().rev().take_while(|&c| ok(c)).collect();
+            let mut n: String = tail.chars().rev().collect();
+            let before = &s[..s.len() - n.len()];
+            if !n.is_empty() && (before.ends_with('−') || before.ends_with('-')) {
+                n.insert(0, before.chars().last().unwrap());
+            }
+            n
+        } else {
+            s.chars().take_while(|&c| ok(c)).collect()
+        }
+    };
+    let mut out = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        for (i, _) in line.match_indices('±') {
+            let (before, after) = (&line[..i], &line[i + '±'.len_utf8()..]);
+            let a = before.strip_suffix(' ').map(|b| number(b, true));
+            let b = after.strip_prefix(' ').map(|a| number(a, false));
+            let figure = match (a, b) {
+                (Some(a), Some(b))
+                    if a.trim_start_matches(['−', '-'])
+                        .starts_with(|c: char| c.is_ascii_digit())
+                        && b.starts_with(|c: char| c.is_ascii_digit()) =>
+                {
+                    Ok(format!("{a} ± {b}"))
+                }
+                _ => Err(line.trim().to_string()),
+            };
+            out.push((n + 1, figure));
+        }
+    }
+    out
+}
+
+#[test]
+fn every_figure_the_readme_quotes_is_checked() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    check_quotes("README.md", &readme, README_QUOTES);
+    let covered: Vec<&str> = README_QUOTES.iter().chain(QUOTES).map(|q| q.text).collect();
+    let unchecked: Vec<String> = pm_figures(&readme)
+        .into_iter()
+        .filter_map(|(line, f)| match f {
+            Ok(f) if covered.contains(&f.as_str()) => None,
+            Ok(f) => Some(format!(
+                "README.md:{line}: {f} is quoted by no entry of README_QUOTES or QUOTES \
+                 (add it with its source in tests/results_page.rs)"
+            )),
+            Err(l) => Some(format!(
+                "README.md:{line}: a ± this test cannot read as `a ± b`: {l}"
+            )),
+        })
+        .collect();
+    assert!(unchecked.is_empty(), "{}", unchecked.join("\n"));
+}
+
+#[test]
+fn the_readme_scan_finds_every_pm_figure() {
+    let text = "q = 1.2 ± 0.3 and −0.5 ± 0.01,\nu* = 2 ± 1; bad: ±3, x ± y\n";
+    let got: Vec<(usize, Result<String, String>)> = pm_figures(text);
+    assert_eq!(got.len(), 5);
+    assert_eq!(got[0], (1, Ok("1.2 ± 0.3".to_string())));
+    assert_eq!(got[1], (1, Ok("−0.5 ± 0.01".to_string())));
+    assert_eq!(got[2], (2, Ok("2 ± 1".to_string())));
+    assert!(got[3].1.is_err() && got[4].1.is_err());
 }
