@@ -8,11 +8,12 @@ mod support;
 use std::path::{Path, PathBuf};
 use support::*;
 
-/// A finished two-job sweep (log u* = 3 and 5) in a fresh directory.
+/// A finished two-job sweep (log u* = 3 and 5) in a fresh directory: its definition file
+/// and its results directory.
 fn finished_sweep(name: &str) -> (PathBuf, PathBuf) {
     let d = scratch(name);
     let out = run_definition(&d, name, &tiny_def(name, 2.0, &[3.0, 5.0], &[], 1), "out");
-    (d, out)
+    (d.join(format!("{name}.json")), out)
 }
 
 fn read_attr(path: &Path, group: &str, name: &str) -> f64 {
@@ -25,8 +26,10 @@ fn read_attr(path: &Path, group: &str, name: &str) -> f64 {
     loc.attr(name).unwrap().read_scalar::<f64>().unwrap()
 }
 
-/// Changes `n` bytes of the only place where `value`'s bytes lie in the file, in place
-/// (what a bit rot or `dd conv=notrunc` does: the file keeps its size and structure).
+/// Changes `n` bytes of the first place where `value`'s bytes lie in the file, in place
+/// (what a bit rot or `dd conv=notrunc` does: the file keeps its size and structure). The
+/// value may lie in several objects (q_sat is also in the stop record); one copy changed
+/// is what a bad sector does.
 fn flip_bytes_of(path: &Path, value: f64, n: usize) {
     let mut bytes = std::fs::read(path).unwrap();
     let needle = value.to_le_bytes();
@@ -36,13 +39,7 @@ fn flip_bytes_of(path: &Path, value: f64, n: usize) {
         .filter(|(_, w)| *w == needle)
         .map(|(i, _)| i)
         .collect();
-    assert_eq!(
-        at.len(),
-        1,
-        "{value} lies {} times in {}",
-        at.len(),
-        path.display()
-    );
+    assert!(!at.is_empty(), "{value} is not in {}", path.display());
     for b in &mut bytes[at[0] + 8 - n..at[0] + 8] {
         *b ^= 0x41;
     }
@@ -69,7 +66,7 @@ fn id_of(job_file: &Path) -> String {
 
 /// A changed job file: status fails it naming the checksum, aggregate refuses to
 /// summarise naming the job, run moves it aside and reruns it to the same value.
-fn altered_job_is_caught(out: &Path, victim: &Path, q_sat: f64) {
+fn altered_job_is_caught(def: &Path, out: &Path, victim: &Path, q_sat: f64) {
     let id = id_of(victim);
     let (state, reason) = status_of(out, &id);
     assert_eq!(state, "failed", "{reason}");
@@ -80,11 +77,7 @@ fn altered_job_is_caught(out: &Path, victim: &Path, q_sat: f64) {
         "{msg}"
     );
     assert!(!out.join("summary.h5").exists() || msg.contains("nothing is summarised"));
-    let ran = ok(sweep()
-        .arg("run")
-        .arg(out.join("sweep.json"))
-        .arg("--out")
-        .arg(out));
+    let ran = ok(sweep().arg("run").arg(def).arg("--out").arg(out));
     let aside = out.join("jobs").join(format!("{id}.h5.invalid-1"));
     assert!(aside.exists(), "not moved aside: {:?}", files(out));
     assert!(ran.contains("1 finished now"), "{ran}");
@@ -97,16 +90,16 @@ fn altered_job_is_caught(out: &Path, victim: &Path, q_sat: f64) {
 
 #[test]
 fn a_flipped_byte_in_a_stored_q_sat_is_caught_and_the_job_rerun() {
-    let (_d, out) = finished_sweep("flip-attr");
+    let (def, out) = finished_sweep("flip-attr");
     let victim = job_files(&out)[0].clone();
     let q_sat = read_attr(&victim, "steady", "q_sat");
     flip_bytes_of(&victim, q_sat, 1);
-    altered_job_is_caught(&out, &victim, q_sat);
+    altered_job_is_caught(&def, &out, &victim, q_sat);
 }
 
 #[test]
 fn four_flipped_bytes_inside_the_flux_series_are_caught() {
-    let (_d, out) = finished_sweep("flip-dataset");
+    let (def, out) = finished_sweep("flip-dataset");
     let victim = job_files(&out)[1].clone();
     let q_sat = read_attr(&victim, "steady", "q_sat");
     let q: Vec<f64> = open_h5_copy(&victim)
@@ -124,12 +117,12 @@ fn four_flipped_bytes_inside_the_flux_series_are_caught() {
         })
         .unwrap();
     flip_bytes_of(&victim, pick, 4);
-    altered_job_is_caught(&out, &victim, q_sat);
+    altered_job_is_caught(&def, &out, &victim, q_sat);
 }
 
 #[test]
 fn a_truncated_job_file_is_caught_and_the_job_rerun() {
-    let (_d, out) = finished_sweep("truncate");
+    let (def, out) = finished_sweep("truncate");
     let victim = job_files(&out)[0].clone();
     let q_sat = read_attr(&victim, "steady", "q_sat");
     let len = std::fs::metadata(&victim).unwrap().len();
@@ -142,11 +135,7 @@ fn a_truncated_job_file_is_caught_and_the_job_rerun() {
     let (state, reason) = status_of(&out, &id_of(&victim));
     assert_eq!(state, "failed", "{reason}");
     assert!(!reason.contains('\n'));
-    ok(sweep()
-        .arg("run")
-        .arg(out.join("sweep.json"))
-        .arg("--out")
-        .arg(&out));
+    ok(sweep().arg("run").arg(&def).arg("--out").arg(&out));
     assert_eq!(
         read_attr(&victim, "steady", "q_sat").to_bits(),
         q_sat.to_bits()
@@ -155,7 +144,7 @@ fn a_truncated_job_file_is_caught_and_the_job_rerun() {
 
 #[test]
 fn an_altered_summary_or_movie_file_is_refused_by_what_reads_it() {
-    let (_d, out) = finished_sweep("flip-summary");
+    let (_def, out) = finished_sweep("flip-summary");
     ok(sweep().arg("aggregate").arg(&out));
     let summary = out.join("summary.h5");
     let before = std::fs::read(&summary).unwrap();
@@ -172,6 +161,26 @@ fn an_altered_summary_or_movie_file_is_refused_by_what_reads_it() {
     }
     std::fs::write(&summary, before).unwrap();
     ok(sweep().arg("plot").arg(&out));
+    // The movie clips the report embeds: a frame's position changed.
+    let movies = out.join("movies.h5");
+    let f = open_h5_copy(&movies);
+    let clip = f.group("movie").unwrap().member_names().unwrap()[0].clone();
+    let y: Vec<f32> = f
+        .dataset(&format!("movie/{clip}/y"))
+        .unwrap()
+        .read_raw()
+        .unwrap();
+    drop(f);
+    let mut bytes = std::fs::read(&movies).unwrap();
+    let needle = y[y.len() / 2].to_le_bytes();
+    let at = bytes.windows(4).position(|w| w == needle).unwrap();
+    bytes[at + 3] ^= 0x41;
+    std::fs::write(&movies, bytes).unwrap();
+    let msg = fails(sweep().arg("report").arg(&out));
+    assert!(
+        msg.contains("movies.h5") && msg.contains("checksum mismatch"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -360,6 +369,11 @@ fn a_number_written_as_5_or_5_0_is_the_same_definition() {
     let out = d.join("out");
     ok(sweep().arg("prepare").arg(&a).arg("--out").arg(&out));
     let said = ok(sweep().arg("prepare").arg(&b).arg("--out").arg(&out));
+    assert!(said.contains("same definition"), "{said}");
+    // A reworded description is commentary, not another sweep.
+    let reworded = text.replace(r#""seed": 42"#, r#""seed": 42, "description": "reworded""#);
+    let e = write(&d, "e.json", &reworded);
+    let said = ok(sweep().arg("prepare").arg(&e).arg("--out").arg(&out));
     assert!(said.contains("same definition"), "{said}");
     // A different number is still a different definition.
     let c = write(&d, "c.json", &text.replace(int, r#""run": {"t_end": 2.5}"#));

@@ -24,7 +24,8 @@ fn dump(p: &Path) -> Vec<String> {
 
 fn checkpoint_time(path: &Path) -> Option<f64> {
     let text = std::fs::read_to_string(path).ok()?;
-    serde_json::from_str::<serde_json::Value>(&text).ok()?["sim_time"].as_f64()
+    // The header sits in the checksummed body (`{"content_sha256": …, "body": {…}}`).
+    serde_json::from_str::<serde_json::Value>(&text).ok()?["body"]["sim_time"].as_f64()
 }
 
 /// `sweep status` calls the one job of `out` interrupted, and the same `sweep run` resumes

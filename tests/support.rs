@@ -166,11 +166,16 @@ pub fn open_h5_copy(path: &Path) -> hdf5::File {
 }
 
 /// Edits the HDF5 file at `path` in place through `edit`, on a private copy that then
-/// replaces the file with a fresh inode (see [`open_h5_copy`] for why).
+/// replaces the file with a fresh inode (see [`open_h5_copy`] for why). The tests use it
+/// to make a file as an older writer wrote it, so its checksum goes too: files written
+/// before checksums had none (an edit that kept it would be an altered file, refused).
 pub fn edit_h5(path: &Path, edit: impl FnOnce(&hdf5::File)) {
     let copy = private_copy(path);
     let file = hdf5::File::open_rw(&copy).unwrap();
     edit(&file);
+    if file.attr("content_sha256").is_ok() {
+        file.delete_attr("content_sha256").unwrap();
+    }
     file.close().unwrap();
     std::fs::remove_file(path).unwrap();
     std::fs::copy(&copy, path).unwrap();

@@ -65,7 +65,7 @@ fn check_against_brute_force(mut s: sediment_core::Scenario, events: usize) {
 #[test]
 fn next_event_matches_brute_force_in_a_small_gas_without_gravity() {
     for seed in 1..4 {
-        let mut s = common::elastic_gas(40, 0.3, 1.0, 1e9);
+        let mut s = common::elastic_gas(40, 0.3, 1.0, sediment_core::scenario::MAX_T_END);
         s.run.seed = seed;
         check_against_brute_force(s, 3000);
     }
@@ -74,7 +74,7 @@ fn next_event_matches_brute_force_in_a_small_gas_without_gravity() {
 #[test]
 fn next_event_matches_brute_force_in_an_inelastic_bed_under_gravity() {
     for seed in 1..4 {
-        let mut s = common::tiny_bed(3, 1.0, 1e9);
+        let mut s = common::tiny_bed(3, 1.0, sediment_core::scenario::MAX_T_END);
         s.run.seed = seed;
         check_against_brute_force(s, 3000);
     }

@@ -13,7 +13,7 @@ fn kinetic_energy(sim: &Simulation) -> f64 {
 
 #[test]
 fn elastic_gas_conserves_energy_and_never_overlaps_over_a_million_collisions() {
-    let s = common::elastic_gas(1000, 0.3, 0.5, 1.0e9);
+    let s = common::elastic_gas(1000, 0.3, 0.5, sediment_core::scenario::MAX_T_END);
     let mut sim = Simulation::new(&s).unwrap();
     let e0 = kinetic_energy(&sim);
     let mut worst_overlap: f64 = 0.0;
@@ -39,7 +39,7 @@ fn elastic_gas_conserves_energy_and_never_overlaps_over_a_million_collisions() {
 #[test]
 fn collision_rate_of_equal_disks_matches_enskog_within_5_percent() {
     let (n, phi) = (2000u32, 0.2);
-    let s = common::elastic_gas(n, phi, 1.0, 1.0e9);
+    let s = common::elastic_gas(n, phi, 1.0, sediment_core::scenario::MAX_T_END);
     let mut sim = Simulation::new(&s).unwrap();
     // Let the lattice melt and the velocities thermalise first.
     while sim.counters().pair_collisions < 200_000 {

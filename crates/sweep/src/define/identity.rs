@@ -119,11 +119,16 @@ pub fn fingerprint(def: &SweepDef) -> String {
 }
 
 /// Whether two definitions are the same sweep when numbers compare as numbers (`5.0` and
-/// `5` in `base` alike). The fingerprint itself hashes the JSON as written, and stays so:
-/// changing it would change every stored fingerprint. So a results directory made for
-/// one spelling accepts the other through this test instead.
+/// `5` in `base` alike) and the `description`, which is commentary, is left out. The
+/// fingerprint itself hashes the JSON as written, and stays so: changing it would change
+/// every stored fingerprint. So a results directory made for one spelling accepts the
+/// other through this test instead.
 pub fn same_by_value(a: &SweepDef, b: &SweepDef) -> bool {
-    let by_value = |d| integral_floats_as_integers(fingerprinted(d));
+    let by_value = |d| {
+        let mut v = fingerprinted(d);
+        remove_path(&mut v, "description");
+        integral_floats_as_integers(v)
+    };
     by_value(a) == by_value(b)
 }
 
