@@ -16,7 +16,8 @@
 //! `bursts` (the burst rate and the bursts' share of the flux against u*, every ensemble
 //! on one pair of panels; none where the summary has no burst tables or no intermittent
 //! job); and, for a continuation sweep, `hysteresis_<profile>` (both branches on one
-//! q(u*) axis with the two thresholds marked, [`hysteresis`]).
+//! q(u*) axis with the two thresholds marked, [`hysteresis`]). `<ensemble>` is the
+//! label's file-name form, [`slug`] (`log`, `log_branch-up`, `log_fluid.kappa-0.921`).
 //!
 //! A summary that is missing, of an older layout, or stale (another definition, or not
 //! the jobs finished now) is refused with a one-line error that says to run
@@ -224,23 +225,53 @@ pub fn current_summary(dir: &SweepDir) -> anyhow::Result<Summary> {
     Ok(summary)
 }
 
-/// A file-name-safe form of a label (figure stems use it; the report matches on it).
-pub fn safe(s: &str) -> String {
-    s.chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || "._=-".contains(c) {
-                c
-            } else {
-                '_'
+/// The file-name form of an ensemble label, used in every figure stem made from an
+/// ensemble (and by the report to tell which ensemble a figure belongs to): the profile
+/// as it is, then each `vary` choice or branch after a `_`, its key and value in words
+/// joined by `-` (`log` → `log`; `log;branch=up` → `log_branch-up`;
+/// `log;drag={"density_ratio":0.377,"law":"empirical"}` →
+/// `log_drag-density-ratio-0.377-law-empirical`). Within a choice, letters, digits and
+/// `.` are kept, a minus sign before a number too, and every other run of characters
+/// becomes one `-`; so `_` only ever separates the profile, the choices and what a stem
+/// appends (`_u2`, `_linear`).
+pub fn slug(label: &str) -> String {
+    let mut parts = label.split(';');
+    let mut out = words(parts.next().unwrap_or(""));
+    for choice in parts {
+        out.push('_');
+        out.push_str(&words(choice));
+    }
+    out
+}
+
+/// `s` with letters, digits and `.` kept, a minus sign before a digit kept, and every
+/// other run of characters turned into one `-` (none at either end).
+fn words(s: &str) -> String {
+    let chars: Vec<char> = s.chars().collect();
+    let mut out = String::new();
+    let mut gap = false;
+    for (i, &c) in chars.iter().enumerate() {
+        let minus = c == '-'
+            && chars
+                .get(i + 1)
+                .is_some_and(|n| n.is_ascii_digit() || *n == '.');
+        if c.is_ascii_alphanumeric() || c == '.' || minus {
+            if gap && !out.is_empty() {
+                out.push('-');
             }
-        })
-        .collect()
+            gap = false;
+            out.push(c);
+        } else {
+            gap = true;
+        }
+    }
+    out
 }
 
 fn flux_time(out: &Path, e: &EnsembleTable, i: usize) -> anyhow::Result<PathBuf> {
     let u = e.u_star[i];
     let label = &e.label;
-    let stem = out.join(format!("flux_t_{}_u{u}", safe(label)));
+    let stem = out.join(format!("flux_t_{}_u{u}", slug(label)));
     let (t, q_first, q_mean) = e.flux.row(i);
     let series = [
         Series {
@@ -296,7 +327,7 @@ fn flux_laws(out: &Path, e: &EnsembleTable, fits: &[FitRecord]) -> anyhow::Resul
             err: &e.q_sem,
         };
         let kind = if log_log { "loglog" } else { "linear" };
-        let stem = out.join(format!("flux_law_{}_{kind}", safe(&e.label)));
+        let stem = out.join(format!("flux_law_{}_{kind}", slug(&e.label)));
         let title = format!("saturated flux against u*, {}", e.label);
         draw::flux_law(&stem, &title, &points, &series, log_log)
             .with_context(|| format!("plotting {}", stem.display()))?;
@@ -343,11 +374,11 @@ fn pdf_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>> {
             )
         })
         .collect();
-    let stem = out.join(format!("pdf_{}", safe(&e.label)));
+    let stem = out.join(format!("pdf_{}", slug(&e.label)));
     let title = format!("horizontal velocity PDF, {}", e.label);
     draw::pdfs(&stem, &title, &e.pdf_edges, &pdfs)
         .with_context(|| format!("plotting {}", stem.display()))?;
-    let log_stem = out.join(format!("pdf_{}_log", safe(&e.label)));
+    let log_stem = out.join(format!("pdf_{}_log", slug(&e.label)));
     draw::pdfs_log(&log_stem, &title, &e.pdf_edges, &pdfs)
         .with_context(|| format!("plotting {}", log_stem.display()))?;
     Ok(vec![stem, log_stem])
@@ -370,7 +401,7 @@ fn flux_time_all(out: &Path, e: &EnsembleTable) -> anyhow::Result<PathBuf> {
             y: q,
         })
         .collect();
-    let stem = out.join(format!("flux_t_all_{}", safe(&e.label)));
+    let stem = out.join(format!("flux_t_all_{}", slug(&e.label)));
     let title = format!("q(t) at every u*, first seed, {}", e.label);
     draw::time_series_by_parameter(&stem, &title, "t (t0)", "q", &series, true)
         .with_context(|| format!("plotting {}", stem.display()))?;
@@ -395,7 +426,7 @@ fn marker_label(name: &str, u: f64, err: f64) -> String {
 /// the segregation index against u*, and the hop classes' height densities.
 fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>> {
     let seg = &e.regimes;
-    let label = safe(&e.label);
+    let label = slug(&e.label);
     let zeros = vec![0.0; e.u_star.len()];
     let mut stems = Vec::new();
     let mut draw_one = |name: &str, title: String, p: draw::PointSets| -> anyhow::Result<()> {
@@ -599,7 +630,7 @@ fn class_density_figure(out: &Path, e: &EnsembleTable) -> anyhow::Result<Option<
             ));
         }
     }
-    let stem = out.join(format!("class_density_{}", safe(&e.label)));
+    let stem = out.join(format!("class_density_{}", slug(&e.label)));
     draw::point_sets(
         &stem,
         &format!(
@@ -654,7 +685,7 @@ fn pdf_height_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathB
                 )
             })
             .collect();
-        let stem = out.join(format!("pdf_height_{}_u{}", safe(&e.label), e.u_star[i]));
+        let stem = out.join(format!("pdf_height_{}_u{}", slug(&e.label), e.u_star[i]));
         draw::point_sets(
             &stem,
             &format!(
@@ -684,4 +715,35 @@ fn spread(n: usize, k: usize) -> Vec<usize> {
     let mut v: Vec<usize> = (0..k).map(|j| j * (n - 1) / (k - 1)).collect();
     v.dedup();
     v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::slug;
+
+    #[test]
+    fn an_ensemble_label_becomes_a_slug_that_reads_as_words() {
+        // A profile alone is its own name: the simple stems stay as they were.
+        assert_eq!(slug("log"), "log");
+        assert_eq!(slug("parabolic"), "parabolic");
+        assert_eq!(slug("log;branch=up"), "log_branch-up");
+        assert_eq!(slug("log;drag.cd_rho=0.2"), "log_drag.cd-rho-0.2");
+        assert_eq!(
+            slug(r#"log;drag={"density_ratio":0.377,"law":"empirical"}"#),
+            "log_drag-density-ratio-0.377-law-empirical"
+        );
+        // Two choices, a negative value and a list.
+        assert_eq!(
+            slug("log;fluid.y0=-0.5;grains.init.layers=12"),
+            "log_fluid.y0--0.5_grains.init.layers-12"
+        );
+        assert_eq!(slug("log;box.width=[16,32]"), "log_box.width-16-32");
+        // Nothing a file system or a shell treats specially survives.
+        let s = slug(r#"log;a/b="c d"*?"#);
+        assert!(
+            s.chars()
+                .all(|c| c.is_ascii_alphanumeric() || "._-".contains(c)),
+            "{s}"
+        );
+    }
 }

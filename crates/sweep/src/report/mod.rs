@@ -449,7 +449,7 @@ impl Page<'_> {
             let _ = writeln!(
                 b,
                 "<figure class=\"movie\" id=\"movie-{id}\"><img src=\"data:image/gif;base64,{data}\" width=\"{w}\" height=\"{h}\" alt=\"{alt}\"><figcaption>{label}, u* = {u} ({reason}): job <code>{job}</code>, {span}, {n} frames, classes by <code>{crit}</code></figcaption></figure>",
-                id = esc(&figures::safe(&c.group())),
+                id = esc(&format!("{}_u{}", figures::slug(&c.ensemble), c.u_star)),
                 alt = esc(&format!("{} at u* = {}", c.ensemble, c.u_star)),
                 label = esc(&c.ensemble),
                 u = num(c.u_star),
@@ -554,9 +554,9 @@ impl Page<'_> {
                 .summary
                 .ensembles
                 .iter()
-                .map(|e| figures::safe(&e.label))
+                .map(|e| figures::slug(&e.label))
                 .collect();
-            let key = figures::safe(&e.label);
+            let key = figures::slug(&e.label);
             let mine = |prefix: &str| -> Vec<&(String, String)> {
                 self.figures
                     .iter()
@@ -594,7 +594,7 @@ impl Page<'_> {
                     || !self.summary.ensembles.iter().any(|e| {
                         known
                             .iter()
-                            .any(|k| belongs_to(stem, k, &figures::safe(&e.label)))
+                            .any(|k| belongs_to(stem, k, &figures::slug(&e.label)))
                     })
             })
             .collect();
@@ -676,8 +676,6 @@ impl Page<'_> {
     }
 }
 
-/// Whether `stem` (`<prefix><safe label>` or `<prefix><safe label>_…`) is a figure of the
-/// ensemble whose file-name form is `key`.
 /// The reading of MODEL.md's open choices a job's scenario makes, in words: the profile
 /// with κ and y0 (the logarithm's base) and the drag law with its magnitude, so that two
 /// reports of one profile under two readings are never confused.
@@ -715,8 +713,9 @@ pub fn reading(s: &Scenario) -> String {
     format!("{profile}; {drag}")
 }
 
-/// The ensemble key a figure stem belongs to under `prefix`: of the keys it matches, the
-/// longest (`flux_t_log_drag.cd_rho=0.2_u1` is `log_drag.cd_rho=0.2`'s, not `log`'s).
+/// The ensemble key ([`figures::slug`]) a figure stem belongs to under `prefix`: of the
+/// keys it matches, the longest (`flux_t_log_drag.cd-rho-0.2_u1` is
+/// `log_drag.cd-rho-0.2`'s, not `log`'s).
 fn owner<'a>(stem: &str, prefix: &str, keys: &'a [String]) -> Option<&'a str> {
     keys.iter()
         .filter(|k| belongs_to(stem, prefix, k))
@@ -724,6 +723,8 @@ fn owner<'a>(stem: &str, prefix: &str, keys: &'a [String]) -> Option<&'a str> {
         .map(String::as_str)
 }
 
+/// Whether `stem` (`<prefix><key>` or `<prefix><key>_…`) is a figure of the ensemble whose
+/// file-name form ([`figures::slug`]) is `key`.
 fn belongs_to(stem: &str, prefix: &str, key: &str) -> bool {
     let Some(rest) = stem.strip_prefix(prefix) else {
         return false;
@@ -818,17 +819,17 @@ mod tests {
     fn figures_are_matched_to_their_ensemble_not_to_a_longer_label() {
         assert!(belongs_to("flux_law_log_loglog", "flux_law_", "log"));
         assert!(belongs_to("pdf_log", "pdf_", "log"));
-        assert!(!belongs_to("pdf_log_box.width=16", "pdf_", "log_box"));
+        assert!(!belongs_to("pdf_log_box.width-16", "pdf_", "log_box"));
         assert!(belongs_to(
-            "pdf_log_box.width=16",
+            "pdf_log_box.width-16",
             "pdf_",
-            "log_box.width=16"
+            "log_box.width-16"
         ));
         assert!(!belongs_to("flux_law_logx_linear", "flux_law_", "log"));
-        let keys = ["log".to_string(), "log_drag.cd_rho=0.2".to_string()];
+        let keys = ["log".to_string(), figures::slug("log;drag.cd_rho=0.2")];
         assert_eq!(
-            owner("flux_t_log_drag.cd_rho=0.2_u1", "flux_t_", &keys),
-            Some("log_drag.cd_rho=0.2")
+            owner("flux_t_log_drag.cd-rho-0.2_u1", "flux_t_", &keys),
+            Some("log_drag.cd-rho-0.2")
         );
         assert_eq!(owner("flux_t_log_u1", "flux_t_", &keys), Some("log"));
         assert_eq!(owner("pdf_parabolic", "pdf_", &keys), None);
