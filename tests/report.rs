@@ -133,6 +133,8 @@ fn the_report_holds_every_figure_and_fit_and_nothing_from_outside() {
             assert!(row[2].contains(&want), "{want} not in {row:?}");
         }
         assert_eq!(row[3], sweep::report::html::num(f.chi2_red));
+        // The last column says why a fit is no result, empty where it is one.
+        assert_eq!(Some(row[7].as_str()), f.flag.as_deref(), "{row:?}");
         assert!(
             row[6].starts_with(&format!("{} (u* ", f.n_points)),
             "{row:?}"
@@ -294,11 +296,12 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
         })
         .unwrap_or_else(|| panic!("no burst line in:\n{table}"));
     assert!(
-        line.contains(" of 6 jobs") && line.contains("; per t0 at u* "),
+        line.contains(" of 6 jobs")
+            && line.contains("; rate per t0 and burst flux (l0²/t0) at u* "),
         "{line}"
     );
-    // Beside each mean rate, the pooled count and considered time.
-    assert!(line.contains(" t0)"), "{line}");
+    // Beside each mean rate, the pooled count and considered time, then the burst flux.
+    assert!(line.contains(" t0), flux "), "{line}");
 
     let s = sweep::store::read_summary(&out.join("summary.h5")).unwrap();
     let b = s.bursts.as_ref().expect("burst tables");
@@ -339,6 +342,14 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
             "job {k}"
         );
         assert_eq!(j.mean_duration[k].is_nan(), j.count[k] == 0, "{j:?}");
+        // The burst flux: defined wherever a sample is considered, 0 without bursts, and
+        // no more than every positive sample of the job would carry over that time.
+        let positive: f64 = considered.iter().map(|q| q.max(0.0) * 0.1).sum::<f64>() / time;
+        assert!(
+            j.burst_flux[k] >= 0.0 && j.burst_flux[k] <= positive + 1e-12,
+            "{j:?}"
+        );
+        assert_eq!(j.burst_flux[k] == 0.0, j.count[k] == 0, "{j:?}");
     }
     let (e, p) = (&s.ensembles[0], &b.ensembles[0]);
     let bins = b.waiting_edges.len() - 1;
@@ -357,6 +368,10 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
         assert!((p.time[i] - time).abs() < 1e-9, "{p:?}");
         let mean = at.iter().map(|&k| j.rate[k]).sum::<f64>() / at.len() as f64;
         assert!((p.rate_mean[i] - mean).abs() < 1e-12, "{p:?}");
+        // The burst flux over the same seeds, every one of them known.
+        assert_eq!(p.burst_flux_n[i], at.len() as u64);
+        let flux = at.iter().map(|&k| j.burst_flux[k]).sum::<f64>() / at.len() as f64;
+        assert!((p.burst_flux_mean[i] - flux).abs() < 1e-12, "{p:?}");
         let waits: u64 = at.iter().map(|&k| j.count[k].saturating_sub(1)).sum();
         let hist = &p.waiting_hist[i * bins..(i + 1) * bins];
         assert_eq!(hist.iter().sum::<f64>(), waits as f64, "{p:?}");
@@ -372,9 +387,12 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
         .expect("the burst figure under its heading");
     let labels: Vec<String> = fig.select(&sel("text")).map(text_of).collect();
     assert!(
-        labels.iter().any(|t| t.contains("burst rate")),
+        labels.iter().any(|t| t.contains("burst rate"))
+            && labels.iter().any(|t| t.contains("flux carried by bursts")),
         "{labels:?}"
     );
+    // No share of the net flux anywhere: it is undefined where the bed rests.
+    assert!(!labels.iter().any(|t| t.contains("share")), "{labels:?}");
     let reading = page
         .select(&sel("figure#fig-bursts + p.note"))
         .next()

@@ -278,10 +278,7 @@ fn fit_all(
             .expect("every ensemble comes from at least one record");
         for law in Law::ALL {
             let range = expanded.fit_range(profile, law);
-            let keep: Vec<usize> = (0..e.u_star.len())
-                .filter(|&i| e.q_mean[i].is_finite() && e.q_sem[i].is_finite())
-                .filter(|&i| range.contains(e.u_star[i]))
-                .collect();
+            let keep = fit_points(e, &range);
             let u: Vec<f64> = keep.iter().map(|&i| e.u_star[i]).collect();
             let q: Vec<f64> = keep.iter().map(|&i| e.q_mean[i]).collect();
             let s: Vec<f64> = keep.iter().map(|&i| e.q_sem[i]).collect();
@@ -295,6 +292,15 @@ fn fit_all(
         }
     }
     out
+}
+
+/// The points of `e` a law fitted over `range` uses (indices into its u*): those inside
+/// the range with a finite mean flux and standard error.
+pub fn fit_points(e: &EnsembleTable, range: &FitRange) -> Vec<usize> {
+    (0..e.u_star.len())
+        .filter(|&i| e.q_mean[i].is_finite() && e.q_sem[i].is_finite())
+        .filter(|&i| range.contains(e.u_star[i]))
+        .collect()
 }
 
 /// `u* <= 1`, `u* >= 0.2`, `0.2 <= u* <= 1`, or `all u*`: a range in words.
@@ -330,6 +336,7 @@ fn fit_record(a: &FitAttempt) -> Option<FitRecord> {
         u_star_max: f.u_star_max,
         requested_u_star_min: a.range.lo(),
         requested_u_star_max: a.range.hi(),
+        flag: Some(f.flags.join("; ")),
     })
 }
 
@@ -415,7 +422,8 @@ fn threshold_line(sm: &Summary, e: &EnsembleTable) -> String {
 }
 
 /// One line on the ensemble's bursts (empty without any): how many, in how many jobs,
-/// the rule, and the mean rate per t0 at each u* that has some.
+/// the rule, and at each u* that has some the mean rate per t0 and the mean burst flux
+/// (l0²/t0, [`bursts`]' module docs).
 fn burst_line(sm: &Summary, e: &EnsembleTable) -> String {
     let Some(b) = &sm.bursts else {
         return String::new();
@@ -446,8 +454,11 @@ fn burst_line(sm: &Summary, e: &EnsembleTable) -> String {
                     .time
                     .get(i)
                     .map_or(String::new(), |t| format!(" ({} in {t:.0} t0)", p.count[i]));
+                let flux = p.burst_flux_mean.get(i).map_or(String::new(), |&m| {
+                    format!(", flux {}", crate::quote::pm(m, p.burst_flux_sem[i]))
+                });
                 format!(
-                    "{}: {}{pooled}",
+                    "{}: {}{pooled}{flux}",
                     e.u_star[i],
                     crate::quote::pm(p.rate_mean[i], p.rate_sem[i])
                 )
@@ -460,7 +471,7 @@ fn burst_line(sm: &Summary, e: &EnsembleTable) -> String {
         String::new()
     };
     format!(
-        "bursts ({}): {count} in {with} of {} jobs{left_out}; per t0 at u* {}\n",
+        "bursts ({}): {count} in {with} of {} jobs{left_out}; rate per t0 and burst flux (l0²/t0) at u* {}\n",
         bursts::rule_text(b),
         mine.len(),
         rates.join(", ")
@@ -621,7 +632,7 @@ fn fit_line(a: &FitAttempt) -> String {
                 .zip(f.values.iter().zip(&f.stderr))
                 .map(|(p, (v, s))| format!("{p} = {v:.4} ± {s:.2e}"))
                 .collect();
-            format!(
+            let mut line = format!(
                 "  {name:18} {}: {}; chi2_red = {:.3}; fitted {} (u* in [{}, {}], {} points)\n",
                 a.law.formula(),
                 params.join(", "),
@@ -630,11 +641,55 @@ fn fit_line(a: &FitAttempt) -> String {
                 f.u_star_min,
                 f.u_star_max,
                 f.n_points
-            )
+            );
+            if !f.flags.is_empty() {
+                line.push_str(&format!(
+                    "  {:18} FLAGGED, not a result: {}\n",
+                    "",
+                    f.flags.join("; ")
+                ));
+            }
+            line
         }
         Err(e) => format!(
             "  {name:18} not fitted ({}): {e}\n",
             range_text(a.range.lo(), a.range.hi())
         ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_marks_a_fit_that_is_no_result_and_says_why() {
+        // The quick sweep's grid, at rest at u* = 1: the cubic passes through the four
+        // moving points, the power law reaches below still fluid.
+        let u = [1.0, 2.0, 4.0, 8.0, 16.0];
+        let truth = [0.05, 1.2, 1.0, 2.0];
+        let q: Vec<f64> = u.iter().map(|&u| Law::Cubic.eval(&truth, u)).collect();
+        let s: Vec<f64> = q.iter().map(|q| 0.05 * q + 1e-3).collect();
+        let attempt = |law: Law, q: &[f64], s: &[f64]| FitAttempt {
+            ensemble: "log".into(),
+            law,
+            range: FitRange::default(),
+            result: fit_guarded(law, &u, q, s),
+        };
+        let cubic = fit_line(&attempt(Law::Cubic, &q, &s));
+        let lines: Vec<&str> = cubic.lines().collect();
+        assert_eq!(lines.len(), 2, "{cubic}");
+        assert!(lines[0].trim_start().starts_with("cubic"), "{cubic}");
+        assert!(
+            lines[1].contains("FLAGGED, not a result: 4 points above u_t for 4 parameters"),
+            "{cubic}"
+        );
+        let quadratic = fit_line(&attempt(Law::Quadratic, &q, &s));
+        assert!(!quadratic.contains("FLAGGED"), "{quadratic}");
+        // And the record keeps the reason, an empty one for a result.
+        let rec = fit_record(&attempt(Law::Cubic, &q, &s)).unwrap();
+        assert!(rec.flagged() && rec.flag.unwrap().starts_with("4 points above u_t"));
+        let rec = fit_record(&attempt(Law::Quadratic, &q, &s)).unwrap();
+        assert_eq!(rec.flag.as_deref(), Some(""));
     }
 }

@@ -30,11 +30,15 @@
 //!    (its true end is not known).
 //! 5. Per job: the rate (bursts per t0 of considered time, the considered samples × Δt),
 //!    the mean duration (NaN without bursts), the waiting times (start to start of
-//!    consecutive bursts), the share of the considered samples in bursts, and the share
-//!    of the flux they carry, Σ_bursts q Δt / Σ_considered q Δt (NaN where the latter is
-//!    0). The share exceeds 1 where the bed between bursts drifts backwards (a net
-//!    negative flux, as the converged model's resting beds show: BENCHMARKS.md, *Fast
-//!    default*), and is noise where the whole considered flux is near 0.
+//!    consecutive bursts), the share of the considered samples in bursts, and the
+//!    **burst flux**: the transport the bursts carry per unit of considered time,
+//!    q_burst = Σ_bursts q Δt / (considered samples × Δt), in l0²/t0 like q (a 2-D flux:
+//!    grain area through a vertical line per t0). It is the part of the job's mean flux
+//!    over the considered time that its bursts deliver, 0 without bursts, and defined
+//!    wherever a sample is considered. (Not a share of that mean flux: a resting bed's net
+//!    flux is zero within its noise, and between bursts it can drift backwards, so the
+//!    ratio was undefined or outside [0, 1] at rest: −4.95 for one job at log u* = 1 in
+//!    the committed log sweep.)
 //!    The job is **intermittent** if it rests, q ≤ `q_floor`, in at least half its
 //!    considered samples: then the median and the noise are the resting bed's. A bed that
 //!    moves most of the time is not intermittent; its numbers are kept but flagged. (A
@@ -42,9 +46,10 @@
 //!    the threshold lies at or above the upper middle sample, so the samples above it are
 //!    always fewer than half; only the dips that joined runs take with them add to that.)
 //! 6. Per u*: the jobs that are not intermittent are left out. Over the rest, the mean and
-//!    standard error over seeds of the rate and of the flux share (seeds with a finite
-//!    share), the mean duration of all their bursts, and all their waiting times pooled in
-//!    a histogram on fixed log-spaced bins ([`waiting_edges`]).
+//!    standard error over seeds of the rate and of the burst flux ([`flux_over_seeds`]:
+//!    the seeds whose burst flux is known, all of them in a fresh aggregation), the mean
+//!    duration of all their bursts, and all their waiting times pooled in a histogram on
+//!    fixed log-spaced bins ([`waiting_edges`]).
 //!
 //! A job without a considered sample (a run no longer than `settle`) has no threshold (NaN),
 //! no burst, a NaN rate and is not intermittent.
@@ -87,8 +92,6 @@ pub struct JobBursts {
     pub above_floor: usize,
     /// Considered time: samples × the sample interval (t0).
     pub time: f64,
-    /// Σ q Δt over the considered samples.
-    pub flux: f64,
     /// The bursts, in time order.
     pub bursts: Vec<Burst>,
 }
@@ -124,13 +127,14 @@ impl JobBursts {
         self.burst_samples() as f64 / self.samples as f64
     }
 
-    /// Share of the considered flux Σ q Δt that bursts carry (NaN where that sum is 0).
-    pub fn flux_share(&self) -> f64 {
-        if self.flux == 0.0 {
+    /// The burst flux (module docs, 5): Σ_bursts q Δt per t0 of considered time
+    /// (l0²/t0; NaN: none considered).
+    pub fn burst_flux(&self) -> f64 {
+        if self.samples == 0 {
             return f64::NAN;
         }
         // From +0, not `sum`'s −0, so that no burst reads 0, not −0.
-        self.bursts.iter().fold(0.0, |a, b| a + b.flux) / self.flux
+        self.bursts.iter().fold(0.0, |a, b| a + b.flux) / self.time
     }
 
     /// The bed rests (q ≤ `q_floor`) in at least half the considered samples, so the
@@ -180,7 +184,6 @@ pub fn detect(t: &[f64], q: &[f64], dt: f64, rule: &BurstRule) -> JobBursts {
         samples: q.len(),
         above_floor: q.iter().filter(|&&x| x > rule.q_floor).count(),
         time: q.len() as f64 * dt,
-        flux: q.iter().fold(0.0, |a, x| a + x * dt),
         bursts: runs_above(t, q, dt, threshold, gap_samples(rule.merge_gap, dt)),
     }
 }
@@ -274,8 +277,8 @@ pub struct PointStats {
     pub time: f64,
     /// Their burst rates.
     pub rate: stats::MeanSem,
-    /// Their finite flux shares.
-    pub flux_share: stats::MeanSem,
+    /// Their burst fluxes ([`flux_over_seeds`]).
+    pub burst_flux: stats::MeanSem,
     /// Mean duration of all their bursts (NaN: none).
     pub duration_mean: f64,
     /// Their waiting times pooled, per bin of [`waiting_edges`].
@@ -286,11 +289,6 @@ pub struct PointStats {
 pub fn point(jobs: &[&JobBursts], edges: &[f64]) -> PointStats {
     let used: Vec<&JobBursts> = jobs.iter().copied().filter(|j| j.intermittent()).collect();
     let rates: Vec<f64> = used.iter().map(|j| j.rate()).collect();
-    let shares: Vec<f64> = used
-        .iter()
-        .map(|j| j.flux_share())
-        .filter(|s| s.is_finite())
-        .collect();
     let durations: Vec<f64> = used
         .iter()
         .flat_map(|j| j.bursts.iter().map(|b| b.duration))
@@ -301,10 +299,18 @@ pub fn point(jobs: &[&JobBursts], edges: &[f64]) -> PointStats {
         count: durations.len() as u64,
         time: used.iter().map(|j| j.time).sum(),
         rate: stats::mean_sem(&rates),
-        flux_share: stats::mean_sem(&shares),
+        burst_flux: flux_over_seeds(used.iter().map(|j| j.burst_flux())),
         duration_mean: stats::mean(&durations),
         waiting_hist: histogram(&waits, edges),
     }
+}
+
+/// The burst flux of one u* over its intermittent seeds: mean and standard error of the
+/// finite values (a NaN is a seed whose burst flux is not known: in a summary upgraded
+/// from what it stores, every seed but the one whose q(t) it keeps).
+pub fn flux_over_seeds(values: impl IntoIterator<Item = f64>) -> stats::MeanSem {
+    let known: Vec<f64> = values.into_iter().filter(|v| v.is_finite()).collect();
+    stats::mean_sem(&known)
 }
 
 /// The bursts of every job of `records` (aggregation's order) and their statistics per u*
@@ -345,7 +351,7 @@ fn job_columns(found: &[JobBursts]) -> BurstJobs {
         rate: col(JobBursts::rate),
         time: col(|b| b.time),
         mean_duration: col(JobBursts::mean_duration),
-        flux_share: col(JobBursts::flux_share),
+        burst_flux: col(JobBursts::burst_flux),
         time_fraction: col(JobBursts::time_fraction),
         intermittent: flag(JobBursts::intermittent),
         censored: flag(JobBursts::censored),
@@ -384,8 +390,9 @@ fn columns(points: &[PointStats]) -> BurstPoints {
         time: col(|p| p.time),
         rate_mean: col(|p| p.rate.mean),
         rate_sem: col(|p| p.rate.sem),
-        flux_share_mean: col(|p| p.flux_share.mean),
-        flux_share_sem: col(|p| p.flux_share.sem),
+        burst_flux_mean: col(|p| p.burst_flux.mean),
+        burst_flux_sem: col(|p| p.burst_flux.sem),
+        burst_flux_n: points.iter().map(|p| p.burst_flux.n as u64).collect(),
         duration_mean: col(|p| p.duration_mean),
         waiting_hist: points.iter().flat_map(|p| p.waiting_hist.clone()).collect(),
     }
@@ -451,12 +458,8 @@ mod tests {
         assert_eq!(b.rate(), 3.0 / 25.0);
         assert_eq!(b.mean_duration(), 2.0);
         assert_eq!(b.time_fraction(), 12.0 / 50.0);
-        // Everything but the sub-floor sample's 0.015 × 0.5 is in bursts.
-        assert!(
-            (b.flux_share() - 13.5 / 13.5075).abs() < 1e-15,
-            "{}",
-            b.flux_share()
-        );
+        // 3 + 2.5 + 8 l0² in bursts over 25 t0; the sub-floor sample is not a burst's.
+        assert_eq!(b.burst_flux(), 13.5 / 25.0);
         assert!(b.intermittent() && b.censored());
     }
 
@@ -501,6 +504,7 @@ mod tests {
         );
         assert_eq!((none.samples, none.bursts.len()), (0, 0));
         assert!(none.threshold.is_nan() && none.rate().is_nan() && none.time_fraction().is_nan());
+        assert!(none.burst_flux().is_nan());
         assert!(!none.intermittent());
     }
 
@@ -586,8 +590,8 @@ mod tests {
             .iter()
             .flat_map(|&(i, len)| q[i..i + len].iter().map(|x| x * 0.1))
             .sum();
-        let total: f64 = kept.iter().map(|x| x * 0.1).sum();
-        assert!((b.flux_share() - in_bursts / total).abs() < 1e-12);
+        assert!((b.burst_flux() - in_bursts / b.time).abs() < 1e-12);
+        assert_eq!(b.time, b.samples as f64 * 0.1);
         // Creeping above the floor throughout: found exactly, but not a resting bed.
         assert!(!b.intermittent() && !b.censored());
     }
@@ -602,10 +606,11 @@ mod tests {
         let moving = detect(&t, &q, DT, &rule());
         assert_eq!((moving.samples, moving.above_floor), (50, 31));
         assert!(!moving.intermittent(), "at rest in 19 of 50 samples");
-        // The median is the moving bed's: no burst above it, a share of +0 (not −0, NaN).
+        // The median is the moving bed's: no burst above it, a burst flux of +0 (not −0,
+        // NaN).
         assert_eq!(moving.median, 1.0);
         assert!(moving.bursts.is_empty());
-        assert_eq!(moving.flux_share().to_bits(), 0f64.to_bits());
+        assert_eq!(moving.burst_flux().to_bits(), 0f64.to_bits());
         // At rest in exactly half the samples: still intermittent.
         let (t, mut q) = sleeping(61);
         for x in &mut q[36..] {
@@ -728,8 +733,15 @@ mod tests {
         assert_eq!(p.rate, stats::mean_sem(&rates));
         // Pooled: every intermittent seed's 25 considered t0.
         assert_eq!(p.time, 75.0);
-        // The quiet bed carries no flux: its share is NaN and left out.
-        assert_eq!(p.flux_share.n, 2);
+        // Every intermittent seed has a burst flux, the quiet bed's 0 included.
+        assert_eq!(p.burst_flux.n, 3);
+        assert_eq!(
+            p.burst_flux.mean,
+            stats::mean(&[13.5 / 25.0, 0.5 / 25.0, 0.0])
+        );
+        // Seeds whose burst flux is not known are left out, and counted out.
+        let partial = flux_over_seeds([0.2, f64::NAN, 0.4]);
+        assert_eq!((partial.n, partial.mean), (2, stats::mean(&[0.2, 0.4])));
         assert_eq!(p.duration_mean, (1.5 + 2.5 + 2.0 + 0.5) / 4.0);
         assert_eq!(p.waiting_hist.iter().sum::<f64>(), 2.0);
     }

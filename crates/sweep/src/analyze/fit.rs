@@ -111,6 +111,36 @@ pub struct FitResult {
     pub u_star_max: f64,
     /// Number of points used.
     pub n_points: usize,
+    /// Why the fit is no result, one phrase each ([`flags`]); empty: it is one.
+    pub flags: Vec<String>,
+}
+
+/// Why a fitted law is no result, one phrase per reason; empty where it is one. Two
+/// kinds: its parameters outside the law's physical domain ([`Law::domain_violations`]),
+/// and no more points that determine it than it has parameters. Only the points above
+/// the fitted u_t count for the latter (all points for Bagnold's law): below u_t the law
+/// is identically 0 whatever its parameters, so those rows of the Jacobian vanish, and
+/// with k parameters through k points above u_t the law interpolates them (χ²_red ≈ 0
+/// says nothing). `u_star` are the u* of the points the fit used.
+pub fn flags(law: Law, values: &[f64], u_star: &[f64]) -> Vec<String> {
+    let mut out = law.domain_violations(values);
+    let k = values.len();
+    let above = match law {
+        Law::Bagnold => u_star.len(),
+        _ => u_star.iter().filter(|&&u| u > values[1]).count(),
+    };
+    if above <= k {
+        let whose = if law == Law::Bagnold {
+            ""
+        } else {
+            " above u_t"
+        };
+        out.push(format!(
+            "{above} points{whose} for {k} parameters (dof {} <= 0: the law passes through them)",
+            above as i64 - k as i64
+        ));
+    }
+    out
 }
 
 /// Why a fit failed.
@@ -557,13 +587,14 @@ fn summarise(law: Law, data: &Data, values: Vec<f64>) -> Result<FitResult, FitEr
     let (u_star_min, u_star_max) = data.u_range();
     Ok(FitResult {
         law,
-        values,
         stderr,
         chi2_red: chi2 / dof as f64,
         dof,
         u_star_min,
         u_star_max,
         n_points: data.len(),
+        flags: flags(law, &values, &data.u),
+        values,
     })
 }
 
@@ -828,6 +859,45 @@ mod tests {
                 law.name()
             );
         }
+    }
+
+    /// The quick sweep's grid (log u* = 1, 2, 4, 8, 16), q of `law` at `truth` with 5 %
+    /// errors (plus 10⁻³, above the σ floor).
+    fn quick_grid(law: Law, truth: &[f64]) -> [Vec<f64>; 3] {
+        let u = vec![1.0, 2.0, 4.0, 8.0, 16.0];
+        let q: Vec<f64> = u.iter().map(|&u| law.eval(truth, u)).collect();
+        let s = q.iter().map(|q| 0.05 * q.abs() + 1e-3).collect();
+        [u, q, s]
+    }
+
+    #[test]
+    fn a_fit_through_its_points_or_outside_its_domain_is_flagged_not_a_result() {
+        // A bed at rest at u* = 1 and moving above: the cubic's four parameters pass
+        // through the four moving points (issue #40: χ²_red 0.000 on five points).
+        let [u, q, s] = quick_grid(Law::Cubic, &[0.05, 1.2, 1.0, 2.0]);
+        let cubic = fit(Law::Cubic, &u, &q, &s).unwrap();
+        assert_eq!((cubic.n_points, cubic.dof), (5, 1));
+        assert!(cubic.chi2_red < 1e-3, "{}", cubic.chi2_red);
+        assert!(cubic.values[1] > 1.0 && cubic.values[1] < 2.0, "{cubic:?}");
+        assert!(
+            cubic
+                .flags
+                .iter()
+                .any(|f| f.starts_with("4 points above u_t for 4 parameters (dof 0 <= 0")),
+            "{:?}",
+            cubic.flags
+        );
+        // Two parameters on those points: determined, inside the domain, a result.
+        let quadratic = fit(Law::Quadratic, &u, &q, &s).unwrap();
+        assert!(quadratic.flags.is_empty(), "{:?}", quadratic.flags);
+        // A flux that never stops: the free power law finds its u_t below 0.
+        let [u, q, s] = quick_grid(Law::Power, &[0.3, -0.5, 2.0]);
+        let power = fit(Law::Power, &u, &q, &s).unwrap();
+        assert!((power.values[1] + 0.5).abs() < 0.05, "{:?}", power.values);
+        assert_eq!(power.flags.len(), 1, "{:?}", power.flags);
+        assert!(power.flags[0].starts_with("u_t = -0."), "{:?}", power.flags);
+        // The same check that aggregation stores is what `flags` gives from the values.
+        assert_eq!(power.flags, flags(Law::Power, &power.values, &u));
     }
 
     #[test]

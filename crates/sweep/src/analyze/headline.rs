@@ -62,9 +62,10 @@ fn row(e: &EnsembleTable, fits: &[FitRecord]) -> HeadlineRow {
             v[col::LAST_RESTING] = e.u_star[i - 1];
         }
     }
+    // A fit flagged as no result (outside its law's domain) gives no headline figure.
     let param = |law: Law, k: usize| {
         fits.iter()
-            .find(|f| f.ensemble == e.label && f.law == law.name())
+            .find(|f| f.ensemble == e.label && f.law == law.name() && !f.flagged())
             .map_or((f64::NAN, f64::NAN), |f| (f.values[k], f.stderr[k]))
     };
     for (at, law, k) in [
@@ -146,6 +147,7 @@ mod tests {
             u_star_max: 5.0,
             requested_u_star_min: f64::NEG_INFINITY,
             requested_u_star_max: 5.0,
+            flag: Some(String::new()),
         }
     }
 
@@ -195,6 +197,18 @@ mod tests {
             .map(|e| e.label.as_str())
             .collect();
         assert_eq!(leads, ["log", "parabolic;fluid.y0=1"]);
+    }
+
+    #[test]
+    fn a_flagged_fit_gives_no_headline_figure_and_an_unchecked_one_still_does() {
+        let e = ensemble("log", &[1.0, 2.0, 5.0], &[0.0, 0.3, 40.0]);
+        let mut power = fit("log", Law::Power, &[3.0, -0.096, 2.0]);
+        power.flag = Some("u_t = -0.096 < 0".into());
+        let mut shifted = fit("log", Law::QuadraticShifted, &[2.0, 1.6, 0.5]);
+        shifted.flag = None; // a summary aggregated before the check
+        let v = rows(&[e], &[power, shifted])[0].values;
+        assert!(v[col::U_T_POWER].is_nan() && v[col::N_POWER + 1].is_nan());
+        assert_eq!((v[col::U_T_SHIFTED], v[col::B_SHIFTED]), (1.6, 0.5));
     }
 
     #[test]

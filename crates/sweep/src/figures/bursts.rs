@@ -1,6 +1,7 @@
 //! `bursts`: the bursts in q(t) against u*, in two panels, the burst rate (per t0) and the
-//! share of the flux the bursts carry, one series per ensemble with the seeds' standard
-//! errors as bars. Drawn from the summary's burst tables (`analyze/bursts.rs` has the rule).
+//! burst flux (the transport the bursts carry per t0, l0²/t0: `analyze/bursts.rs`, which
+//! has the rule and defines both), one series per ensemble with the seeds' standard
+//! errors as bars. Drawn from the summary's burst tables.
 //!
 //! Owns which numbers go into the figure and when there is none; the drawing is
 //! [`draw::point_panels`].
@@ -35,18 +36,25 @@ pub fn figure(out: &Path, sm: &Summary) -> anyhow::Result<Option<PathBuf>> {
         .ensembles
         .iter()
         .all(|e| e.u_star.iter().all(|&u| u > 0.0));
+    // A summary aggregated before the burst flux has none: its points are NaN (not drawn).
+    let nan: Vec<Vec<f64>> = sm
+        .ensembles
+        .iter()
+        .map(|e| vec![f64::NAN; e.u_star.len()])
+        .collect();
     let sets = |pick: fn(&crate::store::summary::BurstPoints) -> (&[f64], &[f64])| {
         sm.ensembles
             .iter()
             .zip(&b.ensembles)
-            .map(|(e, p)| {
+            .enumerate()
+            .map(|(i, (e, p))| {
                 let (y, err) = pick(p);
                 (
                     e.label.clone(),
                     ErrorPoints {
                         x: &e.u_star,
-                        y,
-                        err,
+                        y: or_nan(y, &nan[i]),
+                        err: or_nan(err, &nan[i]),
                     },
                 )
             })
@@ -66,10 +74,10 @@ pub fn figure(out: &Path, sm: &Summary) -> anyhow::Result<Option<PathBuf>> {
             panel("bursts per t0", sets(|p| (&p.rate_mean, &p.rate_sem))),
         ),
         (
-            "share of the flux in bursts",
+            "flux carried by bursts",
             panel(
-                "burst flux / flux",
-                sets(|p| (&p.flux_share_mean, &p.flux_share_sem)),
+                "Σ q Δt in bursts / time (l0²/t0)",
+                sets(|p| (&p.burst_flux_mean, &p.burst_flux_sem)),
             ),
         ),
     ];
@@ -81,4 +89,13 @@ pub fn figure(out: &Path, sm: &Summary) -> anyhow::Result<Option<PathBuf>> {
     draw::point_panels(&stem, &title, &panels)
         .with_context(|| format!("plotting {}", stem.display()))?;
     Ok(Some(stem))
+}
+
+/// `v`, or `nan` where `v` is empty (a column the summary predates).
+fn or_nan<'a>(v: &'a [f64], nan: &'a [f64]) -> &'a [f64] {
+    if v.is_empty() {
+        nan
+    } else {
+        v
+    }
 }

@@ -4,9 +4,10 @@
 //!
 //! Figures in `DIR/plots/` (each as .svg and .png): `flux_t_<ensemble>_u<u*>` (q(t) of
 //! the first seed and the ensemble mean), `flux_law_<ensemble>_loglog` and `_linear`
-//! (mean flux against u* with error bars and every fitted law), `pdf_<ensemble>` and
-//! `pdf_<ensemble>_log` (ensemble velocity PDF per u*, on a linear and a logarithmic
-//! density axis), `flux_t_all_<ensemble>` (q(t) of the first seed at every u* in one
+//! (mean flux against u* with error bars and every fitted law but those flagged as no
+//! result, which the title names instead), `pdf_<ensemble>` and `pdf_<ensemble>_log`
+//! (ensemble velocity PDF per u*, on a linear and a logarithmic density axis),
+//! `flux_t_all_<ensemble>` (q(t) of the first seed at every u* in one
 //! figure, log q axis), `split_<ensemble>` (q, q_creep and q_saltation against u*, log–log),
 //! `saltation_fraction_<ensemble>` (q_saltation/q against u*, with the saltation onset and
 //! the 90 %-saltation u* marked where the grid reaches them) and `segregation_<ensemble>`
@@ -292,15 +293,22 @@ fn flux_time(out: &Path, e: &EnsembleTable, i: usize) -> anyhow::Result<PathBuf>
 }
 
 fn flux_laws(out: &Path, e: &EnsembleTable, fits: &[FitRecord]) -> anyhow::Result<Vec<PathBuf>> {
-    // In the order of MODEL.md's laws, as aggregation reports them.
-    let fits: Vec<(Law, &FitRecord)> = Law::ALL
+    // In the order of MODEL.md's laws, as aggregation reports them. A fit flagged as no
+    // result (outside its law's domain) is not drawn; the title names it.
+    let (flagged, fits): (Vec<(Law, &FitRecord)>, Vec<(Law, &FitRecord)>) = Law::ALL
         .into_iter()
         .filter_map(|law| {
             fits.iter()
                 .find(|f| f.ensemble == e.label && f.law == law.name())
                 .map(|f| (law, f))
         })
-        .collect();
+        .partition(|(_, f)| f.flagged());
+    let not_drawn = if flagged.is_empty() {
+        String::new()
+    } else {
+        let names: Vec<&str> = flagged.iter().map(|(l, _)| l.name()).collect();
+        format!(" (not drawn, outside their domain: {})", names.join(", "))
+    };
     let mut stems = Vec::new();
     for log_log in [true, false] {
         let curves: Vec<(String, Vec<f64>, Vec<f64>)> = fits
@@ -328,7 +336,7 @@ fn flux_laws(out: &Path, e: &EnsembleTable, fits: &[FitRecord]) -> anyhow::Resul
         };
         let kind = if log_log { "loglog" } else { "linear" };
         let stem = out.join(format!("flux_law_{}_{kind}", slug(&e.label)));
-        let title = format!("saturated flux against u*, {}", e.label);
+        let title = format!("saturated flux against u*, {}{not_drawn}", e.label);
         draw::flux_law(&stem, &title, &points, &series, log_log)
             .with_context(|| format!("plotting {}", stem.display()))?;
         stems.push(stem);

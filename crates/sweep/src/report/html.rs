@@ -143,6 +143,7 @@ th { background: var(--band); font-weight: 600; white-space: nowrap; position: s
 td.n { text-align: right; white-space: nowrap; }
 tbody tr:nth-child(even) { background: #fafbfc; }
 tr.bad td { background: #fdecea; }
+.flagged { color: var(--muted); }
 .state-done { color: #2c7a3b; }
 .state-failed { color: #b3261e; font-weight: 600; }
 .state-interrupted { color: #9a6700; }

@@ -384,9 +384,19 @@ impl Page<'_> {
         let j = &tables.jobs;
         let with = j.count.iter().filter(|&&c| c > 0).count();
         let used = j.intermittent.iter().filter(|&&i| i == 1).count();
+        let in_flux: u64 = tables
+            .ensembles
+            .iter()
+            .flat_map(|p| p.burst_flux_n.iter())
+            .sum();
+        let partial = if in_flux < used as u64 {
+            format!(" The burst flux is known for {in_flux} of the {used} intermittent jobs only (<code>burst_flux_n</code> per u*): this summary was upgraded from what it stored (<code>sweep upgrade</code>), which keeps the q(t) of each u*'s first seed alone.")
+        } else {
+            String::new()
+        };
         let _ = writeln!(
             b,
-            "<p class=\"note\">A burst is a maximal run of q(t) samples above q_b = max(q_floor, m + k·s) with k = {}, q_floor = {} l0²/t0, over the samples after t = {} t0 (settle) from the first at or below q_b on (a bed still moving then is settling, not bursting), m and s the median and 1.4826 × the median absolute deviation of each job's samples after settle, runs closer than {} t0 joined into one burst; {with} of {} jobs have bursts ({} in all). Per u*: mean ± standard error over the {used} intermittent jobs (at rest, q ≤ q_floor, in at least half the samples) of the rate per t0 and of the bursts' share of Σ q Δt; the <code>burst_*</code> columns of the ensemble tables, <code>jobs/burst_*</code> per job (docs/sweep.md, <em>Bursts</em>).</p>",
+            "<p class=\"note\">A burst is a maximal run of q(t) samples above q_b = max(q_floor, m + k·s) with k = {}, q_floor = {} l0²/t0, over the samples after t = {} t0 (settle) from the first at or below q_b on (a bed still moving then is settling, not bursting), m and s the median and 1.4826 × the median absolute deviation of each job's samples after settle, runs closer than {} t0 joined into one burst; {with} of {} jobs have bursts ({} in all). Per u*: mean ± standard error over the {used} intermittent jobs (at rest, q ≤ q_floor, in at least half the samples) of the rate per t0 and of the burst flux, the transport the bursts carry per t0 of considered time (Σ q Δt over the bursts / considered time, l0²/t0: the part of the mean flux the bursts deliver; no share of the mean flux is given, since at rest that is zero within its noise); the <code>burst_*</code> columns of the ensemble tables, <code>jobs/burst_*</code> per job (docs/sweep.md, <em>Bursts</em>).{partial}</p>",
             num(tables.k),
             num(tables.q_floor),
             num(tables.settle),
@@ -499,7 +509,7 @@ impl Page<'_> {
     }
 
     fn fits(&self, b: &mut String) {
-        b.push_str("<h2 id=\"fits\">Fitted laws</h2>\n<p class=\"note\">Weighted least squares on the ensemble means (weights 1/sem²); errors are the unscaled standard errors, and χ²<sub>red</sub> says whether the law and those errors are believable (docs/fits-and-plots.md). <em>Range</em> is what the definition's <code>fits</code> asked for; <em>points</em> the u* that entered.</p>\n");
+        b.push_str("<h2 id=\"fits\">Fitted laws</h2>\n<p class=\"note\">Weighted least squares on the ensemble means (weights 1/sem²); errors are the unscaled standard errors, and χ²<sub>red</sub> says whether the law and those errors are believable (docs/fits-and-plots.md). <em>Range</em> is what the definition's <code>fits</code> asked for; <em>points</em> the u* that entered. A law whose parameters leave its physical domain, or with no more points above u_t than parameters, is no result: greyed, with the reason in the last column, not drawn in the figures and left out of the headline (docs/fits-and-plots.md, <em>Flagged fits</em>).</p>\n");
         for e in &self.summary.ensembles {
             let _ = writeln!(b, "<h3>{}</h3>", esc(&e.label));
             let mine: Vec<&FitRecord> = Law::ALL
@@ -523,9 +533,13 @@ impl Page<'_> {
                         "dof",
                         "range",
                         "points",
+                        "no result because",
                     ],
                     &rows,
                 ));
+            }
+            if mine.iter().any(|f| f.flag.is_none()) {
+                b.push_str("<p class=\"note\">Not checked against the laws' domains: this summary predates the check (<code>sweep upgrade DIR</code> adds it).</p>\n");
             }
             // A law no ensemble has was not in the code that aggregated this summary (a
             // summary committed before the law existed); only the others failed to fit.
@@ -765,7 +779,7 @@ fn fit_row(f: &FitRecord) -> Vec<Cell> {
         .map(|(p, (v, e))| format!("{} = {}", esc(p), esc(&pm(*v, *e))))
         .collect::<Vec<_>>()
         .join("<br>");
-    vec![
+    let mut row = vec![
         Cell::text(&f.law),
         Cell::code(&f.formula),
         Cell {
@@ -781,7 +795,15 @@ fn fit_row(f: &FitRecord) -> Vec<Cell> {
             num(f.u_star_min),
             num(f.u_star_max)
         )),
-    ]
+        Cell::text(f.flag.as_deref().unwrap_or("not checked")),
+    ];
+    // A fit that is no result is shown, greyed, so that a reader sees what was tried.
+    if f.flagged() {
+        for c in &mut row {
+            c.html = format!("<span class=\"flagged\">{}</span>", c.html);
+        }
+    }
+    row
 }
 
 #[cfg(test)]

@@ -745,6 +745,7 @@ pub(crate) mod schema_tests {
                 u_star_max: 2.0,
                 requested_u_star_min: f64::NEG_INFINITY,
                 requested_u_star_max: 1.5,
+                flag: Some("2 points above u_t for 2 parameters".into()),
             }],
             headline: vec![HeadlineRow {
                 ensemble: "log;box.width=16".into(),

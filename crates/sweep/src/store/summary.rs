@@ -232,6 +232,16 @@ pub struct FitRecord {
     pub requested_u_star_min: f64,
     /// Upper end of the u* range the definition asked for (+∞: open).
     pub requested_u_star_max: f64,
+    /// Why the fit is no result, reasons joined by `; ` (empty: it is one; `None`: the
+    /// summary predates the check).
+    pub flag: Option<String>,
+}
+
+impl FitRecord {
+    /// Whether the fit was checked and found to be no result (its `flag` names why).
+    pub fn flagged(&self) -> bool {
+        self.flag.as_deref().is_some_and(|f| !f.is_empty())
+    }
 }
 
 /// The headline figures of one ensemble (`headline`, one row per ensemble): computed in
@@ -353,8 +363,9 @@ pub struct BurstJobs {
     pub time: Vec<f64>,
     /// Mean duration (t0; NaN: none).
     pub mean_duration: Vec<f64>,
-    /// Share of the considered Σ q Δt in bursts.
-    pub flux_share: Vec<f64>,
+    /// The burst flux, Σ q Δt over the bursts per t0 of considered time (l0²/t0; empty in
+    /// a summary that predates it).
+    pub burst_flux: Vec<f64>,
     /// Share of the considered samples in bursts.
     pub time_fraction: Vec<f64>,
     /// 1: the bed rests (q ≤ q_floor) in at least half the samples (the job enters the
@@ -377,10 +388,13 @@ pub struct BurstPoints {
     pub rate_mean: Vec<f64>,
     /// Its standard error.
     pub rate_sem: Vec<f64>,
-    /// Mean flux share (seeds with a finite one).
-    pub flux_share_mean: Vec<f64>,
+    /// Mean burst flux (l0²/t0) over the seeds whose burst flux is known (empty in a
+    /// summary that predates it).
+    pub burst_flux_mean: Vec<f64>,
     /// Its standard error.
-    pub flux_share_sem: Vec<f64>,
+    pub burst_flux_sem: Vec<f64>,
+    /// Seeds in that mean.
+    pub burst_flux_n: Vec<u64>,
     /// Mean duration of all their bursts (t0).
     pub duration_mean: Vec<f64>,
     /// Their waiting times pooled: counts, row-major u* × bins.
@@ -543,7 +557,7 @@ fn write_burst_jobs(g: &Group, j: &BurstJobs) -> hdf5::Result<()> {
     put_f64s(g, &s::JOB_BURST_RATE, &j.rate)?;
     put_f64s(g, &s::JOB_BURST_TIME, &j.time)?;
     put_f64s(g, &s::JOB_BURST_MEAN_DURATION, &j.mean_duration)?;
-    put_f64s(g, &s::JOB_BURST_FLUX_SHARE, &j.flux_share)?;
+    put_f64s(g, &s::JOB_BURST_FLUX, &j.burst_flux)?;
     put_f64s(g, &s::JOB_BURST_TIME_FRACTION, &j.time_fraction)?;
     put_u64s(g, &s::JOB_BURST_INTERMITTENT, &j.intermittent)?;
     put_u64s(g, &s::JOB_BURST_CENSORED, &j.censored)
@@ -555,8 +569,9 @@ fn write_burst_points(g: &Group, p: &BurstPoints, bins: usize) -> hdf5::Result<(
     put_f64s(g, &s::ENS_BURST_TIME, &p.time)?;
     put_f64s(g, &s::ENS_BURST_RATE_MEAN, &p.rate_mean)?;
     put_f64s(g, &s::ENS_BURST_RATE_SEM, &p.rate_sem)?;
-    put_f64s(g, &s::ENS_BURST_FLUX_SHARE_MEAN, &p.flux_share_mean)?;
-    put_f64s(g, &s::ENS_BURST_FLUX_SHARE_SEM, &p.flux_share_sem)?;
+    put_f64s(g, &s::ENS_BURST_FLUX_MEAN, &p.burst_flux_mean)?;
+    put_f64s(g, &s::ENS_BURST_FLUX_SEM, &p.burst_flux_sem)?;
+    put_u64s(g, &s::ENS_BURST_FLUX_N, &p.burst_flux_n)?;
     put_f64s(g, &s::ENS_BURST_DURATION_MEAN, &p.duration_mean)?;
     let rows = p.n_intermittent.len();
     put_f64_matrix(g, &s::ENS_BURST_WAITING_HIST, rows, bins, &p.waiting_hist)
@@ -576,7 +591,7 @@ fn read_bursts(file: &File, ensembles: &[Group]) -> hdf5::Result<Option<BurstTab
         rate: get_f64s(&g, &s::JOB_BURST_RATE)?,
         time: opt_f64s(&g, &s::JOB_BURST_TIME)?,
         mean_duration: get_f64s(&g, &s::JOB_BURST_MEAN_DURATION)?,
-        flux_share: get_f64s(&g, &s::JOB_BURST_FLUX_SHARE)?,
+        burst_flux: opt_f64s(&g, &s::JOB_BURST_FLUX)?,
         time_fraction: get_f64s(&g, &s::JOB_BURST_TIME_FRACTION)?,
         intermittent: get_u64s(&g, &s::JOB_BURST_INTERMITTENT)?,
         censored: get_u64s(&g, &s::JOB_BURST_CENSORED)?,
@@ -589,8 +604,9 @@ fn read_bursts(file: &File, ensembles: &[Group]) -> hdf5::Result<Option<BurstTab
             time: opt_f64s(e, &s::ENS_BURST_TIME)?,
             rate_mean: get_f64s(e, &s::ENS_BURST_RATE_MEAN)?,
             rate_sem: get_f64s(e, &s::ENS_BURST_RATE_SEM)?,
-            flux_share_mean: get_f64s(e, &s::ENS_BURST_FLUX_SHARE_MEAN)?,
-            flux_share_sem: get_f64s(e, &s::ENS_BURST_FLUX_SHARE_SEM)?,
+            burst_flux_mean: opt_f64s(e, &s::ENS_BURST_FLUX_MEAN)?,
+            burst_flux_sem: opt_f64s(e, &s::ENS_BURST_FLUX_SEM)?,
+            burst_flux_n: opt_u64s(e, &s::ENS_BURST_FLUX_N)?,
             duration_mean: get_f64s(e, &s::ENS_BURST_DURATION_MEAN)?,
             waiting_hist: get_f64_matrix(e, &s::ENS_BURST_WAITING_HIST)?.0,
         });
@@ -678,6 +694,14 @@ fn opt_f64s(g: &Group, o: &schema::Object) -> hdf5::Result<Vec<f64>> {
     get_f64s(g, o)
 }
 
+/// An optional u64 dataset: empty where the summary predates it.
+fn opt_u64s(g: &Group, o: &schema::Object) -> hdf5::Result<Vec<u64>> {
+    if g.dataset(o.name).is_err() {
+        return Ok(Vec::new());
+    }
+    get_u64s(g, o)
+}
+
 /// An optional matrix: empty where the summary predates it.
 fn opt_matrix(g: &Group, o: &schema::Object) -> hdf5::Result<Vec<f64>> {
     if g.dataset(o.name).is_err() {
@@ -731,6 +755,9 @@ fn write_fit(parent: &Group, f: &FitRecord) -> hdf5::Result<()> {
     put_f64(&g, &s::FIT_U_STAR_MAX, f.u_star_max)?;
     put_f64(&g, &s::FIT_REQUESTED_U_STAR_MIN, f.requested_u_star_min)?;
     put_f64(&g, &s::FIT_REQUESTED_U_STAR_MAX, f.requested_u_star_max)?;
+    if let Some(flag) = &f.flag {
+        put_str(&g, &s::FIT_FLAG, flag)?;
+    }
     put_str(&g, &s::FIT_FORMULA, &f.formula)
 }
 
@@ -862,6 +889,10 @@ fn read_fit(g: &Group, ensemble: &str, law: &str) -> hdf5::Result<FitRecord> {
         u_star_max: get_f64(g, &s::FIT_U_STAR_MAX)?,
         requested_u_star_min: get_f64(g, &s::FIT_REQUESTED_U_STAR_MIN)?,
         requested_u_star_max: get_f64(g, &s::FIT_REQUESTED_U_STAR_MAX)?,
+        flag: match g.attr(s::FIT_FLAG.name) {
+            Ok(_) => Some(get_str(g, &s::FIT_FLAG)?),
+            Err(_) => None,
+        },
     })
 }
 
@@ -887,7 +918,7 @@ mod tests {
                 rate: vec![0.12, 0.0],
                 time: vec![25.0, 12.5],
                 mean_duration: vec![2.0, nan],
-                flux_share: vec![0.99, 0.0],
+                burst_flux: vec![0.54, 0.0],
                 time_fraction: vec![0.24, 0.0],
                 intermittent: vec![1, 1],
                 censored: vec![1, 0],
@@ -898,8 +929,9 @@ mod tests {
                 time: vec![25.0, 12.5],
                 rate_mean: vec![0.12, 0.0],
                 rate_sem: vec![nan, nan],
-                flux_share_mean: vec![0.99, 0.0],
-                flux_share_sem: vec![nan, nan],
+                burst_flux_mean: vec![0.54, 0.0],
+                burst_flux_sem: vec![nan, nan],
+                burst_flux_n: vec![1, 1],
                 duration_mean: vec![2.0, nan],
                 waiting_hist: vec![0.0, 2.0, 0.0, 0.0],
             }],

@@ -82,8 +82,10 @@ pub const JOB_BURST_RATE: Object = opt("burst_rate", F64s);
 pub const JOB_BURST_TIME: Object = opt("burst_time", F64s);
 /// Mean burst duration (t0; NaN: none).
 pub const JOB_BURST_MEAN_DURATION: Object = opt("burst_mean_duration", F64s);
-/// Share of the considered Σ q Δt the bursts carry (NaN: that sum is 0).
-pub const JOB_BURST_FLUX_SHARE: Object = opt("burst_flux_share", F64s);
+/// The burst flux: Σ q Δt over the bursts per t0 of considered time (l0²/t0;
+/// `analyze/bursts.rs`); NaN where no sample is considered, or, in a summary upgraded from
+/// what it stored, where it kept no q(t) of the job (all but each u*'s first seed).
+pub const JOB_BURST_FLUX: Object = opt("burst_flux", F64s);
 /// Share of the considered samples inside bursts.
 pub const JOB_BURST_TIME_FRACTION: Object = opt("burst_time_fraction", F64s);
 /// 1 where the bed rests (q ≤ q_floor) in at least half the considered samples (the job enters the
@@ -116,7 +118,7 @@ pub const JOBS: GroupSchema = GroupSchema {
         JOB_BURST_RATE,
         JOB_BURST_TIME,
         JOB_BURST_MEAN_DURATION,
-        JOB_BURST_FLUX_SHARE,
+        JOB_BURST_FLUX,
         JOB_BURST_TIME_FRACTION,
         JOB_BURST_INTERMITTENT,
         JOB_BURST_CENSORED,
@@ -290,10 +292,13 @@ pub const ENS_BURST_TIME: Object = opt("burst_time", F64s);
 pub const ENS_BURST_RATE_MEAN: Object = opt("burst_rate_mean", F64s);
 /// Its standard error.
 pub const ENS_BURST_RATE_SEM: Object = opt("burst_rate_sem", F64s);
-/// Mean burst share of the flux over those with a finite share.
-pub const ENS_BURST_FLUX_SHARE_MEAN: Object = opt("burst_flux_share_mean", F64s);
+/// Mean burst flux (l0²/t0) over those whose burst flux is known.
+pub const ENS_BURST_FLUX_MEAN: Object = opt("burst_flux_mean", F64s);
 /// Its standard error.
-pub const ENS_BURST_FLUX_SHARE_SEM: Object = opt("burst_flux_share_sem", F64s);
+pub const ENS_BURST_FLUX_SEM: Object = opt("burst_flux_sem", F64s);
+/// Seeds in that mean: the intermittent ones, or, in a summary upgraded from what it
+/// stored, those of them whose q(t) it kept (the first seed).
+pub const ENS_BURST_FLUX_N: Object = opt("burst_flux_n", U64s);
 /// Mean duration of all their bursts (t0).
 pub const ENS_BURST_DURATION_MEAN: Object = opt("burst_duration_mean", F64s);
 /// Their waiting times pooled: counts, u* × bins of `burst_waiting_edges`.
@@ -446,8 +451,9 @@ pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         ENS_BURST_TIME,
         ENS_BURST_RATE_MEAN,
         ENS_BURST_RATE_SEM,
-        ENS_BURST_FLUX_SHARE_MEAN,
-        ENS_BURST_FLUX_SHARE_SEM,
+        ENS_BURST_FLUX_MEAN,
+        ENS_BURST_FLUX_SEM,
+        ENS_BURST_FLUX_N,
         ENS_BURST_DURATION_MEAN,
         ENS_BURST_WAITING_HIST,
     ],
@@ -605,6 +611,10 @@ pub const FIT_REQUESTED_U_STAR_MIN: Object = req("requested_u_star_min", F64);
 pub const FIT_REQUESTED_U_STAR_MAX: Object = req("requested_u_star_max", F64);
 /// The formula.
 pub const FIT_FORMULA: Object = req("formula", Str);
+/// Why the fit is no result, its reasons joined by `; ` (parameters outside the law's
+/// domain, or no more points above u_t than parameters: `analyze::fit::flags`); empty
+/// where it is one. Optional: summaries aggregated before the check lack it.
+pub const FIT_FLAG: Object = opt("flag", Str);
 /// `fits/<e>/<law>`: one fitted law.
 pub const FIT: GroupSchema = GroupSchema {
     path: "fits/<e>/<law>",
@@ -621,5 +631,6 @@ pub const FIT: GroupSchema = GroupSchema {
         FIT_REQUESTED_U_STAR_MIN,
         FIT_REQUESTED_U_STAR_MAX,
         FIT_FORMULA,
+        FIT_FLAG,
     ],
 };
