@@ -5,14 +5,25 @@
 //! the arithmetic of projections and ETAs. It reads no file and prints nothing: the runner,
 //! the progress display and `sweep status` feed it jobs and measurements.
 //!
-//! **The prior.** [`LOG`] and [`PARABOLIC`] are the median job seconds per t0 (one thread
-//! per job, whole run from the fresh bed) of the standard scene (L = 32, six layers, N =
-//! 372) at the production numerics (t_c = 10⁻⁵, velocity floor, sleeping), from the
-//! committed overnight sweeps `results/log` and `results/parabolic` (2026-12-21, 2 threads,
-//! beside test builds for part of each run, so the cheap high-u* jobs read up to 1.5× their
-//! quiet cost). Between grid points the cost is interpolated in log u* and log cost; outside,
-//! the nearest end holds. A job is projected as table × t_end × N / 372 (the cost per grain
-//! is roughly constant at fixed u*).
+//! **The prior.** [`LOG`] and [`PARABOLIC`] are the mean job seconds per t0 (one thread per
+//! job, whole run) of the standard scene (L = 32, six layers, N = 372) under the production
+//! numerics preset (t_c = 10⁻⁵, velocity floor 0.1, sleeping), over every job of the
+//! committed sweeps run so: `results/log`, `results/parabolic`, `results/threshold`,
+//! `results/hysteresis-log` and `results/hysteresis-parabolic` (`jobs/wall_seconds` over
+//! `run.t_end`; 555 jobs at `a7ed38a`, 2026-12-23, 2 threads). The mean, not the median:
+//! near threshold a u* mixes resting beds (cheap, asleep) and flowing ones, and a sweep's
+//! summed job time is what a forecast has to get right. Between grid points the cost is
+//! interpolated in log u* and log cost; outside, the nearest end holds.
+//! `tests/committed_results.rs` recomputes the table from those summaries and holds the
+//! projection of each of those sweeps within 30 % of its summed job time; the committed
+//! sweeps it leaves out ran other numerics or another velocity floor (docs/notes/cost-model.md,
+//! with the numbers and the table this one replaced).
+//!
+//! **Other boxes.** A job is projected as table × t_end × [`grain_factor`], (N ln N) /
+//! (372 ln 372) for N grains: an event costs O(log N) in the event queue, and the events
+//! per t0 grow as N at fixed u*. No committed sweep of another box ran the production
+//! preset, so this factor is not fitted (the wide box's, at the floor 0.03, agrees with it
+//! once that floor's measured cost is divided out: docs/notes/cost-model.md).
 //!
 //! **The correction.** Other numerics (a smaller t_c, sleeping), other boxes and another
 //! machine move the cost by factors the table cannot know, so the ETA scales the
@@ -26,52 +37,60 @@ use sediment_core::{Profile, Scenario};
 use std::collections::BTreeMap;
 
 /// Job seconds per t0 of the standard scene, log profile (quadratic drag): (u*, s/t0).
-pub const LOG: [(f64, f64); 17] = [
-    (1.0, 0.213),
-    (1.25, 0.163),
-    (1.5, 1.52),
-    (1.75, 0.502),
-    (2.0, 0.74),
-    (2.5, 0.452),
-    (3.0, 0.123),
-    (4.0, 0.059),
-    (5.0, 0.075),
-    (6.0, 0.0583),
-    (8.0, 0.0253),
-    (10.0, 0.0391),
-    (12.0, 0.0409),
-    (15.0, 0.0389),
-    (20.0, 0.026),
-    (25.0, 0.0224),
-    (30.0, 0.0242),
+pub const LOG: [(f64, f64); 23] = [
+    (1.0, 0.0287),
+    (1.2, 0.15),
+    (1.25, 0.0993),
+    (1.3, 0.161),
+    (1.35, 0.268),
+    (1.4, 0.38),
+    (1.45, 0.483),
+    (1.5, 0.491),
+    (1.6, 0.567),
+    (1.75, 0.281),
+    (2.0, 0.222),
+    (2.5, 0.145),
+    (3.0, 0.11),
+    (4.0, 0.0624),
+    (5.0, 0.0353),
+    (6.0, 0.0299),
+    (8.0, 0.0279),
+    (10.0, 0.0231),
+    (12.0, 0.0176),
+    (15.0, 0.0175),
+    (20.0, 0.0189),
+    (25.0, 0.0221),
+    (30.0, 0.0251),
 ];
 
 /// Job seconds per t0 of the standard scene, parabolic profile (linear drag): (u*, s/t0).
-pub const PARABOLIC: [(f64, f64); 20] = [
-    (0.05, 0.0636),
-    (0.06, 0.0876),
-    (0.07, 0.117),
-    (0.08, 0.118),
-    (0.1, 0.766),
-    (0.12, 0.629),
-    (0.15, 0.426),
-    (0.2, 0.337),
-    (0.3, 0.15),
-    (0.5, 0.0531),
-    (0.75, 0.0331),
-    (1.0, 0.0249),
-    (1.25, 0.0213),
-    (1.5, 0.0188),
+pub const PARABOLIC: [(f64, f64); 22] = [
+    (0.05, 0.0508),
+    (0.06, 0.0436),
+    (0.07, 0.0415),
+    (0.08, 0.0553),
+    (0.09, 0.131),
+    (0.1, 0.347),
+    (0.11, 0.383),
+    (0.12, 0.408),
+    (0.15, 0.329),
+    (0.2, 0.228),
+    (0.3, 0.135),
+    (0.5, 0.0708),
+    (0.75, 0.029),
+    (1.0, 0.0193),
+    (1.25, 0.0181),
+    (1.5, 0.0171),
     (1.75, 0.0173),
-    (2.0, 0.0176),
-    (2.5, 0.0328),
-    (3.0, 0.0466),
-    (4.0, 0.0764),
-    (5.0, 0.0756),
+    (2.0, 0.0203),
+    (2.5, 0.0279),
+    (3.0, 0.0449),
+    (4.0, 0.0656),
+    (5.0, 0.0829),
 ];
 
 /// Grains of the standard scene, the table's N.
-const STANDARD_GRAINS: f64 = 372.0;
+pub const STANDARD_GRAINS: f64 = 372.0;
 
 /// The table's job seconds per t0 at `u_star`, interpolated in log–log.
 pub fn seconds_per_t0(profile: Profile, u_star: f64) -> f64 {
@@ -93,7 +112,7 @@ pub fn seconds_per_t0(profile: Profile, u_star: f64) -> f64 {
 }
 
 /// Grains of a scenario's initial state, as the bed builder counts them.
-fn grains(s: &Scenario) -> f64 {
+pub fn grains(s: &Scenario) -> f64 {
     match &s.grains.init {
         InitialState::Bed { layers, .. } => sediment_core::bed::bed_size(s, *layers) as f64,
         InitialState::Lattice { n, .. } => f64::from(*n),
@@ -101,14 +120,44 @@ fn grains(s: &Scenario) -> f64 {
     }
 }
 
-/// Projected job seconds of a whole scenario run from the fresh bed.
+/// The cost of a scenario's grains relative to the standard scene's at the same u* and
+/// t_end: (N ln N) / (372 ln 372) (module docs, *Other boxes*).
+pub fn grain_factor(s: &Scenario) -> f64 {
+    let n = grains(s).max(2.0);
+    n * n.ln() / (STANDARD_GRAINS * STANDARD_GRAINS.ln())
+}
+
+/// Projected job seconds of a whole scenario run.
 pub fn projected_seconds(s: &Scenario) -> f64 {
-    seconds_per_t0(s.fluid.profile, s.fluid.u_star) * s.run.t_end * grains(s) / STANDARD_GRAINS
+    seconds_per_t0(s.fluid.profile, s.fluid.u_star) * s.run.t_end * grain_factor(s)
 }
 
 /// Projected job seconds of a sweep job.
 pub fn projected(job: &SweepJob) -> f64 {
     projected_seconds(&job.scenario)
+}
+
+/// A sweep's forecast before anything runs (what `sweep prepare --dry-run` prints).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Forecast {
+    /// Projected job seconds of every job.
+    pub job_seconds: f64,
+    /// Wall seconds on the given workers: the job seconds spread evenly, but never less
+    /// than the dearest chain (a continuation sweep's links run in order on one worker;
+    /// without continuation each job is a chain of its own).
+    pub wall_seconds: f64,
+}
+
+/// The forecast of chains of jobs, each given as its links' projected seconds, on
+/// `threads` workers.
+pub fn forecast(chains: &[Vec<f64>], threads: usize) -> Forecast {
+    let sums: Vec<f64> = chains.iter().map(|c| c.iter().sum()).collect();
+    let job_seconds: f64 = sums.iter().sum();
+    let longest = sums.iter().copied().fold(0.0, f64::max);
+    Forecast {
+        job_seconds,
+        wall_seconds: (job_seconds / threads.max(1) as f64).max(longest),
+    }
 }
 
 /// The decade of a job's projected seconds per t0: jobs of one decade share a measured
@@ -250,12 +299,20 @@ mod tests {
         for (u, c) in PARABOLIC {
             assert!((seconds_per_t0(Profile::Parabolic, u) - c).abs() < 1e-12 * c);
         }
-        // Geometric mean halfway in log u*: between 1 and 1.25 at √(1 · 1.25).
-        let mid = seconds_per_t0(Profile::Log, 1.25f64.sqrt());
+        // Geometric mean halfway in log u*: between the first two points at √(u0 · u1).
+        let mid = seconds_per_t0(Profile::Log, (LOG[0].0 * LOG[1].0).sqrt());
         assert!((mid - (LOG[0].1 * LOG[1].1).sqrt()).abs() < 1e-9);
         // Beyond the ends the nearest end holds.
         assert_eq!(seconds_per_t0(Profile::Log, 0.5), LOG[0].1);
-        assert_eq!(seconds_per_t0(Profile::Parabolic, 9.0), PARABOLIC[19].1);
+        assert_eq!(
+            seconds_per_t0(Profile::Parabolic, 9.0),
+            PARABOLIC[PARABOLIC.len() - 1].1
+        );
+        // Ascending grids, positive costs.
+        for t in [&LOG[..], &PARABOLIC[..]] {
+            assert!(t.windows(2).all(|w| w[1].0 > w[0].0));
+            assert!(t.iter().all(|&(_, c)| c > 0.0));
+        }
     }
 
     #[test]
@@ -269,7 +326,9 @@ mod tests {
         s.domain.width = 64.0;
         let n = sediment_core::bed::bed_size(&s, 6) as f64;
         assert!(n > 700.0);
-        assert!((projected_seconds(&s) - at_2 * n / STANDARD_GRAINS).abs() < 1e-9);
+        let factor = n * n.ln() / (STANDARD_GRAINS * STANDARD_GRAINS.ln());
+        assert!(factor > n / STANDARD_GRAINS, "superlinear in N");
+        assert!((projected_seconds(&s) - at_2 * factor).abs() < 1e-9);
     }
 
     #[test]
@@ -325,6 +384,22 @@ mod tests {
             "{}",
             eta.remaining
         );
+    }
+
+    #[test]
+    fn a_forecast_spreads_the_work_but_waits_for_the_dearest_chain() {
+        let jobs = [vec![10.0], vec![10.0], vec![20.0], vec![40.0]];
+        let f = forecast(&jobs, 2);
+        assert_eq!((f.job_seconds, f.wall_seconds), (80.0, 40.0));
+        assert_eq!(
+            forecast(&jobs, 8).wall_seconds,
+            40.0,
+            "the dearest job bounds it"
+        );
+        // The same links chained: one worker runs them in order.
+        let chained = forecast(&[vec![10.0, 10.0, 20.0, 40.0]], 4);
+        assert_eq!((chained.job_seconds, chained.wall_seconds), (80.0, 80.0));
+        assert_eq!(forecast(&[], 2).wall_seconds, 0.0);
     }
 
     #[test]
