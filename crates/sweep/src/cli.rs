@@ -4,7 +4,7 @@
 //! Owns the commands' names, flags, help texts and their translation into calls of the
 //! library modules. Nothing here computes results.
 
-use crate::analyze::{aggregate, compare};
+use crate::analyze::{aggregate, compare, upgrade};
 use crate::define::cost;
 use crate::define::{self, Expanded};
 use crate::execute::runner::{self, RunOptions};
@@ -60,6 +60,9 @@ pub enum Command {
     Status(StatusArgs),
     /// Ensemble statistics and flux-law fits into DIR/summary.h5.
     Aggregate(DirArgs),
+    /// Bring DIR/summary.h5 of an earlier `sweep` up to date from what it stores (fit
+    /// flags, headline, burst flux), without job files; then `sweep plot` and `sweep report`.
+    Upgrade(DirArgs),
     /// Figures into DIR/plots/.
     Plot(DirArgs),
     /// One self-contained page, DIR/report.html: definition, jobs, ensembles, fits, figures.
@@ -121,16 +124,25 @@ pub struct RunJobArgs {
 
 /// `sweep prepare`.
 #[derive(Args, Debug)]
-#[command(after_help = "Example:\n  sweep prepare sweeps/log.json --out results/log")]
+#[command(
+    after_help = "Examples:\n  sweep prepare sweeps/log.json --out results/log\n  sweep prepare sweeps/log.json --dry-run --threads 2   # jobs and the cost model's forecast, nothing written"
+)]
 pub struct PrepareArgs {
     /// Sweep definition (JSON).
     pub sweep: PathBuf,
     /// Output directory.
-    #[arg(long)]
-    pub out: PathBuf,
+    #[arg(long, required_unless_present = "dry_run")]
+    pub out: Option<PathBuf>,
     /// Accept a changed definition that only adds points.
     #[arg(long)]
     pub extend: bool,
+    /// Write nothing: print the jobs and the cost model's forecast (job time in all, and
+    /// wall time on --threads workers).
+    #[arg(long)]
+    pub dry_run: bool,
+    /// Workers the forecast assumes [default: all cores, as `sweep run`].
+    #[arg(long, requires = "dry_run")]
+    pub threads: Option<usize>,
 }
 
 /// `sweep status`.
@@ -271,6 +283,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
             output::text(&aggregate::run(&SweepDir::new(&a.dir))?);
             Ok(())
         }
+        Command::Upgrade(a) => cmd_upgrade(&a),
         Command::Plot(a) => cmd_plot(&a),
         Command::Report(a) => {
             let path = crate::report::run(&SweepDir::new(&a.dir))?;
@@ -453,9 +466,48 @@ fn cmd_run_job(a: &RunJobArgs) -> anyhow::Result<()> {
     finish_run(&dir, &report)
 }
 
+fn cmd_upgrade(a: &DirArgs) -> anyhow::Result<()> {
+    let dir = SweepDir::new(&a.dir);
+    let u = upgrade::run(&dir)?;
+    output::line(&format!(
+        "upgraded {}: {} checked against their laws' domains, {} flagged as no result; burst flux rederived for {} from their stored q(t)",
+        dir.summary().display(),
+        cost::count(u.fits.0, "fit"),
+        u.fits.1,
+        cost::count(u.burst_jobs, "job")
+    ));
+    Ok(())
+}
+
 fn cmd_prepare(a: &PrepareArgs) -> anyhow::Result<()> {
     let e = define::read_definition(&a.sweep)?;
-    prepare(&SweepDir::new(&a.out), &e, a.extend)
+    match (&a.out, a.dry_run) {
+        (Some(out), false) => prepare(&SweepDir::new(out), &e, a.extend),
+        _ => dry_run(&e, threads(a.threads)?),
+    }
+}
+
+/// `sweep prepare --dry-run`: the jobs and their forecast, nothing written.
+fn dry_run(e: &Expanded, threads: usize) -> anyhow::Result<()> {
+    let jobs: Vec<&define::SweepJob> = e.jobs.iter().collect();
+    let chains: Vec<Vec<f64>> = crate::execute::chains::group(&jobs)
+        .iter()
+        .map(|c| c.iter().map(|&k| cost::projected(jobs[k])).collect())
+        .collect();
+    let f = cost::forecast(&chains, threads);
+    output::line(&format!(
+        "sweep {}: {} (dry run, nothing written; fingerprint {:.12})",
+        e.def.name,
+        cost::count(e.jobs.len(), "job"),
+        e.fingerprint
+    ));
+    output::line(&format!(
+        "projected: {} of job time, about {} wall on {} (cost model: define/cost.rs, from the committed production sweeps)",
+        cost::human(f.job_seconds),
+        cost::human(f.wall_seconds),
+        cost::count(threads, "thread")
+    ));
+    Ok(())
 }
 
 fn cmd_status(a: &StatusArgs) -> anyhow::Result<()> {
