@@ -68,13 +68,25 @@ pub fn figure(out: &Path, sm: &Summary) -> anyhow::Result<Option<PathBuf>> {
         log_x,
         log_y: false,
     };
+    // An upgraded summary knows the burst flux of each u*'s first seed alone.
+    let partial = b.ensembles.iter().any(|p| {
+        p.burst_flux_n
+            .iter()
+            .zip(&p.n_intermittent)
+            .any(|(n, i)| n < i)
+    });
+    let flux_caption = if partial {
+        "flux carried by bursts (first seed only)"
+    } else {
+        "flux carried by bursts"
+    };
     let panels = [
         (
             "burst rate",
             panel("bursts per t0", sets(|p| (&p.rate_mean, &p.rate_sem))),
         ),
         (
-            "flux carried by bursts",
+            flux_caption,
             panel(
                 "Σ q Δt in bursts / time (l0²/t0)",
                 sets(|p| (&p.burst_flux_mean, &p.burst_flux_sem)),

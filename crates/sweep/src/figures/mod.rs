@@ -307,7 +307,7 @@ fn flux_laws(out: &Path, e: &EnsembleTable, fits: &[FitRecord]) -> anyhow::Resul
         String::new()
     } else {
         let names: Vec<&str> = flagged.iter().map(|(l, _)| l.name()).collect();
-        format!(" (not drawn, outside their domain: {})", names.join(", "))
+        format!("; no result (not drawn): {}", names.join(", "))
     };
     let mut stems = Vec::new();
     for log_log in [true, false] {
