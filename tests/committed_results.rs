@@ -275,3 +275,294 @@ fn committed_movie_frames_hold_the_q_of_their_job_at_that_instant() {
     }
     assert!(checked > 0, "no committed movie");
 }
+
+// The cost model's prior (`define/cost.rs`) against the committed sweeps' own job times.
+
+/// The committed sweeps the cost table is the mean of, and whose summed job time its
+/// projection must hold: every one that ran the standard scene and reading (the 32-wide
+/// box, six layers, MODEL.md's κ, y0 and drag) under the production preset as it is now.
+const COST_TABLE_SWEEPS: [&str; 5] = [
+    "log",
+    "parabolic",
+    "threshold",
+    "hysteresis-log",
+    "hysteresis-parabolic",
+];
+
+/// The other committed sweeps and why the forecast is not held to them (each checked
+/// below against their jobs: none ran the standard scene under the preset as it is now).
+const NOT_COST_SWEEPS: [(&str, &str); 6] = [
+    (
+        "wide",
+        "the velocity floor 0.03 of the preset before 2026-12-23 (and a 128-wide box)",
+    ),
+    (
+        "log-base10",
+        "the velocity floor 0.03, and the base-10 reading (κ, C_D ρ_f/ρ_p)",
+    ),
+    (
+        "sensitivity-log",
+        "the velocity floor 0.03, and other readings one at a time",
+    ),
+    (
+        "reference-moving",
+        "MODEL.md's numerics (t_c = 1e-6, no shortcut)",
+    ),
+    (
+        "reference-rest",
+        "MODEL.md's numerics (t_c = 1e-6, no shortcut)",
+    ),
+    (
+        "reference-saltating",
+        "MODEL.md's numerics (t_c = 1e-6, no shortcut)",
+    ),
+];
+
+/// The scenarios of `results/NAME/sweep.json` by job id.
+fn stored_scenarios(name: &str) -> std::collections::BTreeMap<String, sediment_core::Scenario> {
+    let text = std::fs::read_to_string(root().join("results").join(name).join("sweep.json"))
+        .unwrap_or_else(|e| panic!("results/{name}/sweep.json: {e}"));
+    let stored: serde_json::Value = serde_json::from_str(&text).unwrap();
+    stored["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| {
+            let s = serde_json::from_value(j["scenario"].clone())
+                .unwrap_or_else(|e| panic!("results/{name}: a job's scenario: {e}"));
+            (j["id"].as_str().unwrap().to_string(), s)
+        })
+        .collect()
+}
+
+/// Whether a job ran the standard scene and reading under the production preset as it is
+/// now (the fields that set its cost; u*, t_end and the observers aside).
+fn standard_production(s: &sediment_core::Scenario) -> bool {
+    let p = sediment_core::Numerics::Production.scenario();
+    s.domain == p.domain
+        && s.grains == p.grains
+        && s.gravity == p.gravity
+        && s.collision == p.collision
+        && s.sleep == p.sleep
+        && s.drag == p.drag
+        && (s.fluid.kappa, s.fluid.y0) == (p.fluid.kappa, p.fluid.y0)
+}
+
+/// (profile, u*, t_end, grain factor, wall seconds, projected seconds) of every job of a
+/// committed sweep.
+fn job_costs(name: &str) -> Vec<(String, f64, f64, f64, f64, f64)> {
+    let (_, summary, _) = committed(name);
+    let scenarios = stored_scenarios(name);
+    let j = &summary.jobs;
+    (0..j.job_id.len())
+        .map(|k| {
+            let s = &scenarios[&j.job_id[k]];
+            (
+                j.profile[k].clone(),
+                j.u_star[k],
+                s.run.t_end,
+                sweep::define::cost::grain_factor(s),
+                j.wall_seconds[k],
+                sweep::define::cost::projected_seconds(s),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn every_committed_sweep_is_in_the_cost_table_or_says_why_not() {
+    let mut all: Vec<&str> = COMMITTED.iter().chain(&REFERENCES).copied().collect();
+    let mut classified: Vec<&str> = COST_TABLE_SWEEPS
+        .iter()
+        .copied()
+        .chain(NOT_COST_SWEEPS.iter().map(|(n, _)| *n))
+        .collect();
+    all.sort();
+    classified.sort();
+    assert_eq!(all, classified);
+    for name in COST_TABLE_SWEEPS {
+        for (id, s) in stored_scenarios(name) {
+            assert!(standard_production(&s), "results/{name} job {id}");
+        }
+    }
+    for (name, why) in NOT_COST_SWEEPS {
+        assert!(
+            stored_scenarios(name).values().any(|s| !standard_production(s)),
+            "results/{name} ran the standard scene under the preset: it belongs in the cost table (left out for {why})"
+        );
+    }
+}
+
+#[test]
+fn the_cost_table_is_the_mean_job_time_per_t0_of_the_production_sweeps() {
+    use sweep::define::cost;
+    let mut per_point: std::collections::BTreeMap<(String, u64), Vec<f64>> = Default::default();
+    for name in COST_TABLE_SWEEPS {
+        for (profile, u, t_end, grains, wall, _) in job_costs(name) {
+            per_point
+                .entry((profile, u.to_bits()))
+                .or_default()
+                .push(wall / (t_end * grains));
+        }
+    }
+    for (profile, table) in [("log", &cost::LOG[..]), ("parabolic", &cost::PARABOLIC[..])] {
+        let measured: Vec<(f64, f64)> = per_point
+            .iter()
+            .filter(|((p, _), _)| p == profile)
+            .map(|((_, u), v)| (f64::from_bits(*u), v.iter().sum::<f64>() / v.len() as f64))
+            .collect();
+        let grid: Vec<f64> = table.iter().map(|p| p.0).collect();
+        let mut measured_grid: Vec<f64> = measured.iter().map(|p| p.0).collect();
+        measured_grid.sort_by(f64::total_cmp);
+        assert_eq!(
+            grid, measured_grid,
+            "{profile}: the table's u* are the sweeps'"
+        );
+        for (u, mean) in measured {
+            let (_, c) = table.iter().find(|p| p.0 == u).unwrap();
+            // Three significant digits, as the table is written.
+            let rounded: f64 = format!("{mean:.2e}").parse().unwrap();
+            assert_eq!(*c, rounded, "{profile} u* = {u}: mean {mean}");
+        }
+    }
+}
+
+#[test]
+fn the_cost_forecast_holds_each_production_sweep_within_30_percent() {
+    let mut lines = Vec::new();
+    for name in COST_TABLE_SWEEPS {
+        let jobs = job_costs(name);
+        let measured: f64 = jobs.iter().map(|j| j.4).sum();
+        let projected: f64 = jobs.iter().map(|j| j.5).sum();
+        let error = projected / measured - 1.0;
+        lines.push(format!(
+            "{name}: projected {projected:.0} s, measured {measured:.0} s, {:+.0} %",
+            100.0 * error
+        ));
+        assert!(error.abs() < 0.30, "{}", lines.join("\n"));
+    }
+    println!("{}", lines.join("\n"));
+}
+
+// What issue #40 asked of every committed summary: no statistic shown where it means
+// nothing.
+
+#[test]
+fn no_committed_burst_share_lies_outside_0_1_and_the_undefined_ratio_is_gone() {
+    let mut checked = 0;
+    for name in COMMITTED.iter().chain(&REFERENCES) {
+        let dir = root().join("results").join(name);
+        let summary = store::read_summary(&dir.join("summary.h5")).unwrap();
+        let Some(b) = &summary.bursts else {
+            continue; // aggregated before bursts were found
+        };
+        // The shares a summary holds: of the considered samples in bursts, per job.
+        for (k, f) in b.jobs.time_fraction.iter().enumerate() {
+            assert!(
+                f.is_nan() || (0.0..=1.0).contains(f),
+                "results/{name} job {}: burst time share {f}",
+                summary.jobs.job_id[k]
+            );
+        }
+        // The burst flux replaced the share of the net flux (undefined at rest); every
+        // summary with bursts carries it, NaN only where it is not known.
+        assert_eq!(
+            b.jobs.burst_flux.len(),
+            summary.jobs.job_id.len(),
+            "results/{name}: no burst flux (run `sweep upgrade`)"
+        );
+        assert!(
+            b.jobs.burst_flux.iter().all(|q| q.is_nan() || *q >= 0.0),
+            "results/{name}: {:?}",
+            b.jobs.burst_flux
+        );
+        for p in &b.ensembles {
+            assert!(p
+                .burst_flux_n
+                .iter()
+                .zip(&p.n_intermittent)
+                .all(|(n, i)| n <= i));
+        }
+        let objects = store::objects(&dir.join("summary.h5")).unwrap();
+        assert!(
+            !objects
+                .iter()
+                .any(|(_, n, _)| n.starts_with("burst_flux_share")),
+            "results/{name} still holds the bursts' share of the net flux"
+        );
+        checked += 1;
+    }
+    assert!(checked > 0, "no committed summary has bursts");
+}
+
+#[test]
+fn every_committed_fit_outside_its_domain_carries_its_flag() {
+    use sweep::analyze::{aggregate, fit};
+    use sweep::laws::Law;
+    let mut flagged = 0;
+    for name in COMMITTED.iter().chain(&REFERENCES) {
+        let summary = committed(name).1;
+        for f in &summary.fits {
+            let what = format!("results/{name} {} {}", f.ensemble, f.law);
+            let flag = f
+                .flag
+                .as_deref()
+                .unwrap_or_else(|| panic!("{what}: not checked"));
+            // Read off the parameters by name, independently of the check's own code.
+            let value = |p: &str| f.params.iter().position(|n| n == p).map(|i| f.values[i]);
+            let outside = value("a").is_some_and(|a| a <= 0.0)
+                || value("u_t").is_some_and(|u| u < 0.0)
+                || value("q0").is_some_and(|q| q < 0.0)
+                || value("n").is_some_and(|n| !(1.0..=3.0).contains(&n));
+            if outside {
+                assert!(
+                    !flag.is_empty(),
+                    "{what}: {:?} outside the domain, unflagged",
+                    f.values
+                );
+            }
+            // And the flag is the check's on the fit's own points.
+            let law = Law::ALL.into_iter().find(|l| l.name() == f.law).unwrap();
+            let e = summary
+                .ensembles
+                .iter()
+                .find(|e| e.label == f.ensemble)
+                .unwrap();
+            let range = sweep::define::FitRange {
+                u_star_min: f
+                    .requested_u_star_min
+                    .is_finite()
+                    .then_some(f.requested_u_star_min),
+                u_star_max: f
+                    .requested_u_star_max
+                    .is_finite()
+                    .then_some(f.requested_u_star_max),
+            };
+            let u: Vec<f64> = aggregate::fit_points(e, &range)
+                .into_iter()
+                .map(|i| e.u_star[i])
+                .collect();
+            assert_eq!(flag, fit::flags(law, &f.values, &u).join("; "), "{what}");
+            flagged += usize::from(!flag.is_empty());
+            // A flagged fit gives no headline figure.
+            if !flag.is_empty() {
+                if let Some(r) = summary.headline.iter().find(|r| r.ensemble == f.ensemble) {
+                    use sweep::store::headline_col as col;
+                    let at = match law {
+                        Law::Power => Some(col::U_T_POWER),
+                        Law::QuadraticShifted => Some(col::U_T_SHIFTED),
+                        _ => None,
+                    };
+                    assert!(
+                        at.is_none_or(|k| r.values[k].is_nan()),
+                        "{what}: in the headline"
+                    );
+                }
+            }
+        }
+    }
+    assert!(
+        flagged > 0,
+        "no committed fit is flagged: the check is not reached"
+    );
+}
