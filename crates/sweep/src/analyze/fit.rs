@@ -901,6 +901,52 @@ mod tests {
     }
 
     #[test]
+    fn the_quick_sweeps_out_of_domain_fits_are_flagged() {
+        // The quick sweep's parabolic ensemble means and errors as `sweep aggregate` read
+        // them (sweeps/quick.json, 2 seeds, run at 17ab06a on 2026-12-24): the fits issue
+        // #40 saw printed as results.
+        let u = [0.05, 0.1, 0.3, 1.0, 3.0];
+        let q = [
+            0.0,
+            2.456324463530333,
+            26.809477313196233,
+            246.37499636122988,
+            3520.353392198812,
+        ];
+        let s = [
+            0.0,
+            0.08204310410680815,
+            1.1663507355119318,
+            0.15654635342470158,
+            0.35305506613985926,
+        ];
+        let flagged = |law: Law| {
+            let f = fit(law, &u, &q, &s).unwrap();
+            (f.values.clone(), f.flags)
+        };
+        let (power, why) = flagged(Law::Power);
+        assert!(
+            power[1] < 0.0 && why.iter().any(|w| w.starts_with("u_t = -")),
+            "{why:?}"
+        );
+        let (carneiro, why) = flagged(Law::Carneiro);
+        assert!(carneiro[1] < 0.0 && carneiro[2] < 0.0, "{carneiro:?}");
+        assert!(why.iter().any(|w| w.starts_with("q0 = -")), "{why:?}");
+        let (_, why) = flagged(Law::Cubic);
+        assert!(
+            why.iter()
+                .any(|w| w.starts_with("4 points above u_t for 4 parameters")),
+            "{why:?}"
+        );
+        // The two-parameter quadratic is a bad fit there (chi2_red ~ 190), but a result.
+        let (quadratic, why) = flagged(Law::Quadratic);
+        assert!(
+            quadratic[1] > 0.0 && why.is_empty(),
+            "{quadratic:?} {why:?}"
+        );
+    }
+
+    #[test]
     fn non_finite_points_are_left_out_and_can_leave_too_few() {
         let nan = f64::NAN;
         let r = fit(
