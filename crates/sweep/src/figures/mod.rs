@@ -14,7 +14,7 @@
 //! (steady segregation index against u*); and, for a profile with several ensembles (a
 //! `vary` sweep), `sensitivity_<profile>` (each ensemble's headline figures, a panel per
 //! figure: threshold, b, n, q at the two reference u*, their ratio, the hop onsets); and
-//! `bursts` (the burst rate and the bursts' share of the flux against u*, every ensemble
+//! `bursts` (the burst rate and the burst flux, l0²/t0, against u*, every ensemble
 //! on one pair of panels; none where the summary has no burst tables or no intermittent
 //! job); and, for a continuation sweep, `hysteresis_<profile>` (both branches on one
 //! q(u*) axis with the two thresholds marked, [`hysteresis`]). `<ensemble>` is the
@@ -295,7 +295,8 @@ fn flux_time(out: &Path, e: &EnsembleTable, i: usize) -> anyhow::Result<PathBuf>
 fn flux_laws(out: &Path, e: &EnsembleTable, fits: &[FitRecord]) -> anyhow::Result<Vec<PathBuf>> {
     // In the order of MODEL.md's laws, as aggregation reports them. A fit flagged as no
     // result (outside its law's domain) is not drawn; the title names it.
-    let (flagged, fits): (Vec<(Law, &FitRecord)>, Vec<(Law, &FitRecord)>) = Law::ALL
+    type LawFits<'a> = Vec<(Law, &'a FitRecord)>;
+    let (flagged, fits): (LawFits, LawFits) = Law::ALL
         .into_iter()
         .filter_map(|law| {
             fits.iter()
