@@ -4,19 +4,21 @@
 //!
 //! Figures in `DIR/plots/` (each as .svg and .png): `flux_t_<ensemble>_u<u*>` (q(t) of
 //! the first seed and the ensemble mean), `flux_law_<ensemble>_loglog` and `_linear`
-//! (mean flux against u* with error bars and every fitted law), `pdf_<ensemble>` and
-//! `pdf_<ensemble>_log` (ensemble velocity PDF per u*, on a linear and a logarithmic
-//! density axis), `flux_t_all_<ensemble>` (q(t) of the first seed at every u* in one
+//! (mean flux against u* with error bars and every fitted law but those flagged as no
+//! result, which the title names instead), `pdf_<ensemble>` and `pdf_<ensemble>_log`
+//! (ensemble velocity PDF per u*, on a linear and a logarithmic density axis),
+//! `flux_t_all_<ensemble>` (q(t) of the first seed at every u* in one
 //! figure, log q axis), `split_<ensemble>` (q, q_creep and q_saltation against u*, log–log),
 //! `saltation_fraction_<ensemble>` (q_saltation/q against u*, with the saltation onset and
 //! the 90 %-saltation u* marked where the grid reaches them) and `segregation_<ensemble>`
 //! (steady segregation index against u*); and, for a profile with several ensembles (a
 //! `vary` sweep), `sensitivity_<profile>` (each ensemble's headline figures, a panel per
 //! figure: threshold, b, n, q at the two reference u*, their ratio, the hop onsets); and
-//! `bursts` (the burst rate and the bursts' share of the flux against u*, every ensemble
+//! `bursts` (the burst rate and the burst flux, l0²/t0, against u*, every ensemble
 //! on one pair of panels; none where the summary has no burst tables or no intermittent
 //! job); and, for a continuation sweep, `hysteresis_<profile>` (both branches on one
-//! q(u*) axis with the two thresholds marked, [`hysteresis`]).
+//! q(u*) axis with the two thresholds marked, [`hysteresis`]). `<ensemble>` is the
+//! label's file-name form, [`slug`] (`log`, `log_branch-up`, `log_fluid.kappa-0.921`).
 //!
 //! A summary that is missing, of an older layout, or stale (another definition, or not
 //! the jobs finished now) is refused with a one-line error that says to run
@@ -224,23 +226,53 @@ pub fn current_summary(dir: &SweepDir) -> anyhow::Result<Summary> {
     Ok(summary)
 }
 
-/// A file-name-safe form of a label (figure stems use it; the report matches on it).
-pub fn safe(s: &str) -> String {
-    s.chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || "._=-".contains(c) {
-                c
-            } else {
-                '_'
+/// The file-name form of an ensemble label, used in every figure stem made from an
+/// ensemble (and by the report to tell which ensemble a figure belongs to): the profile
+/// as it is, then each `vary` choice or branch after a `_`, its key and value in words
+/// joined by `-` (`log` → `log`; `log;branch=up` → `log_branch-up`;
+/// `log;drag={"density_ratio":0.377,"law":"empirical"}` →
+/// `log_drag-density-ratio-0.377-law-empirical`). Within a choice, letters, digits and
+/// `.` are kept, a minus sign before a number too, and every other run of characters
+/// becomes one `-`; so `_` only ever separates the profile, the choices and what a stem
+/// appends (`_u2`, `_linear`).
+pub fn slug(label: &str) -> String {
+    let mut parts = label.split(';');
+    let mut out = words(parts.next().unwrap_or(""));
+    for choice in parts {
+        out.push('_');
+        out.push_str(&words(choice));
+    }
+    out
+}
+
+/// `s` with letters, digits and `.` kept, a minus sign before a digit kept, and every
+/// other run of characters turned into one `-` (none at either end).
+fn words(s: &str) -> String {
+    let chars: Vec<char> = s.chars().collect();
+    let mut out = String::new();
+    let mut gap = false;
+    for (i, &c) in chars.iter().enumerate() {
+        let minus = c == '-'
+            && chars
+                .get(i + 1)
+                .is_some_and(|n| n.is_ascii_digit() || *n == '.');
+        if c.is_ascii_alphanumeric() || c == '.' || minus {
+            if gap && !out.is_empty() {
+                out.push('-');
             }
-        })
-        .collect()
+            gap = false;
+            out.push(c);
+        } else {
+            gap = true;
+        }
+    }
+    out
 }
 
 fn flux_time(out: &Path, e: &EnsembleTable, i: usize) -> anyhow::Result<PathBuf> {
     let u = e.u_star[i];
     let label = &e.label;
-    let stem = out.join(format!("flux_t_{}_u{u}", safe(label)));
+    let stem = out.join(format!("flux_t_{}_u{u}", slug(label)));
     let (t, q_first, q_mean) = e.flux.row(i);
     let series = [
         Series {
@@ -261,15 +293,23 @@ fn flux_time(out: &Path, e: &EnsembleTable, i: usize) -> anyhow::Result<PathBuf>
 }
 
 fn flux_laws(out: &Path, e: &EnsembleTable, fits: &[FitRecord]) -> anyhow::Result<Vec<PathBuf>> {
-    // In the order of MODEL.md's laws, as aggregation reports them.
-    let fits: Vec<(Law, &FitRecord)> = Law::ALL
+    // In the order of MODEL.md's laws, as aggregation reports them. A fit flagged as no
+    // result (outside its law's domain) is not drawn; the title names it.
+    type LawFits<'a> = Vec<(Law, &'a FitRecord)>;
+    let (flagged, fits): (LawFits, LawFits) = Law::ALL
         .into_iter()
         .filter_map(|law| {
             fits.iter()
                 .find(|f| f.ensemble == e.label && f.law == law.name())
                 .map(|f| (law, f))
         })
-        .collect();
+        .partition(|(_, f)| f.flagged());
+    let not_drawn = if flagged.is_empty() {
+        String::new()
+    } else {
+        let names: Vec<&str> = flagged.iter().map(|(l, _)| l.name()).collect();
+        format!("; no result (not drawn): {}", names.join(", "))
+    };
     let mut stems = Vec::new();
     for log_log in [true, false] {
         let curves: Vec<(String, Vec<f64>, Vec<f64>)> = fits
@@ -296,8 +336,8 @@ fn flux_laws(out: &Path, e: &EnsembleTable, fits: &[FitRecord]) -> anyhow::Resul
             err: &e.q_sem,
         };
         let kind = if log_log { "loglog" } else { "linear" };
-        let stem = out.join(format!("flux_law_{}_{kind}", safe(&e.label)));
-        let title = format!("saturated flux against u*, {}", e.label);
+        let stem = out.join(format!("flux_law_{}_{kind}", slug(&e.label)));
+        let title = format!("saturated flux against u*, {}{not_drawn}", e.label);
         draw::flux_law(&stem, &title, &points, &series, log_log)
             .with_context(|| format!("plotting {}", stem.display()))?;
         stems.push(stem);
@@ -343,11 +383,11 @@ fn pdf_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>> {
             )
         })
         .collect();
-    let stem = out.join(format!("pdf_{}", safe(&e.label)));
+    let stem = out.join(format!("pdf_{}", slug(&e.label)));
     let title = format!("horizontal velocity PDF, {}", e.label);
     draw::pdfs(&stem, &title, &e.pdf_edges, &pdfs)
         .with_context(|| format!("plotting {}", stem.display()))?;
-    let log_stem = out.join(format!("pdf_{}_log", safe(&e.label)));
+    let log_stem = out.join(format!("pdf_{}_log", slug(&e.label)));
     draw::pdfs_log(&log_stem, &title, &e.pdf_edges, &pdfs)
         .with_context(|| format!("plotting {}", log_stem.display()))?;
     Ok(vec![stem, log_stem])
@@ -370,7 +410,7 @@ fn flux_time_all(out: &Path, e: &EnsembleTable) -> anyhow::Result<PathBuf> {
             y: q,
         })
         .collect();
-    let stem = out.join(format!("flux_t_all_{}", safe(&e.label)));
+    let stem = out.join(format!("flux_t_all_{}", slug(&e.label)));
     let title = format!("q(t) at every u*, first seed, {}", e.label);
     draw::time_series_by_parameter(&stem, &title, "t (t0)", "q", &series, true)
         .with_context(|| format!("plotting {}", stem.display()))?;
@@ -395,7 +435,7 @@ fn marker_label(name: &str, u: f64, err: f64) -> String {
 /// the segregation index against u*, and the hop classes' height densities.
 fn regime_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathBuf>> {
     let seg = &e.regimes;
-    let label = safe(&e.label);
+    let label = slug(&e.label);
     let zeros = vec![0.0; e.u_star.len()];
     let mut stems = Vec::new();
     let mut draw_one = |name: &str, title: String, p: draw::PointSets| -> anyhow::Result<()> {
@@ -599,7 +639,7 @@ fn class_density_figure(out: &Path, e: &EnsembleTable) -> anyhow::Result<Option<
             ));
         }
     }
-    let stem = out.join(format!("class_density_{}", safe(&e.label)));
+    let stem = out.join(format!("class_density_{}", slug(&e.label)));
     draw::point_sets(
         &stem,
         &format!(
@@ -654,7 +694,7 @@ fn pdf_height_figures(out: &Path, e: &EnsembleTable) -> anyhow::Result<Vec<PathB
                 )
             })
             .collect();
-        let stem = out.join(format!("pdf_height_{}_u{}", safe(&e.label), e.u_star[i]));
+        let stem = out.join(format!("pdf_height_{}_u{}", slug(&e.label), e.u_star[i]));
         draw::point_sets(
             &stem,
             &format!(
@@ -684,4 +724,35 @@ fn spread(n: usize, k: usize) -> Vec<usize> {
     let mut v: Vec<usize> = (0..k).map(|j| j * (n - 1) / (k - 1)).collect();
     v.dedup();
     v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::slug;
+
+    #[test]
+    fn an_ensemble_label_becomes_a_slug_that_reads_as_words() {
+        // A profile alone is its own name: the simple stems stay as they were.
+        assert_eq!(slug("log"), "log");
+        assert_eq!(slug("parabolic"), "parabolic");
+        assert_eq!(slug("log;branch=up"), "log_branch-up");
+        assert_eq!(slug("log;drag.cd_rho=0.2"), "log_drag.cd-rho-0.2");
+        assert_eq!(
+            slug(r#"log;drag={"density_ratio":0.377,"law":"empirical"}"#),
+            "log_drag-density-ratio-0.377-law-empirical"
+        );
+        // Two choices, a negative value and a list.
+        assert_eq!(
+            slug("log;fluid.y0=-0.5;grains.init.layers=12"),
+            "log_fluid.y0--0.5_grains.init.layers-12"
+        );
+        assert_eq!(slug("log;box.width=[16,32]"), "log_box.width-16-32");
+        // Nothing a file system or a shell treats specially survives.
+        let s = slug(r#"log;a/b="c d"*?"#);
+        assert!(
+            s.chars()
+                .all(|c| c.is_ascii_alphanumeric() || "._-".contains(c)),
+            "{s}"
+        );
+    }
 }
