@@ -3,7 +3,7 @@
 # the share of samples in the bin holding v_x = 0 and the speeds below which 50, 90 and 99 %
 # of the in-range samples lie (bin centres, l0/t0). docs/results.md quotes it.
 #
-#   scripts/pdf-quantiles.sh results/parabolic-moving parabolic
+#   scripts/pdf-quantiles.sh results/parabolic parabolic
 #
 # Needs h5dump (Debian: apt-get install hdf5-tools) and python3.
 set -euo pipefail

@@ -4,7 +4,7 @@
     python3 scripts/window-q.py DIR PROFILE U_STAR EDGE0 EDGE1 [EDGE2 ...]
 
 For each window (EDGE_i, EDGE_i+1] (t0) the mean of every job's `flux/q` samples at
-instants t in it (README, job file layout), then the mean and standard error over the
+instants t in it (docs/layout.md, job files), then the mean and standard error over the
 jobs (seeds) of that point. Reads only; needs python3 with h5py and numpy
 (`apt-get install python3-h5py`). Used by docs/notes/bed-age.md.
 """

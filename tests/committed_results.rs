@@ -10,6 +10,7 @@ mod support;
 use std::path::{Path, PathBuf};
 use support::*;
 use sweep::define::read_definition;
+use sweep::results::sweep_dir::{self, SweepDir};
 use sweep::store;
 
 /// The sweeps whose results are committed. A sweep joins this list when its full run is
@@ -30,7 +31,7 @@ const COMMITTED: [&str; 8] = [
 /// without their job files, when their summary is committed).
 const IN_PROGRESS: [&str; 0] = [];
 
-/// The converged references of issue #23 (MODEL.md's numerics, no shortcut), which
+/// The converged references of issue #23 (docs/model.md's numerics, no shortcut), which
 /// `sweep bench sleep` and `sweep compare` judge the shortcuts against: their summary,
 /// `sweep.json`, report and figures, no job files (so `sweep compare` reads them from their
 /// summaries: every z, no PDF test). A reference may hold fewer
@@ -48,6 +49,21 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
+/// The fingerprint of `results/NAME`'s own definition (its `sweep.json`), after checking
+/// that it is the shipped one: the same sweep by [`same_by_value`] (numbers as numbers, the
+/// description, which is commentary, left out), so a reworded description needs no rerun.
+///
+/// [`same_by_value`]: sweep::define::identity::same_by_value
+fn stored_fingerprint(name: &str, shipped: &sweep::define::Expanded) -> String {
+    let dir = SweepDir::new(root().join("results").join(name));
+    let stored = sweep_dir::load(&dir).unwrap_or_else(|e| panic!("results/{name}/sweep.json: {e}"));
+    assert!(
+        sweep::define::identity::same_by_value(&stored.def, &shipped.def),
+        "results/{name}/sweep.json was prepared from another definition than sweeps/{name}.json: rerun the sweep"
+    );
+    stored.fingerprint
+}
+
 /// `results/NAME`, its summary and the shipped definition `sweeps/NAME.json`.
 fn committed(name: &str) -> (PathBuf, store::Summary, sweep::define::Expanded) {
     let dir = root().join("results").join(name);
@@ -62,9 +78,10 @@ fn committed(name: &str) -> (PathBuf, store::Summary, sweep::define::Expanded) {
 fn committed_summaries_are_current_and_match_the_shipped_definitions() {
     for name in COMMITTED {
         let (dir, summary, shipped) = committed(name);
+        let fingerprint = stored_fingerprint(name, &shipped);
         assert_eq!(
-            summary.fingerprint, shipped.fingerprint,
-            "results/{name}/summary.h5 was aggregated from another definition than sweeps/{name}.json: rerun the sweep"
+            summary.fingerprint, fingerprint,
+            "results/{name}/summary.h5 was aggregated from another definition than its sweep.json"
         );
         let mut held = summary.jobs.job_id.clone();
         let mut expected: Vec<String> = shipped.jobs.iter().map(|j| j.id.clone()).collect();
@@ -75,16 +92,8 @@ fn committed_summaries_are_current_and_match_the_shipped_definitions() {
             "results/{name}/summary.h5 does not hold every job of sweeps/{name}.json as it expands now (an engine default changed?): rerun the sweep"
         );
         assert_eq!(summary.jobs_total, expected.len() as u64);
-        let stored: serde_json::Value = serde_json::from_str(
-            &std::fs::read_to_string(dir.join("sweep.json")).expect("results/NAME/sweep.json"),
-        )
-        .unwrap();
-        assert_eq!(stored["fingerprint"], shipped.fingerprint.as_str());
         let report = std::fs::read_to_string(dir.join("report.html")).expect("report.html");
-        assert!(
-            report.contains(&shipped.fingerprint),
-            "report.html of another run"
-        );
+        assert!(report.contains(&fingerprint), "report.html of another run");
         let svgs = std::fs::read_dir(dir.join("plots"))
             .expect("results/NAME/plots")
             .filter(|e| e.as_ref().unwrap().path().extension() == Some("svg".as_ref()))
@@ -133,7 +142,8 @@ fn gitignore_lets_through_exactly_the_committed_results() {
 fn committed_references_hold_only_jobs_of_their_definitions() {
     for name in REFERENCES {
         let (dir, summary, shipped) = committed(name);
-        assert_eq!(summary.fingerprint, shipped.fingerprint, "results/{name}");
+        let fingerprint = stored_fingerprint(name, &shipped);
+        assert_eq!(summary.fingerprint, fingerprint, "results/{name}");
         let expected: Vec<&String> = shipped.jobs.iter().map(|j| &j.id).collect();
         assert!(
             !summary.jobs.job_id.is_empty(),
@@ -173,7 +183,7 @@ fn committed_references_hold_only_jobs_of_their_definitions() {
         if summary.jobs.job_id.len() == expected.len() {
             let report = std::fs::read_to_string(dir.join("report.html")).expect("report.html");
             assert!(
-                report.contains(&shipped.fingerprint),
+                report.contains(&fingerprint),
                 "results/{name}: report of another run"
             );
         }
@@ -183,19 +193,18 @@ fn committed_references_hold_only_jobs_of_their_definitions() {
 #[test]
 fn sweeps_in_progress_are_the_shipped_definitions_they_say() {
     // Their committed job files resume only if the directory's definition is the shipped
-    // one: a definition changed since would be refused by the next `sweep run`.
+    // one (up to its description): another would be refused by the next `sweep run`.
     for name in IN_PROGRESS {
-        let stored = root().join("results").join(name).join("sweep.json");
-        let Ok(text) = std::fs::read_to_string(&stored) else {
+        if !root()
+            .join("results")
+            .join(name)
+            .join("sweep.json")
+            .exists()
+        {
             continue; // not started yet
-        };
-        let stored: serde_json::Value = serde_json::from_str(&text).unwrap();
+        }
         let shipped = read_definition(&root().join(format!("sweeps/{name}.json"))).unwrap();
-        assert_eq!(
-            stored["fingerprint"],
-            shipped.fingerprint.as_str(),
-            "results/{name}/sweep.json was prepared from another definition than sweeps/{name}.json"
-        );
+        stored_fingerprint(name, &shipped);
     }
 }
 
@@ -280,7 +289,7 @@ fn committed_movie_frames_hold_the_q_of_their_job_at_that_instant() {
 
 /// The committed sweeps the cost table is the mean of, and whose summed job time its
 /// projection must hold: every one that ran the standard scene and reading (the 32-wide
-/// box, six layers, MODEL.md's κ, y0 and drag) under the production preset as it is now.
+/// box, six layers, docs/model.md's κ, y0 and drag) under the production preset as it is now.
 const COST_TABLE_SWEEPS: [&str; 5] = [
     "log",
     "parabolic",
@@ -306,15 +315,15 @@ const NOT_COST_SWEEPS: [(&str, &str); 6] = [
     ),
     (
         "reference-moving",
-        "MODEL.md's numerics (t_c = 1e-6, no shortcut)",
+        "docs/model.md's numerics (t_c = 1e-6, no shortcut)",
     ),
     (
         "reference-rest",
-        "MODEL.md's numerics (t_c = 1e-6, no shortcut)",
+        "docs/model.md's numerics (t_c = 1e-6, no shortcut)",
     ),
     (
         "reference-saltating",
-        "MODEL.md's numerics (t_c = 1e-6, no shortcut)",
+        "docs/model.md's numerics (t_c = 1e-6, no shortcut)",
     ),
 ];
 

@@ -154,7 +154,7 @@ fn one_and_two_threads_give_the_same_chains_and_branches_get_thresholds() {
 #[test]
 fn a_chain_killed_mid_link_resumes_at_its_first_unfinished_link_bit_identical() {
     let d = scratch("chain-kill");
-    // MODEL.md's t_c makes each link last long enough to be killed in the middle.
+    // docs/model.md's t_c makes each link last long enough to be killed in the middle.
     let text = chained("k", 2.0, 1, r#"{"direction": "up"}"#).replace(TC_DEFAULT.0, TC_DEFAULT.1);
     let def = write(&d, "k.json", &text);
     let reference = d.join("reference");

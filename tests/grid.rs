@@ -241,7 +241,7 @@ fn a_value_left_to_the_preset_gives_the_jobs_and_fingerprint_of_one_spelled_out(
     assert_eq!(a.fingerprint, b.fingerprint);
     assert_eq!(ids(spelled), ids(left));
     assert!(b.jobs.iter().all(|j| j.scenario.collision.t_c == 1e-5));
-    // The model preset is MODEL.md's t_c, and another preset is another sweep.
+    // The model preset is docs/model.md's t_c, and another preset is another sweep.
     let model = left.replace("production", "model");
     let c = define::parse(&model).unwrap();
     assert!(c.jobs.iter().all(|j| j.scenario.collision.t_c == 1e-6));

@@ -206,7 +206,7 @@ fn the_report_holds_every_figure_and_fit_and_nothing_from_outside() {
     assert!(page.contains(&summary.jobs.git_commit[0]));
     assert!(page.contains(&format!(">{}<", summary.jobs.engine_version[0])));
 
-    // The first screen names each profile's reading of MODEL.md's open choices.
+    // The first screen names each profile's reading of docs/model.md's open choices.
     let facts = doc.select(&sel("dl.facts")).next().map(text_of).unwrap();
     assert!(facts.contains("κ = 0.4 (the natural log)"), "{facts}");
     assert!(

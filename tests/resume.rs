@@ -14,7 +14,7 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 use support::*;
 
-/// Simulated time of the job that is killed (with MODEL.md's t_c = 1e-6 a resting bed
+/// Simulated time of the job that is killed (with docs/model.md's t_c = 1e-6 a resting bed
 /// costs millions of events per t0): long enough for several checkpoints.
 const KILL_T_END: f64 = 3.0;
 

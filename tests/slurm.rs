@@ -26,7 +26,7 @@ use sweep::results::sweep_dir::{self, SweepDir};
 const WAIT: Duration = Duration::from_secs(300);
 
 /// Four jobs of one to five seconds each: a narrow box, two layers, t_c = 1e-4 (at
-/// MODEL.md's 1e-6 a resting bed costs millions of events per t0). The checkpoint interval
+/// docs/model.md's 1e-6 a resting bed costs millions of events per t0). The checkpoint interval
 /// is long here; the cancellation case passes a short one to `sweep slurm`.
 /// Under the `bare` numerics, whose 2-layer bed keeps rattling: the cancel test must catch a
 /// task running with a checkpoint, which a bed frozen by the production preset's sleeping
@@ -450,10 +450,17 @@ fn cancelled_task_resumes_from_its_checkpoint_into_the_local_summary() {
     cluster.wait_until("task 0 running with a checkpoint", || {
         cluster.job_states(&task0) == ["RUNNING"] && job_states(&dir)[0] == JobState::Interrupted
     });
-    // While the first submission is queued, a resume would run jobs twice: refused.
+    // While the first submission is queued or running, a resume would run jobs twice:
+    // refused, by the directory's lock that the running task holds (shared), or, for tasks
+    // still queued, by the check of the earlier submission's jobs.
     let early = cluster.sweep_slurm(&def, &dir, &["--resume", "--submit"]);
     assert!(!early.status.success());
-    assert!(String::from_utf8_lossy(&early.stderr).contains("still queued or running"));
+    let said = String::from_utf8_lossy(&early.stderr);
+    assert!(
+        said.contains("still queued or running")
+            || said.contains("in use by another sweep process"),
+        "{said}"
+    );
 
     check(
         cluster.cmd("scancel").arg(&task0).output().unwrap(),

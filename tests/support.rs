@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-/// How tests turn the tiny sweep's t_c back to MODEL.md's default (slow resting beds).
+/// How tests turn the tiny sweep's t_c back to docs/model.md's default (slow resting beds).
 pub const TC_DEFAULT: (&str, &str) = ("\"t_c\": 1e-4", "\"t_c\": 1e-6");
 
 /// The `sweep` binary under test.
@@ -29,7 +29,7 @@ pub fn scratch(name: &str) -> PathBuf {
 }
 
 /// A tiny sweep: box width 6, two layers, short runs: well under a second per job.
-/// t_c = 1e-4 (not MODEL.md's 1e-6) keeps the TC model's event count of a resting bed
+/// t_c = 1e-4 (not docs/model.md's 1e-6) keeps the TC model's event count of a resting bed
 /// small; tests that need a job lasting seconds put 1e-6 back (see [`TC_DEFAULT`]). Under
 /// the `bare` numerics (no shortcut): these tests check the runner, the store and the
 /// report on beds that rattle and move as the assertions expect; the production preset's

@@ -4,7 +4,7 @@
 //! ```text
 //! cargo run --release -p sediment-core --example run_scenario -- [U_STAR] [T_END]
 //! ```
-//! (defaults 10 and 20 t0: a few seconds). The scene is MODEL.md's standard scene (L = 32,
+//! (defaults 10 and 20 t0: a few seconds). The scene is docs/model.md's standard scene (L = 32,
 //! six layers of a bidisperse bed) under the production numerics, what the shipped sweeps
 //! run.
 
@@ -15,7 +15,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let u_star: f64 = args.next().map_or(Ok(10.0), |a| a.parse())?;
     let t_end: f64 = args.next().map_or(Ok(20.0), |a| a.parse())?;
 
-    // Every parameter is a field of `Scenario`, at MODEL.md's default; a numerics preset
+    // Every parameter is a field of `Scenario`, at docs/model.md's default; a numerics preset
     // sets the numerical choices (t_c, velocity floor, sleeping) in one go.
     let mut s = Numerics::Production.scenario();
     s.fluid.profile = Profile::Log;

@@ -1,4 +1,4 @@
-//! Named numerics presets: the numerical choices MODEL.md leaves to the method (the TC time
+//! Named numerics presets: the numerical choices docs/model.md leaves to the method (the TC time
 //! t_c, the velocity floor, the drag interval and scheme, the quiescent-bed shortcut),
 //! bundled under one name.
 //!
@@ -7,7 +7,7 @@
 //! copying its numbers. It does not own the physics (profile, drag law, grains): a preset
 //! sets only fields that a converged run would not depend on.
 //!
-//! [`Scenario::default()`] stays MODEL.md's scene, whose numerics are [`Numerics::Model`];
+//! [`Scenario::default()`] stays docs/model.md's scene, whose numerics are [`Numerics::Model`];
 //! a preset is applied on top of the defaults and below everything a user writes, so an
 //! explicit field always wins. What each preset costs and how far it is from the converged
 //! model is measured in BENCHMARKS.md (*The TC time t_c*, *Fast default*).
@@ -23,7 +23,7 @@ use serde_json::{json, Value};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Numerics {
-    /// MODEL.md's numerics: t_c = 10⁻⁶, no velocity floor, no sleeping, Δt_d = 0.01 t0,
+    /// docs/model.md's numerics: t_c = 10⁻⁶, no velocity floor, no sleeping, Δt_d = 0.01 t0,
     /// Strang splitting. The converged reference every shortcut is judged against.
     Model,
     /// What the shipped sweeps run: t_c = 10⁻⁵, the velocity floor

@@ -1,11 +1,11 @@
-//! The flux laws of MODEL.md ("Flux laws to fit"): their names, formulas, parameters, and
+//! The flux laws of docs/model.md ("Flux laws to fit"): their names, formulas, parameters, and
 //! their value and gradient at a u*.
 //!
 //! Owns what a law *is*, which the sweep definition (fit ranges by law name), the fits
 //! ([`crate::analyze::fit`], which owns how a law is fitted), the figures and the report
 //! all read. Pure arithmetic: it imports nothing of the crate.
 
-/// The flux laws of MODEL.md, each with its physical domain: the parameters for which
+/// The flux laws of docs/model.md, each with its physical domain: the parameters for which
 /// the formula is a flux law at all (q = 0 up to a threshold u_t ≥ 0, then positive and
 /// growing without bound). A fit outside it is no result ([`Law::domain_violations`]).
 /// Common to every law with a threshold: u_t ≥ 0 (a negative threshold is the law
@@ -35,7 +35,7 @@ pub enum Law {
     Carneiro,
 }
 
-/// The free exponent's physical range, from MODEL.md's laws themselves: they rise from
+/// The free exponent's physical range, from docs/model.md's laws themselves: they rise from
 /// their threshold as (u* − u_t)¹ (the shifted quadratic and the cubic at u_t) to u*³
 /// (Bagnold's, the fluid's momentum-flux bound) far above it. n < 1 is a flux rising
 /// infinitely steeply at u_t (a jump, which Carneiro's q0 describes); n > 3 outgrows
@@ -45,7 +45,7 @@ pub const POWER_N_MIN: f64 = 1.0;
 pub const POWER_N_MAX: f64 = 3.0;
 
 impl Law {
-    /// Every law: MODEL.md's five in its order, then Carneiro's.
+    /// Every law: docs/model.md's five in its order, then Carneiro's.
     pub const ALL: [Law; 6] = [
         Law::Quadratic,
         Law::QuadraticShifted,

@@ -16,7 +16,7 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug, Clone)]
 pub struct SceneArgs {
     /// Numerics preset applied over the engine defaults first: `production` (what the
-    /// shipped sweeps run: t_c = 1e-5, velocity floor 0.1, sleeping), `model` (MODEL.md's
+    /// shipped sweeps run: t_c = 1e-5, velocity floor 0.1, sleeping), `model` (docs/model.md's
     /// t_c = 1e-6, no shortcut) or `bare` (t_c = 1e-5, no shortcut) [default: production
     /// for `sweep single`, bare for `sweep diagnose`].
     #[arg(long, value_parser = parse_numerics)]

@@ -89,7 +89,7 @@ pub fn elastic_gas_rate(n: u32, phi: f64, collisions: u64) -> Result<GasRate, Si
     })
 }
 
-/// The standard scene (MODEL.md defaults, L = 32, six layers) at a profile and u*.
+/// The standard scene (docs/model.md defaults, L = 32, six layers) at a profile and u*.
 pub fn standard_scene(profile: Profile, u_star: f64) -> Scenario {
     let mut s = Scenario::default();
     s.fluid.profile = profile;

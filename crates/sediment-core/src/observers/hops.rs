@@ -1,5 +1,5 @@
 //! Hops from the bed: the regime split that follows a grain from the bed it leaves to the
-//! bed it lands on, whatever it meets in the air (MODEL.md, *Regimes and the flux split*).
+//! bed it lands on, whatever it meets in the air (docs/model.md, *Regimes and the flux split*).
 //!
 //! Owns each grain's bed state and open hop, and the per-sample split of q into the flux of
 //! the bed (resting and creeping grains, and low hops) and of saltation. Part of the regimes
@@ -26,7 +26,7 @@
 //!   apex (highest centre height, exact from the parabolas between velocity changes) rises
 //!   more than `saltation_height` mean diameters above its *take-off height*, the grain's
 //!   centre height at the bed contact that began it; otherwise it is a *low hop*
-//!   (reptation, creep in MODEL.md's sense).
+//!   (reptation, creep in docs/model.md's sense).
 //! - **Each sample** of a grain is rest if the regimes observer calls it so (slower than
 //!   `rest_speed`), else it is booked to what the grain was doing: the interval between its
 //!   two bed contacts around the sample, so q = q_creep + q_saltation at every sample, with

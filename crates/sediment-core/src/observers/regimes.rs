@@ -3,7 +3,7 @@
 //!
 //! Owns the per-grain flight bookkeeping, the per-sample split of q and the
 //! [`RegimeSnapshot`] of the current instant. The bed surface comes from [`crate::surface`];
-//! the hop split (MODEL.md's reading: a hop ends on the bed, not at any contact) from
+//! the hop split (docs/model.md's reading: a hop ends on the bed, not at any contact) from
 //! [`crate::hops`], which this observer feeds the same contacts and samples; the event loop
 //! tells this observer about contacts ([`Contact`]) and sync points, and nothing here
 //! changes the dynamics.
@@ -59,7 +59,7 @@
 //! two contacts with the bed, reptation being hops of the order of a grain diameter, which is
 //! the criterion here with the threshold at one mean diameter. Ho et al. (2011, Phys. Rev.
 //! Lett. 106:094501) show the split in experiments, with the velocity distribution's
-//! two populations — the second, cruder split above. MODEL.md's "saltation" is restricted
+//! two populations — the second, cruder split above. docs/model.md's "saltation" is restricted
 //! in the same sense: trajectories several diameters high in a 32-diameter deep box.
 
 use crate::event::Contact;

@@ -4,7 +4,7 @@
 //! Owns the split of the grains into two size classes and the segregation series. Which
 //! grain is large is read off the grains themselves at the first sample: a grain is large
 //! if its diameter exceeds the midpoint of the smallest and largest diameters present (for
-//! MODEL.md's 0.5/0.6 mixture: d > 0.55). With a single size there is no large class and
+//! docs/model.md's 0.5/0.6 mixture: d > 0.55). With a single size there is no large class and
 //! the index is NaN. The per-class density profiles are binned with the other height
 //! profiles ([`crate::observe`]), so they share its bins and steady part.
 //!

@@ -27,7 +27,7 @@ impl Restitution {
     };
 }
 
-/// Applies MODEL.md's rule to velocities `v1`, `v2` for centres separated by (dx, dy) =
+/// Applies docs/model.md's rule to velocities `v1`, `v2` for centres separated by (dx, dy) =
 /// x2 − x1 (any length > 0):
 ///
 /// v1' = v1 − (1+r)/2 (K·g12) K − (1+β)/2 (t·g12) t,  v2' = v2 + (same),
@@ -227,7 +227,7 @@ impl Contacts {
 
     // ----- grain–grain pair -----
 
-    /// **Rule** of a pair contact at `now`, both grains streamed to `now`: MODEL.md's
+    /// **Rule** of a pair contact at `now`, both grains streamed to `now`: docs/model.md's
     /// collision ([`collide`]) with the TC choice, if they approach (a pair found touching
     /// but receding is left alone: `None`); both TC clocks are stamped either way. Grain–grain
     /// collisions conserve momentum, so the outcome's impulse is 0.

@@ -21,7 +21,7 @@ pub enum Contact {
     Sleeper(GrainId, GrainId),
     /// A grain touches the bottom plate.
     Plate(GrainId),
-    /// A grain is reflected by the top wall (the fluid surface of MODEL.md's box).
+    /// A grain is reflected by the top wall (the fluid surface of docs/model.md's box).
     TopWall(GrainId),
 }
 

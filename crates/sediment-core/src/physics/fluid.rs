@@ -1,6 +1,6 @@
 //! The fluid's horizontal velocity profile u_f(y).
 //!
-//! Owns MODEL.md's two profiles. Below y0 the fluid does nothing (u_f = 0 and no drag).
+//! Owns docs/model.md's two profiles. Below y0 the fluid does nothing (u_f = 0 and no drag).
 //! It does not compute forces (see [`crate::drag`]).
 
 use crate::scenario::{Profile, Scenario};

@@ -4,7 +4,7 @@
 use super::{in_range, non_negative, positive, ScenarioError};
 use serde::{Deserialize, Serialize};
 
-/// The pair collision rule and the TC model (MODEL.md).
+/// The pair collision rule and the TC model (docs/model.md).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Collision {

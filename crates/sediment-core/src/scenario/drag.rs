@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Drag {
-    /// Which law; `auto` picks MODEL.md's default for the profile (log → quadratic,
+    /// Which law; `auto` picks docs/model.md's default for the profile (log → quadratic,
     /// parabolic → linear).
     pub law: DragLawChoice,
     /// Linear-law coefficient γ (1/t0), > 0.
@@ -188,7 +188,7 @@ impl crate::drag::Drag {
 }
 
 impl Scenario {
-    /// The drag law in force: `auto` resolved by MODEL.md's defaults.
+    /// The drag law in force: `auto` resolved by docs/model.md's defaults.
     pub fn drag_law(&self) -> DragLaw {
         match (self.drag.law, self.fluid.profile) {
             (DragLawChoice::Auto, Profile::Log) | (DragLawChoice::Quadratic, _) => {

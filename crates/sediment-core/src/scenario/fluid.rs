@@ -18,7 +18,7 @@ pub struct Fluid {
     pub kappa: f64,
 }
 
-/// Velocity profiles of MODEL.md.
+/// Velocity profiles of docs/model.md.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Profile {

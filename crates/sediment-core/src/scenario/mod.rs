@@ -58,7 +58,7 @@ pub struct ScenarioError {
     pub allowed: String,
 }
 
-/// Everything that defines one simulation run. `Scenario::default()` is MODEL.md's
+/// Everything that defines one simulation run. `Scenario::default()` is docs/model.md's
 /// standard scene (L = 32, h = 16, six layers, log profile, quadratic drag).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -314,7 +314,7 @@ mod tests {
             "grains.init.layers"
         );
         assert_eq!(field_of(|s| s.fluid.y0 = 20.0), "fluid.y0");
-        // The log profile's two open choices (MODEL.md): the base through κ, and C_D.
+        // The log profile's two open choices (docs/model.md): the base through κ, and C_D.
         assert_eq!(field_of(|s| s.fluid.kappa = 0.0), "fluid.kappa");
         assert_eq!(field_of(|s| s.fluid.kappa = f64::NAN), "fluid.kappa");
         assert_eq!(field_of(|s| s.drag.cd_rho = -0.65), "drag.cd_rho");

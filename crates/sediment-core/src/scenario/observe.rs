@@ -42,7 +42,7 @@ pub struct Observe {
 #[serde(rename_all = "snake_case")]
 pub enum RegimeCriterion {
     /// A hop runs from the bed a grain leaves to the bed it lands on; collisions with
-    /// other airborne grains and the top wall do not end it (MODEL.md's reading).
+    /// other airborne grains and the top wall do not end it (docs/model.md's reading).
     #[default]
     Hop,
     /// A flight ends at any contact with a grain or the plate (the reading before

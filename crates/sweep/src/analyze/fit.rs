@@ -1,4 +1,4 @@
-//! Weighted least-squares fits of the flux laws of MODEL.md ("Flux laws to fit").
+//! Weighted least-squares fits of the flux laws of docs/model.md ("Flux laws to fit").
 //!
 //! Owns: the choice of the points and weights that enter a fit, the coordinates each law
 //! ([`crate::laws`]: formulas, parameters, evaluation) is solved in, the Levenberg–Marquardt solve, and the parameter

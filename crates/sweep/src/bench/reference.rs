@@ -1,4 +1,4 @@
-//! The converged reference of `sweep bench sleep`: MODEL.md's numerics (t_c = 10⁻⁶, no
+//! The converged reference of `sweep bench sleep`: docs/model.md's numerics (t_c = 10⁻⁶, no
 //! shortcut) at the seven points, read from the committed summaries of
 //! `sweeps/reference-moving.json` and `sweeps/reference-rest.json` (issue #23), so a
 //! shortcut is judged against the model without rerunning it.

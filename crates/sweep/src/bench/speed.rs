@@ -76,10 +76,10 @@ const SCENES: [(Profile, f64); 5] = [
     (Profile::Parabolic, 1.5),
 ];
 
-/// The TC time of the shipped sweeps; MODEL.md's 1e-6 is measured separately below.
+/// The TC time of the shipped sweeps; docs/model.md's 1e-6 is measured separately below.
 const TC_SWEEPS: f64 = 1e-4;
 
-/// MODEL.md's t_c; its resting contacts rattle at ~1/t_c, so it is timed over shorter
+/// docs/model.md's t_c; its resting contacts rattle at ~1/t_c, so it is timed over shorter
 /// windows (fractions of the budget's).
 const TC_MODEL: f64 = 1e-6;
 const TC_MODEL_SHARE: f64 = 0.25;

@@ -28,7 +28,7 @@ use anyhow::Result;
 /// Arguments of `sweep diagnose`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Every diagnostic runs MODEL.md's standard scene (log profile, u* = 10) under the \
+    after_help = "Every diagnostic runs docs/model.md's standard scene (log profile, u* = 10) under the \
 bare numerics (t_c = 1e-5, no shortcut) unless its scene flags say otherwise: --numerics, \
 --scenario FILE, --profile, --u-star, --seed, --set PATH=VALUE, applied as `sweep single` applies them.
 

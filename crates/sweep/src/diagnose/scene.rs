@@ -1,7 +1,7 @@
 //! The scenario of a diagnostic from the scene flags ([`SceneArgs`], shared with `sweep
 //! single`), the checks of the diagnostics' own numeric flags, and a scene's label.
 //!
-//! The default preset is `bare` (t_c = 10⁻⁵, no shortcut): MODEL.md's standard scene at the
+//! The default preset is `bare` (t_c = 10⁻⁵, no shortcut): docs/model.md's standard scene at the
 //! speed table's t_c, which the diagnostics were measured on.
 
 use crate::execute::single;

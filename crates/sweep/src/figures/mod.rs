@@ -293,7 +293,7 @@ fn flux_time(out: &Path, e: &EnsembleTable, i: usize) -> anyhow::Result<PathBuf>
 }
 
 fn flux_laws(out: &Path, e: &EnsembleTable, fits: &[FitRecord]) -> anyhow::Result<Vec<PathBuf>> {
-    // In the order of MODEL.md's laws, as aggregation reports them. A fit flagged as no
+    // In the order of docs/model.md's laws, as aggregation reports them. A fit flagged as no
     // result (outside its law's domain) is not drawn; the title names it.
     type LawFits<'a> = Vec<(Law, &'a FitRecord)>;
     let (flagged, fits): (LawFits, LawFits) = Law::ALL

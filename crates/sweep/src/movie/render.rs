@@ -236,7 +236,7 @@ impl Layout {
 }
 
 /// The radius above which a grain counts as large: halfway between the smallest and the
-/// largest (MODEL.md's mixture has two sizes; with one size no grain is large).
+/// largest (docs/model.md's mixture has two sizes; with one size no grain is large).
 pub fn large_radius(radii: &[f64]) -> f64 {
     let (lo, hi) = radii
         .iter()

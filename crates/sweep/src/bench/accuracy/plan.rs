@@ -27,7 +27,7 @@ pub struct Settings {
 }
 
 /// **The defaults under test**: what the benchmark calls "defaults" and varies one knob at
-/// a time from. Edit these after measuring; the engine's own defaults (MODEL.md's t_c =
+/// a time from. Edit these after measuring; the engine's own defaults (docs/model.md's t_c =
 /// 1e-6, and so on) are not these and are not changed by them. `t_end` and `seeds` are an
 /// overnight sweep's (sweeps/log.json), so the speed-up compares equal statistics.
 pub const DEFAULTS: Settings = Settings {
@@ -39,7 +39,7 @@ pub const DEFAULTS: Settings = Settings {
     seeds: 5,
 };
 
-/// The converged reference every row is compared with: MODEL.md's t_c, half the default
+/// The converged reference every row is compared with: docs/model.md's t_c, half the default
 /// drag interval with the second-order scheme, no shortcut; the same length and seeds as
 /// [`DEFAULTS`], so that `speedup_vs_reference` is a ratio of costs at equal statistics.
 pub const REFERENCE: Settings = Settings {
@@ -51,7 +51,7 @@ pub const REFERENCE: Settings = Settings {
     seeds: 5,
 };
 
-/// A representative scene: MODEL.md's standard box (L = 32, six layers) at one u*.
+/// A representative scene: docs/model.md's standard box (L = 32, six layers) at one u*.
 #[derive(Debug, Clone, Copy)]
 pub struct Scene {
     /// Name in tables, JSON keys and file names.
@@ -60,7 +60,7 @@ pub struct Scene {
     pub profile: Profile,
     /// Shear velocity.
     pub u_star: f64,
-    /// Drag law (`auto`: MODEL.md's for the profile).
+    /// Drag law (`auto`: docs/model.md's for the profile).
     pub law: DragLawChoice,
     /// What the scene stands for, measured at t_c = 1e-5 over 20 t0.
     pub regime: &'static str,
