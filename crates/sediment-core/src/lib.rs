@@ -433,7 +433,8 @@ pub mod simulation;
 #[cfg(feature = "harness")]
 pub use harness::{inspect, perf, stress};
 pub use observers::{
-    displacement, frames, hops, observe, regimes, segregation, steady, stopping, surface,
+    displacement, frames, hops, observe, regimes, segregation, stationarity, steady, stopping,
+    surface,
 };
 pub use physics::{bed, cells, collision, drag, event, event_queue, flight, fluid, grain, roots};
 
@@ -443,7 +444,7 @@ pub use hops::HopNow;
 pub use numerics::Numerics;
 pub use output::{
     Counters, EnergySeries, FluxSeries, HeightProfiles, HopSplit, MovieFrames, RegimeSeries,
-    RunOutput, SegregationSeries, SteadyState, StopReason, StopRecord, VelocityPdf,
+    RunOutput, SegregationSeries, Stationarity, SteadyState, StopReason, StopRecord, VelocityPdf,
 };
 pub use regimes::{GrainClass, RegimeNow, RegimeSnapshot};
 pub use scenario::{Profile, Scenario, ScenarioError};

@@ -266,6 +266,52 @@ pub struct SteadyState {
     pub method: String,
 }
 
+/// Whether the steady part is steady: the split-window drift test of q(t) after the MSER
+/// cut, and the error of q_sat from q's integrated autocorrelation time
+/// ([`crate::stationarity`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Stationarity {
+    /// Mean q over the first third of the steady part.
+    pub mean_first: f64,
+    /// Mean q over the last third of the steady part.
+    pub mean_last: f64,
+    /// `mean_last − mean_first`.
+    pub difference: f64,
+    /// Its error from the long-run variance about the thirds' means.
+    pub difference_err: f64,
+    /// `difference / difference_err`.
+    pub z: f64,
+    /// Two-sided normal tail of `z`.
+    pub p_value: f64,
+    /// The verdict's threshold on |z| (`steady.drift_z`).
+    pub z_threshold: f64,
+    /// The verdict: |z| ≤ `z_threshold`.
+    pub steady: bool,
+    /// Integrated autocorrelation time of q over the steady part (t0).
+    pub tau_int: f64,
+    /// Sokal's window (t0).
+    pub window: f64,
+    /// Whether the window was found below its cap (false: τ_int is a lower bound).
+    pub window_found: bool,
+    /// The error of the steady mean from τ_int: √(σ² τ_int / n).
+    pub q_sat_err_iat: f64,
+    /// Index of the first steady sample (the MSER cut).
+    pub first_steady_sample: usize,
+    /// The test in words, with its threshold.
+    pub method: String,
+}
+
+impl Stationarity {
+    /// `steady` or `drifting`.
+    pub fn verdict(&self) -> &'static str {
+        if self.steady {
+            "steady"
+        } else {
+            "drifting"
+        }
+    }
+}
+
 /// Which rule ended a run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -397,6 +443,10 @@ pub struct RunOutput {
     /// Steady-state summary from q(t); `None` if the flux was not collected or the series is
     /// too short to analyse.
     pub steady: Option<SteadyState>,
+    /// The stationarity test of q's steady part; `None` where `steady` is, or when the
+    /// steady part is shorter than 30 samples.
+    #[serde(default)]
+    pub stationarity: Option<Stationarity>,
     /// Motion regimes and the flux split, if `observe.regimes`.
     #[serde(default)]
     pub regimes: Option<RegimeSeries>,

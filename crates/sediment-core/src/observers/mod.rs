@@ -1,7 +1,7 @@
 //! What a run records while it goes, each observer fed by the loop at its sample points or
 //! events: the flux and energy series and histograms ([`observe`]), the motion regimes
 //! and their hop split ([`regimes`], [`hops`]), size segregation, the bed surface, the
-//! displacement-based stillness measure, the steady-state detection, the adaptive stop
+//! displacement-based stillness measure, the steady-state detection, the stationarity test of the steady part, the adaptive stop
 //! rule, and the movie frames. Each one reads the simulation and changes nothing, so a
 //! run with an observer off is bit-identical in its physics.
 //!
@@ -14,6 +14,7 @@ pub mod hops;
 pub mod observe;
 pub mod regimes;
 pub mod segregation;
+pub mod stationarity;
 pub mod steady;
 pub mod stopping;
 pub mod surface;

@@ -1,5 +1,6 @@
 //! The `steady` section: how the steady part of q(t) is found (MSER) and its error
-//! estimated (batch means). The method itself is [`crate::steady`]'s.
+//! estimated (batch means), and the stationarity test's threshold. The methods are
+//! [`crate::steady`]'s and [`crate::stationarity`]'s.
 
 use super::{err, ScenarioError};
 use serde::{Deserialize, Serialize};
@@ -12,6 +13,10 @@ pub struct SteadyConfig {
     pub mser_batch: u32,
     /// Number of batches for the batch-means standard error, ≥ 2.
     pub batches: u32,
+    /// Threshold on |z| of the stationarity test ([`crate::stationarity`]): a steady part
+    /// whose last and first thirds' means differ by more than `drift_z` errors is
+    /// `drifting`. 3 is a two-sided normal tail of 0.27 %.
+    pub drift_z: f64,
 }
 
 impl Default for SteadyConfig {
@@ -19,6 +24,7 @@ impl Default for SteadyConfig {
         SteadyConfig {
             mser_batch: 5,
             batches: 20,
+            drift_z: 3.0,
         }
     }
 }
@@ -30,6 +36,9 @@ impl SteadyConfig {
         }
         if self.batches < 2 {
             return Err(err("steady.batches", self.batches, ">= 2".into()));
+        }
+        if !(self.drift_z.is_finite() && self.drift_z > 0.0) {
+            return Err(err("steady.drift_z", self.drift_z, "> 0".into()));
         }
         Ok(())
     }

@@ -35,6 +35,7 @@ use crate::observe::Observers;
 use crate::output::{Counters, RunOutput};
 use crate::regimes::RegimeSnapshot;
 use crate::scenario::{KickScheme, Scenario, ScenarioError, Sleep};
+use crate::stationarity;
 use crate::steady;
 use crate::stopping;
 use rand::SeedableRng;
@@ -412,6 +413,11 @@ impl Simulation {
             .observers
             .flux()
             .and_then(|f| steady::analyze(&f.q, s.run.sample_interval, &s.steady));
+        let stationarity = self
+            .state
+            .observers
+            .flux()
+            .and_then(|f| stationarity::analyze(&f.q, s.run.sample_interval, &s.steady));
         let first = steady.as_ref().map_or(0, |st| st.first_steady_sample);
         let (flux, energy, pdf, profiles) = self.state.observers.finish(first);
         let steady_first = steady.as_ref().map(|st| st.first_steady_sample);
@@ -424,6 +430,7 @@ impl Simulation {
             pdf,
             profiles,
             steady,
+            stationarity,
             regimes,
             segregation,
             frames: self.state.observers.finish_frames(),
