@@ -13,7 +13,7 @@
 
 use crate::analyze::fit::{self, FitResult};
 use crate::analyze::stats;
-use crate::analyze::{bursts, headline, movies, regimes, thresholds};
+use crate::analyze::{bursts, headline, movies, regimes, stationarity, thresholds};
 use crate::define::{Branch, Expanded, FitRange, SweepJob};
 use crate::laws::Law;
 use crate::results::status::{self, JobState};
@@ -51,13 +51,16 @@ pub struct Aggregate {
 
 /// Reads every finished job of `dir` and computes ensembles and fits.
 pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
-    let (expanded, records) = finished_records(dir)?;
+    let (expanded, mut records) = finished_records(dir)?;
+    stationarity::fill(&mut records);
     let ensembles = ensembles(&records)?;
     let fits = fit_all(&ensembles, &expanded, &records);
     let fit_records: Vec<FitRecord> = fits.iter().filter_map(fit_record).collect();
     let bursts = bursts::tables(&expanded.def.bursts, &records, &ensembles);
     let jobs = job_columns(&records);
+    let stationarity = stationarity::tables(&records, &ensembles);
     let summary = Summary {
+        stationarity: Some(stationarity),
         thresholds: thresholds::rows(&jobs, expanded.def.bursts.q_floor),
         headline: headline::rows(&ensembles, &fit_records),
         sweep_name: expanded.def.name.clone(),
@@ -356,6 +359,7 @@ pub fn table(agg: &Aggregate) -> String {
         if adaptive {
             out.push_str(&format!("  {:>8}  {:>9}", "t_stop", "converged"));
         }
+        out.push_str(&format!("  {:>12}", "steady"));
         out.push('\n');
         let bins = e.pdf_edges.len().saturating_sub(1);
         for i in 0..e.u_star.len() {
@@ -380,7 +384,20 @@ pub fn table(agg: &Aggregate) -> String {
                     format!("{}/{}", e.n_converged[i], runs.count())
                 ));
             }
+            let ei = agg
+                .summary
+                .ensembles
+                .iter()
+                .position(|x| x.label == e.label)
+                .unwrap_or(0);
+            out.push_str(&format!(
+                "  {:>12}",
+                stationarity::cell(agg.summary.stationarity.as_ref(), ei, i, e.n_runs[i])
+            ));
             out.push('\n');
+        }
+        if let Some(st) = &agg.summary.stationarity {
+            out.push_str(&stationarity::legend(st));
         }
         out.push_str(&pdf_range_warning(e));
         out.push_str(&regimes_lines(e));
@@ -389,6 +406,7 @@ pub fn table(agg: &Aggregate) -> String {
         out.push_str("fits (weighted by q_sem):\n");
         for a in agg.fits.iter().filter(|a| a.ensemble == e.label) {
             out.push_str(&fit_line(a));
+            out.push_str(&fit_drift_line(agg, e, a));
         }
     }
     if agg.summary.ensembles.len() > 1 {
@@ -608,6 +626,34 @@ fn pdf_peak(edges: &[f64], pdf: &[f64]) -> f64 {
         Some(i) if pdf[i] > 0.0 => 0.5 * (edges[i] + edges[i + 1]),
         _ => f64::NAN,
     }
+}
+
+/// Under a fit, how many of its points are drifting (empty when none is).
+fn fit_drift_line(agg: &Aggregate, e: &EnsembleTable, a: &FitAttempt) -> String {
+    let (Some(st), Ok(_)) = (&agg.summary.stationarity, &a.result) else {
+        return String::new();
+    };
+    let Some(ei) = agg
+        .summary
+        .ensembles
+        .iter()
+        .position(|x| x.label == e.label)
+    else {
+        return String::new();
+    };
+    let u: Vec<f64> = (0..e.u_star.len())
+        .filter(|&i| e.q_mean[i].is_finite() && e.q_sem[i].is_finite())
+        .filter(|&i| a.range.contains(e.u_star[i]))
+        .map(|i| e.u_star[i])
+        .collect();
+    let n = stationarity::drifting_in(st, e, ei, &u);
+    if n == 0 {
+        return String::new();
+    }
+    format!(
+        "      {n} of its {} points drifting (kept in the fit; their q_sat is the mean over a bed still changing)\n",
+        u.len()
+    )
 }
 
 fn fit_line(a: &FitAttempt) -> String {

@@ -1,7 +1,7 @@
 //! From job files to numbers: the small statistics every caller shares ([`stats`]),
 //! ensembles over seeds and the `sweep aggregate` command ([`aggregate`]), the flux-law
 //! fits ([`fit`]), each ensemble's headline figures ([`headline`]), the creep/saltation split across u* ([`regimes`]), the bursts in each
-//! job's q(t) ([`bursts`]), the movie clips a report shows ([`movies`]) and the two thresholds of a continuation sweep's branches ([`thresholds`]), the point-by-point
+//! job's q(t) ([`bursts`]), the movie clips a report shows ([`movies`]) and the two thresholds of a continuation sweep's branches ([`thresholds`]), which q_sat are steady ([`stationarity`]), the point-by-point
 //! comparison of two sweeps, the bias test of a numerical shortcut ([`compare`]).
 //!
 //! Reads job files through [`crate::store`] and writes `summary.h5` through it; draws
@@ -14,6 +14,7 @@ pub mod fit;
 pub mod headline;
 pub mod movies;
 pub mod regimes;
+pub mod stationarity;
 pub mod stats;
 pub mod thresholds;
 pub mod window;

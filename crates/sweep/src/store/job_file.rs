@@ -16,7 +16,7 @@ use crate::atomic;
 use hdf5::File;
 use sediment_core::{
     BedGrain, BedState, HopSplit, MovieFrames, RegimeSeries, RunOutput, SegregationSeries,
-    StopReason, StopRecord,
+    Stationarity, StopReason, StopRecord,
 };
 use std::path::Path;
 
@@ -66,6 +66,10 @@ pub struct JobRecord {
     pub transient_length: f64,
     /// How the run ended (group `stop`).
     pub stop: StopRecord,
+    /// The stationarity test of the steady part (group `stationarity`; `None`: absent, as
+    /// in job files written before it: [`crate::analyze::aggregate`] then recomputes it
+    /// from `flux/q`).
+    pub stationarity: Option<Stationarity>,
     /// q(t) sample times.
     pub flux_t: Vec<f64>,
     /// q(t).
@@ -182,6 +186,7 @@ fn write_contents(file: &File, meta: &JobMeta, out: &RunOutput) -> hdf5::Result<
     write_regimes(file, out)?;
     write_segregation(file, out)?;
     write_steady(file, out)?;
+    write_stationarity(file, out)?;
     write_stop(file, out)?;
     write_frames(file, out)
 }
@@ -519,6 +524,63 @@ fn write_steady(file: &File, out: &RunOutput) -> hdf5::Result<()> {
     }
 }
 
+/// The stationarity test, when the run has one (the group is empty otherwise).
+fn write_stationarity(file: &File, out: &RunOutput) -> hdf5::Result<()> {
+    let g = schema_group(file, &s::STATIONARITY)?;
+    let Some(st) = &out.stationarity else {
+        return Ok(());
+    };
+    put_f64(&g, &s::STATIONARITY_MEAN_FIRST, st.mean_first)?;
+    put_f64(&g, &s::STATIONARITY_MEAN_LAST, st.mean_last)?;
+    put_f64(&g, &s::STATIONARITY_DIFFERENCE, st.difference)?;
+    put_f64(&g, &s::STATIONARITY_DIFFERENCE_ERR, st.difference_err)?;
+    put_f64(&g, &s::STATIONARITY_Z, st.z)?;
+    put_f64(&g, &s::STATIONARITY_P_VALUE, st.p_value)?;
+    put_f64(&g, &s::STATIONARITY_Z_THRESHOLD, st.z_threshold)?;
+    put_str(&g, &s::STATIONARITY_VERDICT, st.verdict())?;
+    put_f64(&g, &s::STATIONARITY_TAU_INT, st.tau_int)?;
+    put_f64(&g, &s::STATIONARITY_WINDOW, st.window)?;
+    put_u64(
+        &g,
+        &s::STATIONARITY_WINDOW_FOUND,
+        u64::from(st.window_found),
+    )?;
+    put_f64(&g, &s::STATIONARITY_Q_SAT_ERR_IAT, st.q_sat_err_iat)?;
+    put_str(&g, &s::STATIONARITY_METHOD, &st.method)
+}
+
+/// The stationarity test of a job file (`None`: the group is absent or incomplete, and
+/// aggregation tests the series itself). The first steady sample is the steady group's.
+fn read_stationarity(file: &File) -> hdf5::Result<Option<Stationarity>> {
+    let Ok(g) = file.group(s::STATIONARITY.path) else {
+        return Ok(None);
+    };
+    if s::STATIONARITY.attrs.iter().any(|o| g.attr(o.name).is_err()) {
+        return Ok(None);
+    }
+    let steady = file.group(s::STEADY.path)?;
+    let first = match steady.attr(s::STEADY_FIRST_STEADY_SAMPLE.name) {
+        Ok(_) => get_u64(&steady, &s::STEADY_FIRST_STEADY_SAMPLE)? as usize,
+        Err(_) => 0,
+    };
+    Ok(Some(Stationarity {
+        mean_first: get_f64(&g, &s::STATIONARITY_MEAN_FIRST)?,
+        mean_last: get_f64(&g, &s::STATIONARITY_MEAN_LAST)?,
+        difference: get_f64(&g, &s::STATIONARITY_DIFFERENCE)?,
+        difference_err: get_f64(&g, &s::STATIONARITY_DIFFERENCE_ERR)?,
+        z: get_f64(&g, &s::STATIONARITY_Z)?,
+        p_value: get_f64(&g, &s::STATIONARITY_P_VALUE)?,
+        z_threshold: get_f64(&g, &s::STATIONARITY_Z_THRESHOLD)?,
+        steady: get_str(&g, &s::STATIONARITY_VERDICT)? == "steady",
+        tau_int: get_f64(&g, &s::STATIONARITY_TAU_INT)?,
+        window: get_f64(&g, &s::STATIONARITY_WINDOW)?,
+        window_found: get_u64(&g, &s::STATIONARITY_WINDOW_FOUND)? != 0,
+        q_sat_err_iat: get_f64(&g, &s::STATIONARITY_Q_SAT_ERR_IAT)?,
+        first_steady_sample: first,
+        method: get_str(&g, &s::STATIONARITY_METHOD)?,
+    }))
+}
+
 fn write_stop(file: &File, out: &RunOutput) -> hdf5::Result<()> {
     let g = schema_group(file, &s::STOP)?;
     let st = &out.stop;
@@ -670,6 +732,7 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
             q_sat_stderr: get_f64(&steady, &s::STEADY_Q_SAT_STDERR)?,
             transient_length: get_f64(&steady, &s::STEADY_TRANSIENT_LENGTH)?,
             stop: read_stop(&file)?,
+            stationarity: read_stationarity(&file)?,
             flux_t: get_f64s(&flux, &s::FLUX_T)?,
             flux_q: get_f64s(&flux, &s::FLUX_Q)?,
             pdf: sum_rows(&density, pdf_edges.len().saturating_sub(1)),
@@ -763,6 +826,22 @@ pub(crate) mod tests {
                 q_sat: 0.25,
                 q_sat_stderr: 0.01,
                 transient_length: 0.5,
+                first_steady_sample: 1,
+                method: "test".into(),
+            }),
+            stationarity: Some(sediment_core::Stationarity {
+                mean_first: 0.2,
+                mean_last: 0.3,
+                difference: 0.1,
+                difference_err: 0.025,
+                z: 4.0,
+                p_value: 6.3e-5,
+                z_threshold: 3.0,
+                steady: false,
+                tau_int: 0.3,
+                window: 1.2,
+                window_found: true,
+                q_sat_err_iat: 0.02,
                 first_steady_sample: 1,
                 method: "test".into(),
             }),
@@ -930,11 +1009,30 @@ pub(crate) mod tests {
         assert_eq!(r.stop, output().stop);
         assert!(r.stop.converged());
         assert_eq!(read_job_stop(&p).unwrap(), output().stop);
+        assert_eq!(r.stationarity, output().stationarity);
         assert_eq!(
             std::fs::read_dir(&d).unwrap().count(),
             1,
             "no temporary left"
         );
+    }
+
+    #[test]
+    fn a_job_file_without_the_stationarity_test_validates_and_reads_none() {
+        let d = scratch("no-stationarity");
+        let p = d.join("j.h5");
+        let mut out = output();
+        out.stationarity = None;
+        write_job(&p, &meta(), &out).unwrap();
+        validate_job(&p, "abc").unwrap();
+        let f = File::open(&p).unwrap();
+        assert!(f
+            .group(s::STATIONARITY.path)
+            .unwrap()
+            .attr_names()
+            .unwrap()
+            .is_empty());
+        assert_eq!(read_job(&p).unwrap().stationarity, None);
     }
 
     #[test]

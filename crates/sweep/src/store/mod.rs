@@ -24,7 +24,7 @@ pub use job_file::{
 };
 pub use summary::{
     group_name, headline_col, read_summary, write_summary, EnsembleTable, FitRecord, HeadlineRow,
-    RegimesTable, SplitTable, Summary, SummaryJobs,
+    RegimesTable, SplitTable, StationarityTables, Summary, SummaryJobs,
 };
 
 use hdf5::types::{FloatSize, IntSize, TypeDescriptor, VarLenUnicode};
@@ -751,6 +751,7 @@ pub(crate) mod schema_tests {
                 values: std::array::from_fn(|k| if k == 3 { nan } else { k as f64 * 0.5 }),
             }],
             bursts: None,
+            stationarity: None,
             thresholds: Vec::new(),
         }
     }

@@ -344,6 +344,56 @@ pub const STEADY: GroupSchema = GroupSchema {
     ],
 };
 
+// The stationarity test of q's steady part (sediment_core::stationarity). All optional,
+// so the group may be absent: job files written before the test existed, or a steady part
+// too short to test (aggregation recomputes the test from `flux/q` where it is absent).
+/// Mean q over the first third of the steady part.
+pub const STATIONARITY_MEAN_FIRST: Object = opt("mean_first", F64);
+/// Mean q over the last third of the steady part.
+pub const STATIONARITY_MEAN_LAST: Object = opt("mean_last", F64);
+/// `mean_last - mean_first`.
+pub const STATIONARITY_DIFFERENCE: Object = opt("difference", F64);
+/// Its error from the long-run variance (integrated autocorrelation time).
+pub const STATIONARITY_DIFFERENCE_ERR: Object = opt("difference_err", F64);
+/// `difference / difference_err`.
+pub const STATIONARITY_Z: Object = opt("z", F64);
+/// Two-sided normal tail of `z`.
+pub const STATIONARITY_P_VALUE: Object = opt("p_value", F64);
+/// The verdict's threshold on |z| (`steady.drift_z`).
+pub const STATIONARITY_Z_THRESHOLD: Object = opt("z_threshold", F64);
+/// `steady` (|z| <= z_threshold) or `drifting`.
+pub const STATIONARITY_VERDICT: Object = opt("verdict", Str);
+/// Integrated autocorrelation time of q over the steady part (t0).
+pub const STATIONARITY_TAU_INT: Object = opt("tau_int", F64);
+/// Sokal's window (t0).
+pub const STATIONARITY_WINDOW: Object = opt("window", F64);
+/// 1 if the window was found below its cap (0: tau_int is a lower bound).
+pub const STATIONARITY_WINDOW_FOUND: Object = opt("window_found", U64);
+/// The error of q_sat from tau_int (beside `steady/q_sat_stderr`, the batch-means one).
+pub const STATIONARITY_Q_SAT_ERR_IAT: Object = opt("q_sat_err_iat", F64);
+/// The test in words.
+pub const STATIONARITY_METHOD: Object = opt("method", Str);
+/// `stationarity`: is the steady part steady?
+pub const STATIONARITY: GroupSchema = GroupSchema {
+    path: "stationarity",
+    datasets: &[],
+    attrs: &[
+        STATIONARITY_MEAN_FIRST,
+        STATIONARITY_MEAN_LAST,
+        STATIONARITY_DIFFERENCE,
+        STATIONARITY_DIFFERENCE_ERR,
+        STATIONARITY_Z,
+        STATIONARITY_P_VALUE,
+        STATIONARITY_Z_THRESHOLD,
+        STATIONARITY_VERDICT,
+        STATIONARITY_TAU_INT,
+        STATIONARITY_WINDOW,
+        STATIONARITY_WINDOW_FOUND,
+        STATIONARITY_Q_SAT_ERR_IAT,
+        STATIONARITY_METHOD,
+    ],
+};
+
 /// The rule that ended the run (`max_time`, `rel_err`, `abs_err`).
 pub const STOP_REASON: Object = req("reason", Str);
 /// Simulated time reached (t0).

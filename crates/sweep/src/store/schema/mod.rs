@@ -123,6 +123,7 @@ pub const JOB_FILE: &[GroupSchema] = &[
     job::REGIMES,
     job::SEGREGATION,
     job::STEADY,
+    job::STATIONARITY,
     job::STOP,
     job::FRAMES,
     job::FINAL_STATE,

@@ -23,6 +23,9 @@ pub const BURST_SETTLE: Object = opt("burst_settle", F64);
 pub const BURST_MERGE_GAP: Object = opt("burst_merge_gap", F64);
 /// Edges of the waiting-time histogram's bins (t0), shared by every ensemble.
 pub const BURST_WAITING_EDGES: Object = opt("burst_waiting_edges", F64s);
+/// The stationarity test's threshold on |z| (`steady.drift_z` of the jobs; NaN if they
+/// differ). Optional: summaries aggregated before the test lack every stationarity object.
+pub const STATIONARITY_Z_THRESHOLD: Object = opt("stationarity_z_threshold", F64);
 /// Root: which sweep, how complete, and the burst rule.
 pub const ROOT: GroupSchema = GroupSchema {
     path: "",
@@ -37,6 +40,7 @@ pub const ROOT: GroupSchema = GroupSchema {
         BURST_SETTLE,
         BURST_MERGE_GAP,
         BURST_WAITING_EDGES,
+        STATIONARITY_Z_THRESHOLD,
     ],
 };
 
@@ -68,6 +72,19 @@ pub const WALL_SECONDS: Object = req("wall_seconds", F64s);
 pub const ENGINE_VERSION: Object = req("engine_version", Strs);
 /// Git commit of the binary that ran each job.
 pub const GIT_COMMIT: Object = req("git_commit", Strs);
+// The stationarity test per job (sediment_core::stationarity; recomputed from flux/q for
+// job files written before it).
+/// z of the split-window drift test (NaN: steady part too short to test).
+pub const JOB_STATIONARITY_Z: Object = opt("stationarity_z", F64s);
+/// Its two-sided p-value.
+pub const JOB_STATIONARITY_P: Object = opt("stationarity_p", F64s);
+/// 1: steady (|z| <= the threshold); 0: drifting or untested.
+pub const JOB_STATIONARITY_STEADY: Object = opt("stationarity_steady", U64s);
+/// The error of q_sat from q's integrated autocorrelation time (beside `q_sat_stderr`,
+/// the batch-means error).
+pub const JOB_Q_SAT_ERR_IAT: Object = opt("q_sat_err_iat", F64s);
+/// q's integrated autocorrelation time over the steady part (t0).
+pub const JOB_TAU_INT: Object = opt("tau_int", F64s);
 /// The burst threshold q_b used per job (NaN: no sample after settle).
 pub const JOB_BURST_THRESHOLD: Object = opt("burst_threshold", F64s);
 /// The median m of each job's considered samples.
@@ -120,6 +137,11 @@ pub const JOBS: GroupSchema = GroupSchema {
         JOB_BURST_TIME_FRACTION,
         JOB_BURST_INTERMITTENT,
         JOB_BURST_CENSORED,
+        JOB_STATIONARITY_Z,
+        JOB_STATIONARITY_P,
+        JOB_STATIONARITY_STEADY,
+        JOB_Q_SAT_ERR_IAT,
+        JOB_TAU_INT,
     ],
     attrs: &[],
 };
@@ -298,6 +320,13 @@ pub const ENS_BURST_FLUX_SHARE_SEM: Object = opt("burst_flux_share_sem", F64s);
 pub const ENS_BURST_DURATION_MEAN: Object = opt("burst_duration_mean", F64s);
 /// Their waiting times pooled: counts, u* × bins of `burst_waiting_edges`.
 pub const ENS_BURST_WAITING_HIST: Object = opt("burst_waiting_hist", F64Matrix);
+// The stationarity test per u*, over the seeds.
+/// Seeds whose steady part passes the test.
+pub const ENS_N_STEADY: Object = opt("n_steady", U64s);
+/// Stouffer's combination of the seeds' z: Σ z / √k over the k tested seeds (NaN: none).
+pub const ENS_STATIONARITY_Z_COMBINED: Object = opt("stationarity_z_combined", F64s);
+/// Mean over the seeds of the per-run error of q_sat from τ_int (`jobs/q_sat_err_iat`).
+pub const ENS_Q_ERR_IAT_MEAN: Object = opt("q_err_iat_mean", F64s);
 /// The objects of one flux split in `ensemble/<e>` (datasets, then attributes).
 #[derive(Debug, Clone, Copy)]
 pub struct SplitNames {
@@ -450,6 +479,9 @@ pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         ENS_BURST_FLUX_SHARE_SEM,
         ENS_BURST_DURATION_MEAN,
         ENS_BURST_WAITING_HIST,
+        ENS_N_STEADY,
+        ENS_STATIONARITY_Z_COMBINED,
+        ENS_Q_ERR_IAT_MEAN,
     ],
     attrs: &[
         ENS_SALTATION_ONSET_U_STAR,
