@@ -19,7 +19,7 @@
 pub mod html;
 
 use crate::analyze::aggregate::{self, range_text};
-use crate::analyze::{headline, regimes};
+use crate::analyze::{headline, regimes, stationarity};
 use crate::atomic;
 use crate::define::Expanded;
 use crate::figures;
@@ -464,7 +464,20 @@ impl Page<'_> {
 
     fn ensembles(&self, b: &mut String) {
         b.push_str("<h2 id=\"ensembles\">Ensembles</h2>\n<p class=\"note\">Per u*: the mean saturated flux over the seeds with a steady state ± its standard error, then every per-u* column of <code>summary.h5</code> (group <code>ensemble/&lt;e&gt;</code> and any other <code>&lt;group&gt;/&lt;e&gt;</code>; README, <em>HDF5 layout</em>).</p>\n");
-        for (e, cols) in self.summary.ensembles.iter().zip(self.ensemble_columns) {
+        if let Some(st) = &self.summary.stationarity {
+            let _ = writeln!(
+                b,
+                "<p class=\"note\">{DRIFTING} marks a drifting point: its seeds' stationarity tests (mean q over the last third of the steady part against the first third, over its error from q's integrated autocorrelation time) combine to |Z| = |Σ z| / √seeds &gt; {} (<code>n_steady</code>: seeds that pass alone; <code>stationarity_z_combined</code>: Z). Its q_sat is the mean over a bed still changing; the fits keep it (docs/fits-and-plots.md).</p>",
+                num(st.z_threshold)
+            );
+        }
+        for (ei, (e, cols)) in self
+            .summary
+            .ensembles
+            .iter()
+            .zip(self.ensemble_columns)
+            .enumerate()
+        {
             let shown: Vec<&Column> = cols
                 .iter()
                 .filter(|c| {
@@ -477,10 +490,11 @@ impl Page<'_> {
             header.extend(titles.iter().map(String::as_str));
             let rows: Vec<Vec<Cell>> = (0..e.u_star.len())
                 .map(|i| {
-                    let mut row = vec![
-                        Cell::number(&num(e.u_star[i])),
-                        Cell::number(&pm(e.q_mean[i], e.q_sem[i])),
-                    ];
+                    let mut q = Cell::number(&pm(e.q_mean[i], e.q_sem[i]));
+                    if self.drifting(ei, i) {
+                        q.html.push_str(&format!(" {DRIFTING}"));
+                    }
+                    let mut row = vec![Cell::number(&num(e.u_star[i])), q];
                     row.extend(shown.iter().map(|c| column_cell(&c.values, i)));
                     row
                 })
@@ -574,9 +588,23 @@ impl Page<'_> {
                 Vec::new()
             };
             if !series.is_empty() {
+                let ei = self
+                    .summary
+                    .ensembles
+                    .iter()
+                    .position(|x| x.label == e.label)
+                    .unwrap_or(0);
+                let drifting: Vec<String> = (0..e.u_star.len())
+                    .filter(|&i| self.drifting(ei, i))
+                    .map(|i| format!("flux_t_{key}_u{}", e.u_star[i]))
+                    .collect();
                 b.push_str("<div class=\"grid\">\n");
                 for (stem, svg) in series {
-                    figure(b, stem, svg);
+                    if drifting.contains(stem) {
+                        figure_noted(b, stem, svg, &format!("{DRIFTING} drifting"));
+                    } else {
+                        figure(b, stem, svg);
+                    }
                 }
                 b.push_str("</div>\n");
             }
@@ -626,7 +654,23 @@ impl Page<'_> {
                     Cell::number(&num(st.u_star)),
                     Cell::number(&st.seed_index.to_string()),
                     state,
-                    Cell::number(&k.map_or("—".into(), |k| pm(s.q_sat[k], s.q_sat_stderr[k]))),
+                    {
+                        let mut c = Cell::number(
+                            &k.map_or("—".into(), |k| pm(s.q_sat[k], s.q_sat_stderr[k])),
+                        );
+                        let drifting =
+                            self.summary
+                                .stationarity
+                                .as_ref()
+                                .zip(k)
+                                .is_some_and(|(st, k)| {
+                                    st.jobs.steady[k] == 0 && st.jobs.z[k].is_finite()
+                                });
+                        if drifting {
+                            c.html.push_str(&format!(" {DRIFTING}"));
+                        }
+                        c
+                    },
                     Cell::number(&f(&s.transient_length)),
                     Cell::number(&f(&s.t_stop)),
                     Cell::number(&f(&s.wall_seconds)),
@@ -729,6 +773,29 @@ fn belongs_to(stem: &str, prefix: &str, key: &str) -> bool {
         return false;
     };
     rest == key || rest.strip_prefix(key).is_some_and(|r| r.starts_with('_'))
+}
+
+/// The mark of a drifting point or job in the report's tables and q(t) captions.
+const DRIFTING: &str = "<span class=\"drifting\" title=\"the stationarity test calls the steady part drifting\">⚠</span>";
+
+impl Page<'_> {
+    /// Whether point `i` of ensemble number `e` is drifting (false in a summary without
+    /// the test).
+    fn drifting(&self, e: usize, i: usize) -> bool {
+        self.summary
+            .stationarity
+            .as_ref()
+            .is_some_and(|st| stationarity::drifting(&st.ensembles[e], i, st.z_threshold))
+    }
+}
+
+/// A figure whose caption carries `note` (HTML) after its file name.
+fn figure_noted(b: &mut String, stem: &str, svg: &str, note: &str) {
+    let _ = writeln!(
+        b,
+        "<figure id=\"fig-{0}\">\n{svg}\n<figcaption><code>plots/{0}.svg</code> {note}</figcaption>\n</figure>",
+        esc(stem)
+    );
 }
 
 fn figure(b: &mut String, stem: &str, svg: &str) {
