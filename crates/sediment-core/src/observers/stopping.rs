@@ -30,6 +30,13 @@
 //! it is never below the reported error, a stopped run's reported `q_sat_stderr` meets the
 //! target too.
 //!
+//! With `stop.require_stationary` the rule asks two more things of the steady part: that it
+//! passes the stationarity test ([`crate::stationarity`]: the means of its last and first
+//! thirds within `steady.drift_z` errors of each other), and that the error from q's
+//! integrated autocorrelation time (`q_sat_err_iat`), which sees correlations longer than
+//! the batches, meets the target too. A run whose q still falls as its bed ages then goes
+//! on (to `run.t_end` at most) instead of stopping on a small batch-means error.
+//!
 //! Checks happen every `stop.check_interval` (rounded to whole drag intervals: sync points
 //! are where the engine can stop) and at `run.t_end`, so a run that reaches `run.t_end`
 //! with the rule on was checked there and missed the target ([`StopReason::MaxTime`]).
@@ -45,6 +52,7 @@
 
 use crate::output::{FluxSeries, SteadyState, StopReason, StopRecord};
 use crate::scenario::{Scenario, SteadyConfig};
+use crate::stationarity;
 use crate::steady;
 
 /// The adaptive rule resolved from a scenario.
@@ -57,6 +65,7 @@ pub struct Rule {
     every: u64,
     dt_sample: f64,
     steady: SteadyConfig,
+    require_stationary: bool,
 }
 
 /// What one check found.
@@ -73,6 +82,8 @@ pub struct Check {
     pub error: f64,
     /// The error target max(target_rel_err · |q_sat|, abs_err) (NaN without analysis).
     pub target: f64,
+    /// The stationarity test of the steady part (`None`: not asked for, or too short).
+    pub stationarity: Option<crate::output::Stationarity>,
     /// The rule that is met, if the run may stop.
     pub verdict: Option<StopReason>,
 }
@@ -88,6 +99,7 @@ impl Rule {
             every: ((st.check_interval / s.drag.interval).round() as u64).max(1),
             dt_sample: s.run.sample_interval,
             steady: s.steady.clone(),
+            require_stationary: st.require_stationary,
         })
     }
 
@@ -105,6 +117,7 @@ impl Rule {
                 steady_duration: 0.0,
                 error: f64::NAN,
                 target: f64::NAN,
+                stationarity: None,
                 verdict: None,
             };
         };
@@ -120,12 +133,27 @@ impl Rule {
             coarse_batches(self.steady.batches),
         )
         .map_or(f64::INFINITY, |(_, se)| se);
-        let error = st.q_sat_stderr.max(coarse);
+        let stationarity = self
+            .require_stationary
+            .then(|| {
+                stationarity::test(
+                    &q[st.first_steady_sample..],
+                    self.dt_sample,
+                    self.steady.drift_z,
+                    st.first_steady_sample,
+                )
+            })
+            .flatten();
+        // Asked for, the test must exist (a steady part of 30 samples at least) and pass.
+        let stationary =
+            !self.require_stationary || stationarity.as_ref().is_some_and(|t| t.steady);
+        let iat = stationarity.as_ref().map_or(0.0, |t| t.q_sat_err_iat);
+        let error = st.q_sat_stderr.max(coarse).max(iat);
         let rel = self.target_rel_err * st.q_sat.abs();
         let target = rel.max(self.abs_err);
         // A zero target is no target: a series that is exactly zero has zero error but no
         // relative error, and `abs_err = 0` means "no floor".
-        let verdict = if !(transient_over && long_enough) {
+        let verdict = if !(transient_over && long_enough && stationary) {
             None
         } else if rel > 0.0 && error <= rel {
             Some(StopReason::RelErr)
@@ -140,23 +168,34 @@ impl Rule {
             steady_duration,
             error,
             target,
+            stationarity,
             verdict,
         }
     }
 
     fn describe(&self, s: &Scenario) -> String {
+        let stationary = if self.require_stationary {
+            format!(
+                "; and the steady part passes the stationarity test (|z| <= {}), the error of \
+                 q_sat from tau_int also meeting the target",
+                self.steady.drift_z
+            )
+        } else {
+            String::new()
+        };
         format!(
             "adaptive: stop once the transient is over (MSER cut inside its search range), \
              the steady part lasts >= {} t0, and the larger of the batch-means errors of q_sat \
              with {} and {} batches is <= max({} |q_sat|, {} l0^2/t0); \
-             checked every {} t0 and at run.t_end = {} t0",
+             checked every {} t0 and at run.t_end = {} t0{}",
             self.min_steady,
             self.steady.batches,
             coarse_batches(self.steady.batches),
             self.target_rel_err,
             self.abs_err,
             self.every as f64 * s.drag.interval,
-            s.run.t_end
+            s.run.t_end,
+            stationary
         )
     }
 }
@@ -304,6 +343,45 @@ mod tests {
         );
         assert!(!c.transient_over, "{c:?}");
         assert_eq!(c.verdict, None);
+    }
+
+    fn stationary_rule(rel: f64, min_steady: f64) -> Rule {
+        let mut s = Scenario::default();
+        s.stop.enabled = true;
+        s.stop.target_rel_err = rel;
+        s.stop.abs_err = 0.0;
+        s.stop.min_steady = min_steady;
+        s.stop.require_stationary = true;
+        Rule::from_scenario(&s).unwrap()
+    }
+
+    #[test]
+    fn a_slow_drift_inside_the_steady_part_waits_for_the_test() {
+        // A fall of 5 % over 1000 samples of white noise of sd 1 around 10: MSER keeps
+        // nearly all of it (the fall is small against a batch's noise), the errors meet a
+        // 2 % target, but the thirds' means differ by ≈ 0.33 against an error of
+        // √(2/333) ≈ 0.08: z ≈ −4.
+        let q: Vec<f64> = series(1000, 0.0, 1.0, 8)
+            .iter()
+            .enumerate()
+            .map(|(i, e)| 10.0 - 0.5 * i as f64 / 1000.0 + e)
+            .collect();
+        let plain = rule(0.02, 0.0, 10.0).check(&q);
+        assert!(plain.transient_over, "{plain:?}");
+        assert_eq!(plain.verdict, Some(StopReason::RelErr), "{plain:?}");
+        let c = stationary_rule(0.02, 10.0).check(&q);
+        let t = c.stationarity.as_ref().unwrap();
+        assert!(!t.steady && t.z < -3.0, "{t:?}");
+        assert_eq!(c.verdict, None, "{c:?}");
+    }
+
+    #[test]
+    fn a_stationary_series_passes_the_test_and_stops() {
+        let q = series(600, 10.0, 1.0, 9);
+        let c = stationary_rule(0.02, 10.0).check(&q);
+        assert!(c.stationarity.as_ref().unwrap().steady, "{c:?}");
+        assert_eq!(c.verdict, Some(StopReason::RelErr), "{c:?}");
+        assert!(c.error >= c.stationarity.as_ref().unwrap().q_sat_err_iat);
     }
 
     #[test]

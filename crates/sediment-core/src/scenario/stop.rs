@@ -26,6 +26,11 @@ pub struct Stop {
     /// Simulated time between checks (t0), >= `drag.interval`; rounded to a whole number of
     /// drag intervals, since checks happen at sync points.
     pub check_interval: f64,
+    /// Also require the steady part to pass the stationarity test (|z| ≤ `steady.drift_z`,
+    /// [`crate::stationarity`]) and compare the target with the larger of the batch-means
+    /// errors and the error from q's integrated autocorrelation time. Off by default, which
+    /// keeps the rule (and every run it stopped) as it was.
+    pub require_stationary: bool,
 }
 
 impl Default for Stop {
@@ -36,6 +41,7 @@ impl Default for Stop {
             abs_err: 1e-3,
             min_steady: 50.0,
             check_interval: 1.0,
+            require_stationary: false,
         }
     }
 }
