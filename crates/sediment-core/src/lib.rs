@@ -250,6 +250,11 @@
 //! the mean after it and its standard error comes from batch means with 20 batches
 //! (Schmeiser 1982). Histograms and profiles are averaged over the same steady part.
 //! [`steady::analyze`] is the same analysis as a standalone function of any series.
+//! Whether the steady part is steady is [`stationarity`]'s test, also run at the end of every
+//! run ([`RunOutput::stationarity`]): the means of its last and first thirds over the error
+//! of their difference from q's integrated autocorrelation time (Sokal's window), z, with
+//! the verdict `drifting` when |z| > `steady.drift_z` (3); and the error of q_sat from that
+//! autocorrelation time, `q_sat_err_iat`, beside the batch-means `q_sat_stderr`.
 //!
 //! **Fluxes come from displacements** ([`displacement`]; `observe.flux_velocity`, default
 //! `interval_mean`). Every flux an observer reports (q, its height profile, its split into
@@ -330,6 +335,8 @@
 //!   The error is the larger of the reported batch-means error and one from batches four
 //!   times longer, since a short run has short batches and batch means then underestimate
 //!   the error.
+//! - with `stop.require_stationary`: the steady part passes the stationarity test (below),
+//!   and the error from q's integrated autocorrelation time meets the target too.
 //!
 //! The absolute floor `abs_err` (l0²/t0) is what lets a run with q_sat ≈ 0 (below
 //! threshold) stop, since no relative target can be met there; with the defaults it takes
@@ -355,7 +362,8 @@
 //! | `grains.init` | `bed`, six layers, speed 0.01 | N = layers × round(L / mean d); seeded deposition, each grain at the lowest of 16 random x positions, 10⁻³ d clearance |
 //! | sizes | exactly round(0.2 N) large grains, shuffled by the seed | fixes the mixture across seeds |
 //! | `steady.mser_batch`, `steady.batches` | 5, 20 | MSER-5 and Schmeiser's 10–30 batches |
-//! | `stop` | off; on: `target_rel_err` 0.02, `abs_err` 10⁻³ l0²/t0, `min_steady` 50 t0, `check_interval` 1 t0 | off leaves every run as it was. The floor takes over where 2 % of q_sat is below 10⁻³ (q_sat < 0.05: creep at most). Above threshold the steady part, not the 2 % target, sets the stop: a short steady part carries the slow relaxation after the transient into q_sat, and 50 t0 is where that bias fell to about the noise (BENCHMARKS.md, "Adaptive run length"). A check costs microseconds, so 1 t0 keeps the overshoot small |
+//! | `steady.drift_z` | 3 | the stationarity test's threshold on \|z\| ([`stationarity`]): 0.27 % two-sided for a normal z; measured 1.0 % on AR(1) series of 50 τ and 3–8 % (68 %) on the model's saltating beds, whose q still relaxes after the MSER cut (BENCHMARKS.md, *Stationarity test*) |
+//! | `stop` | off; on: `target_rel_err` 0.02, `abs_err` 10⁻³ l0²/t0, `min_steady` 50 t0, `check_interval` 1 t0, `require_stationary` false | off leaves every run as it was. The floor takes over where 2 % of q_sat is below 10⁻³ (q_sat < 0.05: creep at most). Above threshold the steady part, not the 2 % target, sets the stop: a short steady part carries the slow relaxation after the transient into q_sat, and 50 t0 is where that bias fell to about the noise (BENCHMARKS.md, "Adaptive run length"). A check costs microseconds, so 1 t0 keeps the overshoot small |
 //! | `observe.pdf` bins | 80 over −2.125 … 17.875 l0/t0 (a bin centred on 0) | out-of-range samples are counted, not dropped silently; put a bin centre, not an edge, at 0 ([`scenario::PdfConfig`]) |
 //! | `sleep.policy` | `off` (the model); `stillness` in the production preset | see *Sleeping grains* and BENCHMARKS.md, *Fast default* |
 //! | `sleep.policy.stillness` | `window` 100 sync points, `displacement` 0.01 l0, `contact_gap` 0.01 l0, `bounce_speed` 0.01 l0/t0 | 1 t0 of stillness; 2 % of a small diameter, far above TC rattling (≈ g·t_c² a bounce) and far below a creeping grain's travel over the window; the gap ≥ a woken grain's fall over one Δt_d (6·10⁻⁴) so a wake reaches the next layer; the floor makes a resting grain's hops off sleepers 40× rarer at t_c = 10⁻⁵ ([`scenario::Stillness`]) |

@@ -16,7 +16,7 @@
 //!   of them). The window is capped at a quarter of a segment; a series whose window is not
 //!   found below the cap (correlations longer than about a twentieth of the series) is
 //!   flagged (`window_found = false`) and its τ_int is a lower bound;
-//! - **the split-window drift test** ([`test`]): the difference D = x̄_last − x̄_first of the
+//! - **the split-window drift test** ([`drift_test`]): the difference D = x̄_last − x̄_first of the
 //!   means of the last and first thirds of the steady part, over its error
 //!   σ_D = √(S (1/n_first + 1/n_last)), with S = σ² τ_int the long-run variance of the
 //!   residuals about the steady part's least-squares line (so a drift does not inflate its
@@ -40,7 +40,7 @@ use crate::steady;
 /// Sokal's window constant c: the window is the smallest M with M ≥ c τ_int(M).
 pub const WINDOW_C: f64 = 4.0;
 
-/// Fewest samples [`test`] analyses (ten per third).
+/// Fewest samples [`drift_test`] analyses (ten per third).
 pub const MIN_SAMPLES: usize = 30;
 
 /// The integrated autocorrelation time of a series and the long-run variance it implies.
@@ -162,7 +162,7 @@ pub fn two_sided_p(z: f64) -> f64 {
 /// The drift test of a steady part `x` sampled every `dt` (see the module doc), with
 /// verdict threshold `drift_z` on |z|. `first_sample` is recorded as given (where `x`
 /// starts in its run). `None` if `x` has fewer than [`MIN_SAMPLES`] samples.
-pub fn test(x: &[f64], dt: f64, drift_z: f64, first_sample: usize) -> Option<Stationarity> {
+pub fn drift_test(x: &[f64], dt: f64, drift_z: f64, first_sample: usize) -> Option<Stationarity> {
     let n = x.len();
     if n < MIN_SAMPLES {
         return None;
@@ -216,7 +216,7 @@ pub fn method_text(drift_z: f64) -> String {
 /// `cfg` (the cut [`steady::analyze`] makes), with threshold `cfg.drift_z`.
 pub fn analyze(series: &[f64], dt: f64, cfg: &SteadyConfig) -> Option<Stationarity> {
     let first = steady::mser_truncation(series, cfg.mser_batch as usize)?;
-    test(&series[first..], dt, cfg.drift_z, first)
+    drift_test(&series[first..], dt, cfg.drift_z, first)
 }
 
 #[cfg(test)]
@@ -263,7 +263,7 @@ mod tests_support {
                     .enumerate()
                     .map(|(i, v)| v + drift * sd * i as f64 / n as f64)
                     .collect();
-                !test(&x, 0.1, z, 0).unwrap().steady
+                !drift_test(&x, 0.1, z, 0).unwrap().steady
             })
             .count();
         alarms as f64 / draws as f64
@@ -377,7 +377,7 @@ mod tests {
             .enumerate()
             .map(|(i, v)| v + 10.0 - 0.01 * i as f64)
             .collect();
-        let st = test(&x, 0.1, 3.0, 0).unwrap();
+        let st = drift_test(&x, 0.1, 3.0, 0).unwrap();
         assert!(!st.steady && st.z < -3.0, "{st:?}");
         // D is close to the drift between the thirds' centres: −0.01 · 667 = −6.67.
         assert!((st.difference + 6.67).abs() < 0.5, "{st:?}");
@@ -396,7 +396,7 @@ mod tests {
         let (mut iat, mut bm) = (0.0, 0.0);
         for _ in 0..draws {
             let x = ar1(1000, phi, &mut rng);
-            iat += test(&x, 0.1, 3.0, 0).unwrap().q_sat_err_iat;
+            iat += drift_test(&x, 0.1, 3.0, 0).unwrap().q_sat_err_iat;
             bm += steady::batch_means(&x, 20).unwrap().1;
         }
         let (iat, bm) = (iat / draws as f64, bm / draws as f64);
@@ -423,8 +423,8 @@ mod tests {
 
     #[test]
     fn constant_and_short_series() {
-        let st = test(&[2.0; 100], 0.1, 3.0, 0).unwrap();
+        let st = drift_test(&[2.0; 100], 0.1, 3.0, 0).unwrap();
         assert!(st.steady && st.z == 0.0 && st.q_sat_err_iat == 0.0);
-        assert!(test(&[1.0; 29], 0.1, 3.0, 0).is_none());
+        assert!(drift_test(&[1.0; 29], 0.1, 3.0, 0).is_none());
     }
 }

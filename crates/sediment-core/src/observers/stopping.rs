@@ -136,7 +136,7 @@ impl Rule {
         let stationarity = self
             .require_stationary
             .then(|| {
-                stationarity::test(
+                stationarity::drift_test(
                     &q[st.first_steady_sample..],
                     self.dt_sample,
                     self.steady.drift_z,
