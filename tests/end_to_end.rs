@@ -417,6 +417,7 @@ fn synthetic_output(q: f64, sigma: f64) -> RunOutput {
         regimes: None,
         segregation: None,
         frames: None,
+        stationarity: None,
         steady: Some(SteadyState {
             q_sat: q,
             q_sat_stderr: sigma,
