@@ -555,7 +555,11 @@ fn read_stationarity(file: &File) -> hdf5::Result<Option<Stationarity>> {
     let Ok(g) = file.group(s::STATIONARITY.path) else {
         return Ok(None);
     };
-    if s::STATIONARITY.attrs.iter().any(|o| g.attr(o.name).is_err()) {
+    if s::STATIONARITY
+        .attrs
+        .iter()
+        .any(|o| g.attr(o.name).is_err())
+    {
         return Ok(None);
     }
     let steady = file.group(s::STEADY.path)?;
