@@ -4,29 +4,31 @@
 //! Owns two statistics of a series, both pure functions that the engine (end of run), the
 //! adaptive stop rule and the sweep (job files written before the test existed) share:
 //!
-//! - **the integrated autocorrelation time** τ_int = 1 + 2 Σ_{t≥1} ρ(t) (in samples, so that
-//!   the variance of a mean of n samples is σ² τ_int / n), estimated with Sokal's automatic
-//!   window (Sokal 1997, "Monte Carlo methods in statistical mechanics", in *Functional
-//!   Integration*, Plenum, §3: the smallest window M with M ≥ c τ_int(M), c =
-//!   [`WINDOW_C`] = 4, his choice for a roughly exponential decay), from the series' residuals about its own mean or about the means of
-//!   consecutive segments ([`long_run_variance`]). Subtracting a mean of n samples lowers
-//!   every autocovariance by about σ² τ_int / n, so the windowed sum is low by a factor
-//!   1 − (2M + 1)/n; it is divided by that factor (first-order correction, which matters
-//!   here: q's correlation time is 10–30 samples at log u* = 10 and runs hold a few hundred
-//!   of them). The window is capped at a quarter of a segment; a series whose window is not
-//!   found below the cap (correlations longer than about a twentieth of the series) is
-//!   flagged (`window_found = false`) and its τ_int is a lower bound;
-//! - **the split-window drift test** ([`drift_test`]): the difference D = x̄_last − x̄_first of the
-//!   means of the last and first thirds of the steady part, over its error
+//! - **the integrated autocorrelation time** τ_int = 1 + 2 Σ_{t≥1} ρ(t) (in samples, so
+//!   that the variance of a mean of n samples is σ² τ_int / n), estimated with Sokal's
+//!   automatic window (Sokal 1997, "Monte Carlo methods in statistical mechanics", in
+//!   *Functional Integration*, Plenum, §3: the smallest window M with M ≥ c τ_int(M), c =
+//!   [`WINDOW_C`] = 4, his choice for a roughly exponential decay), from the series'
+//!   residuals about its own mean or least-squares line, or about those of consecutive
+//!   segments ([`long_run_variance`]). Each fitted parameter lowers every autocovariance by
+//!   about σ² τ_int / n, so the windowed sum is low by a factor 1 − (2M + 1) p / n for p
+//!   parameters; it is divided by that factor (first order; it matters here: q's
+//!   correlation time is 10–50 samples on the model's beds and a run holds a few hundred of
+//!   them). The window is capped at a quarter of a segment; a series whose window is not
+//!   found below the cap (τ_int above about a sixteenth of the series) is flagged
+//!   (`window_found = false`) and its τ_int is then a lower bound;
+//! - **the split-window drift test** ([`drift_test`]): the difference D = x̄_last − x̄_first
+//!   of the means of the last and first thirds of the steady part, over its error
 //!   σ_D = √(S (1/n_first + 1/n_last)), with S = σ² τ_int the long-run variance of the
-//!   residuals about the steady part's least-squares line (so a drift does not inflate its
-//!   own error: about the mean, a linear drift adds to every lag's covariance and the window
-//!   runs to its cap), and z = D / σ_D. The
-//!   middle third separates the two windows, so their means are nearly independent for a
-//!   correlation time shorter than a third. The verdict is `drifting` when |z| exceeds
-//!   `steady.drift_z` (default 3: a two-sided normal tail of 0.27 %; the rate measured on
-//!   stationary AR(1) series and on the model's saltating beds is in BENCHMARKS.md,
-//!   *Stationarity test*), `steady` otherwise. The p-value is the two-sided normal tail.
+//!   residuals about the steady part's least-squares line (about the plain mean, a drift
+//!   adds to every lag's covariance and the window runs to its cap, so the drift would
+//!   inflate its own error), and z = D / σ_D. The middle third separates the two windows,
+//!   so their means are nearly independent for a correlation time shorter than a third.
+//!   The verdict is `drifting` when |z| exceeds `steady.drift_z` (default 3: a two-sided
+//!   normal tail of 0.27 %; measured 1.0 % on stationary AR(1) series of 50 τ_int, whose
+//!   estimated error scatters, and 4–6 % on the model's saltating beds, whose z scatter
+//!   with sd 1.2–1.3: BENCHMARKS.md, *Stationarity test*), `steady` otherwise. The p-value
+//!   is the two-sided normal tail.
 //!
 //! [`analyze`] applies both to the part of a series after [`steady::mser_truncation`]'s cut
 //! (the same cut as [`steady::analyze`]), and also returns the error of q_sat from τ_int
