@@ -1,13 +1,13 @@
 //! # sediment-core: event-driven hard disks dragged by a fluid
 //!
-//! A 2-D bed of inelastic hard disks (MODEL.md in the project's shared notes) resting on a
+//! A 2-D bed of inelastic hard disks (docs/model.md) resting on a
 //! rough plate and dragged by a prescribed fluid velocity profile. Pure computation: no
 //! files, no terminal. The data flow is
 //! [`Scenario`] → [`Simulation`] → [`RunOutput`] (observables, steady state, counters).
 //!
 //! ```
 //! use sediment_core::{Scenario, Simulation, Profile};
-//! let mut s = Scenario::default();            // MODEL.md's standard scene
+//! let mut s = Scenario::default();            // docs/model.md's standard scene
 //! s.fluid.profile = Profile::Parabolic;
 //! s.fluid.u_star = 1.5;
 //! s.domain.width = 8.0;                       // a small box for the example
@@ -23,9 +23,9 @@
 //!
 //! ## Units and parameters
 //! Lengths in l0, times in t0, every grain has mass 1; g = 12 l0/t0² downwards. Every
-//! parameter of MODEL.md is a field of [`Scenario`] (serde, unknown fields rejected) with
-//! MODEL.md's default; [`Scenario::validate`] names the field and the allowed range of any
-//! bad value. Choices MODEL.md leaves open are parameters too, listed below with the
+//! parameter of docs/model.md is a field of [`Scenario`] (serde, unknown fields rejected) with
+//! docs/model.md's default; [`Scenario::validate`] names the field and the allowed range of any
+//! bad value. Choices docs/model.md leaves open are parameters too, listed below with the
 //! reason for their default.
 //!
 //! ## The scheme
@@ -62,7 +62,7 @@
 //! **Contacts** ([`collision`]): every contact of the model (a pair of grains, the plate,
 //! the surface, a sleeper) lives in one module with its prediction and its velocity rule
 //! side by side, as DynamO's "locals" do; the event loop asks a contact when it is due and
-//! applies its rule. Pairs follow MODEL.md's rule with normal restitution r and tangential
+//! applies its rule. Pairs follow docs/model.md's rule with normal restitution r and tangential
 //! restitution β (β = −1: smooth). **TC model**: each grain remembers its last contact
 //! (walls and sleepers included); if either grain collided less than t_c ago, the contact
 //! is elastic and smooth (r = 1, β = −1) and counted in [`Counters::tc_elastic`].
@@ -85,7 +85,7 @@
 //! (observed slopes 1 and 2 within ±0.15, both laws); `tests/empirical_drag.rs` does the
 //! same for the empirical law against a converged RK4 reference.
 //!
-//! **The empirical law** (`drag.law = "empirical"`, never chosen by `auto`): MODEL.md's
+//! **The empirical law** (`drag.law = "empirical"`, never chosen by `auto`): docs/model.md's
 //! quadratic form with C_D taken from a correlation of the grain Reynolds number
 //! Re = |u_f − v| d/ν, i.e. dv/dt = (3/4)(ρ_f/ρ_p)(C_D(Re)/d)|u_f − v|(u_f − v), with
 //! `drag.density_ratio` ρ_f/ρ_p, `drag.viscosity` ν (l0²/t0) and `drag.cd_model`
@@ -110,7 +110,7 @@
 //! Strang 2; observed 1.01 and 2.00 for each correlation). A kick costs a few logarithms and
 //! exponentials per grain instead of one division.
 //!
-//! *Unit mass.* MODEL.md gives every grain mass 1, but the drag laws are accelerations: the
+//! *Unit mass.* docs/model.md gives every grain mass 1, but the drag laws are accelerations: the
 //! empirical law, like the quadratic one, is the drag force on a sphere of diameter d and
 //! density ρ_p, (1/2)ρ_f C_D (πd²/4)|w|w, divided by that sphere's mass ρ_p πd³/6. So ρ_f/ρ_p
 //! is the only density that enters, the 1/d makes a large grain's drag per unit mass 5/6 of
@@ -291,7 +291,7 @@
 //!   creep), and the steady values over q's steady part add up to q_sat. The criterion
 //!   follows the grain-scale definitions of reptation and saltation by hop height (Durán,
 //!   Claudin & Andreotti 2011; Durán, Andreotti & Claudin 2012); literature in [`regimes`].
-//! - **Hops from the bed** ([`hops`], MODEL.md's reading and the lead criterion by
+//! - **Hops from the bed** ([`hops`], docs/model.md's reading and the lead criterion by
 //!   default, `observe.regimes.criterion = "hop"`; the split above is the stricter
 //!   contact-free one, `"free_flight"`): the same samples split again. The bed is the plate, the sleepers
 //!   and every grain that touched the bed less than `bed_contact_time` (0.1 t0) ago; a hop
@@ -350,14 +350,14 @@
 //! between long-lived states near threshold, is not in the per-run error (BENCHMARKS.md,
 //! "Adaptive run length", measures both).
 //!
-//! ## Choices MODEL.md leaves open
+//! ## Choices docs/model.md leaves open
 //! | parameter | default | why |
 //! |---|---|---|
 //! | `drag.interval` Δt_d | 0.01 t0 | ≪ the linear relaxation time 1/γ = 1 t0 and the flight time of a one-diameter hop (≈ 0.4 t0); see BENCHMARKS.md |
 //! | `drag.scheme` | `strang` | second order at the same cost as first-order Lie splitting |
 //! | `drag.cd_model` | `dallavalle` | the form grain-scale sediment models use; between the sphere curve (Schiller–Naumann, +2 % to +30 % above it) and Cheng's natural grains; closed-form kick |
 //! | `drag.density_ratio` ρ_f/ρ_p | 0.168 | Dallavalle's fast-slip limit C_D∞ ρ_f/ρ_p = 0.0667 is then the quadratic law's `cd_rho` (to 0.03 %), so the two laws differ only where Re is finite: a grain six times denser than the fluid (a heavy mineral, ρ_p ≈ 6 g/cm³, in water) |
-//! | `drag.viscosity` ν | 0.1 l0²/t0 | water (10⁻⁶ m²/s) for a small grain of 0.25 mm (l0 = 0.5 mm, t0 = √(12 l0/g) = 24.7 ms; 0.108 with g read as the buoyancy-reduced gravity). The slow-slip limit is then γ = 1.16/t0 for a small grain, close to the linear law's γ = 1: the default interpolates between MODEL.md's two laws. A small grain settles at 4.08 l0/t0 (Re = 20), a large one at 5.03 (constant law: 10.95 and 12.0); ν/10 (a 1.15 mm grain in water): 7.92 (Re = 396); 10ν (a 0.05 mm silt grain): 0.875 (Re = 0.44) |
+//! | `drag.viscosity` ν | 0.1 l0²/t0 | water (10⁻⁶ m²/s) for a small grain of 0.25 mm (l0 = 0.5 mm, t0 = √(12 l0/g) = 24.7 ms; 0.108 with g read as the buoyancy-reduced gravity). The slow-slip limit is then γ = 1.16/t0 for a small grain, close to the linear law's γ = 1: the default interpolates between docs/model.md's two laws. A small grain settles at 4.08 l0/t0 (Re = 20), a large one at 5.03 (constant law: 10.95 and 12.0); ν/10 (a 1.15 mm grain in water): 7.92 (Re = 396); 10ν (a 0.05 mm silt grain): 0.875 (Re = 0.44) |
 //! | TC elastic collision | r = 1 and β = −1 | an elastic TC collision conserves energy exactly |
 //! | `grains.init` | `bed`, six layers, speed 0.01 | N = layers × round(L / mean d); seeded deposition, each grain at the lowest of 16 random x positions, 10⁻³ d clearance |
 //! | sizes | exactly round(0.2 N) large grains, shuffled by the seed | fixes the mixture across seeds |
@@ -372,16 +372,16 @@
 //! | `observe.flux_velocity` | `interval_mean` | a flux counts what crosses a line, i.e. the grains' net displacements; the instant's v_x (`instant`) reads half a drag kick on a held bed, a spurious flux where the bed is at rest (*Observables*). |
 //! | `observe.regimes.rest_speed` | 0.05 l0/t0 | the sleeping shortcut's notion of rest: 10 t0 to move one small diameter (the old slowness criterion's rest speed), while a one-diameter hop starts at √(2 g d) ≈ 3.5 and TC rattling is ≈ g·t_c |
 //! | `observe.regimes.surface_fraction` | ½ | the issue's half-density surface; a parameter because the surface of a sheared, dilating bed is not sharp |
-//! | `observe.regimes.saltation_height` | 1 mean diameter | reptation hops are of order one diameter (Durán et al. 2011); higher flights are saltation in MODEL.md's restricted sense |
-//! | `observe.regimes.criterion` | `hop` | MODEL.md (*Regimes and the flux split*): a collision between two airborne grains puts neither back on the bed, so a hop ends on the bed, not at any contact; `free_flight` keeps the contact-free reading as an option ([`hops`], docs/notes/hops.md) |
+//! | `observe.regimes.saltation_height` | 1 mean diameter | reptation hops are of order one diameter (Durán et al. 2011); higher flights are saltation in docs/model.md's restricted sense |
+//! | `observe.regimes.criterion` | `hop` | docs/model.md (*Regimes and the flux split*): a collision between two airborne grains puts neither back on the bed, so a hop ends on the bed, not at any contact; `free_flight` keeps the contact-free reading as an option ([`hops`], docs/notes/hops.md) |
 //! | `observe.regimes.hop_reference` | `take_off` | a hop is saltation if its apex rises `saltation_height` above the centre height of the bed contact that began it; with the bed surface y_s instead (`bed_surface`), the bed's rise in sheet flow hides most of the saltation (measured in docs/notes/hops.md) |
 //! | `observe.regimes.bed_contact_time`, `bed_speed` | 0.1 t0, 1 l0/t0 | what "in the bed" means for a hop: touched the bed that recently and that slow (why each, and what they move: [`scenario::RegimesConfig`], docs/notes/hops.md) |
 //! | `observe.frames` | the last 120 samples, every sample | an 8-second loop at 15 frames a second of the steady end of the run, about 13 bytes a grain a frame ([`scenario::FramesConfig`]) |
 //!
 //! ## Numerics presets
-//! The numerical choices MODEL.md leaves to the method (t_c, the velocity floor, Δt_d and
+//! The numerical choices docs/model.md leaves to the method (t_c, the velocity floor, Δt_d and
 //! the splitting, sleeping) are bundled as a named [`Numerics`] preset, each value in one
-//! place ([`numerics`]). [`Scenario::default()`] carries [`Numerics::Model`] (MODEL.md's
+//! place ([`numerics`]). [`Scenario::default()`] carries [`Numerics::Model`] (docs/model.md's
 //! t_c = 10⁻⁶, no shortcut): the converged reference. The `sweep` runner applies
 //! [`Numerics::Production`] unless a definition or `sweep single --numerics` names another,
 //! and an explicit field always wins over the preset. **Production** is t_c = 10⁻⁵, the

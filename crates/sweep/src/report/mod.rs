@@ -473,7 +473,7 @@ impl Page<'_> {
     }
 
     fn ensembles(&self, b: &mut String) {
-        b.push_str("<h2 id=\"ensembles\">Ensembles</h2>\n<p class=\"note\">Per u*: the mean saturated flux over the seeds with a steady state ± its standard error, then every per-u* column of <code>summary.h5</code> (group <code>ensemble/&lt;e&gt;</code> and any other <code>&lt;group&gt;/&lt;e&gt;</code>; README, <em>HDF5 layout</em>).</p>\n");
+        b.push_str("<h2 id=\"ensembles\">Ensembles</h2>\n<p class=\"note\">Per u*: the mean saturated flux over the seeds with a steady state ± its standard error, then every per-u* column of <code>summary.h5</code> (group <code>ensemble/&lt;e&gt;</code> and any other <code>&lt;group&gt;/&lt;e&gt;</code>; docs/layout.md).</p>\n");
         if let Some(st) = &self.summary.stationarity {
             let _ = writeln!(
                 b,
@@ -734,7 +734,7 @@ impl Page<'_> {
     }
 }
 
-/// The reading of MODEL.md's open choices a job's scenario makes, in words: the profile
+/// The reading of docs/model.md's open choices a job's scenario makes, in words: the profile
 /// with κ and y0 (the logarithm's base) and the drag law with its magnitude, so that two
 /// reports of one profile under two readings are never confused.
 pub fn reading(s: &Scenario) -> String {

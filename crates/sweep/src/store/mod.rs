@@ -6,8 +6,10 @@
 //! rename). Object time tracking is off (HDF5 would otherwise stamp every group and
 //! dataset with its creation time), so two writes of the same content give the same
 //! datasets and attributes; byte equality of whole files is not promised (HDF5 may lay out
-//! free space differently), which is why [`dump`] exists. The layout is documented in the
-//! README (*HDF5 layout*), whose tables a test checks against [`schema`].
+//! free space differently), which is why [`dump`] exists. The layout is documented in
+//! docs/layout.md, one row per object, whose tables a test checks against [`schema`].
+//! Every file is stamped with its content checksum last ([`digest`]) and verified by every
+//! reader ([`open_verified`]).
 //!
 //! The typed helpers below are the only way objects are written and read: each takes a
 //! [`schema::Object`], so a name comes from the schema and its kind is checked.

@@ -367,7 +367,7 @@ pub struct ThresholdRow {
     pub half_step: f64,
 }
 
-/// Bursts in the jobs' q(t), found by [`crate::analyze::bursts`] (README, *HDF5 layout*:
+/// Bursts in the jobs' q(t), found by [`crate::analyze::bursts`] (docs/layout.md:
 /// the `burst_*` objects of the root, of `jobs` and of `ensemble/<e>`).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct BurstTables {

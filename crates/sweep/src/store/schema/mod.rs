@@ -3,13 +3,14 @@
 //!
 //! Writing ([`super::job_file`], [`super::summary`]), validation ([`validate`]) and reading
 //! all name objects through the constants here, never through string literals, and the
-//! README's layout tables are checked against [`JOB_FILE`] and [`SUMMARY_FILE`] by a test.
+//! layout tables of docs/layout.md are checked against [`JOB_FILE`], [`SUMMARY_FILE`] and
+//! [`MOVIES_FILE`] by a test.
 //! So a name exists once.
 //!
 //! To add a group (say `movie` in job files): declare its objects as constants below,
 //! list them in a [`GroupSchema`], add that to [`JOB_FILE`], write them in
 //! `job_file.rs` with the typed helpers of [`super`] (which check the kind), and add a row
-//! to the README's table. The round-trip tests then demand that the file holds exactly the
+//! per object to docs/layout.md. The round-trip tests then demand that the file holds exactly the
 //! declared objects and that validation rejects a file missing any required one.
 //!
 //! A path segment written `<e>` or `<law>` is a placeholder: the group exists once per
@@ -48,7 +49,7 @@ impl Kind {
         }
     }
 
-    /// Short name used in error messages and the README (`f64`, `u64[]`, `str`, ...).
+    /// Short name used in error messages and docs/layout.md (`f64`, `u64[]`, `str`, ...).
     pub fn name(self) -> &'static str {
         match self {
             Kind::F64 => "f64",
