@@ -506,7 +506,7 @@ fn no_committed_burst_share_lies_outside_0_1_and_the_undefined_ratio_is_gone() {
 
 #[test]
 fn every_committed_fit_outside_its_domain_carries_its_flag() {
-    use sweep::analyze::{aggregate, fit};
+    use sweep::analyze::fit;
     use sweep::laws::Law;
     let mut flagged = 0;
     for name in COMMITTED.iter().chain(&REFERENCES) {
@@ -537,20 +537,7 @@ fn every_committed_fit_outside_its_domain_carries_its_flag() {
                 .iter()
                 .find(|e| e.label == f.ensemble)
                 .unwrap();
-            let range = sweep::define::FitRange {
-                u_star_min: f
-                    .requested_u_star_min
-                    .is_finite()
-                    .then_some(f.requested_u_star_min),
-                u_star_max: f
-                    .requested_u_star_max
-                    .is_finite()
-                    .then_some(f.requested_u_star_max),
-            };
-            let u: Vec<f64> = aggregate::fit_points(e, &range)
-                .into_iter()
-                .map(|i| e.u_star[i])
-                .collect();
+            let u = sweep::analyze::upgrade::fit_u_stars(f, e);
             assert_eq!(flag, fit::flags(law, &f.values, &u).join("; "), "{what}");
             flagged += usize::from(!flag.is_empty());
             // A flagged fit gives no headline figure.

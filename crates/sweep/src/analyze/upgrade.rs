@@ -78,6 +78,20 @@ pub fn upgrade(sm: &mut Summary) -> anyhow::Result<Upgraded> {
     Ok(done)
 }
 
+/// The u* of the points a stored fit used: those of its ensemble in the range its
+/// definition asked for (infinite ends: none asked).
+pub fn fit_u_stars(f: &FitRecord, e: &EnsembleTable) -> Vec<f64> {
+    let asked = |v: f64| v.is_finite().then_some(v);
+    let range = FitRange {
+        u_star_min: asked(f.requested_u_star_min),
+        u_star_max: asked(f.requested_u_star_max),
+    };
+    aggregate::fit_points(e, &range)
+        .into_iter()
+        .map(|i| e.u_star[i])
+        .collect()
+}
+
 /// The flags of a stored fit, from the points it used.
 fn fit_flags(f: &FitRecord, e: &EnsembleTable) -> anyhow::Result<Vec<String>> {
     let Some(law) = Law::ALL.into_iter().find(|l| l.name() == f.law) else {
@@ -92,20 +106,7 @@ fn fit_flags(f: &FitRecord, e: &EnsembleTable) -> anyhow::Result<Vec<String>> {
             law.param_names().len()
         );
     }
-    let range = FitRange {
-        u_star_min: f
-            .requested_u_star_min
-            .is_finite()
-            .then_some(f.requested_u_star_min),
-        u_star_max: f
-            .requested_u_star_max
-            .is_finite()
-            .then_some(f.requested_u_star_max),
-    };
-    let u: Vec<f64> = aggregate::fit_points(e, &range)
-        .into_iter()
-        .map(|i| e.u_star[i])
-        .collect();
+    let u = fit_u_stars(f, e);
     let (lo, hi) = (u.first().copied(), u.last().copied());
     if u.len() as u64 != f.n_points || lo != Some(f.u_star_min) || hi != Some(f.u_star_max) {
         bail!(
