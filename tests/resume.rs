@@ -166,6 +166,12 @@ fn sigterm_or_sigint_checkpoints_the_running_job_and_resume_matches() {
             stderr.contains("interrupted by a signal: 1 running jobs checkpointed, 0 not started"),
             "SIG{sig}: {stderr}"
         );
+        // It names what resumes them: the same `sweep run`, not `sweep status`.
+        assert!(
+            stderr.contains("the same `sweep run` resumes them")
+                && !stderr.contains("(or `sweep status"),
+            "SIG{sig}: {stderr}"
+        );
         assert!(rest.contains("(checkpointed)"), "SIG{sig}: {rest}");
         let ckpt = out.join("jobs").join(format!("{id}.ckpt.json"));
         let t = checkpoint_time(&ckpt).expect("the signal's checkpoint");
