@@ -490,11 +490,12 @@ fn cmd_upgrade(a: &DirArgs) -> anyhow::Result<()> {
     let _held = writer_lock(&dir)?;
     let u = upgrade::run(&dir)?;
     output::line(&format!(
-        "upgraded {}: {} checked against their laws' domains, {} flagged as no result; burst flux rederived for {} from their stored q(t)",
+        "upgraded {}: {} checked against their laws' domains, {} flagged as no result; burst flux rederived for {} from their stored q(t); {} rewritten with their checksum",
         dir.summary().display(),
         cost::count(u.fits.0, "fit"),
         u.fits.1,
-        cost::count(u.burst_jobs, "job")
+        cost::count(u.burst_jobs, "job"),
+        cost::count(u.clips, "movie clip")
     ));
     Ok(())
 }

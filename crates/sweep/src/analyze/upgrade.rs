@@ -24,6 +24,10 @@
 //!   how many seeds the mean holds (at most one). The old `burst_flux_share*` columns are
 //!   not carried over.
 //!
+//! - **Checksums**: the summary is rewritten, so it gains its `content_sha256`; so does
+//!   `DIR/movies.h5`, read and written back unchanged. A file written before checksums
+//!   cannot be verified, so its stamp vouches for what it holds now, not for its past.
+//!
 //! Upgrading an upgraded (or freshly aggregated) summary changes nothing.
 
 use crate::analyze::{aggregate, bursts, fit, headline};
@@ -42,14 +46,23 @@ pub struct Upgraded {
     /// Jobs whose burst flux was rederived from their stored q(t) (0: the summary had it
     /// already, or has no burst tables).
     pub burst_jobs: usize,
+    /// Movie clips rewritten with their file's checksum (0: no `movies.h5`).
+    pub clips: usize,
 }
 
 /// Upgrades `DIR/summary.h5` in place (atomically) and says what changed.
 pub fn run(dir: &SweepDir) -> anyhow::Result<Upgraded> {
     let path = dir.summary();
     let mut sm = store::read_summary(&path)?;
-    let done = upgrade(&mut sm).with_context(|| format!("upgrading {}", path.display()))?;
+    let mut done = upgrade(&mut sm).with_context(|| format!("upgrading {}", path.display()))?;
     store::write_summary(&path, &sm).with_context(|| format!("writing {}", path.display()))?;
+    let movies = dir.movies();
+    if movies.exists() {
+        let clips = store::movies::read_movies(&movies)?;
+        store::movies::write_movies(&movies, &clips)
+            .with_context(|| format!("writing {}", movies.display()))?;
+        done.clips = clips.len();
+    }
     Ok(done)
 }
 
