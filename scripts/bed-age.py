@@ -2,16 +2,18 @@
 """q, segregation and packing by bed age for one point, from fresh runs and their
 continuations, with three decay forms fitted to the windows' means (issue #37, item 4).
 
-    python3 scripts/bed-age.py FRESH_DIR CONT_DIR T0 EDGE0 EDGE1 [EDGE2 ...]
+    python3 scripts/bed-age.py FRESH_DIR PROFILE U_STAR CONT_DIR T0 EDGE0 EDGE1 [EDGE2 ...]
 
-FRESH_DIR/jobs/*.h5 are fresh runs (one per seed, README layout); CONT_DIR/seed<i>.h5 the
-runs `sweep single --start-from` continued from the final bed of the fresh run of seed
-index i, whose time axis starts at T0 (the fresh runs' t_end): a sample at t of a
-continuation is at bed age T0 + t. For each window (EDGE_i, EDGE_i+1] of bed age: the mean
-over the seeds with a continuation of each seed's mean q (`flux/q`), segregation index
+FRESH_DIR/jobs/*.h5 are fresh runs (README layout), of which those of PROFILE and U_STAR
+are read (one per seed); CONT_DIR/seed<i>.h5 the runs `sweep single --start-from`
+continued from the final bed of the fresh run of seed index i, whose time axis starts at
+T0 (the fresh runs' t_end): a sample at t of a continuation is at bed age T0 + t. CONT_DIR
+`-`: no continuations, every fresh run is read alone (T0 is then ignored). For each window
+(EDGE_i, EDGE_i+1] of bed age: the mean over the seeds read of each seed's mean q (`flux/q`), segregation index
 (`segregation/index`) and packing fraction of the bed, phi = sum of grain areas / (width *
 bed surface), from `regimes/bed_surface` and `final_state/radius` (all grains, the moving
-ones included: a bulk proxy), each with its standard error over the seeds. Then the
+ones included: a bulk proxy), each with its standard error over the seeds, and how many
+seeds move (mean q in the window above 0.01 l0^2/t0). Then the
 window means of q, at each window's mean age, are fitted by weighted least squares
 (weights 1/sem^2) with exponential q_inf + A exp(-t/T), power A t^-p and logarithmic
 a - b ln t (nonlinear parameters by a scan), with chi2 and dof. Reads only; needs python3
@@ -22,6 +24,20 @@ import sys
 
 import h5py
 import numpy as np
+
+
+# A seed moves in a window if its mean q there exceeds this (l0^2/t0): five times the
+# largest |mean q| of the beds at rest of docs/notes/bed-age.md's aged-bed table (0.002).
+MOVING = 0.01
+
+
+def text(v):
+    return v.decode() if isinstance(v, bytes) else v
+
+
+def point(path):
+    with h5py.File(path, "r") as f:
+        return text(f.attrs["profile"]), float(f.attrs["u_star"])
 
 
 def series(path, t_offset):
@@ -54,20 +70,27 @@ def scan(make, grid, y, s):
 
 
 def main():
-    if len(sys.argv) < 6:
+    if len(sys.argv) < 9:
         sys.exit(__doc__)
-    fresh, cont, t0 = sys.argv[1], sys.argv[2], float(sys.argv[3])
-    edges = [float(e) for e in sys.argv[4:]]
+    fresh, profile, u_star = sys.argv[1], sys.argv[2], float(sys.argv[3])
+    cont, t0 = sys.argv[4], float(sys.argv[5])
+    edges = [float(e) for e in sys.argv[6:]]
     runs = {}
     for p in sorted(glob.glob(f"{fresh}/jobs/*.h5")):
+        if point(p) != (profile, u_star):
+            continue
         i, t, q, seg, phi = series(p, 0.0)
         runs[i] = [(t, q, seg, phi)]
-    for p in sorted(glob.glob(f"{cont}/seed*.h5")):
-        i = int(p.rsplit("seed", 1)[1].split(".")[0])
-        _, t, q, seg, phi = series(p, t0)
-        runs[i].append((t, q, seg, phi))
-    seeds = sorted(i for i in runs if len(runs[i]) == 2)
-    print(f"{len(seeds)} seeds with a continuation: {seeds}")
+    if cont == "-":
+        seeds = sorted(runs)
+        print(f"{profile} u* = {u_star:g}: {len(seeds)} fresh runs: seeds {seeds}")
+    else:
+        for p in sorted(glob.glob(f"{cont}/seed*.h5")):
+            i = int(p.rsplit("seed", 1)[1].split(".")[0])
+            _, t, q, seg, phi = series(p, t0)
+            runs[i].append((t, q, seg, phi))
+        seeds = sorted(i for i in runs if len(runs[i]) == 2)
+        print(f"{profile} u* = {u_star:g}: {len(seeds)} seeds with a continuation: {seeds}")
     ages, qm, qs = [], [], []
     for lo, hi in zip(edges, edges[1:]):
         per = {"q": [], "seg": [], "phi": [], "age": []}
@@ -85,8 +108,9 @@ def main():
         ages.append(np.mean(per["age"]))
         qm.append(out[0][0])
         qs.append(out[0][1])
+        moving = sum(1 for v in per["q"] if v > MOVING)
         print(
-            f"  ({lo:g}, {hi:g}] t0: q = {out[0][0]:.3f} +- {out[0][1]:.3f}, "
+            f"  ({lo:g}, {hi:g}] t0: {moving}/{len(seeds)} moving, q = {out[0][0]:.3f} +- {out[0][1]:.3f}, "
             f"segregation {out[1][0]:.3f} +- {out[1][1]:.3f}, phi {out[2][0]:.4f} +- {out[2][1]:.4f}"
         )
     t, y, s = np.array(ages), np.array(qm), np.array(qs)
