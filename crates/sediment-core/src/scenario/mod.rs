@@ -147,16 +147,76 @@ impl Scenario {
                 format!("at least 3 grain diameters ({})", 3.0 * dmax),
             ));
         }
+        self.validate_capacity()?;
         self.validate_init()?;
         non_negative("gravity", self.gravity)?;
         self.collision.validate()?;
         self.fluid.validate(d.height)?;
         self.validate_drag()?;
         self.run.validate()?;
+        self.validate_work()?;
         self.validate_stop()?;
         self.validate_observe()?;
         self.steady.validate()?;
         self.sleep.validate()
+    }
+}
+
+/// The most grains of the smaller diameter a box may hold, packed at 0.9: 700 times the
+/// standard scene's 372, a bound on memory (positions, cells, queue) well above any scene
+/// studied (the wide box has 1488).
+pub const MAX_BOX_GRAINS: f64 = 2.6e5;
+
+/// The most samples a run may record (`run.t_end / run.sample_interval`): each sampled
+/// series is then at most 80 MB.
+pub const MAX_SAMPLES: f64 = 1e7;
+
+/// The most drag kicks a run may take (`run.t_end / drag.interval`): every kick visits
+/// every awake grain, so this bounds a job's work where no event would.
+pub const MAX_KICKS: f64 = 1e9;
+
+impl Scenario {
+    /// The box must not hold more than [`MAX_BOX_GRAINS`] of the smaller grains: a box of
+    /// 1e308 l0 would otherwise ask for more memory than exists.
+    fn validate_capacity(&self) -> Result<(), ScenarioError> {
+        let d = self.grains.d_small.min(self.grains.d_large);
+        let per_grain = std::f64::consts::PI * d * d / 4.0 / 0.9;
+        let max_width = MAX_BOX_GRAINS * per_grain / self.domain.height;
+        if self.domain.width > max_width {
+            return Err(err(
+                "box.width",
+                self.domain.width,
+                format!(
+                    "at most {max_width:.4e} l0 with box.height = {} and grains of {d} l0 (a \
+                     box holds at most {MAX_BOX_GRAINS:e} grains)",
+                    self.domain.height
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The samples and drag kicks a run asks for must stay countable ([`MAX_SAMPLES`],
+    /// [`MAX_KICKS`]): an interval of 1e-15 t0 would be a job that never ends.
+    fn validate_work(&self) -> Result<(), ScenarioError> {
+        let t_end = self.run.t_end;
+        let least = t_end / MAX_SAMPLES;
+        if self.run.sample_interval < least {
+            return Err(err(
+                "run.sample_interval",
+                self.run.sample_interval,
+                format!("at least run.t_end / {MAX_SAMPLES:e} = {least:e} t0"),
+            ));
+        }
+        let least = t_end / MAX_KICKS;
+        if self.drag.interval < least {
+            return Err(err(
+                "drag.interval",
+                self.drag.interval,
+                format!("at least run.t_end / {MAX_KICKS:e} = {least:e} t0"),
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -270,6 +330,20 @@ mod tests {
             "fluid.u_star"
         );
         ok(&|s| s.run.t_end = MAX_T_END).unwrap();
+        // The box's capacity, the samples and the kicks.
+        let e = ok(&|s| s.domain.width = 1e308).unwrap_err();
+        assert_eq!((e.field, e.value.as_str()), ("box.width", "1e308"));
+        let e = ok(&|s| s.grains.d_small = 1e-6).unwrap_err();
+        assert_eq!(e.field, "box.width");
+        let e = ok(&|s| s.run.sample_interval = 1e-9).unwrap_err();
+        assert_eq!(e.field, "run.sample_interval");
+        let e = ok(&|s| s.drag.interval = 1e-15).unwrap_err();
+        assert_eq!(e.field, "drag.interval");
+        ok(&|s| {
+            s.run.t_end = MAX_T_END;
+            s.domain.width = 128.0;
+        })
+        .unwrap();
         let e = ok(&|s| s.run.t_end = 1e308).unwrap_err();
         assert_eq!((e.field, e.value.as_str()), ("run.t_end", "1e308"));
     }
