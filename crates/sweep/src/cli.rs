@@ -285,7 +285,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Status(a) => cmd_status(&a),
         Command::Aggregate(a) => {
             let dir = SweepDir::new(&a.dir);
-            let _held = writer_lock(&dir)?;
+            let _held = lock::writer(&dir)?;
             output::text(&aggregate::run(&dir)?);
             Ok(())
         }
@@ -293,7 +293,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Plot(a) => cmd_plot(&a),
         Command::Report(a) => {
             let dir = SweepDir::new(&a.dir);
-            let _held = writer_lock(&dir)?;
+            let _held = lock::writer(&dir)?;
             let path = crate::report::run(&dir)?;
             output::line(&format!("wrote {}", path.display()));
             Ok(())
@@ -320,17 +320,6 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Diagnose(a) => crate::diagnose::run(&a),
         Command::Slurm(a) => crate::slurm::run(&a),
     }
-}
-
-/// The lock a command that writes into an existing results directory holds while it
-/// writes (`prepare`, `aggregate`, `plot`, `report`, `slurm`): exclusive, so none of them
-/// writes under a live `sweep run` or another writer. A directory that does not exist yet
-/// is the command's own error to report.
-pub(crate) fn writer_lock(dir: &SweepDir) -> anyhow::Result<Option<lock::DirLock>> {
-    if !dir.root.is_dir() {
-        return Ok(None);
-    }
-    Ok(Some(lock::lock(dir, LockMode::Exclusive)?))
 }
 
 fn check_seconds(s: f64) -> anyhow::Result<f64> {
@@ -487,7 +476,7 @@ fn cmd_run_job(a: &RunJobArgs) -> anyhow::Result<()> {
 
 fn cmd_upgrade(a: &DirArgs) -> anyhow::Result<()> {
     let dir = SweepDir::new(&a.dir);
-    let _held = writer_lock(&dir)?;
+    let _held = lock::writer(&dir)?;
     let u = upgrade::run(&dir)?;
     output::line(&format!(
         "upgraded {}: {} checked against their laws' domains, {} flagged as no result; burst flux rederived for {} from their stored q(t); {} rewritten with their checksum",
@@ -507,7 +496,7 @@ fn cmd_prepare(a: &PrepareArgs) -> anyhow::Result<()> {
             let dir = SweepDir::new(out);
             std::fs::create_dir_all(&dir.root)
                 .with_context(|| format!("creating {}", dir.root.display()))?;
-            let _held = writer_lock(&dir)?;
+            let _held = lock::writer(&dir)?;
             prepare(&dir, &e, a.extend)
         }
         _ => dry_run(&e, threads(a.threads)?),
@@ -552,7 +541,7 @@ fn cmd_status(a: &StatusArgs) -> anyhow::Result<()> {
 
 fn cmd_plot(a: &DirArgs) -> anyhow::Result<()> {
     let dir = SweepDir::new(&a.dir);
-    let _held = writer_lock(&dir)?;
+    let _held = lock::writer(&dir)?;
     let stems = figures::run(&dir)?;
     output::line(&format!(
         "wrote {} figures (.svg and .png) in {}",

@@ -78,7 +78,7 @@ pub fn run(args: &SlurmArgs) -> Result<()> {
     let plan = Plan::from_args(args)?;
     // Held while sweep.json and the scripts are written; the array tasks take it shared
     // when they run, after this command has ended.
-    let _held = crate::cli::writer_lock(&SweepDir::new(&plan.dir))?;
+    let _held = crate::results::lock::writer(&SweepDir::new(&plan.dir))?;
     let expanded = glue::prepare(&args.sweep, &plan.dir, args.extend)?;
     let jobs = expanded.jobs.len();
     let (not_done, states) = glue::not_done(&plan.dir, &expanded);

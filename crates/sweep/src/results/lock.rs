@@ -1,7 +1,8 @@
 //! One run per results directory: an advisory lock (`flock` through the `fs4` crate) on
 //! `DIR/sweep.lock`, and the list of the jobs a live run is running (`DIR/running.json`).
 //!
-//! `sweep run` takes the lock exclusively; `sweep run-job` (one Slurm array task, many at
+//! `sweep run` takes the lock exclusively, as does every other command while it writes
+//! into the directory ([`writer`]); `sweep run-job` (one Slurm array task, many at
 //! once in one directory) takes it shared, so array tasks coexist but a `sweep run` and
 //! an array never run in one directory together. The kernel releases the lock when the
 //! holding process ends, however it ends (SIGKILL included), so a lock never outlives its
@@ -68,6 +69,17 @@ pub struct DirLock {
 /// The status probe briefly takes a shared lock; a `sweep run` starting in that instant
 /// retries for up to this long before it reports the directory as in use.
 const RETRY: Duration = Duration::from_millis(200);
+
+/// The lock a command that writes into an existing results directory holds while it
+/// writes (`prepare`, `aggregate`, `plot`, `report`, `upgrade`, `slurm`): exclusive, so
+/// none of them writes under a live `sweep run` or another writer. A directory that does
+/// not exist yet holds nothing to protect (`None`); reporting it is the command's own job.
+pub fn writer(dir: &SweepDir) -> Result<Option<DirLock>, LockError> {
+    if !dir.root.is_dir() {
+        return Ok(None);
+    }
+    lock(dir, LockMode::Exclusive).map(Some)
+}
 
 /// Takes the lock of `dir` (which must exist) or fails at once naming the holder.
 pub fn lock(dir: &SweepDir, mode: LockMode) -> Result<DirLock, LockError> {
