@@ -44,7 +44,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ),
         None => println!("the run is too short for a steady state"),
     }
-    if let Some(r) = &out.regimes {
+    if let Some(r) = out.regimes.as_ref().map(|r| &r.hop) {
         println!(
             "of which creep {:.3} ± {:.3}, saltation {:.3} ± {:.3}",
             r.q_creep_sat, r.q_creep_sat_stderr, r.q_saltation_sat, r.q_saltation_sat_stderr

@@ -441,25 +441,27 @@ pub mod simulation;
 #[cfg(feature = "harness")]
 pub use harness::{inspect, perf, stress};
 pub use observers::{
-    displacement, frames, hops, observe, regimes, segregation, stationarity, steady, stopping,
-    surface,
+    displacement, frames, grain_stress, hops, observe, record, regimes, segregation, split,
+    stationarity, steady, stopping, surface, velocity_pdf,
 };
 pub use physics::{bed, cells, collision, drag, event, event_queue, flight, fluid, grain, roots};
 
 pub use event::Contact;
 pub use frames::FrameClass;
+pub use grain_stress::GrainStress;
 pub use hops::HopNow;
 pub use numerics::Numerics;
 pub use output::{
-    Counters, EnergySeries, FluxSeries, HeightProfiles, HopSplit, MovieFrames, RegimeSeries,
-    RunOutput, SegregationSeries, Stationarity, SteadyState, StopReason, StopRecord, VelocityPdf,
+    Counters, EnergySeries, FluxSeries, HeightProfiles, MovieFrames, RegimeSeries, RunOutput,
+    SegregationSeries, Stationarity, SteadyState, StopReason, StopRecord, VelocityPdf,
 };
-pub use regimes::{GrainClass, RegimeNow, RegimeSnapshot};
+pub use regimes::{RegimeNow, RegimeSnapshot};
 pub use scenario::{Profile, Scenario, ScenarioError};
 pub use simulation::{
     BedGrain, BedMismatch, BedState, Checkpoint, EnergyLedger, EventBudget, EventHandler,
     MomentumLedger, SimError, Simulation, BED_MAX_OVERLAP,
 };
+pub use split::{FluxSplit, SplitCriterion};
 
 /// Version of the engine, stored in every job file.
 pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");

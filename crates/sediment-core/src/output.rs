@@ -5,6 +5,8 @@
 //! steady-state analysis in [`crate::steady`], the stop rule in [`crate::stopping`]; this
 //! module only defines the shapes.
 
+use crate::grain_stress::GrainStress;
+use crate::split::{FluxSplit, SplitCriterion};
 use serde::{Deserialize, Serialize};
 
 /// Flux time series q(t) = (1/L) Σ_i ū_x,i (l0²/t0 per unit width, i.e. l0/t0 × grains/l0),
@@ -71,109 +73,89 @@ pub struct HeightProfiles {
     pub samples: u64,
 }
 
-/// Motion regimes and the flux split ([`crate::regimes`]), one value per flux sample.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+/// Motion regimes ([`crate::regimes`]): the bed surface, the top-wall hits and the flux
+/// split under each criterion, one value per flux sample.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RegimeSeries {
     /// Sample instants (t0), the same as the flux series'.
     pub t: Vec<f64>,
-    /// Flux carried by resting and creeping grains (l0²/t0): q = q_creep + q_saltation.
-    pub q_creep: Vec<f64>,
-    /// Flux carried by saltating grains (l0²/t0).
-    pub q_saltation: Vec<f64>,
-    /// Fraction of the grains at rest.
-    pub frac_rest: Vec<f64>,
-    /// Fraction of the grains creeping.
-    pub frac_creep: Vec<f64>,
-    /// Fraction of the grains saltating.
-    pub frac_saltation: Vec<f64>,
     /// Bed surface y_s (l0) at each sample.
     pub bed_surface: Vec<f64>,
     /// Top-wall (fluid-surface) hits per t0, all grains, over the sample interval ending at
     /// each sample (0 at t = 0).
     pub top_hits: Vec<f64>,
-    /// Mean of q_creep over q's steady part (NaN without a steady state).
-    pub q_creep_sat: f64,
-    /// Its batch-means standard error.
-    pub q_creep_sat_stderr: f64,
-    /// Mean of q_saltation over q's steady part; q_creep_sat + q_saltation_sat = q_sat.
-    pub q_saltation_sat: f64,
-    /// Its batch-means standard error.
-    pub q_saltation_sat_stderr: f64,
-    /// Steady share of the moving grains in saltation flights: Σ saltating / Σ moving
-    /// grain samples over q's steady part (NaN without one).
-    #[serde(default = "nan")]
-    pub saltating_share_sat: f64,
-    /// Velocity (l0/t0) of the steady velocity PDF's interior minimum (bin centre); NaN
-    /// where the PDF has none or was not collected.
-    pub pdf_min_velocity: f64,
-    /// Steady flux (l0²/t0) of the grains faster than that minimum (bins above it and the
-    /// overflow); NaN where there is no minimum.
-    pub q_pdf_fast_sat: f64,
-    /// Steady share of the moving grains faster than that minimum, counted the same way
-    /// (NaN where there is no minimum).
-    #[serde(default = "nan")]
-    pub pdf_fast_share_sat: f64,
-    /// The criterion the regime readings lead with (`hop`, `free_flight`).
-    #[serde(default)]
-    pub lead_criterion: String,
     /// Top-wall hits per t0 over q's steady part (NaN without a steady state).
     pub top_hits_per_t0: f64,
-    /// Flights classified as saltation over the run (ended, or open at its end).
-    pub flights_saltation: u64,
-    /// Flights classified as creep over the run that held at least one moving sample.
-    pub flights_creep: u64,
-    /// Of these, flights still open at the end of the run, classified from the apex
-    /// reached so far.
-    pub flights_open_at_end: u64,
-    /// The criterion in words, with its parameters.
-    pub criterion: String,
-    /// The same samples split by the hop criterion ([`crate::hops`]).
-    #[serde(default)]
-    pub hop: HopSplit,
+    /// The criterion the regime readings lead with (`hop`, `free_flight`; `off`).
+    pub lead_criterion: String,
+    /// The split by hops from the bed ([`crate::hops`]).
+    pub hop: FluxSplit,
+    /// The split by contact-free flights.
+    pub free_flight: FluxSplit,
+    /// The split at the steady velocity PDF's interior minimum.
+    pub pdf: FluxSplit,
 }
 
-/// The flux split by hops from the bed ([`crate::hops`]), one value per flux sample:
-/// q = `q_creep` + `q_saltation` at every sample, as for the contact-free flights.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct HopSplit {
-    /// Flux of resting grains, grains moving in the bed and low hops (l0²/t0).
-    pub q_creep: Vec<f64>,
-    /// Flux of grains in hops that rise more than `saltation_height` above their take-off.
-    pub q_saltation: Vec<f64>,
-    /// Fraction of the grains moving in the bed (not at rest, not airborne).
-    pub frac_bed: Vec<f64>,
-    /// Fraction of the grains in low hops.
-    pub frac_low: Vec<f64>,
-    /// Fraction of the grains in saltation.
-    pub frac_saltation: Vec<f64>,
-    /// Mean of `q_creep` over q's steady part (NaN without one).
-    pub q_creep_sat: f64,
-    /// Its batch-means standard error.
-    pub q_creep_sat_stderr: f64,
-    /// Mean of `q_saltation` over q's steady part; the two add up to q_sat.
-    pub q_saltation_sat: f64,
-    /// Its batch-means standard error.
-    pub q_saltation_sat_stderr: f64,
-    /// Steady share of the moving grains in saltation hops (Σ over q's steady part of
-    /// saltating over moving grain samples; NaN without one).
-    pub saltating_share_sat: f64,
-    /// Steady number density (grains per l0²) of resting grains per height bin of the
-    /// height profiles (`profiles.y_edges`); empty without profiles or a steady part.
-    pub density_rest: Vec<f64>,
-    /// The same for creeping grains (motion in the bed and low hops).
-    pub density_creep: Vec<f64>,
-    /// The same for saltating grains.
-    pub density_saltation: Vec<f64>,
-    /// Low hops over the run (open ones at the end included).
-    pub hops_low: u64,
-    /// Saltation hops over the run (open ones at the end included).
-    pub hops_saltation: u64,
-    /// The criterion in words, with its parameters.
-    pub criterion: String,
+/// The common part only: each split is its own record ([`FluxSplit`]), stored in a group of
+/// its own.
+impl crate::record::Record for RegimeSeries {
+    fn fields(&self) -> crate::record::Fields {
+        use crate::record::IntoValue;
+        vec![
+            ("t", self.t.clone().into_value()),
+            ("bed_surface", self.bed_surface.clone().into_value()),
+            ("top_hits", self.top_hits.clone().into_value()),
+            ("top_hits_per_t0", self.top_hits_per_t0.into_value()),
+            ("lead_criterion", self.lead_criterion.clone().into_value()),
+        ]
+    }
+
+    /// The common part, with every split empty ([`RegimeSeries::off`]'s).
+    fn from_fields(map: &crate::record::FieldMap) -> Result<Self, crate::record::RecordError> {
+        Ok(RegimeSeries {
+            t: map.get("t")?,
+            bed_surface: map.get("bed_surface")?,
+            top_hits: map.get("top_hits")?,
+            top_hits_per_t0: map.get("top_hits_per_t0")?,
+            lead_criterion: map.get("lead_criterion")?,
+            ..RegimeSeries::off()
+        })
+    }
 }
 
-fn nan() -> f64 {
-    f64::NAN
+impl RegimeSeries {
+    /// The regimes observer switched off: empty series, NaN values, `off` in words.
+    pub fn off() -> Self {
+        let off = "off (observe.regimes = null)";
+        RegimeSeries {
+            t: Vec::new(),
+            bed_surface: Vec::new(),
+            top_hits: Vec::new(),
+            top_hits_per_t0: f64::NAN,
+            lead_criterion: "off".into(),
+            hop: FluxSplit::none(off),
+            free_flight: FluxSplit::none(off),
+            pdf: FluxSplit::none(off),
+        }
+    }
+
+    /// The split under criterion `c`.
+    pub fn split(&self, c: SplitCriterion) -> &FluxSplit {
+        match c {
+            SplitCriterion::Hop => &self.hop,
+            SplitCriterion::FreeFlight => &self.free_flight,
+            SplitCriterion::Pdf => &self.pdf,
+        }
+    }
+
+    /// Mutable access to the split under criterion `c`.
+    pub fn split_mut(&mut self, c: SplitCriterion) -> &mut FluxSplit {
+        match c {
+            SplitCriterion::Hop => &mut self.hop,
+            SplitCriterion::FreeFlight => &mut self.free_flight,
+            SplitCriterion::Pdf => &mut self.pdf,
+        }
+    }
 }
 
 /// Movie frames of the run's last samples ([`crate::frames`]). Per-grain arrays are
@@ -453,6 +435,9 @@ pub struct RunOutput {
     /// Size segregation, if `observe.segregation`.
     #[serde(default)]
     pub segregation: Option<SegregationSeries>,
+    /// The grain-borne shear stress profile τ_g(y), if `observe.profiles`.
+    #[serde(default)]
+    pub grain_stress: Option<GrainStress>,
     /// Movie frames of the last samples, if `observe.frames`.
     #[serde(default)]
     pub frames: Option<MovieFrames>,

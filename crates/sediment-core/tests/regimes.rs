@@ -53,8 +53,9 @@ fn creep_and_saltation_flux_add_up_to_q_at_every_sample() {
     s.fluid.u_star = 8.0;
     let out = run(&s);
     let q = &out.flux.as_ref().unwrap().q;
-    let r = out.regimes.as_ref().unwrap();
-    assert_eq!(r.t.len(), q.len());
+    let regimes = out.regimes.as_ref().unwrap();
+    assert_eq!(regimes.t.len(), q.len());
+    let r = &regimes.free_flight;
     let scale = q.iter().fold(1.0f64, |m, x| m.max(x.abs()));
     for (k, &qk) in q.iter().enumerate() {
         let sum = r.q_creep[k] + r.q_saltation[k];
@@ -94,7 +95,8 @@ fn the_hop_split_adds_up_to_q_at_every_sample_and_sees_more_saltation_than_free_
             (sum - qk).abs() <= 1e-13 * scale,
             "sample {k}: {sum} vs {qk}"
         );
-        let f = r.frac_rest[k] + h.frac_bed[k] + h.frac_low[k] + h.frac_saltation[k];
+        let f = h.frac_rest[k] + h.frac_creep[k] + h.frac_saltation[k];
+        assert_eq!(h.frac_rest[k], r.free_flight.frac_rest[k], "one rest speed");
         assert!((f - 1.0).abs() < 1e-12, "sample {k}: fractions sum to {f}");
     }
     let st = out.steady.as_ref().unwrap();
@@ -107,14 +109,14 @@ fn the_hop_split_adds_up_to_q_at_every_sample_and_sees_more_saltation_than_free_
     // A mid-air collision ends a free flight but not a hop, and a hop's take-off lies at
     // or below the bed surface plus a grain: at u* = 8 hops carry at least the flux of
     // contact-free flights, and some of it.
-    assert!(h.hops_saltation > 0 && h.q_saltation_sat > 0.0);
+    assert!(h.flights_saltation > 0 && h.q_saltation_sat > 0.0);
     assert!(
-        h.q_saltation_sat >= r.q_saltation_sat,
+        h.q_saltation_sat >= r.free_flight.q_saltation_sat,
         "hop {} < free flight {}",
         h.q_saltation_sat,
-        r.q_saltation_sat
+        r.free_flight.q_saltation_sat
     );
-    assert!(h.criterion.starts_with("hop:"), "{}", h.criterion);
+    assert!(h.definition.starts_with("hop:"), "{}", h.definition);
 }
 
 #[test]
@@ -159,7 +161,7 @@ fn every_grain_sample_is_in_one_class_density_and_the_shares_count_moving_grains
     let (mut salt, mut moving) = (0.0, 0.0);
     for k in first..r.t.len() {
         salt += h.frac_saltation[k];
-        moving += 1.0 - r.frac_rest[k];
+        moving += 1.0 - h.frac_rest[k];
     }
     let share = salt / moving;
     assert!(
@@ -167,7 +169,8 @@ fn every_grain_sample_is_in_one_class_density_and_the_shares_count_moving_grains
         "{} vs {share}",
         h.saltating_share_sat
     );
-    assert!(r.saltating_share_sat >= 0.0 && r.saltating_share_sat <= h.saltating_share_sat);
+    let free = &r.free_flight;
+    assert!(free.saltating_share_sat >= 0.0 && free.saltating_share_sat <= h.saltating_share_sat);
     assert_eq!(r.lead_criterion, "hop");
 }
 
@@ -352,11 +355,12 @@ fn a_grain_launched_high_above_a_resting_bed_is_saltation_in_its_flight() {
     // took off 0.5 l0 above the row's centres): every sample of the flight is saltation.
     for (k, &t) in r.t.iter().enumerate() {
         if t > 0.0 && t < 0.95 {
-            assert!((r.q_saltation[k] - 2.0 / width).abs() < 1e-12, "t = {t}");
-            assert!((r.frac_saltation[k] - 1.0 / (sim_n(&r))).abs() < 1e-12);
+            let f = &r.free_flight;
+            assert!((f.q_saltation[k] - 2.0 / width).abs() < 1e-12, "t = {t}");
+            assert!((f.frac_saltation[k] - 1.0 / (sim_n(&r))).abs() < 1e-12);
         }
     }
-    assert!(r.flights_saltation >= 1);
+    assert!(r.free_flight.flights_saltation >= 1);
     for (k, &t) in r.t.iter().enumerate() {
         if t > 0.0 && t < 0.95 {
             assert!(
@@ -365,7 +369,7 @@ fn a_grain_launched_high_above_a_resting_bed_is_saltation_in_its_flight() {
             );
         }
     }
-    assert!(r.hop.hops_saltation >= 1);
+    assert!(r.hop.flights_saltation >= 1);
     // (After landing the single row on the elastic plate (v → −v) throws it up again: no
     // claim about later samples.)
 }
@@ -373,10 +377,11 @@ fn a_grain_launched_high_above_a_resting_bed_is_saltation_in_its_flight() {
 fn sim_n(r: &sediment_core::RegimeSeries) -> f64 {
     // Fractions are per grain: 1 / N is the smallest nonzero one.
     1.0 / r
+        .free_flight
         .frac_rest
         .iter()
-        .chain(&r.frac_creep)
-        .chain(&r.frac_saltation)
+        .chain(&r.free_flight.frac_creep)
+        .chain(&r.free_flight.frac_saltation)
         .copied()
         .filter(|&f| f > 0.0)
         .fold(f64::INFINITY, f64::min)

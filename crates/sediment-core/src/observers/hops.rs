@@ -134,6 +134,9 @@ pub(crate) struct HopSums {
     pub hops_low: u64,
     /// Hops classified as saltation.
     pub hops_saltation: u64,
+    /// Of both, hops still open at the end (airborne then), classified from the apex so
+    /// far.
+    pub hops_open_at_end: u64,
     /// Per block × class (rest, creep, saltation) × height bin: grain samples (empty
     /// without height bins).
     pub density: Vec<u32>,
@@ -398,12 +401,14 @@ impl HopTracker {
     /// grain airborne then is a hop classified from its apex so far.
     pub(crate) fn finish(&self, t: f64) -> HopSums {
         let mut done = self.clone();
+        let mut open = 0;
         for i in 0..done.grains.len() {
             let h = &done.grains[i];
             let airborne = t - h.t_bed >= done.bed_contact_time;
             if !airborne && h.pending.is_empty() {
                 continue;
             }
+            open += airborne as u64;
             let class = Self::class(airborne, h.apex, done.level(h.y_takeoff));
             let pending = std::mem::take(&mut done.grains[i].pending);
             done.book(&pending, class);
@@ -419,6 +424,7 @@ impl HopTracker {
             n_saltation: done.n_saltation,
             hops_low: done.hops_low,
             hops_saltation: done.hops_saltation,
+            hops_open_at_end: open,
             density: done.density,
             n_moving,
         }

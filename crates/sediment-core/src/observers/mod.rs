@@ -8,13 +8,21 @@
 //! The records they produce are [`crate::output`]'s types; the loop that calls them is
 //! [`crate::simulation`].
 
+pub(crate) mod bins;
 pub mod displacement;
 pub mod frames;
+pub mod grain_stress;
 pub mod hops;
 pub mod observe;
+pub(crate) mod observer;
+pub(crate) mod profiles;
+pub mod record;
 pub mod regimes;
 pub mod segregation;
+pub(crate) mod series;
+pub mod split;
 pub mod stationarity;
 pub mod steady;
 pub mod stopping;
 pub mod surface;
+pub mod velocity_pdf;

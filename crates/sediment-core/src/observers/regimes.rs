@@ -62,6 +62,7 @@
 //! two populations — the second, cruder split above. docs/model.md's "saltation" is restricted
 //! in the same sense: trajectories several diameters high in a 32-diameter deep box.
 
+use super::observer::{Observer, RunEnd, Sample};
 use crate::event::Contact;
 use crate::flight::vertical_at;
 use crate::frames::FrameClass;
@@ -69,24 +70,14 @@ use crate::grain::{GrainId, GrainSet};
 use crate::hops::{
     highest_until, BedRule, HeightBins, HopNow, HopTracker, SaltationLevel, DENSITY_CLASSES,
 };
-use crate::output::{HopSplit, RegimeSeries};
-use crate::scenario::{RegimeCriterion, RegimesConfig, SteadyConfig};
+use crate::output::RegimeSeries;
+use crate::scenario::Scenario;
+use crate::scenario::{RegimeCriterion, RegimesConfig};
 use crate::segregation::mean_diameter;
-use crate::steady;
+use crate::split::{FluxSplit, SteadyPart};
 use crate::surface::{self, Slabs};
+use crate::velocity_pdf::PdfSplit;
 use serde::{Deserialize, Serialize};
-
-/// The class of a grain sample.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum GrainClass {
-    /// Slower than the rest speed.
-    Rest,
-    /// Moving, in a flight that stays within `saltation_height` of the bed surface.
-    Creep,
-    /// In a flight whose apex rises more than `saltation_height` above the bed surface.
-    Saltation,
-}
 
 /// What is known now of one grain's regime ([`RegimeSnapshot`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -175,41 +166,6 @@ pub(crate) struct RegimesAccumulator {
     /// The hop split's class densities' bins (`None`: profiles off).
     #[serde(default)]
     heights: Option<HeightBins>,
-}
-
-/// The velocity-PDF split of a run's steady part, as [`crate::observe`] computes it from
-/// the histogram (NaN and 0 where the PDF has no interior minimum or was not collected).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct PdfSplit {
-    /// Velocity of the interior minimum (l0/t0).
-    pub min_velocity: f64,
-    /// Steady flux of the grains faster than it (l0²/t0).
-    pub q_fast: f64,
-    /// Grain samples faster than it over the steady part.
-    pub n_fast: u64,
-}
-
-impl PdfSplit {
-    /// No split: no minimum, or no PDF.
-    pub(crate) const NONE: PdfSplit = PdfSplit {
-        min_velocity: f64::NAN,
-        q_fast: f64::NAN,
-        n_fast: 0,
-    };
-}
-
-/// Σ `num` over samples from `first` divided by Σ `den` over the same samples: the share of
-/// the moving grains in a class over the steady part, a ratio of means (NaN without a
-/// steady part or without moving grains).
-fn steady_share(num: &[u32], den: &[u32], first: Option<usize>) -> f64 {
-    let Some(k) = first else { return f64::NAN };
-    let n: u64 = num.iter().skip(k).map(|&x| x as u64).sum();
-    let d: u64 = den.iter().skip(k).map(|&x| x as u64).sum();
-    if d == 0 {
-        f64::NAN
-    } else {
-        n as f64 / d as f64
-    }
 }
 
 impl RegimesAccumulator {
@@ -403,15 +359,57 @@ impl RegimesAccumulator {
     }
 
     /// The series, with open flights booked from their apex so far, and the steady values
-    /// over q's steady part from sample `first` (`None`: no steady state). `pdf_split` is
-    /// the velocity-PDF split over the same part.
-    pub(crate) fn finish(
+    /// over q's steady part `steady`; `q_sat` is q's steady mean and `pdf_split` the
+    /// velocity-PDF split over the same part.
+    pub(crate) fn series(
         &self,
-        first: Option<usize>,
-        cfg: &SteadyConfig,
+        steady: SteadyPart,
+        q_sat: f64,
         dt_sample: f64,
         pdf_split: PdfSplit,
     ) -> RegimeSeries {
+        let n_moving: Vec<u32> = self
+            .n_rest
+            .iter()
+            .map(|&r| self.flights.len() as u32 - r)
+            .collect();
+        let top_hits: Vec<f64> = self
+            .top_hits
+            .iter()
+            .map(|&h| h as f64 / dt_sample)
+            .collect();
+        let top_hits_per_t0 = match steady.first {
+            Some(k) if k + 1 < self.t.len() => {
+                let hits: u64 = self.top_hits[k + 1..].iter().sum();
+                hits as f64 / (self.t[self.t.len() - 1] - self.t[k])
+            }
+            _ => f64::NAN,
+        };
+        RegimeSeries {
+            t: self.t.clone(),
+            bed_surface: self.bed_surface.clone(),
+            top_hits,
+            top_hits_per_t0,
+            lead_criterion: self.cfg.criterion.name().to_string(),
+            hop: self.hop_split(steady),
+            free_flight: self.free_flight_split(steady, &n_moving),
+            pdf: pdf_split.flux_split(q_sat, &n_moving, steady),
+        }
+    }
+
+    /// Fractions of the grains per sample from counts.
+    fn fractions(&self, counts: &[u32]) -> Vec<f64> {
+        let n = self.flights.len().max(1) as f64;
+        counts.iter().map(|&x| x as f64 / n).collect()
+    }
+
+    /// Per-sample flux from Σ u per sample.
+    fn per_width(&self, sums: &[f64]) -> Vec<f64> {
+        sums.iter().map(|x| x / self.width).collect()
+    }
+
+    /// The contact-free flights' split, open flights booked from their apex so far.
+    fn free_flight_split(&self, steady: SteadyPart, n_moving: &[u32]) -> FluxSplit {
         let (mut sc, mut ss) = (self.sum_creep.clone(), self.sum_saltation.clone());
         let (mut nc, mut ns) = (self.n_creep.clone(), self.n_saltation.clone());
         let rise = self.geometry.map_or(f64::INFINITY, |geo| geo.rise);
@@ -426,69 +424,25 @@ impl RegimesAccumulator {
                 fc += 1;
             }
         }
-        let n = self.flights.len().max(1) as f64;
-        let n_moving: Vec<u32> = self
-            .n_rest
-            .iter()
-            .map(|&r| self.flights.len() as u32 - r)
-            .collect();
-        let pdf_share = match first {
-            Some(k) if pdf_split.min_velocity.is_finite() => {
-                let d: u64 = n_moving.iter().skip(k).map(|&x| x as u64).sum();
-                if d == 0 {
-                    f64::NAN
-                } else {
-                    pdf_split.n_fast as f64 / d as f64
-                }
-            }
-            _ => f64::NAN,
-        };
-        let q = |s: &[f64]| s.iter().map(|x| x / self.width).collect::<Vec<f64>>();
-        let frac = |c: &[u32]| c.iter().map(|&x| x as f64 / n).collect::<Vec<f64>>();
-        let (q_creep, q_saltation) = (q(&sc), q(&ss));
-        let steady_of = |x: &[f64]| {
-            first
-                .and_then(|k| steady::batch_means(&x[k.min(x.len())..], cfg.batches as usize))
-                .unwrap_or((f64::NAN, f64::NAN))
-        };
-        let (q_creep_sat, q_creep_sat_stderr) = steady_of(&q_creep);
-        let (q_saltation_sat, q_saltation_sat_stderr) = steady_of(&q_saltation);
-        let top_hits: Vec<f64> = self
-            .top_hits
-            .iter()
-            .map(|&h| h as f64 / dt_sample)
-            .collect();
-        let top_hits_per_t0 = match first {
-            Some(k) if k + 1 < self.t.len() => {
-                let hits: u64 = self.top_hits[k + 1..].iter().sum();
-                hits as f64 / (self.t[self.t.len() - 1] - self.t[k])
-            }
-            _ => f64::NAN,
-        };
-        RegimeSeries {
-            t: self.t.clone(),
+        let (q_creep, q_saltation) = (self.per_width(&sc), self.per_width(&ss));
+        let (q_creep_sat, q_creep_sat_stderr) = steady.mean(&q_creep);
+        let (q_saltation_sat, q_saltation_sat_stderr) = steady.mean(&q_saltation);
+        FluxSplit {
+            definition: self.criterion(),
             q_creep,
             q_saltation,
-            frac_rest: frac(&self.n_rest),
-            frac_creep: frac(&nc),
-            frac_saltation: frac(&ns),
-            bed_surface: self.bed_surface.clone(),
-            top_hits,
+            frac_rest: self.fractions(&self.n_rest),
+            frac_creep: self.fractions(&nc),
+            frac_saltation: self.fractions(&ns),
             q_creep_sat,
             q_creep_sat_stderr,
             q_saltation_sat,
             q_saltation_sat_stderr,
-            saltating_share_sat: steady_share(&ns, &n_moving, first),
-            pdf_min_velocity: pdf_split.min_velocity,
-            q_pdf_fast_sat: pdf_split.q_fast,
-            pdf_fast_share_sat: pdf_share,
-            lead_criterion: self.cfg.criterion.name().to_string(),
-            top_hits_per_t0,
-            flights_saltation: fs,
+            saltating_share_sat: steady.share(&ns, n_moving),
             flights_creep: fc,
+            flights_saltation: fs,
             flights_open_at_end: open,
-            criterion: self.criterion(),
-            hop: self.hop_split(&frac, &steady_of, first),
+            ..FluxSplit::none("")
         }
     }
 
@@ -519,40 +473,44 @@ impl RegimesAccumulator {
         out
     }
 
-    /// The hop split's series and steady values, booked up to the last sample.
-    fn hop_split(
-        &self,
-        frac: &dyn Fn(&[u32]) -> Vec<f64>,
-        steady_of: &dyn Fn(&[f64]) -> (f64, f64),
-        first: Option<usize>,
-    ) -> HopSplit {
+    /// The hop split's series and steady values, booked up to the last sample. Its
+    /// creeping grains are those moving in the bed and in low hops; its resting grains are
+    /// this observer's (the same rest speed).
+    fn hop_split(&self, steady: SteadyPart) -> FluxSplit {
         let (Some(h), Some(&t_last)) = (&self.hops, self.t.last()) else {
-            return HopSplit::default();
+            return FluxSplit::none("");
         };
         let sums = h.finish(t_last);
-        let q = |s: &[f64]| s.iter().map(|x| x / self.width).collect::<Vec<f64>>();
-        let (q_creep, q_saltation) = (q(&sums.creep), q(&sums.saltation));
-        let (q_creep_sat, q_creep_sat_stderr) = steady_of(&q_creep);
-        let (q_saltation_sat, q_saltation_sat_stderr) = steady_of(&q_saltation);
+        let (q_creep, q_saltation) = (self.per_width(&sums.creep), self.per_width(&sums.saltation));
+        let (q_creep_sat, q_creep_sat_stderr) = steady.mean(&q_creep);
+        let (q_saltation_sat, q_saltation_sat_stderr) = steady.mean(&q_saltation);
         let [density_rest, density_creep, density_saltation] =
-            self.class_densities(&sums.density, first);
-        HopSplit {
-            saltating_share_sat: steady_share(&sums.n_saltation, &sums.n_moving, first),
-            density_rest,
-            density_creep,
-            density_saltation,
-            frac_bed: frac(&sums.n_bed),
-            frac_low: frac(&sums.n_low),
-            frac_saltation: frac(&sums.n_saltation),
+            self.class_densities(&sums.density, steady.first);
+        let n_creep: Vec<u32> = sums
+            .n_bed
+            .iter()
+            .zip(&sums.n_low)
+            .map(|(b, l)| b + l)
+            .collect();
+        FluxSplit {
+            definition: h.criterion(self.cfg.saltation_height),
             q_creep,
             q_saltation,
+            frac_rest: self.fractions(&self.n_rest),
+            frac_creep: self.fractions(&n_creep),
+            frac_saltation: self.fractions(&sums.n_saltation),
             q_creep_sat,
             q_creep_sat_stderr,
             q_saltation_sat,
             q_saltation_sat_stderr,
-            hops_low: sums.hops_low,
-            hops_saltation: sums.hops_saltation,
-            criterion: h.criterion(self.cfg.saltation_height),
+            saltating_share_sat: steady.share(&sums.n_saltation, &sums.n_moving),
+            flights_creep: sums.hops_low,
+            flights_saltation: sums.hops_saltation,
+            flights_open_at_end: sums.hops_open_at_end,
+            density_rest,
+            density_creep,
+            density_saltation,
+            split_velocity: f64::NAN,
         }
     }
 
@@ -643,6 +601,44 @@ impl RegimesAccumulator {
     }
 }
 
+impl Observer for RegimesAccumulator {
+    type Record = RegimeSeries;
+
+    /// With the height profiles on, the hop split's class densities are kept on their bins.
+    fn init(s: &Scenario) -> Option<Self> {
+        let cfg = s.observe.regimes?;
+        let heights = s.observe.profiles.as_ref().map(|p| HeightBins {
+            bins: (p.bins as usize).min(u16::MAX as usize + 1),
+            height: s.domain.height,
+            block: s.steady.mser_batch.max(1) as usize,
+        });
+        Some(RegimesAccumulator::new(
+            cfg,
+            s.domain.width,
+            s.domain.height,
+            s.gravity,
+            s.drag.interval,
+            heights,
+        ))
+    }
+
+    fn on_sample(&mut self, s: &Sample<'_>) {
+        self.sample(s.t, s.grains, s.u);
+    }
+
+    fn on_contact(&mut self, grains: &GrainSet, c: Contact, t: f64) {
+        self.contact(grains, c, t);
+    }
+
+    fn on_sync(&mut self, grains: &GrainSet, t: f64) {
+        self.before_sync(grains, t);
+    }
+
+    fn finish(&self, end: &RunEnd<'_>) -> RegimeSeries {
+        self.series(end.steady, end.q_sat, end.dt_sample, end.pdf_split)
+    }
+}
+
 /// Books a flight's held samples to its class.
 fn book(
     pending: &[(u32, f64)],
@@ -667,6 +663,7 @@ fn book(
 mod tests {
     use super::*;
     use crate::grain::Grain;
+    use crate::scenario::SteadyConfig;
 
     const G: f64 = 12.0;
     const D: f64 = 0.5;
@@ -730,7 +727,15 @@ mod tests {
             o.before_sync(&grains, t);
             o.sample(t, &grains, &instant_vx(&grains));
         }
-        o.finish(Some(0), &SteadyConfig::default(), 0.1, PdfSplit::NONE)
+        o.series(
+            SteadyPart {
+                first: Some(0),
+                cfg: &SteadyConfig::default(),
+            },
+            f64::NAN,
+            0.1,
+            PdfSplit::NONE,
+        )
     }
 
     fn top_row() -> f64 {
@@ -751,10 +756,10 @@ mod tests {
         );
         let n = 17.0;
         for k in 0..r.t.len() {
-            assert_eq!(r.q_saltation[k], 0.0);
-            assert!((r.q_creep[k] - 2.0 / 4.0).abs() < 1e-15);
-            assert!((r.frac_creep[k] - 1.0 / n).abs() < 1e-15);
-            assert!((r.frac_rest[k] - 16.0 / n).abs() < 1e-15);
+            assert_eq!(r.free_flight.q_saltation[k], 0.0);
+            assert!((r.free_flight.q_creep[k] - 2.0 / 4.0).abs() < 1e-15);
+            assert!((r.free_flight.frac_creep[k] - 1.0 / n).abs() < 1e-15);
+            assert!((r.free_flight.frac_rest[k] - 16.0 / n).abs() < 1e-15);
         }
     }
 
@@ -797,20 +802,37 @@ mod tests {
             }
             o.sample(t, &grains, &instant_vx(&grains));
         }
-        let r = o.finish(Some(0), &SteadyConfig::default(), 0.1, PdfSplit::NONE);
+        let r = o.series(
+            SteadyPart {
+                first: Some(0),
+                cfg: &SteadyConfig::default(),
+            },
+            f64::NAN,
+            0.1,
+            PdfSplit::NONE,
+        );
         assert!(r.bed_surface[0] < y0 + 0.5 * D && r.bed_surface[0] > y0 - D);
         for k in 0..r.t.len() {
             let t = r.t[k];
             if t < 1.0 - 1e-9 {
-                assert!((r.q_saltation[k] - 3.0 / 4.0).abs() < 1e-15, "t = {t}");
-                assert_eq!(r.q_creep[k], 0.0);
+                assert!(
+                    (r.free_flight.q_saltation[k] - 3.0 / 4.0).abs() < 1e-15,
+                    "t = {t}"
+                );
+                assert_eq!(r.free_flight.q_creep[k], 0.0);
             } else {
                 // The landing sample and after: at rest (v = 0 from t = 1).
-                assert_eq!(r.q_saltation[k], 0.0, "t = {t}");
-                assert!((r.frac_rest[k] - 1.0).abs() < 1e-15);
+                assert_eq!(r.free_flight.q_saltation[k], 0.0, "t = {t}");
+                assert!((r.free_flight.frac_rest[k] - 1.0).abs() < 1e-15);
             }
         }
-        assert_eq!((r.flights_saltation, r.flights_open_at_end), (1, 0));
+        assert_eq!(
+            (
+                r.free_flight.flights_saltation,
+                r.free_flight.flights_open_at_end
+            ),
+            (1, 0)
+        );
     }
 
     #[test]
@@ -828,12 +850,21 @@ mod tests {
             &contacts,
             hop,
         );
-        assert!(r.q_saltation.iter().all(|&q| q == 0.0));
-        assert!(r.q_creep.iter().all(|&q| (q - 0.25).abs() < 1e-15));
+        assert!(r.free_flight.q_saltation.iter().all(|&q| q == 0.0));
+        assert!(r
+            .free_flight
+            .q_creep
+            .iter()
+            .all(|&q| (q - 0.25).abs() < 1e-15));
         let still = |_: f64| (1.0, y0, 0.0, 0.0);
         let r = run(Grain::new(1.0, y0, 0.0, 0.0, 0.25, 0.0), 1.0, &[], still);
-        assert!(r.frac_rest.iter().all(|&f| f == 1.0));
-        assert!(r.q_creep.iter().chain(&r.q_saltation).all(|&q| q == 0.0));
+        assert!(r.free_flight.frac_rest.iter().all(|&f| f == 1.0));
+        assert!(r
+            .free_flight
+            .q_creep
+            .iter()
+            .chain(&r.free_flight.q_saltation)
+            .all(|&q| q == 0.0));
     }
 
     #[test]
@@ -842,17 +873,29 @@ mod tests {
         let fly = move |t: f64| (1.0, y0 + 6.0 * t - 0.5 * G * t * t, 1.0, 6.0 - G * t);
         // Ends at t = 0.3, rising, 1.26 l0 above take-off: already saltation.
         let r = run(Grain::new(1.0, y0, 1.0, 6.0, 0.25, 0.0), 0.3, &[], fly);
-        assert!(r.q_saltation.iter().all(|&q| (q - 0.25).abs() < 1e-15));
-        assert_eq!(r.flights_open_at_end, 1);
+        assert!(r
+            .free_flight
+            .q_saltation
+            .iter()
+            .all(|&q| (q - 0.25).abs() < 1e-15));
+        assert_eq!(r.free_flight.flights_open_at_end, 1);
         // v_y = 3 would rise 0.375 l0, above the saltation level (y_s ≈ top row + 0.22,
         // plus one diameter: top row + 0.72, take-off at top row + 0.43); cut at t = 0.1,
         // 0.24 l0 up, it is still below the level and is booked as creep: the bias the
         // module docs name.
         let slow = move |t: f64| (1.0, y0 + 3.0 * t - 0.5 * G * t * t, 1.0, 3.0 - G * t);
         let r = run(Grain::new(1.0, y0, 1.0, 3.0, 0.25, 0.0), 0.1, &[], slow);
-        assert!(r.q_creep.iter().all(|&q| (q - 0.25).abs() < 1e-15));
+        assert!(r
+            .free_flight
+            .q_creep
+            .iter()
+            .all(|&q| (q - 0.25).abs() < 1e-15));
         let r = run(Grain::new(1.0, y0, 1.0, 3.0, 0.25, 0.0), 0.3, &[], slow);
-        assert!(r.q_saltation.iter().all(|&q| (q - 0.25).abs() < 1e-15));
+        assert!(r
+            .free_flight
+            .q_saltation
+            .iter()
+            .all(|&q| (q - 0.25).abs() < 1e-15));
     }
 
     #[test]

@@ -20,10 +20,11 @@
 //! mixture). Its steady value is [`crate::steady::analyze`] of the index series itself
 //! (its own MSER cut): segregation has its own time scale, unrelated to q's transient.
 
+use super::observer::{Observer, RunEnd, Sample};
 use crate::flight::vertical_at;
 use crate::grain::GrainSet;
 use crate::output::SegregationSeries;
-use crate::scenario::SteadyConfig;
+use crate::scenario::{Scenario, SteadyConfig};
 use crate::steady;
 use serde::{Deserialize, Serialize};
 
@@ -87,7 +88,7 @@ impl SegregationAccumulator {
         }
     }
 
-    pub(crate) fn sample(&mut self, t: f64, grains: &GrainSet) {
+    fn sample(&mut self, t: f64, grains: &GrainSet) {
         let c = *self.classes.get_or_insert_with(|| Classes {
             large_above: large_above(grains),
             d_mean: mean_diameter(grains),
@@ -110,7 +111,7 @@ impl SegregationAccumulator {
         self.sum_small.push(ss);
     }
 
-    pub(crate) fn finish(&self, dt_sample: f64, cfg: &SteadyConfig) -> SegregationSeries {
+    fn series(&self, dt_sample: f64, cfg: &SteadyConfig) -> SegregationSeries {
         let mean = |s: &[f64], n: u32| -> Vec<f64> {
             s.iter()
                 .map(|&x| if n > 0 { x / n as f64 } else { f64::NAN })
@@ -137,5 +138,23 @@ impl SegregationAccumulator {
             index_transient_length: st.as_ref().map_or(f64::NAN, |s| s.transient_length),
             definition: DEFINITION.to_string(),
         }
+    }
+}
+
+impl Observer for SegregationAccumulator {
+    type Record = SegregationSeries;
+
+    fn init(s: &Scenario) -> Option<Self> {
+        s.observe
+            .segregation
+            .then(|| SegregationAccumulator::new(s.gravity))
+    }
+
+    fn on_sample(&mut self, s: &Sample<'_>) {
+        self.sample(s.t, s.grains);
+    }
+
+    fn finish(&self, end: &RunEnd<'_>) -> SegregationSeries {
+        self.series(end.dt_sample, end.steady.cfg)
     }
 }

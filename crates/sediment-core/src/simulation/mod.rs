@@ -228,6 +228,8 @@ impl Params {
 struct Scratch {
     cells: CellList,
     sched: Schedule,
+    /// Each grain's impulse of the latest drag kick, kept only for observers that read it.
+    kick_impulse: Vec<f64>,
 }
 
 /// The queue and the per-grain bookkeeping that invalidates its entries.
@@ -305,6 +307,7 @@ impl Simulation {
             params,
             scratch: Scratch {
                 cells,
+                kick_impulse: Vec::new(),
                 sched: Schedule {
                     queue: EventQueue::new(n),
                     count: vec![0; n],
@@ -418,22 +421,22 @@ impl Simulation {
             .observers
             .flux()
             .and_then(|f| stationarity::analyze(&f.q, s.run.sample_interval, &s.steady));
-        let first = steady.as_ref().map_or(0, |st| st.first_steady_sample);
-        let (flux, energy, pdf, profiles) = self.state.observers.finish(first);
-        let steady_first = steady.as_ref().map(|st| st.first_steady_sample);
-        let (regimes, segregation) = self.state.observers.finish_regimes(steady_first, &s.steady);
+        let first = steady.as_ref().map(|st| st.first_steady_sample);
+        let q_sat = steady.as_ref().map_or(f64::NAN, |st| st.q_sat);
+        let r = self.state.observers.finish(first, q_sat, &s.steady);
         RunOutput {
             n_grains: self.state.grains.len(),
             t_end: self.state.t_now,
-            flux,
-            energy,
-            pdf,
-            profiles,
+            flux: r.flux,
+            energy: r.energy,
+            pdf: r.pdf,
+            profiles: r.profiles,
             steady,
             stationarity,
-            regimes,
-            segregation,
-            frames: self.state.observers.finish_frames(),
+            regimes: r.regimes,
+            segregation: r.segregation,
+            grain_stress: r.grain_stress,
+            frames: r.frames,
             stop: stopping::record(s, self.state.t_now, self.state.stopped),
             counters: self.state.counters,
         }
@@ -674,14 +677,28 @@ impl Simulation {
             return;
         }
         let (mut kicked, mut impulse, mut work) = (0, 0.0, 0.0);
+        // Each grain's impulse, only where an observer reads it (τ_g).
+        let per_grain = &mut self.scratch.kick_impulse;
+        per_grain.clear();
+        let record = self.state.observers.hears_kicks();
         for g in &mut self.state.grains.grains {
+            let mut dp = 0.0;
             if !g.asleep && p.fluid.acts_at(g.y) {
                 let (u, vx0, e0) = (p.fluid.velocity(g.y), g.vx, kinetic(g.vx, g.vy));
                 p.drag.kick(&mut g.vx, &mut g.vy, u, 2.0 * g.radius, dt);
-                impulse += g.vx - vx0;
+                dp = g.vx - vx0;
+                impulse += dp;
                 work += kinetic(g.vx, g.vy) - e0;
                 kicked += 1;
             }
+            if record {
+                per_grain.push(dp);
+            }
+        }
+        if record {
+            self.state
+                .observers
+                .kick(dt, &self.state.grains, &self.scratch.kick_impulse);
         }
         self.state.counters.grains_kicked += kicked;
         self.state.ledger.drag_x += impulse;
