@@ -145,8 +145,19 @@ fn until_reads_a_longer_run_as_the_shorter_run_itself() {
         (read.q_sat, short.q_sat),
         (read.q_sat_stderr, short.q_sat_stderr),
         (read.transient_length, short.transient_length),
-        (read.q_creep_sat, short.q_creep_sat),
-        (read.q_saltation_sat, short.q_saltation_sat),
+        (
+            read.regimes.free_flight.q_creep_sat,
+            short.regimes.free_flight.q_creep_sat,
+        ),
+        (
+            read.regimes.free_flight.q_saltation_sat,
+            short.regimes.free_flight.q_saltation_sat,
+        ),
+        (read.regimes.hop.q_creep_sat, short.regimes.hop.q_creep_sat),
+        (
+            read.regimes.hop.q_saltation_sat,
+            short.regimes.hop.q_saltation_sat,
+        ),
     ];
     for (k, (a, b)) in pairs.iter().enumerate() {
         assert_eq!(

@@ -108,7 +108,8 @@ fn tiny_sweep_runs_end_to_end() {
 fn both_splits_add_up_to_the_mean_flux(summary: &std::path::Path) {
     let sm = sweep::store::read_summary(summary).unwrap();
     for e in &sm.ensembles {
-        let (free, hop) = (&e.regimes.free, &e.regimes.hop);
+        use sediment_core::SplitCriterion::{FreeFlight, Hop};
+        let (free, hop) = (e.regimes.split(FreeFlight), e.regimes.split(Hop));
         assert_eq!(hop.q_creep_mean.len(), e.u_star.len(), "{}", e.label);
         for i in 0..e.u_star.len() {
             let q = e.q_mean[i];
@@ -416,6 +417,7 @@ fn synthetic_output(q: f64, sigma: f64) -> RunOutput {
         profiles: None,
         regimes: None,
         segregation: None,
+        grain_stress: None,
         frames: None,
         stationarity: None,
         steady: Some(SteadyState {

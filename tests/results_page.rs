@@ -180,7 +180,9 @@ fn value(s: &Summary, source: &Source) -> (f64, f64) {
             (e.q_mean[i], e.q_sem[i])
         }
         Source::Hop(label, which) => {
-            let h = &ensemble(label).regimes.hop;
+            let h = ensemble(label)
+                .regimes
+                .split(sediment_core::SplitCriterion::Hop);
             match which {
                 "onset" => (h.saltation_onset_u_star, h.saltation_onset_u_star_err),
                 "all" => (h.all_saltating_u_star, h.all_saltating_u_star_err),

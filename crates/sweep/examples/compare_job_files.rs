@@ -7,6 +7,14 @@
 //! (or `scripts/compare-job-files.sh DIR_A DIR_B [--ignore ATTR ...]`). Exits non-zero on
 //! any difference. `--ignore` leaves out one more attribute, by name: what a change of the
 //! identity scheme alters by design (`params_hash` when it changed on 2026-12-23).
+//!
+//! `--by-record GROUP` compares the objects below `GROUP` (and `GROUP` itself) not as
+//! stored but as the records they read into, so that a layout change that moves values
+//! between groups is checked value by value: `--by-record regimes` reads both sides'
+//! regimes and flux splits with `sweep::store::read_job_regimes` (which reads the layout
+//! before 2026-12-24 too) and reports, per field, in how many files it differs and by
+//! how much. The root checksum is left out with it (the bytes changed by design). Groups
+//! only one side has are reported, not failed.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -40,9 +48,75 @@ fn split_ignored(args: &[String]) -> (Vec<&String>, Vec<&str>) {
     (dirs, ignore)
 }
 
+/// `--by-record GROUP`, taken out of the arguments.
+fn by_record(args: &mut Vec<String>) -> Option<String> {
+    let k = args.iter().position(|a| a == "--by-record")?;
+    let group = args.get(k + 1).cloned();
+    args.drain(k..(k + 2).min(args.len()));
+    group
+}
+
+/// Per field of the regimes and their splits: files where it differs, largest |a − b|.
+type FieldDiffs = std::collections::BTreeMap<String, (usize, f64)>;
+
+fn compare_regimes(pa: &Path, pb: &Path, diffs: &mut FieldDiffs) {
+    use sediment_core::record::{Record, Value};
+    let (a, b) = (
+        sweep::store::read_job_regimes(pa).expect("regimes A"),
+        sweep::store::read_job_regimes(pb).expect("regimes B"),
+    );
+    let mut pairs = vec![("regimes".to_string(), a.fields(), b.fields())];
+    for c in sediment_core::SplitCriterion::ALL {
+        pairs.push((
+            format!("regimes/{}", c.name()),
+            a.split(c).fields(),
+            b.split(c).fields(),
+        ));
+    }
+    let bits = |v: &Value| -> Vec<u64> {
+        match v {
+            Value::F64(x) => vec![x.to_bits()],
+            Value::U64(x) => vec![*x],
+            Value::F64s(x) => x.iter().map(|x| x.to_bits()).collect(),
+            Value::U64s(x) => x.clone(),
+            Value::Str(s) => s.bytes().map(u64::from).collect(),
+        }
+    };
+    let floats = |v: &Value| -> Vec<f64> {
+        match v {
+            Value::F64(x) => vec![*x],
+            Value::F64s(x) => x.clone(),
+            _ => Vec::new(),
+        }
+    };
+    for (group, fa, fb) in pairs {
+        for ((name, va), (_, vb)) in fa.iter().zip(&fb) {
+            if bits(va) == bits(vb) {
+                continue;
+            }
+            let (xa, xb) = (floats(va), floats(vb));
+            let worst = if xa.len() == xb.len() && !xa.is_empty() {
+                xa.iter()
+                    .zip(&xb)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max)
+            } else {
+                f64::NAN
+            };
+            let e = diffs.entry(format!("{group}/{name}")).or_insert((0, 0.0));
+            e.0 += 1;
+            e.1 = e.1.max(worst);
+        }
+    }
+}
+
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let (dirs, ignore) = split_ignored(&args);
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let record_group = by_record(&mut args);
+    let (dirs, mut ignore) = split_ignored(&args);
+    if record_group.is_some() {
+        ignore.push("content_sha256");
+    }
     let [a, b] = dirs.as_slice() else {
         eprintln!("usage: compare_job_files DIR_A DIR_B [--ignore ATTR ...]");
         return ExitCode::from(2);
@@ -64,15 +138,35 @@ fn main() -> ExitCode {
     }
     let mut differ = 0;
     let mut lines = 0;
+    let mut fields = FieldDiffs::new();
+    let outside = |d: Vec<String>| -> Vec<String> {
+        match &record_group {
+            Some(g) => d
+                .into_iter()
+                .filter(|l| !l.starts_with(&format!("/{g}")))
+                .filter(|l| !l.starts_with("/grain_stress"))
+                .collect(),
+            None => d,
+        }
+    };
     for (pa, pb) in fa.iter().zip(&fb) {
-        let da = sweep::store::dump(pa, &left_out).expect("dump A");
-        let db = sweep::store::dump(pb, &left_out).expect("dump B");
+        let da = outside(sweep::store::dump(pa, &left_out).expect("dump A"));
+        let db = outside(sweep::store::dump(pb, &left_out).expect("dump B"));
+        if record_group.is_some() {
+            compare_regimes(pa, pb, &mut fields);
+        }
         lines += da.len();
         if da != db {
             differ += 1;
             let first = da.iter().zip(&db).find(|(x, y)| x != y);
             eprintln!("{} differs; first: {first:?}", pa.display());
         }
+    }
+    for (name, (n, worst)) in &fields {
+        println!(
+            "{name}: differs in {n} of {} files (largest |a - b| {worst:e})",
+            fa.len()
+        );
     }
     println!(
         "{} job files compared ({lines} objects, {left_out:?} left out): {}",

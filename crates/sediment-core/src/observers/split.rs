@@ -41,6 +41,11 @@ impl SplitCriterion {
         }
     }
 
+    /// Its place in [`SplitCriterion::ALL`]: the index of per-criterion arrays.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
     /// The criterion named `name`, if any.
     pub fn from_name(name: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|c| c.name() == name)

@@ -42,6 +42,7 @@ use anyhow::{bail, Context};
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use sediment_core::SplitCriterion;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -237,8 +238,8 @@ fn side_of_records(rs: &[&JobRecord]) -> Side {
     // In SCALARS' order.
     let picks: [Pick; 4] = [
         |r| r.q_sat,
-        |r| r.q_creep_sat,
-        |r| r.q_saltation_sat,
+        |r| r.regimes.free_flight.q_creep_sat,
+        |r| r.regimes.free_flight.q_saltation_sat,
         |r| r.transient_length,
     ];
     let same_bins = rs.iter().all(|r| r.pdf_edges == rs[0].pdf_edges);
@@ -273,7 +274,7 @@ fn from_summary(sm: &Summary) -> Points {
                 mean: mean.get(i).copied().unwrap_or(f64::NAN),
                 sem: sem.get(i).copied().unwrap_or(f64::NAN),
             };
-            let r = &e.regimes.free;
+            let r = e.regimes.split(SplitCriterion::FreeFlight);
             let side = Side {
                 // In SCALARS' order.
                 scalars: [

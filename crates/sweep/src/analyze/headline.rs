@@ -82,7 +82,7 @@ fn row(e: &EnsembleTable, fits: &[FitRecord]) -> HeadlineRow {
     (v[col::Q_LOW], v[col::Q_LOW + 1], v[col::Q_LOW + 2]) = (lo, low.0, low.1);
     (v[col::Q_HIGH], v[col::Q_HIGH + 1], v[col::Q_HIGH + 2]) = (hi, high.0, high.1);
     (v[col::Q_RATIO], v[col::Q_RATIO + 1]) = ratio(high, low);
-    let hop = &e.regimes.hop;
+    let hop = e.regimes.split(sediment_core::SplitCriterion::Hop);
     (v[col::HOP_ONSET], v[col::HOP_ONSET + 1]) =
         (hop.saltation_onset_u_star, hop.saltation_onset_u_star_err);
     (v[col::HOP_ONSET_BY_NUMBER], v[col::HOP_ONSET_BY_NUMBER + 1]) =
@@ -121,12 +121,14 @@ mod tests {
         e.u_star = u.to_vec();
         e.q_mean = q.to_vec();
         e.q_sem = q.iter().map(|q| q * 0.01).collect();
+        let mut splits: [SplitTable; 3] = Default::default();
+        splits[sediment_core::SplitCriterion::Hop.index()] = SplitTable {
+            saltation_onset_u_star: 2.5,
+            saltation_onset_u_star_err: 0.1,
+            ..SplitTable::default()
+        };
         e.regimes = RegimesTable {
-            hop: SplitTable {
-                saltation_onset_u_star: 2.5,
-                saltation_onset_u_star_err: 0.1,
-                ..SplitTable::default()
-            },
+            splits,
             ..RegimesTable::default()
         };
         e

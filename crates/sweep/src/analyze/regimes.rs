@@ -25,6 +25,7 @@
 
 use super::stats;
 use crate::store::{JobRecord, RegimesTable, SplitTable};
+use sediment_core::SplitCriterion;
 
 /// Saltation fraction at which "all" the flux (or the moving grains) counts as saltation.
 pub const ALL_SALTATING_FRACTION: f64 = 0.9;
@@ -32,20 +33,28 @@ pub const ALL_SALTATING_FRACTION: f64 = 0.9;
 /// Share of the moving grains at which saltation sets in by number.
 pub const ONSET_BY_NUMBER_SHARE: f64 = 0.5;
 
-/// The splits an ensemble holds, the lead criterion's first, each with its name in
-/// figures and text: the hop split, the velocity-PDF split, the contact-free flights'
-/// (a split is left out where its table is empty, as in a summary aggregated before it).
+/// A split's name in figures and text.
+pub fn label(c: SplitCriterion) -> &'static str {
+    match c {
+        SplitCriterion::Hop => "hops",
+        SplitCriterion::FreeFlight => "contact-free flights",
+        SplitCriterion::Pdf => "PDF: faster than its minimum",
+    }
+}
+
+/// The splits an ensemble holds, the lead criterion's first, each with its
+/// [`label`]: the hop split, the velocity-PDF split, the contact-free flights' (a split
+/// is left out where its table is empty, as in a summary aggregated before it).
 pub fn splits(r: &RegimesTable, n_u: usize) -> Vec<(&'static str, &SplitTable)> {
-    let hop = ("hops", &r.hop);
-    let free = ("contact-free flights", &r.free);
-    let pdf = ("PDF: faster than its minimum", &r.pdf);
-    let order = if r.lead_criterion == "free_flight" {
-        [free, hop, pdf]
+    use SplitCriterion::*;
+    let order = if r.lead_criterion == FreeFlight.name() {
+        [FreeFlight, Hop, Pdf]
     } else {
-        [hop, pdf, free]
+        [Hop, Pdf, FreeFlight]
     };
     order
         .into_iter()
+        .map(|c| (label(c), r.split(c)))
         .filter(|(_, t)| t.q_creep_mean.len() == n_u && n_u > 0)
         .collect()
 }
@@ -53,48 +62,28 @@ pub fn splits(r: &RegimesTable, n_u: usize) -> Vec<(&'static str, &SplitTable)> 
 /// The regimes table of one ensemble from its points (u* ascending, records per u*).
 pub fn table(points: &[(f64, Vec<&JobRecord>)]) -> RegimesTable {
     let mut t = RegimesTable {
-        free: split(
-            points,
-            |r| {
-                (
-                    (r.q_creep_sat, r.q_creep_sat_stderr),
-                    (r.q_saltation_sat, r.q_saltation_sat_stderr),
-                )
-            },
-            |r| r.saltating_share_sat.free,
-        ),
-        hop: split(
-            points,
-            |r| (r.hop_q_creep_sat, r.hop_q_saltation_sat),
-            |r| r.saltating_share_sat.hop,
-        ),
-        pdf: split(points, pdf_split, |r| r.saltating_share_sat.pdf),
+        splits: SplitCriterion::ALL.map(|c| split(points, c)),
         lead_criterion: points
             .iter()
             .flat_map(|(_, rs)| rs.iter())
-            .map(|r| r.lead_criterion.clone())
+            .map(|r| r.regimes.lead_criterion.clone())
             .find(|c| !c.is_empty())
             .unwrap_or_default(),
         ..RegimesTable::default()
     };
     heights(points, &mut t);
+    grain_stress(points, &mut t);
     for (_, rs) in points {
         let (m, s) = mean_sem(rs, |r| {
             (r.segregation_index_sat, r.segregation_index_sat_stderr)
         });
         t.segregation_mean.push(m);
         t.segregation_sem.push(s);
-        t.top_hits_mean
-            .push(stats::mean_finite(rs.iter().map(|r| r.top_hits_per_t0)));
+        t.top_hits_mean.push(stats::mean_finite(
+            rs.iter().map(|r| r.regimes.top_hits_per_t0),
+        ));
     }
     t
-}
-
-/// The velocity-PDF split of a job: the fast grains' flux against the rest of q_sat (no
-/// per-job error: the seeds give it).
-fn pdf_split(r: &JobRecord) -> ((f64, f64), (f64, f64)) {
-    let fast = r.q_pdf_fast_sat;
-    ((r.q_sat - fast, f64::NAN), (fast, f64::NAN))
 }
 
 /// The hop classes' densities and the height-resolved PDF, averaged over seeds per u*
@@ -105,11 +94,20 @@ fn heights(points: &[(f64, Vec<&JobRecord>)], t: &mut RegimesTable) {
     let edges = first.profile_y_edges.clone();
     let bins = edges.len().saturating_sub(1);
     let same_bins = all().all(|r| r.profile_y_edges == edges);
-    if bins > 0 && same_bins && all().all(|r| r.hop_density.iter().all(|d| d.len() == bins)) {
+    let densities = |r: &JobRecord| {
+        let h = &r.regimes.hop;
+        [
+            h.density_rest.clone(),
+            h.density_creep.clone(),
+            h.density_saltation.clone(),
+        ]
+    };
+    if bins > 0 && same_bins && all().all(|r| densities(r).iter().all(|d| d.len() == bins)) {
         t.density_y_edges = edges;
         for c in 0..3 {
             for (_, rs) in points {
-                let v: Vec<&[f64]> = rs.iter().map(|r| r.hop_density[c].as_slice()).collect();
+                let d: Vec<[Vec<f64>; 3]> = rs.iter().map(|r| densities(r)).collect();
+                let v: Vec<&[f64]> = d.iter().map(|d| d[c].as_slice()).collect();
                 t.hop_density[c].extend(stats::mean_vectors(&v, bins));
             }
         }
@@ -127,14 +125,46 @@ fn heights(points: &[(f64, Vec<&JobRecord>)], t: &mut RegimesTable) {
     }
 }
 
-/// One split across u*: `value` gives a job's steady (creep, saltation), each as (value,
-/// batch-means error).
-type SplitOf = fn(&JobRecord) -> ((f64, f64), (f64, f64));
+/// τ_g(y) per u*: mean and standard error over the seeds where every job has it on the
+/// same bins (one seed: its own batch-means error).
+fn grain_stress(points: &[(f64, Vec<&JobRecord>)], t: &mut RegimesTable) {
+    let all = || points.iter().flat_map(|(_, rs)| rs.iter());
+    let Some(edges) = all()
+        .next()
+        .and_then(|r| r.grain_stress.as_ref())
+        .map(|g| &g.y_edges)
+    else {
+        return;
+    };
+    let bins = edges.len().saturating_sub(1);
+    let same = all().all(|r| r.grain_stress.as_ref().is_some_and(|g| &g.y_edges == edges));
+    if bins == 0 || !same {
+        return;
+    }
+    t.grain_stress_y_edges = edges.clone();
+    for (_, rs) in points {
+        for b in 0..bins {
+            let (m, s) = mean_sem(rs, |r| {
+                let g = r.grain_stress.as_ref().expect("checked above");
+                (g.tau[b], g.tau_stderr[b])
+            });
+            t.grain_stress_tau.push(m);
+            t.grain_stress_tau_sem.push(s);
+        }
+    }
+}
 
-/// A job's steady share of the moving grains that saltate under one split.
-type ShareOf = fn(&JobRecord) -> f64;
+/// A job's steady (creep, saltation) under criterion `c`, each as (value, per-run error).
+fn steady_of(r: &JobRecord, c: SplitCriterion) -> ((f64, f64), (f64, f64)) {
+    let s = r.regimes.split(c);
+    (
+        (s.q_creep_sat, s.q_creep_sat_stderr),
+        (s.q_saltation_sat, s.q_saltation_sat_stderr),
+    )
+}
 
-fn split(points: &[(f64, Vec<&JobRecord>)], value: SplitOf, share: ShareOf) -> SplitTable {
+fn split(points: &[(f64, Vec<&JobRecord>)], c: SplitCriterion) -> SplitTable {
+    let value = |r: &JobRecord| steady_of(r, c);
     let mut t = SplitTable::default();
     for (_, rs) in points {
         let (m, s) = mean_sem(rs, |r| value(r).0);
@@ -172,13 +202,17 @@ fn split(points: &[(f64, Vec<&JobRecord>)], value: SplitOf, share: ShareOf) -> S
         let ((c, _), (s, _)) = value(r);
         fraction(c, s) - ALL_SALTATING_FRACTION
     });
-    by_number(points, share, &mut t);
+    by_number(points, |r| r.regimes.split(c).saltating_share_sat, &mut t);
     t
 }
 
 /// The split by number: the share of the moving grains that saltate, and where it
 /// crosses one half and 90 %.
-fn by_number(points: &[(f64, Vec<&JobRecord>)], share: ShareOf, t: &mut SplitTable) {
+fn by_number(
+    points: &[(f64, Vec<&JobRecord>)],
+    share: impl Fn(&JobRecord) -> f64,
+    t: &mut SplitTable,
+) {
     for (_, rs) in points {
         let (m, s) = mean_sem(rs, |r| (share(r), f64::NAN));
         t.share_mean.push(m);

@@ -7,13 +7,14 @@
 //! end of an interval. Owns only the recomputation: the estimator is the engine's
 //! ([`sediment_core::steady::analyze`], MSER then batch means, with the job's own
 //! `steady` settings), applied to the samples at t ≤ `until`; q_creep and q_saltation are
-//! batch means of their series over the same steady samples, as the engine takes them.
+//! batch means of their series over the same steady samples, as the engine takes them,
+//! for each split that has series (hops, contact-free flights).
 //! The velocity PDF is not windowed (job files keep only the whole run's).
 
 use crate::define::SweepJob;
 use crate::store::{self, JobRecord};
 use anyhow::{ensure, Context, Result};
-use sediment_core::steady;
+use sediment_core::{steady, SplitCriterion};
 use std::path::Path;
 
 /// `record` with q_sat, its error, the transient length, q_creep and q_saltation (and
@@ -31,24 +32,34 @@ pub fn until(job: &SweepJob, record: &JobRecord, path: &Path, until: f64) -> Res
     let Some(st) = steady::analyze(&record.flux_q[..n], dt, cfg) else {
         let nan = f64::NAN;
         (out.q_sat, out.q_sat_stderr, out.transient_length) = (nan, nan, nan);
-        (out.q_creep_sat, out.q_creep_sat_stderr) = (nan, nan);
-        (out.q_saltation_sat, out.q_saltation_sat_stderr) = (nan, nan);
+        for c in WINDOWED {
+            let sp = out.regimes.split_mut(c);
+            (sp.q_creep_sat, sp.q_creep_sat_stderr) = (nan, nan);
+            (sp.q_saltation_sat, sp.q_saltation_sat_stderr) = (nan, nan);
+        }
         return Ok(out);
     };
     (out.q_sat, out.q_sat_stderr, out.transient_length) =
         (st.q_sat, st.q_sat_stderr, st.transient_length);
-    let split = store::read_job_regime_flux(path)
-        .with_context(|| format!("reading the flux split of {}", path.display()))?;
-    let m = samples_up_to(&split.t, until);
-    let steady_part = |x: &[f64]| {
-        x.get(st.first_steady_sample..m)
-            .and_then(|s| steady::batch_means(s, cfg.batches as usize))
-            .unwrap_or((f64::NAN, f64::NAN))
-    };
-    (out.q_creep_sat, out.q_creep_sat_stderr) = steady_part(&split.q_creep);
-    (out.q_saltation_sat, out.q_saltation_sat_stderr) = steady_part(&split.q_saltation);
+    for c in WINDOWED {
+        let split = store::read_job_split_series(path, c)
+            .with_context(|| format!("reading the flux split of {}", path.display()))?;
+        let m = samples_up_to(&split.t, until);
+        let steady_part = |x: &[f64]| {
+            x.get(st.first_steady_sample..m)
+                .and_then(|s| steady::batch_means(s, cfg.batches as usize))
+                .unwrap_or((f64::NAN, f64::NAN))
+        };
+        let sp = out.regimes.split_mut(c);
+        (sp.q_creep_sat, sp.q_creep_sat_stderr) = steady_part(&split.q_creep);
+        (sp.q_saltation_sat, sp.q_saltation_sat_stderr) = steady_part(&split.q_saltation);
+    }
     Ok(out)
 }
+
+/// The splits with per-sample series, which a window can recompute (the PDF split is made
+/// from the whole run's histogram and keeps its values).
+const WINDOWED: [SplitCriterion; 2] = [SplitCriterion::Hop, SplitCriterion::FreeFlight];
 
 /// How many leading samples lie at t ≤ `until`.
 fn samples_up_to(t: &[f64], until: f64) -> usize {

@@ -167,30 +167,31 @@ fn summary(a: &SummaryArgs) -> Result<()> {
         .q;
     let k = st.first_steady_sample;
     let mean = |x: &[f64]| x[k..].iter().sum::<f64>() / (x.len() - k) as f64;
+    let f = &r.free_flight;
     let split_residual = (0..q.len())
-        .map(|i| (r.q_creep[i] + r.q_saltation[i] - q[i]).abs())
+        .map(|i| (f.q_creep[i] + f.q_saltation[i] - q[i]).abs())
         .fold(0.0, f64::max);
     let report = SummaryReport {
         scene: scene::label(&s),
         n_grains: out.n_grains,
         t_end: out.t_end,
         q_sat: one(st.q_sat, st.q_sat_stderr),
-        q_creep_sat: one(r.q_creep_sat, r.q_creep_sat_stderr),
-        q_saltation_sat: one(r.q_saltation_sat, r.q_saltation_sat_stderr),
+        q_creep_sat: one(f.q_creep_sat, f.q_creep_sat_stderr),
+        q_saltation_sat: one(f.q_saltation_sat, f.q_saltation_sat_stderr),
         split_residual,
         fractions: [
-            mean(&r.frac_rest),
-            mean(&r.frac_creep),
-            mean(&r.frac_saltation),
+            mean(&f.frac_rest),
+            mean(&f.frac_creep),
+            mean(&f.frac_saltation),
         ],
         bed_surface: mean(&r.bed_surface),
         bed_surface_start: r.bed_surface[0],
-        pdf_min_velocity: r.pdf_min_velocity,
-        q_pdf_fast_sat: r.q_pdf_fast_sat,
+        pdf_min_velocity: r.pdf.split_velocity,
+        q_pdf_fast_sat: r.pdf.q_saltation_sat,
         top_hits_per_t0: r.top_hits_per_t0,
-        flights_saltation: r.flights_saltation,
-        flights_creep: r.flights_creep,
-        flights_open_at_end: r.flights_open_at_end,
+        flights_saltation: f.flights_saltation,
+        flights_creep: f.flights_creep,
+        flights_open_at_end: f.flights_open_at_end,
         segregation_start: g.index[0],
         segregation_sat: one(g.index_sat, g.index_sat_stderr),
         segregation_transient: g.index_transient_length,

@@ -28,6 +28,7 @@
 pub mod bursts;
 pub mod dot_panels;
 pub mod draw;
+mod grain_stress;
 pub mod hysteresis;
 pub mod symlog;
 
@@ -63,6 +64,7 @@ pub fn run(dir: &SweepDir) -> anyhow::Result<Vec<PathBuf>> {
         stems.extend(pdf_figures(&out, e)?);
         stems.push(flux_time_all(&out, e)?);
         stems.extend(regime_figures(&out, e)?);
+        stems.extend(grain_stress::figure(&out, e)?);
     }
     stems.extend(sensitivity_figures(&out, &summary.headline)?);
     stems.extend(bursts::figure(&out, &summary)?);

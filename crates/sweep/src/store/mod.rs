@@ -18,12 +18,14 @@ pub mod columns;
 pub mod digest;
 pub mod job_file;
 pub mod movies;
+pub(crate) mod record_io;
 pub mod schema;
 pub mod summary;
 
 pub use job_file::{
-    read_job, read_job_bed, read_job_frames, read_job_regime_flux, read_job_seconds, read_job_stop,
-    validate_job, write_job, write_job_with_bed, JobMeta, JobRecord, SplitShares,
+    read_job, read_job_bed, read_job_frames, read_job_regimes, read_job_seconds,
+    read_job_split_series, read_job_stop, validate_job, write_job, write_job_with_bed, JobMeta,
+    JobRecord, SplitSeries,
 };
 pub use summary::{
     group_name, headline_col, read_summary, write_summary, EnsembleTable, FitRecord, HeadlineRow,
@@ -595,8 +597,13 @@ pub(crate) mod schema_tests {
                     let f = File::open_rw(&p).unwrap();
                     let loc = if g.path.is_empty() {
                         f.as_group().unwrap()
+                    } else if let Ok(loc) = f.group(g.path) {
+                        loc
                     } else {
-                        f.group(g.path).unwrap()
+                        // A group the file may lack (all optional, e.g. `grain_stress`
+                        // of a run without it).
+                        assert!(!o.required, "{} is absent", g.path);
+                        continue;
                     };
                     if attr {
                         loc.delete_attr(o.name).unwrap();
@@ -694,40 +701,54 @@ pub(crate) mod schema_tests {
                     n_mean: vec![3, 2],
                 },
                 regimes: RegimesTable {
-                    free: SplitTable {
-                        q_creep_mean: vec![0.4, 0.5],
-                        q_creep_sem: vec![0.01, 0.02],
-                        q_saltation_mean: vec![0.1, 1.0],
-                        q_saltation_sem: vec![0.01, 0.03],
-                        saltation_fraction: vec![0.2, 2.0 / 3.0],
-                        saltation_onset_u_star: 1.6,
-                        saltation_onset_u_star_err: 0.1,
-                        all_saltating_u_star: 2.5,
-                        all_saltating_u_star_err: 0.2,
-                        share_mean: vec![0.05, 0.3],
-                        share_sem: vec![0.01, 0.02],
-                        onset_by_number_u_star: nan,
-                        onset_by_number_u_star_err: nan,
-                        all_by_number_u_star: nan,
-                        all_by_number_u_star_err: nan,
-                    },
-                    pdf: SplitTable {
-                        q_creep_mean: vec![0.5, 0.1],
-                        q_creep_sem: vec![0.01, 0.02],
-                        q_saltation_mean: vec![0.0, 1.4],
-                        q_saltation_sem: vec![nan, 0.05],
-                        saltation_fraction: vec![0.0, 1.4 / 1.5],
-                        saltation_onset_u_star: 1.1,
-                        saltation_onset_u_star_err: nan,
-                        all_saltating_u_star: 1.9,
-                        all_saltating_u_star_err: 0.1,
-                        share_mean: vec![0.0, 0.8],
-                        share_sem: vec![nan, 0.05],
-                        onset_by_number_u_star: 1.6,
-                        onset_by_number_u_star_err: 0.2,
-                        all_by_number_u_star: nan,
-                        all_by_number_u_star_err: nan,
-                    },
+                    splits: [
+                        SplitTable {
+                            q_creep_mean: vec![0.3, 0.2],
+                            q_creep_sem: vec![0.01, 0.02],
+                            q_saltation_mean: vec![0.2, 1.3],
+                            q_saltation_sem: vec![0.02, 0.05],
+                            saltation_fraction: vec![0.4, 1.3 / 1.5],
+                            saltation_onset_u_star: 1.2,
+                            saltation_onset_u_star_err: 0.05,
+                            all_saltating_u_star: 2.1,
+                            all_saltating_u_star_err: 0.3,
+                            ..SplitTable::default()
+                        },
+                        SplitTable {
+                            q_creep_mean: vec![0.4, 0.5],
+                            q_creep_sem: vec![0.01, 0.02],
+                            q_saltation_mean: vec![0.1, 1.0],
+                            q_saltation_sem: vec![0.01, 0.03],
+                            saltation_fraction: vec![0.2, 2.0 / 3.0],
+                            saltation_onset_u_star: 1.6,
+                            saltation_onset_u_star_err: 0.1,
+                            all_saltating_u_star: 2.5,
+                            all_saltating_u_star_err: 0.2,
+                            share_mean: vec![0.05, 0.3],
+                            share_sem: vec![0.01, 0.02],
+                            onset_by_number_u_star: nan,
+                            onset_by_number_u_star_err: nan,
+                            all_by_number_u_star: nan,
+                            all_by_number_u_star_err: nan,
+                        },
+                        SplitTable {
+                            q_creep_mean: vec![0.5, 0.1],
+                            q_creep_sem: vec![0.01, 0.02],
+                            q_saltation_mean: vec![0.0, 1.4],
+                            q_saltation_sem: vec![nan, 0.05],
+                            saltation_fraction: vec![0.0, 1.4 / 1.5],
+                            saltation_onset_u_star: 1.1,
+                            saltation_onset_u_star_err: nan,
+                            all_saltating_u_star: 1.9,
+                            all_saltating_u_star_err: 0.1,
+                            share_mean: vec![0.0, 0.8],
+                            share_sem: vec![nan, 0.05],
+                            onset_by_number_u_star: 1.6,
+                            onset_by_number_u_star_err: 0.2,
+                            all_by_number_u_star: nan,
+                            all_by_number_u_star_err: nan,
+                        },
+                    ],
                     lead_criterion: "hop".into(),
                     density_y_edges: vec![0.0, 1.0, 2.0],
                     hop_density: [
@@ -737,21 +758,12 @@ pub(crate) mod schema_tests {
                     ],
                     pdf_height_edges: vec![0.0, 8.0, 16.0],
                     pdf_by_height: vec![0.4, 0.5, 0.1, 0.0, 0.2, 0.7, 0.05, 0.05],
+                    grain_stress_y_edges: vec![0.0, 1.0, 2.0],
+                    grain_stress_tau: vec![1.0, 0.2, 60.0, 9.0],
+                    grain_stress_tau_sem: vec![0.1, 0.02, 1.0, 0.5],
                     segregation_mean: vec![0.3, 0.9],
                     segregation_sem: vec![0.05, 0.07],
                     top_hits_mean: vec![0.0, 0.25],
-                    hop: SplitTable {
-                        q_creep_mean: vec![0.3, 0.2],
-                        q_creep_sem: vec![0.01, 0.02],
-                        q_saltation_mean: vec![0.2, 1.3],
-                        q_saltation_sem: vec![0.02, 0.05],
-                        saltation_fraction: vec![0.4, 1.3 / 1.5],
-                        saltation_onset_u_star: 1.2,
-                        saltation_onset_u_star_err: 0.05,
-                        all_saltating_u_star: 2.1,
-                        all_saltating_u_star_err: 0.3,
-                        ..SplitTable::default()
-                    },
                 },
             }],
             fits: vec![FitRecord {

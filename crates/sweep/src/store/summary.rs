@@ -13,6 +13,7 @@ use super::{
 };
 use crate::atomic;
 use hdf5::{File, Group};
+use sediment_core::SplitCriterion;
 use std::path::Path;
 
 /// Per-job columns of summary.h5 (`jobs/…`), all of equal length.
@@ -120,13 +121,9 @@ pub struct EnsembleTable {
 /// q: mean and standard error of the seeds' steady values), and the two u* of the split.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct RegimesTable {
-    /// The contact-free flights' split.
-    pub free: SplitTable,
-    /// The hop split (empty, NaN: a summary aggregated before it).
-    pub hop: SplitTable,
-    /// The velocity-PDF split: grains faster than the PDF's interior minimum (empty, NaN:
-    /// a summary aggregated before it).
-    pub pdf: SplitTable,
+    /// One table per flux split, in [`SplitCriterion::ALL`]'s order ([`RegimesTable::split`];
+    /// empty, NaN: a summary aggregated before that split existed).
+    pub splits: [SplitTable; 3],
     /// The split the readings lead with (`hop`, `free_flight`; empty: before the choice).
     pub lead_criterion: String,
     /// Height bin edges of the class densities (empty: not measured).
@@ -138,12 +135,25 @@ pub struct RegimesTable {
     pub pdf_height_edges: Vec<f64>,
     /// The ensemble PDF per height bin, row-major (u* × height bins) × velocity bins.
     pub pdf_by_height: Vec<f64>,
+    /// Height bin edges of the grain-borne shear stress profile (empty: not measured).
+    pub grain_stress_y_edges: Vec<f64>,
+    /// Mean over seeds of τ_g at each bin's lower edge, row-major u* × bins.
+    pub grain_stress_tau: Vec<f64>,
+    /// Its standard error over seeds (one seed: its batch-means error).
+    pub grain_stress_tau_sem: Vec<f64>,
     /// Mean steady segregation index.
     pub segregation_mean: Vec<f64>,
     /// Its standard error.
     pub segregation_sem: Vec<f64>,
     /// Mean steady top-wall hits per t0.
     pub top_hits_mean: Vec<f64>,
+}
+
+impl RegimesTable {
+    /// The table of the split under criterion `c`.
+    pub fn split(&self, c: SplitCriterion) -> &SplitTable {
+        &self.splits[c.index()]
+    }
 }
 
 /// One split of the flux across u*: creep and saltation per u* and the two u* it defines.
@@ -734,9 +744,9 @@ fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<Group> {
     put_f64s(&g, &s::ENS_SEGREGATION_MEAN, &r.segregation_mean)?;
     put_f64s(&g, &s::ENS_SEGREGATION_SEM, &r.segregation_sem)?;
     put_f64s(&g, &s::ENS_TOP_HITS_MEAN, &r.top_hits_mean)?;
-    write_split(&g, &r.free, &s::FREE_FLIGHT_SPLIT)?;
-    write_split(&g, &r.hop, &s::HOP_SPLIT)?;
-    write_split(&g, &r.pdf, &s::PDF_SPLIT)?;
+    for c in SplitCriterion::ALL {
+        write_split(&g, r.split(c), s::split_names(c))?;
+    }
     put_str(&g, &s::ENS_REGIME_CRITERION, &r.lead_criterion)?;
     let hb = r.density_y_edges.len().saturating_sub(1);
     put_f64s(&g, &s::ENS_DENSITY_Y_EDGES, &r.density_y_edges)?;
@@ -751,6 +761,17 @@ fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<Group> {
     put_f64s(&g, &s::ENS_PDF_HEIGHT_EDGES, &r.pdf_height_edges)?;
     let hp = r.pdf_height_edges.len().saturating_sub(1);
     put_f64_matrix(&g, &s::ENS_PDF_BY_HEIGHT, rows * hp, bins, &r.pdf_by_height)?;
+    let gb = r.grain_stress_y_edges.len().saturating_sub(1);
+    let gr = if gb > 0 { rows } else { 0 };
+    put_f64s(&g, &s::ENS_GRAIN_STRESS_Y_EDGES, &r.grain_stress_y_edges)?;
+    put_f64_matrix(&g, &s::ENS_GRAIN_STRESS_TAU, gr, gb, &r.grain_stress_tau)?;
+    put_f64_matrix(
+        &g,
+        &s::ENS_GRAIN_STRESS_TAU_SEM,
+        gr,
+        gb,
+        &r.grain_stress_tau_sem,
+    )?;
     Ok(g)
 }
 
@@ -939,9 +960,11 @@ fn read_ensemble(g: &Group, label: &str) -> hdf5::Result<EnsembleTable> {
             n_mean: get_u64s(g, &s::ENS_FLUX_N_MEAN)?,
         },
         regimes: RegimesTable {
-            free: read_split(g, &s::FREE_FLIGHT_SPLIT)?,
-            hop: read_split(g, &s::HOP_SPLIT)?,
-            pdf: read_split(g, &s::PDF_SPLIT)?,
+            splits: [
+                read_split(g, s::split_names(SplitCriterion::ALL[0]))?,
+                read_split(g, s::split_names(SplitCriterion::ALL[1]))?,
+                read_split(g, s::split_names(SplitCriterion::ALL[2]))?,
+            ],
             lead_criterion: match g.attr(s::ENS_REGIME_CRITERION.name) {
                 Ok(_) => get_str(g, &s::ENS_REGIME_CRITERION)?,
                 Err(_) => String::new(),
@@ -954,6 +977,9 @@ fn read_ensemble(g: &Group, label: &str) -> hdf5::Result<EnsembleTable> {
             ],
             pdf_height_edges: opt_f64s(g, &s::ENS_PDF_HEIGHT_EDGES)?,
             pdf_by_height: opt_matrix(g, &s::ENS_PDF_BY_HEIGHT)?,
+            grain_stress_y_edges: opt_f64s(g, &s::ENS_GRAIN_STRESS_Y_EDGES)?,
+            grain_stress_tau: opt_matrix(g, &s::ENS_GRAIN_STRESS_TAU)?,
+            grain_stress_tau_sem: opt_matrix(g, &s::ENS_GRAIN_STRESS_TAU_SEM)?,
             segregation_mean: get_f64s(g, &s::ENS_SEGREGATION_MEAN)?,
             segregation_sem: get_f64s(g, &s::ENS_SEGREGATION_SEM)?,
             top_hits_mean: get_f64s(g, &s::ENS_TOP_HITS_MEAN)?,

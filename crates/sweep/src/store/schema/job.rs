@@ -128,122 +128,134 @@ pub const PROFILES: GroupSchema = GroupSchema {
 
 /// Sample instants of the regimes series.
 pub const REGIMES_T: Object = req("t", F64s);
-/// Flux of resting and creeping grains per sample.
-pub const REGIMES_Q_CREEP: Object = req("q_creep", F64s);
-/// Flux of saltating grains per sample (q = q_creep + q_saltation).
-pub const REGIMES_Q_SALTATION: Object = req("q_saltation", F64s);
-/// Fraction of grains at rest per sample.
-pub const REGIMES_FRAC_REST: Object = req("frac_rest", F64s);
-/// Fraction of grains creeping per sample.
-pub const REGIMES_FRAC_CREEP: Object = req("frac_creep", F64s);
-/// Fraction of grains saltating per sample.
-pub const REGIMES_FRAC_SALTATION: Object = req("frac_saltation", F64s);
 /// Bed surface y_s per sample.
 pub const REGIMES_BED_SURFACE: Object = req("bed_surface", F64s);
 /// Top-wall hits per t0 over each sample interval.
 pub const REGIMES_TOP_HITS: Object = req("top_hits", F64s);
-/// Steady creep flux (over q's steady part).
-pub const REGIMES_Q_CREEP_SAT: Object = req("q_creep_sat", F64);
-/// Its batch-means standard error.
-pub const REGIMES_Q_CREEP_SAT_STDERR: Object = req("q_creep_sat_stderr", F64);
-/// Steady saltation flux.
-pub const REGIMES_Q_SALTATION_SAT: Object = req("q_saltation_sat", F64);
-/// Its batch-means standard error.
-pub const REGIMES_Q_SALTATION_SAT_STDERR: Object = req("q_saltation_sat_stderr", F64);
-/// Velocity of the steady PDF's interior minimum (NaN: none).
-pub const REGIMES_PDF_MIN_VELOCITY: Object = req("pdf_min_velocity", F64);
-/// Steady flux of the grains faster than that minimum (NaN: none).
-pub const REGIMES_Q_PDF_FAST_SAT: Object = req("q_pdf_fast_sat", F64);
 /// Steady top-wall hits per t0.
 pub const REGIMES_TOP_HITS_PER_T0: Object = req("top_hits_per_t0", F64);
-/// The classification criterion in words.
-pub const REGIMES_CRITERION: Object = req("criterion", Str);
-// The hop split (sediment_core::hops), beside the contact-free flights'. Optional
-// because job files written before it (engine 0.x of 2026-12-21) lack it and still
-// validate: runs of hours in flight then keep their results.
-/// Hop split: flux of resting grains, motion in the bed and low hops, per sample.
-pub const REGIMES_HOP_Q_CREEP: Object = opt("hop_q_creep", F64s);
-/// Hop split: flux of saltation hops, per sample.
-pub const REGIMES_HOP_Q_SALTATION: Object = opt("hop_q_saltation", F64s);
-/// Hop split: fraction of the grains moving in the bed.
-pub const REGIMES_HOP_FRAC_BED: Object = opt("hop_frac_bed", F64s);
-/// Hop split: fraction of the grains in low hops.
-pub const REGIMES_HOP_FRAC_LOW: Object = opt("hop_frac_low", F64s);
-/// Hop split: fraction of the grains in saltation hops.
-pub const REGIMES_HOP_FRAC_SALTATION: Object = opt("hop_frac_saltation", F64s);
-/// Hop split: steady creep flux.
-pub const REGIMES_HOP_Q_CREEP_SAT: Object = opt("hop_q_creep_sat", F64);
-/// Its batch-means standard error.
-pub const REGIMES_HOP_Q_CREEP_SAT_STDERR: Object = opt("hop_q_creep_sat_stderr", F64);
-/// Hop split: steady saltation flux.
-pub const REGIMES_HOP_Q_SALTATION_SAT: Object = opt("hop_q_saltation_sat", F64);
-/// Its batch-means standard error.
-pub const REGIMES_HOP_Q_SALTATION_SAT_STDERR: Object = opt("hop_q_saltation_sat_stderr", F64);
-/// Low hops over the run.
-pub const REGIMES_HOPS_LOW: Object = opt("hops_low", U64);
-/// Saltation hops over the run.
-pub const REGIMES_HOPS_SALTATION: Object = opt("hops_saltation", U64);
-/// The hop criterion in words.
-pub const REGIMES_HOP_CRITERION: Object = opt("hop_criterion", Str);
-// Both splits counted by number, the PDF split's share and the hop classes' height
-// densities (issue #27). Optional: job files written before them lack them.
-/// Contact-free flights: steady share of the moving grains that saltate.
-pub const REGIMES_SALTATING_SHARE_SAT: Object = opt("saltating_share_sat", F64);
-/// Velocity-PDF split: steady share of the moving grains faster than its minimum.
-pub const REGIMES_PDF_FAST_SHARE_SAT: Object = opt("pdf_fast_share_sat", F64);
-/// The split the readings lead with (`observe.regimes.criterion`).
-pub const REGIMES_LEAD_CRITERION: Object = opt("lead_criterion", Str);
-/// Hop split: steady share of the moving grains in saltation hops.
-pub const REGIMES_HOP_SALTATING_SHARE_SAT: Object = opt("hop_saltating_share_sat", F64);
-/// Hop split: steady number density of resting grains per height bin
-/// (`profiles/y_edges`).
-pub const REGIMES_HOP_DENSITY_REST: Object = opt("hop_density_rest", F64s);
-/// Hop split: the same for creeping grains (motion in the bed, low hops).
-pub const REGIMES_HOP_DENSITY_CREEP: Object = opt("hop_density_creep", F64s);
-/// Hop split: the same for saltating grains.
-pub const REGIMES_HOP_DENSITY_SALTATION: Object = opt("hop_density_saltation", F64s);
-/// `regimes`: rest / creep / saltation and the flux split (empty when off).
+/// The split the readings lead with (`observe.regimes.criterion`; `off`).
+pub const REGIMES_LEAD_CRITERION: Object = req("lead_criterion", Str);
+/// `regimes`: the bed surface, the top-wall hits and the lead criterion (empty when off);
+/// each flux split is a group below it.
 pub const REGIMES: GroupSchema = GroupSchema {
     path: "regimes",
+    datasets: &[REGIMES_T, REGIMES_BED_SURFACE, REGIMES_TOP_HITS],
+    attrs: &[REGIMES_TOP_HITS_PER_T0, REGIMES_LEAD_CRITERION],
+};
+
+// One flux split (sediment_core::FluxSplit), the same objects under every criterion.
+/// Flux of resting and creeping grains per sample (empty: the split has no series).
+pub const SPLIT_Q_CREEP: Object = req("q_creep", F64s);
+/// Flux of saltating grains per sample (q = q_creep + q_saltation).
+pub const SPLIT_Q_SALTATION: Object = req("q_saltation", F64s);
+/// Fraction of the grains at rest per sample.
+pub const SPLIT_FRAC_REST: Object = req("frac_rest", F64s);
+/// Fraction of the grains creeping per sample.
+pub const SPLIT_FRAC_CREEP: Object = req("frac_creep", F64s);
+/// Fraction of the grains saltating per sample.
+pub const SPLIT_FRAC_SALTATION: Object = req("frac_saltation", F64s);
+/// Steady number density of resting grains per height bin (`profiles/y_edges`; empty:
+/// not kept).
+pub const SPLIT_DENSITY_REST: Object = req("density_rest", F64s);
+/// The same for creeping grains.
+pub const SPLIT_DENSITY_CREEP: Object = req("density_creep", F64s);
+/// The same for saltating grains.
+pub const SPLIT_DENSITY_SALTATION: Object = req("density_saltation", F64s);
+/// Steady creep flux (over q's steady part).
+pub const SPLIT_Q_CREEP_SAT: Object = req("q_creep_sat", F64);
+/// Its batch-means standard error.
+pub const SPLIT_Q_CREEP_SAT_STDERR: Object = req("q_creep_sat_stderr", F64);
+/// Steady saltation flux.
+pub const SPLIT_Q_SALTATION_SAT: Object = req("q_saltation_sat", F64);
+/// Its batch-means standard error.
+pub const SPLIT_Q_SALTATION_SAT_STDERR: Object = req("q_saltation_sat_stderr", F64);
+/// Steady share of the moving grains in saltation, by number.
+pub const SPLIT_SALTATING_SHARE_SAT: Object = req("saltating_share_sat", F64);
+/// Flights (hops, contact-free flights) classified as creep over the run.
+pub const SPLIT_FLIGHTS_CREEP: Object = req("flights_creep", U64);
+/// Flights classified as saltation over the run.
+pub const SPLIT_FLIGHTS_SALTATION: Object = req("flights_saltation", U64);
+/// Of both, flights still open at the end of the run.
+pub const SPLIT_FLIGHTS_OPEN_AT_END: Object = req("flights_open_at_end", U64);
+/// The velocity between creep and saltation, for a split by velocity (NaN otherwise).
+pub const SPLIT_SPLIT_VELOCITY: Object = req("split_velocity", F64);
+/// The criterion in words.
+pub const SPLIT_DEFINITION: Object = req("definition", Str);
+/// A split's datasets.
+const SPLIT_DATASETS: &[Object] = &[
+    SPLIT_Q_CREEP,
+    SPLIT_Q_SALTATION,
+    SPLIT_FRAC_REST,
+    SPLIT_FRAC_CREEP,
+    SPLIT_FRAC_SALTATION,
+    SPLIT_DENSITY_REST,
+    SPLIT_DENSITY_CREEP,
+    SPLIT_DENSITY_SALTATION,
+];
+/// A split's attributes.
+const SPLIT_ATTRS: &[Object] = &[
+    SPLIT_Q_CREEP_SAT,
+    SPLIT_Q_CREEP_SAT_STDERR,
+    SPLIT_Q_SALTATION_SAT,
+    SPLIT_Q_SALTATION_SAT_STDERR,
+    SPLIT_SALTATING_SHARE_SAT,
+    SPLIT_FLIGHTS_CREEP,
+    SPLIT_FLIGHTS_SALTATION,
+    SPLIT_FLIGHTS_OPEN_AT_END,
+    SPLIT_SPLIT_VELOCITY,
+    SPLIT_DEFINITION,
+];
+/// `regimes/hop`: the split by hops from the bed.
+pub const SPLIT_HOP: GroupSchema = GroupSchema {
+    path: "regimes/hop",
+    datasets: SPLIT_DATASETS,
+    attrs: SPLIT_ATTRS,
+};
+/// `regimes/free_flight`: the split by contact-free flights.
+pub const SPLIT_FREE_FLIGHT: GroupSchema = GroupSchema {
+    path: "regimes/free_flight",
+    datasets: SPLIT_DATASETS,
+    attrs: SPLIT_ATTRS,
+};
+/// `regimes/pdf`: the split at the steady velocity PDF's interior minimum.
+pub const SPLIT_PDF: GroupSchema = GroupSchema {
+    path: "regimes/pdf",
+    datasets: SPLIT_DATASETS,
+    attrs: SPLIT_ATTRS,
+};
+
+/// The group of the split under criterion `c`.
+pub fn split_group(c: sediment_core::SplitCriterion) -> &'static GroupSchema {
+    use sediment_core::SplitCriterion::*;
+    match c {
+        Hop => &SPLIT_HOP,
+        FreeFlight => &SPLIT_FREE_FLIGHT,
+        Pdf => &SPLIT_PDF,
+    }
+}
+
+// The grain-borne shear stress profile (sediment_core::grain_stress). Optional, so the
+// group may be absent: job files written before it, or runs without height profiles.
+/// Height bin edges (l0).
+pub const GRAIN_STRESS_Y_EDGES: Object = opt("y_edges", F64s);
+/// tau_g at each bin's lower edge.
+pub const GRAIN_STRESS_TAU: Object = opt("tau", F64s);
+/// Its batch-means standard error per bin.
+pub const GRAIN_STRESS_TAU_STDERR: Object = opt("tau_stderr", F64s);
+/// Simulated time the average covers (t0).
+pub const GRAIN_STRESS_DURATION: Object = opt("duration", F64);
+/// The definition in words.
+pub const GRAIN_STRESS_DEFINITION: Object = opt("definition", Str);
+/// `grain_stress`: tau_g(y) over the steady part.
+pub const GRAIN_STRESS: GroupSchema = GroupSchema {
+    path: "grain_stress",
     datasets: &[
-        REGIMES_T,
-        REGIMES_Q_CREEP,
-        REGIMES_Q_SALTATION,
-        REGIMES_FRAC_REST,
-        REGIMES_FRAC_CREEP,
-        REGIMES_FRAC_SALTATION,
-        REGIMES_BED_SURFACE,
-        REGIMES_TOP_HITS,
-        REGIMES_HOP_Q_CREEP,
-        REGIMES_HOP_Q_SALTATION,
-        REGIMES_HOP_FRAC_BED,
-        REGIMES_HOP_FRAC_LOW,
-        REGIMES_HOP_FRAC_SALTATION,
-        REGIMES_HOP_DENSITY_REST,
-        REGIMES_HOP_DENSITY_CREEP,
-        REGIMES_HOP_DENSITY_SALTATION,
+        GRAIN_STRESS_Y_EDGES,
+        GRAIN_STRESS_TAU,
+        GRAIN_STRESS_TAU_STDERR,
     ],
-    attrs: &[
-        REGIMES_Q_CREEP_SAT,
-        REGIMES_Q_SALTATION_SAT,
-        REGIMES_Q_CREEP_SAT_STDERR,
-        REGIMES_Q_SALTATION_SAT_STDERR,
-        REGIMES_PDF_MIN_VELOCITY,
-        REGIMES_Q_PDF_FAST_SAT,
-        REGIMES_TOP_HITS_PER_T0,
-        REGIMES_CRITERION,
-        REGIMES_HOP_Q_CREEP_SAT,
-        REGIMES_HOP_Q_CREEP_SAT_STDERR,
-        REGIMES_HOP_Q_SALTATION_SAT,
-        REGIMES_HOP_Q_SALTATION_SAT_STDERR,
-        REGIMES_HOPS_LOW,
-        REGIMES_HOPS_SALTATION,
-        REGIMES_HOP_CRITERION,
-        REGIMES_SALTATING_SHARE_SAT,
-        REGIMES_PDF_FAST_SHARE_SAT,
-        REGIMES_LEAD_CRITERION,
-        REGIMES_HOP_SALTATING_SHARE_SAT,
-    ],
+    attrs: &[GRAIN_STRESS_DURATION, GRAIN_STRESS_DEFINITION],
 };
 
 // Movie frames (sediment_core::frames). All optional, so the group may be absent:

@@ -77,7 +77,7 @@ pub struct Object {
     pub required: bool,
 }
 
-const fn req(name: &'static str, kind: Kind) -> Object {
+pub(crate) const fn req(name: &'static str, kind: Kind) -> Object {
     Object {
         name,
         kind,
@@ -86,7 +86,7 @@ const fn req(name: &'static str, kind: Kind) -> Object {
 }
 
 /// An object only some files have (see [`Object::required`]).
-const fn opt(name: &'static str, kind: Kind) -> Object {
+pub(crate) const fn opt(name: &'static str, kind: Kind) -> Object {
     Object {
         name,
         kind,
@@ -126,7 +126,11 @@ pub const JOB_FILE: &[GroupSchema] = &[
     job::PDF,
     job::PROFILES,
     job::REGIMES,
+    job::SPLIT_HOP,
+    job::SPLIT_FREE_FLIGHT,
+    job::SPLIT_PDF,
     job::SEGREGATION,
+    job::GRAIN_STRESS,
     job::STEADY,
     job::STATIONARITY,
     job::STOP,

@@ -304,6 +304,12 @@ pub const ENS_PDF_HEIGHT_EDGES: Object = opt("pdf_height_edges", F64s);
 /// Ensemble PDF per height bin, (u* × height bins) × velocity bins, each u*'s block
 /// normalised over all heights (its rows sum to `pdf`).
 pub const ENS_PDF_BY_HEIGHT: Object = opt("pdf_by_height", F64Matrix);
+/// Height bin edges of the grain-borne shear stress profile (empty: not measured).
+pub const ENS_GRAIN_STRESS_Y_EDGES: Object = opt("grain_stress_y_edges", F64s);
+/// Mean over seeds of tau_g at each bin's lower edge, u* × bins.
+pub const ENS_GRAIN_STRESS_TAU: Object = opt("grain_stress_tau", F64Matrix);
+/// Its standard error over seeds (one seed: its batch-means error), u* × bins.
+pub const ENS_GRAIN_STRESS_TAU_SEM: Object = opt("grain_stress_tau_sem", F64Matrix);
 // Bursts per u*, over the seeds whose job is intermittent (`jobs/burst_intermittent`).
 /// Intermittent seeds per u* (those in the burst statistics).
 pub const ENS_BURST_N_INTERMITTENT: Object = opt("burst_n_intermittent", U64s);
@@ -476,6 +482,9 @@ pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         ENS_HOP_DENSITY_SALTATION,
         ENS_PDF_HEIGHT_EDGES,
         ENS_PDF_BY_HEIGHT,
+        ENS_GRAIN_STRESS_Y_EDGES,
+        ENS_GRAIN_STRESS_TAU,
+        ENS_GRAIN_STRESS_TAU_SEM,
         ENS_BURST_N_INTERMITTENT,
         ENS_BURST_COUNT,
         ENS_BURST_TIME,
@@ -667,3 +676,13 @@ pub const FIT: GroupSchema = GroupSchema {
         FIT_FLAG,
     ],
 };
+
+/// The summary names of the split under criterion `c`.
+pub fn split_names(c: sediment_core::SplitCriterion) -> &'static SplitNames {
+    use sediment_core::SplitCriterion::*;
+    match c {
+        Hop => &HOP_SPLIT,
+        FreeFlight => &FREE_FLIGHT_SPLIT,
+        Pdf => &PDF_SPLIT,
+    }
+}
