@@ -5,25 +5,18 @@
 //! the arithmetic of projections and ETAs. It reads no file and prints nothing: the runner,
 //! the progress display and `sweep status` feed it jobs and measurements.
 //!
-//! **The prior.** [`LOG`] and [`PARABOLIC`] are the mean job seconds per t0 (one thread per
-//! job, whole run) of the standard scene (L = 32, six layers, N = 372) under the production
-//! numerics preset (t_c = 10⁻⁵, velocity floor 0.1, sleeping), over every job of the
-//! committed sweeps run so: `results/log`, `results/parabolic`, `results/threshold`,
-//! `results/hysteresis-log` and `results/hysteresis-parabolic` (`jobs/wall_seconds` over
-//! `run.t_end`; 555 jobs at `a7ed38a`, 2026-12-23, 2 threads). The mean, not the median:
-//! near threshold a u* mixes resting beds (cheap, asleep) and flowing ones, and a sweep's
-//! summed job time is what a forecast has to get right. Between grid points the cost is
-//! interpolated in log u* and log cost; outside, the nearest end holds.
-//! `tests/committed_results.rs` recomputes the table from those summaries and holds the
-//! projection of each of those sweeps within 30 % of its summed job time; the committed
-//! sweeps it leaves out ran other numerics or another velocity floor (docs/notes/cost-model.md,
-//! with the numbers and the table this one replaced).
+//! **The prior.** [`LOG`] and [`PARABOLIC`] are the mean job seconds per t0 of the
+//! standard scene (L = 32, six layers, N = 372) under the production numerics preset,
+//! fitted to the committed sweeps that ran it: the mean, because a sweep's summed job time
+//! is what a forecast has to get right. Between grid points the cost is interpolated in
+//! log u* and log cost; outside, the nearest end holds. The measurements, the sweeps left
+//! out and the table this one replaced are in docs/notes/cost-model.md;
+//! `tests/committed_results.rs` recomputes the table and holds each sweep's projection
+//! within 30 % of its summed job time.
 //!
 //! **Other boxes.** A job is projected as table × t_end × [`grain_factor`], (N ln N) /
 //! (372 ln 372) for N grains: an event costs O(log N) in the event queue, and the events
-//! per t0 grow as N at fixed u*. No committed sweep of another box ran the production
-//! preset, so this factor is not fitted (the wide box's, at the floor 0.03, agrees with it
-//! once that floor's measured cost is divided out: docs/notes/cost-model.md).
+//! per t0 grow as N at fixed u*. Not fitted (docs/notes/cost-model.md, *The grain factor*).
 //!
 //! **The correction.** Other numerics (a smaller t_c, sleeping), other boxes and another
 //! machine move the cost by factors the table cannot know, so the ETA scales the
@@ -36,7 +29,8 @@ use sediment_core::scenario::InitialState;
 use sediment_core::{Profile, Scenario};
 use std::collections::BTreeMap;
 
-/// Job seconds per t0 of the standard scene, log profile (quadratic drag): (u*, s/t0).
+/// Job seconds per t0 of the standard scene, log profile (quadratic drag): (u*, s/t0), the mean
+/// over the committed sweeps under the preset (measured: docs/notes/cost-model.md).
 pub const LOG: [(f64, f64); 23] = [
     (1.0, 0.0287),
     (1.2, 0.15),
@@ -63,7 +57,8 @@ pub const LOG: [(f64, f64); 23] = [
     (30.0, 0.0251),
 ];
 
-/// Job seconds per t0 of the standard scene, parabolic profile (linear drag): (u*, s/t0).
+/// Job seconds per t0 of the standard scene, parabolic profile (linear drag): (u*, s/t0), the mean
+/// over the committed sweeps under the preset (measured: docs/notes/cost-model.md).
 pub const PARABOLIC: [(f64, f64); 22] = [
     (0.05, 0.0508),
     (0.06, 0.0436),
