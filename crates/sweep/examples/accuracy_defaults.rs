@@ -6,7 +6,7 @@
 //! `cargo run --release -p sweep --example accuracy_defaults`
 use sediment_core::Simulation;
 use sweep::analyze::stats::mean_sem;
-use sweep::bench::accuracy::plan::{scenario, Budget, Mode, Numerics, SceneRun, SCENES};
+use sweep::bench::accuracy::plan::{scenario, Budget, Mode, NumericsSetting, SceneRun, SCENES};
 
 fn main() {
     let budget = Budget::new(Mode::Medium);
@@ -15,7 +15,7 @@ fn main() {
         .flat_map(|scene| {
             (1..=defaults.seeds as u64).map(move |seed| SceneRun {
                 scene,
-                config: Numerics::from(defaults),
+                config: NumericsSetting::from(defaults),
                 seed,
                 t_ends: vec![defaults.t_end],
             })

@@ -48,7 +48,7 @@ impl Measurements {
         &self,
         jobs: &[SceneRun],
         scene: usize,
-        config: plan::Numerics,
+        config: plan::NumericsSetting,
         seed: u64,
         t_end: f64,
     ) -> Option<&RunFigures> {

@@ -400,9 +400,11 @@ fn with_default(values: &[f64], default: f64, descending: bool) -> Vec<f64> {
     v
 }
 
-/// What makes two runs of a scene the same run (the seed and length aside).
+/// The setting of the numerical knobs a run is made under (t_c, drag interval, kick
+/// scheme, sleeping): what makes two runs of a scene the same run, the seed and length
+/// aside. Not [`sediment_core::Numerics`], which names a preset of the engine.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Numerics {
+pub struct NumericsSetting {
     /// TC time.
     pub t_c: f64,
     /// Drag interval.
@@ -413,9 +415,9 @@ pub struct Numerics {
     pub sleep: bool,
 }
 
-impl From<Settings> for Numerics {
+impl From<Settings> for NumericsSetting {
     fn from(s: Settings) -> Self {
-        Numerics {
+        NumericsSetting {
             t_c: s.t_c,
             dt_drag: s.dt_drag,
             scheme: s.scheme,
@@ -431,7 +433,7 @@ pub struct SceneRun {
     /// Index into [`SCENES`].
     pub scene: usize,
     /// The configuration.
-    pub config: Numerics,
+    pub config: NumericsSetting,
     /// The seed.
     pub seed: u64,
     /// The lengths wanted, ascending, without repeats.
@@ -443,7 +445,7 @@ pub struct SceneRun {
 pub fn jobs(rows: &[RowSpec]) -> Vec<SceneRun> {
     let mut jobs: Vec<SceneRun> = Vec::new();
     for r in rows {
-        let config = Numerics::from(r.settings);
+        let config = NumericsSetting::from(r.settings);
         for seed in 1..=r.settings.seeds as u64 {
             let found = jobs
                 .iter_mut()
@@ -547,7 +549,7 @@ mod tests {
         // Lie 0.02 and 0.01, t_c = 1e-4, sleep off.
         let per_scene = 2 + 3 + 2 * 5;
         assert_eq!(jobs.len(), SCENES.len() * per_scene);
-        let d = Numerics::from(b.defaults());
+        let d = NumericsSetting::from(b.defaults());
         let default_seed1 = jobs
             .iter()
             .find(|j| j.scene == 0 && j.config == d && j.seed == 1)

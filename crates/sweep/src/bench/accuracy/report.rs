@@ -5,7 +5,9 @@
 //! figures from [`super::render`].
 
 use super::measure::Measurements;
-use super::plan::{self, Budget, Knob, Mode, Numerics, RowSpec, SceneRun, Settings, Value, SCENES};
+use super::plan::{
+    self, Budget, Knob, Mode, NumericsSetting, RowSpec, SceneRun, Settings, Value, SCENES,
+};
 use super::stats::{self, Comparison};
 use crate::analyze::stats::MeanSem;
 use anyhow::{bail, Context, Result};
@@ -284,7 +286,7 @@ struct RowFigures {
 }
 
 fn figures(jobs: &[SceneRun], m: &Measurements, spec: &RowSpec) -> Result<RowFigures> {
-    let config = Numerics::from(spec.settings);
+    let config = NumericsSetting::from(spec.settings);
     let mut f = RowFigures {
         q: Vec::new(),
         pdfs: Vec::new(),
@@ -310,7 +312,7 @@ fn figures(jobs: &[SceneRun], m: &Measurements, spec: &RowSpec) -> Result<RowFig
 fn drag_law_name(budget: &Budget, scene: usize) -> String {
     let job = SceneRun {
         scene,
-        config: Numerics::from(budget.defaults()),
+        config: NumericsSetting::from(budget.defaults()),
         seed: 1,
         t_ends: vec![1.0],
     };
