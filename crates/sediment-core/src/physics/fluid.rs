@@ -1,9 +1,10 @@
 //! The fluid's horizontal velocity profile u_f(y).
 //!
 //! Owns docs/model.md's two profiles. Below y0 the fluid does nothing (u_f = 0 and no drag).
-//! It does not compute forces (see [`crate::drag`]).
+//! It does not compute forces (see [`crate::drag`]) nor read a scenario (a profile is
+//! resolved from one in `simulation/params.rs`).
 
-use crate::scenario::{Profile, Scenario};
+use crate::scenario::Profile;
 
 /// A profile with its parameters resolved.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,17 +22,6 @@ pub struct FluidProfile {
 }
 
 impl FluidProfile {
-    /// The profile a scenario describes.
-    pub fn from_scenario(s: &Scenario) -> Self {
-        FluidProfile {
-            profile: s.fluid.profile,
-            u_star: s.fluid.u_star,
-            y0: s.fluid.y0,
-            kappa: s.fluid.kappa,
-            h: s.domain.height,
-        }
-    }
-
     /// True where the fluid acts on a grain centred at height `y`.
     #[inline]
     pub fn acts_at(&self, y: f64) -> bool {

@@ -163,30 +163,6 @@ pub enum DragLaw {
     None,
 }
 
-// Here rather than in `drag`, so that the drag laws know nothing of the scenario's types.
-impl crate::drag::Drag {
-    /// The resolved law of a validated scenario.
-    pub fn from_scenario(s: &Scenario) -> Self {
-        match s.drag_law() {
-            DragLaw::Linear => Self::Linear {
-                gamma: s.drag.gamma,
-            },
-            DragLaw::Quadratic => Self::Quadratic {
-                cd_rho: s.drag.cd_rho,
-            },
-            DragLaw::Empirical => Self::Empirical {
-                model: s
-                    .drag
-                    .resolved_cd_model()
-                    .expect("a validated scenario names a known correlation"),
-                density_ratio: s.drag.resolved_density_ratio(),
-                viscosity: s.drag.resolved_viscosity(),
-            },
-            DragLaw::None => Self::None,
-        }
-    }
-}
-
 impl Scenario {
     /// The drag law in force: `auto` resolved by docs/model.md's defaults.
     pub fn drag_law(&self) -> DragLaw {

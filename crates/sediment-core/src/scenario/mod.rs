@@ -578,10 +578,14 @@ mod tests {
         let text = serde_json::to_string(&s).unwrap();
         let back: Scenario = serde_json::from_str(&text).unwrap();
         assert_eq!(serde_json::to_string(&back).unwrap(), text);
-        assert_eq!(
-            crate::drag::Drag::from_scenario(&back),
-            crate::drag::Drag::from_scenario(&s)
-        );
+        let resolved = |d: &Drag| {
+            (
+                d.resolved_cd_model(),
+                d.resolved_density_ratio(),
+                d.resolved_viscosity(),
+            )
+        };
+        assert_eq!(resolved(&back.drag), resolved(&s.drag));
     }
 
     #[test]

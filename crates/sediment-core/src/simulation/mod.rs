@@ -6,12 +6,14 @@
 //! list, per-grain event counters), so a checkpoint is the state alone and the scratch is
 //! rebuilt. The loop between two sync points is pure event-driven dynamics: peek, stream the
 //! grains involved to now, execute, bump their counters, re-predict them. Stale entries are
-//! re-predicted when they reach the top.
+//! re-predicted when they reach the top. The loop's constants are resolved from the scenario
+//! once, in `params.rs`, the one place where configuration becomes physics.
 
 mod bed_state;
 mod checkpoint;
 mod guard;
 mod hook;
+mod params;
 mod predict;
 mod sleep;
 
@@ -20,21 +22,21 @@ pub use checkpoint::Checkpoint;
 pub use guard::{TrapReport, TrappedGrain};
 pub use hook::{EventBudget, EventHandler};
 
+use params::Params;
 use predict::earlier;
 
 use crate::bed::initial_grains;
 use crate::cells::CellList;
-use crate::collision::{kinetic, pair_mut, Contacts, Restitution};
+use crate::collision::{kinetic, pair_mut};
 use crate::drag::Drag;
 use crate::event::Contact;
 use crate::event_queue::{Event, EventKind, EventQueue, Face};
 use crate::flight::stream;
-use crate::fluid::FluidProfile;
 use crate::grain::{GrainId, GrainSet};
 use crate::observe::Observers;
 use crate::output::{Counters, RunOutput};
 use crate::regimes::RegimeSnapshot;
-use crate::scenario::{KickScheme, Scenario, ScenarioError, Sleep};
+use crate::scenario::{KickScheme, Scenario, ScenarioError};
 use crate::stationarity;
 use crate::steady;
 use crate::stopping;
@@ -141,88 +143,6 @@ impl EnergyLedger {
     }
 }
 
-/// Parameters of the loop resolved once from the scenario.
-#[derive(Debug, Clone, Copy)]
-struct Params {
-    width: f64,
-    height: f64,
-    gravity: f64,
-    /// Every contact's prediction and rule, and the TC choice.
-    contacts: Contacts,
-    fluid: FluidProfile,
-    drag: Drag,
-    dt_drag: f64,
-    scheme: KickScheme,
-    t_end: f64,
-    dt_sample: f64,
-    sleep: Sleep,
-    /// Off, a grain squeezed against a sleeper no longer wakes it (`sleep.rs`): only this
-    /// crate's unit tests turn it off, to rebuild the trap the rule prevents for the trap
-    /// guard to catch; the field does not exist outside them.
-    #[cfg(test)]
-    pinned_wake: bool,
-}
-
-impl Params {
-    fn new(s: &Scenario) -> Self {
-        Params {
-            width: s.domain.width,
-            height: s.domain.height,
-            gravity: s.gravity,
-            contacts: Contacts {
-                restitution: Restitution {
-                    normal: s.collision.restitution,
-                    tangential: s.collision.tangential_restitution,
-                },
-                t_c: s.collision.t_c,
-                elastic_speed: s.collision.elastic_speed,
-                sleeper_floor: 0.0,
-                gravity: s.gravity,
-                width: s.domain.width,
-                height: s.domain.height,
-            }
-            .with_sleeper_floor(s.sleep.stillness().map_or(0.0, |p| p.bounce_speed)),
-            fluid: FluidProfile::from_scenario(s),
-            drag: Drag::from_scenario(s),
-            dt_drag: s.drag.interval,
-            scheme: s.drag.scheme,
-            t_end: s.run.t_end,
-            dt_sample: s.run.sample_interval,
-            sleep: s.sleep,
-            #[cfg(test)]
-            pinned_wake: true,
-        }
-    }
-
-    /// Whether a grain squeezed against a sleeper wakes it: always, outside this crate's
-    /// unit tests.
-    fn pinned_wake(&self) -> bool {
-        #[cfg(test)]
-        return self.pinned_wake;
-        #[cfg(not(test))]
-        true
-    }
-
-    /// Instant of sync point number `k`, snapped to t_end at the end.
-    fn sync_time(&self, k: u64) -> f64 {
-        let t = k as f64 * self.dt_drag;
-        if t >= self.t_end - 1e-9 * self.dt_drag {
-            self.t_end
-        } else {
-            t
-        }
-    }
-
-    fn sample_time(&self, k: u64) -> f64 {
-        k as f64 * self.dt_sample
-    }
-
-    /// True if instant `ts` coincides with sync instant `t_sync` (up to round-off).
-    fn at_sync(&self, ts: f64, t_sync: f64) -> bool {
-        (ts - t_sync).abs() <= 1e-9 * self.dt_drag
-    }
-}
-
 /// Rebuildable scratch of the event loop: never serialised.
 #[derive(Debug, Clone)]
 struct Scratch {
@@ -291,15 +211,7 @@ impl Simulation {
     fn from_state(state: State) -> Self {
         let params = Params::new(&state.scenario);
         let n = state.grains.len();
-        // Sleep decisions look for touching neighbours up to contact_gap apart: the 3×3
-        // block must reach them.
-        let reach = params.sleep.stillness().map_or(0.0, |p| p.contact_gap);
-        let cells = CellList::new(
-            params.width,
-            params.height,
-            state.scenario.max_diameter() + reach,
-            n,
-        );
+        let cells = CellList::new(params.width, params.height, params.cell_size, n);
         let mut sim = Simulation {
             state,
             params,

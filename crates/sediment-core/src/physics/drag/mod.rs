@@ -12,8 +12,9 @@
 //!
 //! All three are exact flows, so two half kicks compose into one full kick up to round-off;
 //! the Strang scheme relies on that. Which grains are kicked and when is decided by
-//! [`crate::simulation`]. The laws are accelerations (force per unit mass); see the crate
-//! docs for how the grains' unit mass enters.
+//! [`crate::simulation`], which resolves the law from a scenario (`simulation/params.rs`).
+//! The laws are accelerations (force per unit mass); see the crate docs for how the
+//! grains' unit mass enters.
 
 pub mod correlations;
 

@@ -1,0 +1,164 @@
+//! Resolving a scenario into the physics' parameters: the one place where configuration
+//! becomes physics.
+//!
+//! Part of [`super`]. Owns [`Params`], the loop's constants resolved once per run (the box,
+//! gravity, the contact model, the fluid, the drag law, the schedule), and the
+//! `from_scenario` constructors of the physics types they hold: [`FluidProfile`], [`Drag`]
+//! and the contact model (`Contacts`). As rapier's `IntegrationParameters` are plain data
+//! the pipeline derives what it needs from, the scenario is plain configuration and the
+//! physics modules know nothing of it: every field that crosses from one to the other
+//! crosses here.
+//!
+//! It does not validate (the scenario's checks run before anything here is called, so every
+//! value is in range), resolve the scenario's own choices (`auto` and the empirical law's
+//! defaults are the scenario's: [`Scenario::drag_law`] and the `drag` section's `resolved_*`), build the initial
+//! state (the inputs are resolved here, the grains built by [`crate::physics::bed`]) or hold
+//! any state. The observers read their own sections of the scenario.
+
+use crate::physics::collision::{Contacts, Restitution};
+use crate::physics::drag::Drag;
+use crate::physics::fluid::FluidProfile;
+use crate::scenario::{DragLaw, KickScheme, Scenario, Sleep};
+
+/// Parameters of the loop resolved once from the scenario.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Params {
+    pub(super) width: f64,
+    pub(super) height: f64,
+    pub(super) gravity: f64,
+    /// Least size of a cell (l0): the largest diameter, plus the gap under which sleep
+    /// decisions look for touching neighbours, so the 3×3 block reaches them.
+    pub(super) cell_size: f64,
+    /// Every contact's prediction and rule, and the TC choice.
+    pub(super) contacts: Contacts,
+    pub(super) fluid: FluidProfile,
+    pub(super) drag: Drag,
+    pub(super) dt_drag: f64,
+    pub(super) scheme: KickScheme,
+    pub(super) t_end: f64,
+    pub(super) dt_sample: f64,
+    pub(super) sleep: Sleep,
+    /// Off, a grain squeezed against a sleeper no longer wakes it (`sleep.rs`): only this
+    /// crate's unit tests turn it off, to rebuild the trap the rule prevents for the trap
+    /// guard to catch; the field does not exist outside them.
+    #[cfg(test)]
+    pub(super) pinned_wake: bool,
+}
+
+impl Params {
+    pub(super) fn new(s: &Scenario) -> Self {
+        let reach = s.sleep.stillness().map_or(0.0, |p| p.contact_gap);
+        Params {
+            width: s.domain.width,
+            height: s.domain.height,
+            gravity: s.gravity,
+            cell_size: s.max_diameter() + reach,
+            contacts: Contacts::from_scenario(s),
+            fluid: FluidProfile::from_scenario(s),
+            drag: Drag::from_scenario(s),
+            dt_drag: s.drag.interval,
+            scheme: s.drag.scheme,
+            t_end: s.run.t_end,
+            dt_sample: s.run.sample_interval,
+            sleep: s.sleep,
+            #[cfg(test)]
+            pinned_wake: true,
+        }
+    }
+
+    /// Whether a grain squeezed against a sleeper wakes it: always, outside this crate's
+    /// unit tests.
+    pub(super) fn pinned_wake(&self) -> bool {
+        #[cfg(test)]
+        return self.pinned_wake;
+        #[cfg(not(test))]
+        true
+    }
+
+    /// Instant of sync point number `k`, snapped to t_end at the end.
+    pub(super) fn sync_time(&self, k: u64) -> f64 {
+        let t = k as f64 * self.dt_drag;
+        if t >= self.t_end - 1e-9 * self.dt_drag {
+            self.t_end
+        } else {
+            t
+        }
+    }
+
+    pub(super) fn sample_time(&self, k: u64) -> f64 {
+        k as f64 * self.dt_sample
+    }
+
+    /// True if instant `ts` coincides with sync instant `t_sync` (up to round-off).
+    pub(super) fn at_sync(&self, ts: f64, t_sync: f64) -> bool {
+        (ts - t_sync).abs() <= 1e-9 * self.dt_drag
+    }
+}
+
+impl Contacts {
+    /// The contact model of a validated scenario: its `collision` section, gravity, the box,
+    /// and the stillness policy's `bounce_speed` (0 when no grain sleeps).
+    pub(crate) fn from_scenario(s: &Scenario) -> Self {
+        Contacts {
+            restitution: Restitution {
+                normal: s.collision.restitution,
+                tangential: s.collision.tangential_restitution,
+            },
+            t_c: s.collision.t_c,
+            elastic_speed: s.collision.elastic_speed,
+            sleeper_floor: 0.0,
+            gravity: s.gravity,
+            width: s.domain.width,
+            height: s.domain.height,
+        }
+        .with_sleeper_floor(s.sleep.stillness().map_or(0.0, |p| p.bounce_speed))
+    }
+}
+
+impl FluidProfile {
+    /// The profile a scenario describes.
+    pub fn from_scenario(s: &Scenario) -> Self {
+        FluidProfile {
+            profile: s.fluid.profile,
+            u_star: s.fluid.u_star,
+            y0: s.fluid.y0,
+            kappa: s.fluid.kappa,
+            h: s.domain.height,
+        }
+    }
+}
+
+impl Drag {
+    /// The resolved law of a validated scenario.
+    pub fn from_scenario(s: &Scenario) -> Self {
+        match s.drag_law() {
+            DragLaw::Linear => Self::Linear {
+                gamma: s.drag.gamma,
+            },
+            DragLaw::Quadratic => Self::Quadratic {
+                cd_rho: s.drag.cd_rho,
+            },
+            DragLaw::Empirical => Self::Empirical {
+                model: s
+                    .drag
+                    .resolved_cd_model()
+                    .expect("a validated scenario names a known correlation"),
+                density_ratio: s.drag.resolved_density_ratio(),
+                viscosity: s.drag.resolved_viscosity(),
+            },
+            DragLaw::None => Self::None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_empirical_law_read_back_from_its_json_resolves_to_the_same_drag() {
+        let s: Scenario = serde_json::from_str(r#"{"drag": {"law": "empirical"}}"#).unwrap();
+        let back: Scenario = serde_json::from_str(&serde_json::to_string(&s).unwrap()).unwrap();
+        assert_eq!(Drag::from_scenario(&back), Drag::from_scenario(&s));
+    }
+}
