@@ -89,7 +89,7 @@
 //! quadratic form with C_D taken from a correlation of the grain Reynolds number
 //! Re = |u_f − v| d/ν, i.e. dv/dt = (3/4)(ρ_f/ρ_p)(C_D(Re)/d)|u_f − v|(u_f − v), with
 //! `drag.density_ratio` ρ_f/ρ_p, `drag.viscosity` ν (l0²/t0) and `drag.cd_model`
-//! ([`drag::CdModel`]):
+//! ([`scenario::CdModelChoice`]; the formulas are [`drag::CdModel`]'s):
 //! - `dallavalle` (default): C_D = (0.63 + 4.8/√Re)² (Dallavalle 1948); Stokes limit
 //!   23.04/Re, C_D∞ = 0.397;
 //! - `cheng`: C_D = [(32/Re)^(2/3) + 1]^(3/2) (Cheng 1997, natural sediment); 32/Re, C_D∞ = 1;

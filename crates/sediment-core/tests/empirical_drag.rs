@@ -7,7 +7,7 @@
 
 mod common;
 use sediment_core::drag::{CdModel, Drag};
-use sediment_core::scenario::{DragLawChoice, FluxVelocity, KickScheme};
+use sediment_core::scenario::{CdModelChoice, DragLawChoice, FluxVelocity, KickScheme};
 use sediment_core::{Profile, Scenario, Simulation};
 
 /// C_D(Re) as printed in each reference (not the engine's code).
@@ -326,7 +326,12 @@ fn two_half_kicks_equal_one_full_kick() {
 fn lone_empirical(model: CdModel, viscosity: f64) -> Scenario {
     let mut s = common::lone_grain();
     s.drag.law = DragLawChoice::Empirical;
-    s.drag.cd_model = Some(model.name().to_string());
+    let choice = match model {
+        CdModel::Dallavalle => CdModelChoice::Dallavalle,
+        CdModel::Cheng => CdModelChoice::Cheng,
+        CdModel::SchillerNaumann => CdModelChoice::SchillerNaumann,
+    };
+    s.drag.cd_model = Some(choice.name().to_string());
     s.drag.viscosity = Some(viscosity);
     s
 }

@@ -1,8 +1,9 @@
 //! The `drag` section: the drag law as written (`auto` resolved against the profile), its
-//! parameters with their defaults, the kick scheme, and their validation. The laws
-//! themselves, and their correlations, are [`crate::drag`]'s.
+//! parameters with their defaults, the correlations by name, the kick scheme, and their
+//! validation. The laws themselves, and the correlations' formulas, are physics'
+//! (`physics/drag/`), resolved from this section in `simulation/params.rs`.
 
-use super::{err, positive, CdModel, Profile, Scenario, ScenarioError};
+use super::{err, positive, Profile, Scenario, ScenarioError};
 use serde::{Deserialize, Serialize};
 
 /// Drag law and kick scheme.
@@ -32,7 +33,7 @@ pub struct Drag {
     /// Empirical law: kinematic viscosity ν (l0²/t0), > 0 (default [`DEFAULT_VISCOSITY`]).
     pub viscosity: Option<f64>,
     /// Empirical law: the correlation C_D(Re) by name, one of
-    /// [`CdModel::name`] (default [`DEFAULT_CD_MODEL`]).
+    /// [`CdModelChoice::name`] (default [`DEFAULT_CD_MODEL`]).
     pub cd_model: Option<String>,
 }
 
@@ -45,7 +46,44 @@ pub const DEFAULT_DENSITY_RATIO: f64 = 0.168;
 /// (l0 = 0.5 mm, t0 = √(12 l0/g) = 24.7 ms). See the crate docs.
 pub const DEFAULT_VISCOSITY: f64 = 0.1;
 /// Default correlation of the empirical law.
-pub const DEFAULT_CD_MODEL: CdModel = CdModel::Dallavalle;
+pub const DEFAULT_CD_MODEL: CdModelChoice = CdModelChoice::Dallavalle;
+
+/// A correlation C_D(Re) of the empirical law as a scenario names it (`drag.cd_model`). Its
+/// formula is physics' `drag::CdModel` of the same variant, which the simulation resolves
+/// it to; the references are there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum CdModelChoice {
+    /// Dallavalle (1948): C_D = (0.63 + 4.8/√Re)².
+    Dallavalle,
+    /// Cheng (1997), natural sediment: C_D = [(32/Re)^(2/3) + 1]^(3/2).
+    Cheng,
+    /// Schiller & Naumann (1933), spheres: C_D = 24/Re (1 + 0.15 Re^0.687) for Re ≤ 1000,
+    /// 0.44 beyond.
+    SchillerNaumann,
+}
+
+impl CdModelChoice {
+    /// Every correlation, in the order the docs list them.
+    pub const ALL: [CdModelChoice; 3] = [
+        CdModelChoice::Dallavalle,
+        CdModelChoice::Cheng,
+        CdModelChoice::SchillerNaumann,
+    ];
+
+    /// The name used in scenario files (`drag.cd_model`).
+    pub fn name(self) -> &'static str {
+        match self {
+            CdModelChoice::Dallavalle => "dallavalle",
+            CdModelChoice::Cheng => "cheng",
+            CdModelChoice::SchillerNaumann => "schiller_naumann",
+        }
+    }
+
+    /// The correlation called `name`, if any.
+    pub fn from_name(name: &str) -> Option<CdModelChoice> {
+        CdModelChoice::ALL.into_iter().find(|m| m.name() == name)
+    }
+}
 
 impl Drag {
     /// ρ_f/ρ_p in force under the empirical law.
@@ -59,10 +97,10 @@ impl Drag {
     }
 
     /// The correlation in force under the empirical law; `None` if `cd_model` names none.
-    pub fn resolved_cd_model(&self) -> Option<CdModel> {
+    pub fn resolved_cd_model(&self) -> Option<CdModelChoice> {
         match &self.cd_model {
             None => Some(DEFAULT_CD_MODEL),
-            Some(name) => CdModel::from_name(name),
+            Some(name) => CdModelChoice::from_name(name),
         }
     }
 }
@@ -85,7 +123,7 @@ impl Serialize for Drag {
             cd_model: Option<&'a str>,
         }
         let empirical = self.law == DragLawChoice::Empirical;
-        let resolved_name = self.resolved_cd_model().map(CdModel::name);
+        let resolved_name = self.resolved_cd_model().map(CdModelChoice::name);
         Repr {
             law: self.law,
             gamma: self.gamma,
@@ -117,7 +155,7 @@ pub enum DragLawChoice {
     /// F = (3/4)(C_D ρ_f/ρ_p)/d |u_f − v| (u_f − v).
     Quadratic,
     /// F = (3/4)(ρ_f/ρ_p)(C_D(Re)/d) |u_f − v| (u_f − v), Re = |u_f − v| d/ν, with C_D(Re)
-    /// from `cd_model` ([`CdModel`]). Never chosen by `auto`.
+    /// from `cd_model` ([`CdModelChoice`]). Never chosen by `auto`.
     Empirical,
     /// No drag at all (gas tests); the sync points still happen every `interval`.
     None,
@@ -190,8 +228,8 @@ impl Scenario {
             positive("drag.viscosity", nu)?;
         }
         if let Some(name) = &d.cd_model {
-            if CdModel::from_name(name).is_none() {
-                let names: Vec<_> = CdModel::ALL.iter().map(|m| m.name()).collect();
+            if CdModelChoice::from_name(name).is_none() {
+                let names: Vec<_> = CdModelChoice::ALL.iter().map(|m| m.name()).collect();
                 return Err(err(
                     "drag.cd_model",
                     format!("{name:?}"),

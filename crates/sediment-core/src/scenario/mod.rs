@@ -14,7 +14,6 @@
 //! Unknown fields are rejected at deserialisation (`deny_unknown_fields`) so a typo is an
 //! error, not a silently ignored setting.
 
-pub use crate::drag::CdModel;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -31,8 +30,8 @@ mod stop;
 pub use collision::Collision;
 pub use domain::Domain;
 pub use drag::{
-    Drag, DragLaw, DragLawChoice, KickScheme, DEFAULT_CD_MODEL, DEFAULT_DENSITY_RATIO,
-    DEFAULT_VISCOSITY,
+    CdModelChoice, Drag, DragLaw, DragLawChoice, KickScheme, DEFAULT_CD_MODEL,
+    DEFAULT_DENSITY_RATIO, DEFAULT_VISCOSITY,
 };
 pub use fluid::MAX_SURFACE_SPEED;
 pub use fluid::{Fluid, Profile};
@@ -586,6 +585,14 @@ mod tests {
             )
         };
         assert_eq!(resolved(&back.drag), resolved(&s.drag));
+    }
+
+    #[test]
+    fn correlation_names_round_trip() {
+        for m in CdModelChoice::ALL {
+            assert_eq!(CdModelChoice::from_name(m.name()), Some(m));
+        }
+        assert_eq!(CdModelChoice::from_name("stokes"), None);
     }
 
     #[test]

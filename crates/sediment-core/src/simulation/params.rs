@@ -16,9 +16,9 @@
 //! any state. The observers read their own sections of the scenario.
 
 use crate::physics::collision::{Contacts, Restitution};
-use crate::physics::drag::Drag;
+use crate::physics::drag::{CdModel, Drag};
 use crate::physics::fluid::FluidProfile;
-use crate::scenario::{DragLaw, KickScheme, Scenario, Sleep};
+use crate::scenario::{CdModelChoice, DragLaw, KickScheme, Scenario, Sleep};
 
 /// Parameters of the loop resolved once from the scenario.
 #[derive(Debug, Clone, Copy)]
@@ -139,15 +139,25 @@ impl Drag {
                 cd_rho: s.drag.cd_rho,
             },
             DragLaw::Empirical => Self::Empirical {
-                model: s
-                    .drag
-                    .resolved_cd_model()
-                    .expect("a validated scenario names a known correlation"),
+                model: cd_model(
+                    s.drag
+                        .resolved_cd_model()
+                        .expect("a validated scenario names a known correlation"),
+                ),
                 density_ratio: s.drag.resolved_density_ratio(),
                 viscosity: s.drag.resolved_viscosity(),
             },
             DragLaw::None => Self::None,
         }
+    }
+}
+
+/// The formula of the correlation a scenario names.
+fn cd_model(choice: CdModelChoice) -> CdModel {
+    match choice {
+        CdModelChoice::Dallavalle => CdModel::Dallavalle,
+        CdModelChoice::Cheng => CdModel::Cheng,
+        CdModelChoice::SchillerNaumann => CdModel::SchillerNaumann,
     }
 }
 
@@ -160,5 +170,11 @@ mod tests {
         let s: Scenario = serde_json::from_str(r#"{"drag": {"law": "empirical"}}"#).unwrap();
         let back: Scenario = serde_json::from_str(&serde_json::to_string(&s).unwrap()).unwrap();
         assert_eq!(Drag::from_scenario(&back), Drag::from_scenario(&s));
+    }
+
+    #[test]
+    fn each_named_correlation_resolves_to_its_own_formula() {
+        let resolved = CdModelChoice::ALL.map(cd_model);
+        assert_eq!(resolved, CdModel::ALL);
     }
 }

@@ -1,8 +1,9 @@
 //! Drag-coefficient correlations C_D(Re) and the exact slip relaxation each one implies.
 //!
-//! Owns the published formulas, their names in scenario files, and the closed-form time
-//! integral that makes the empirical kick an exact flow. It does not know grains, fluids or
-//! kicks: [`super::Drag`] turns a slip into a Reynolds number and back.
+//! Owns the published formulas and the closed-form time integral that makes the empirical
+//! kick an exact flow. It does not know grains, fluids or kicks ([`super::Drag`] turns a
+//! slip into a Reynolds number and back), nor names: a scenario names a correlation with
+//! its own `CdModelChoice`, resolved to a [`CdModel`] in `simulation/params.rs`.
 //!
 //! **The relaxation.** With u_f frozen, the slip w = v − u_f keeps its direction and its
 //! magnitude obeys dw/dt = −(3/4)(ρ_f/ρ_p)(C_D(Re)/d) w², Re = w d/ν. In y = ln Re this is
@@ -53,20 +54,6 @@ impl CdModel {
         CdModel::Cheng,
         CdModel::SchillerNaumann,
     ];
-
-    /// The name used in scenario files (`drag.cd_model`).
-    pub fn name(self) -> &'static str {
-        match self {
-            CdModel::Dallavalle => "dallavalle",
-            CdModel::Cheng => "cheng",
-            CdModel::SchillerNaumann => "schiller_naumann",
-        }
-    }
-
-    /// The correlation called `name`, if any.
-    pub fn from_name(name: &str) -> Option<CdModel> {
-        CdModel::ALL.into_iter().find(|m| m.name() == name)
-    }
 
     /// C_D at Reynolds number `re` > 0.
     pub fn cd(self, re: f64) -> f64 {
@@ -278,14 +265,6 @@ fn sn_inverse(target: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn names_round_trip() {
-        for m in CdModel::ALL {
-            assert_eq!(CdModel::from_name(m.name()), Some(m));
-        }
-        assert_eq!(CdModel::from_name("stokes"), None);
-    }
 
     #[test]
     fn h_is_cd_times_re() {
