@@ -34,7 +34,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let replay_s = t0.elapsed().as_secs_f64();
     let s = &job.scenario;
     let layout = Layout::new(s.domain.width, s.domain.height);
-    let fluid = sediment_core::fluid::FluidProfile::from_scenario(s);
     let radii: Vec<f64> = frames[0].grains.iter().map(|g| g.radius).collect();
     println!(
         "{} frames of {} grains ({} × {} box), replay {replay_s:.2} s, q bit-identical at {}/{}",
@@ -48,7 +47,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = std::env::temp_dir().join(format!("movie-render-{}.gif", std::process::id()));
 
     for mode in [ColorMode::Size, ColorMode::Speed] {
-        let mut r = Renderer::new(layout, mode, fluid, &radii);
+        let mut r = Renderer::new(layout, mode, s, &radii);
         let (w, h) = r.size();
         let t0 = Instant::now();
         let mut draw = 0.0;
@@ -75,7 +74,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // The alternative: RGB frames quantised one by one (NeuQuant, speed 10 = gif's default
     // trade-off). Timed on the first 30 frames: it is the slow one.
     let n_alt = frames.len().min(30);
-    let mut r = Renderer::new(layout, ColorMode::Size, fluid, &radii);
+    let mut r = Renderer::new(layout, ColorMode::Size, s, &radii);
     let (w, h) = r.size();
     let file = std::io::BufWriter::new(std::fs::File::create(&out)?);
     let mut enc = gif::Encoder::new(file, w as u16, h as u16, &[])?;
@@ -107,7 +106,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         } else {
             ColorMode::Size
         };
-        let mut r = Renderer::new(layout, mode, fluid, &radii);
+        let mut r = Renderer::new(layout, mode, s, &radii);
         let rgb: Vec<u8> = r
             .render(f)
             .iter()

@@ -18,7 +18,7 @@
 use crate::physics::collision::{Contacts, Restitution};
 use crate::physics::drag::{CdModel, Drag};
 use crate::physics::fluid::FluidProfile;
-use crate::scenario::{CdModelChoice, DragLaw, KickScheme, Scenario, Sleep};
+use crate::scenario::{CdModelChoice, DragLaw, KickScheme, Profile, Scenario, Sleep};
 
 /// Parameters of the loop resolved once from the scenario.
 #[derive(Debug, Clone, Copy)]
@@ -116,14 +116,21 @@ impl Contacts {
 }
 
 impl FluidProfile {
-    /// The profile a scenario describes.
+    /// The profile a scenario describes: its `fluid` section, the surface at the box's
+    /// height.
     pub fn from_scenario(s: &Scenario) -> Self {
-        FluidProfile {
-            profile: s.fluid.profile,
-            u_star: s.fluid.u_star,
-            y0: s.fluid.y0,
-            kappa: s.fluid.kappa,
-            h: s.domain.height,
+        let f = &s.fluid;
+        match f.profile {
+            Profile::Log => FluidProfile::Log {
+                u_star: f.u_star,
+                y0: f.y0,
+                kappa: f.kappa,
+            },
+            Profile::Parabolic => FluidProfile::Parabolic {
+                u_star: f.u_star,
+                y0: f.y0,
+                h: s.domain.height,
+            },
         }
     }
 }

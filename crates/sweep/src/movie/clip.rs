@@ -8,7 +8,6 @@
 use super::render::{ColorMode, FrameData, FrameGrain, Layout, MotionClass, Renderer};
 use crate::store::movies::MovieClip;
 use anyhow::Context;
-use sediment_core::fluid::FluidProfile;
 use sediment_core::{FrameClass, Scenario};
 
 /// Frames per second of a report's clips: one sample interval (0.1 t0 by default) per
@@ -28,9 +27,8 @@ pub fn gif_bytes(clip: &MovieClip) -> anyhow::Result<(Vec<u8>, (usize, usize))> 
     let s: Scenario = serde_json::from_str(&clip.scenario_json)
         .with_context(|| format!("clip {}: its scenario does not parse", clip.group()))?;
     let layout = Layout::scaled(s.domain.width, s.domain.height, CLIP_PX_PER_L0);
-    let fluid = FluidProfile::from_scenario(&s);
     let m = &clip.frames;
-    let mut renderer = Renderer::new(layout, ColorMode::Regime, fluid, &m.radius);
+    let mut renderer = Renderer::new(layout, ColorMode::Regime, &s, &m.radius);
     let (w, h) = renderer.size();
     let mut frames = Vec::with_capacity(m.len());
     for f in 0..m.len() {

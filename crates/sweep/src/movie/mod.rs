@@ -17,7 +17,6 @@ pub mod xyz;
 use crate::atomic;
 use crate::execute::runner::GIT_COMMIT;
 use render::{ColorMode, Layout, Renderer};
-use sediment_core::fluid::FluidProfile;
 use sediment_core::SimError;
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -222,7 +221,6 @@ pub fn run(req: &MovieRequest) -> Result<MovieReport, MovieError> {
         )));
     }
     let layout = Layout::new(s.domain.width, s.domain.height);
-    let fluid = FluidProfile::from_scenario(s);
     let radii: Vec<f64> = sediment_core::Simulation::new(s)?
         .grains()
         .grains
@@ -230,7 +228,7 @@ pub fn run(req: &MovieRequest) -> Result<MovieReport, MovieError> {
         .map(|g| g.radius)
         .collect();
     let large_radius = render::large_radius(&radii);
-    let mut renderer = Renderer::new(layout, req.color, fluid, &radii);
+    let mut renderer = Renderer::new(layout, req.color, s, &radii);
     let (w, h) = renderer.size();
     let mut render_time = Duration::ZERO;
     let mut frames = (0usize, f64::NAN, f64::NAN);

@@ -8,6 +8,7 @@
 
 use super::text::TextRenderer;
 use sediment_core::fluid::FluidProfile;
+use sediment_core::Scenario;
 
 /// Pixels per l0: a small grain (d = 0.5) is 10 px across, the standard 32 × 16 box
 /// 640 × 320 px.
@@ -263,9 +264,10 @@ pub struct Renderer {
 }
 
 impl Renderer {
-    /// A renderer for a box, a fluid and a colour mode; `radii` are the grains' radii
-    /// (to tell large from small).
-    pub fn new(layout: Layout, mode: ColorMode, fluid: FluidProfile, radii: &[f64]) -> Self {
+    /// A renderer for a box, the fluid of scenario `s` and a colour mode; `radii` are the
+    /// grains' radii (to tell large from small).
+    pub fn new(layout: Layout, mode: ColorMode, s: &Scenario, radii: &[f64]) -> Self {
+        let fluid = FluidProfile::from_scenario(s);
         let top = fluid.velocity(layout.height_l0);
         let speed_max = if top.is_finite() && top > 0.0 {
             top
@@ -276,7 +278,7 @@ impl Renderer {
             layout,
             mode,
             fluid,
-            title: format!("{} u* = {}", fluid.profile.name(), fluid.u_star),
+            title: format!("{} u* = {}", s.fluid.profile.name(), s.fluid.u_star),
             large_radius: large_radius(radii),
             speed_max,
             text: TextRenderer::new(13.0),
@@ -507,12 +509,11 @@ const INKS: [u8; 3] = [INK, INK_50, INK_25];
 #[cfg(test)]
 mod tests {
     use super::*;
-    use sediment_core::Scenario;
 
     fn renderer(mode: ColorMode) -> Renderer {
         let s = Scenario::default();
         let l = Layout::new(s.domain.width, s.domain.height);
-        Renderer::new(l, mode, FluidProfile::from_scenario(&s), &[0.25, 0.3])
+        Renderer::new(l, mode, &s, &[0.25, 0.3])
     }
 
     fn grain(x: f64, y: f64, radius: f64) -> FrameGrain {
