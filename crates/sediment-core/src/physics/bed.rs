@@ -1,14 +1,15 @@
 //! Initial configurations: a seeded, overlap-free bed on the plate, or a lattice gas.
 //!
-//! Owns the construction of the grains at t = 0 from the scenario and the seed. The bed is
+//! Owns the construction of the grains at t = 0 from a [`BedSpec`] and the seed. The bed is
 //! built by sequential deposition: each grain (sizes shuffled from the seed, exactly
 //! round(N × large_fraction) large) tries `DEPOSITION_TRIES` random x positions and settles at
 //! the lowest height where it clears every grain already placed by a small gap. This packs
 //! "fairly compactly" (a little looser than random close packing) and is overlap-free by
-//! construction. N = layers × round(L / mean diameter).
+//! construction. It does not read a scenario: the spec is resolved from one in
+//! `simulation/params.rs` (a bed's N = layers × round(L / mean diameter) is the scenario's
+//! `Scenario::bed_size`).
 
 use crate::grain::{Grain, GrainSet};
-use crate::scenario::{InitialState, Scenario};
 use rand::seq::SliceRandom;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -19,63 +20,97 @@ pub const DEPOSITION_TRIES: usize = 16;
 /// Clearance left between deposited grains, as a fraction of the small diameter.
 pub const DEPOSITION_GAP: f64 = 1e-3;
 
-/// Builds the initial grains (valid scenario assumed).
-pub fn initial_grains(s: &Scenario, rng: &mut ChaCha8Rng) -> GrainSet {
-    match s.grains.init {
-        InitialState::Bed { layers, speed } => deposit_bed(s, layers, speed, rng),
-        InitialState::Lattice { n, speed } => lattice(s, n as usize, speed, rng),
-        InitialState::Explicit { ref grains } => GrainSet {
-            grains: grains
-                .iter()
-                .map(|e| Grain::new(e.x, e.y, e.vx, e.vy, 0.5 * e.d, 0.0))
-                .collect(),
+/// What an initial state is built from: the box, the two grain sizes and their mix, and
+/// the layout. Lengths in l0, speeds in l0/t0.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BedSpec {
+    /// Box width L, periodic.
+    pub width: f64,
+    /// Box height h.
+    pub height: f64,
+    /// Diameter of the small grains.
+    pub d_small: f64,
+    /// Diameter of the large grains.
+    pub d_large: f64,
+    /// Fraction of the grains that are large, in [0, 1].
+    pub large_fraction: f64,
+    /// Largest diameter present: a lattice leaves room for it at the walls.
+    pub max_diameter: f64,
+    /// Where the grains are put.
+    pub layout: Layout,
+}
+
+/// Where the grains of an initial state are put.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Layout {
+    /// `n` grains deposited on the plate one by one, each velocity component uniform in
+    /// ±`speed`.
+    Deposit {
+        /// Number of grains.
+        n: usize,
+        /// Bound of each velocity component.
+        speed: f64,
+    },
+    /// `n` grains on a lattice over the whole box, velocity components uniform in ±`speed`
+    /// and then the mean removed.
+    Lattice {
+        /// Number of grains.
+        n: usize,
+        /// Bound of each velocity component.
+        speed: f64,
+    },
+    /// These grains, as they are.
+    Given(Vec<Grain>),
+}
+
+/// Builds the initial grains (a spec resolved from a valid scenario assumed).
+pub fn initial_grains(spec: &BedSpec, rng: &mut ChaCha8Rng) -> GrainSet {
+    match spec.layout {
+        Layout::Deposit { n, speed } => deposit_bed(spec, n, speed, rng),
+        Layout::Lattice { n, speed } => lattice(spec, n, speed, rng),
+        Layout::Given(ref grains) => GrainSet {
+            grains: grains.clone(),
         },
     }
 }
 
-/// Number of grains a bed of `layers` layers holds in the scenario's box.
-pub fn bed_size(s: &Scenario, layers: u32) -> usize {
-    layers as usize * (s.domain.width / s.mean_diameter()).round().max(1.0) as usize
-}
-
-/// The radii a fresh initial state of the scenario has, sorted ascending: what a bed handed
+/// The radii a fresh initial state of the spec has, sorted ascending: what a bed handed
 /// on from another run must hold ([`crate::BedState`]). No RNG is drawn: the seed only
 /// shuffles which grain gets which size.
-pub fn initial_radii(s: &Scenario) -> Vec<f64> {
-    let mut r = match s.grains.init {
-        InitialState::Bed { layers, .. } => size_mix(s, bed_size(s, layers)),
-        InitialState::Lattice { n, .. } => size_mix(s, n as usize),
-        InitialState::Explicit { ref grains } => grains.iter().map(|e| 0.5 * e.d).collect(),
+pub fn initial_radii(spec: &BedSpec) -> Vec<f64> {
+    let mut r = match spec.layout {
+        Layout::Deposit { n, .. } | Layout::Lattice { n, .. } => size_mix(spec, n),
+        Layout::Given(ref grains) => grains.iter().map(|g| g.radius).collect(),
     };
     r.sort_by(f64::total_cmp);
     r
 }
 
 /// `n` radii, exactly round(n × large_fraction) large ones first.
-fn size_mix(s: &Scenario, n: usize) -> Vec<f64> {
-    let n_large = (n as f64 * s.grains.large_fraction).round() as usize;
+fn size_mix(spec: &BedSpec, n: usize) -> Vec<f64> {
+    let n_large = (n as f64 * spec.large_fraction).round() as usize;
     (0..n)
         .map(|k| {
             let d = if k < n_large {
-                s.grains.d_large
+                spec.d_large
             } else {
-                s.grains.d_small
+                spec.d_small
             };
             0.5 * d
         })
         .collect()
 }
 
-fn radii(s: &Scenario, n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
-    let mut r = size_mix(s, n);
+fn radii(spec: &BedSpec, n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    let mut r = size_mix(spec, n);
     r.shuffle(rng);
     r
 }
 
-fn deposit_bed(s: &Scenario, layers: u32, speed: f64, rng: &mut ChaCha8Rng) -> GrainSet {
-    let l = s.domain.width;
-    let gap = DEPOSITION_GAP * s.grains.d_small;
-    let radii = radii(s, bed_size(s, layers), rng);
+fn deposit_bed(spec: &BedSpec, n: usize, speed: f64, rng: &mut ChaCha8Rng) -> GrainSet {
+    let l = spec.width;
+    let gap = DEPOSITION_GAP * spec.d_small;
+    let radii = radii(spec, n, rng);
     let mut grains: Vec<Grain> = Vec::with_capacity(radii.len());
     for r in radii {
         let (mut best_x, mut best_y) = (0.0, f64::INFINITY);
@@ -114,10 +149,10 @@ fn rest_height(grains: &[Grain], x: f64, r: f64, gap: f64, l: f64) -> f64 {
     y
 }
 
-fn lattice(s: &Scenario, n: usize, speed: f64, rng: &mut ChaCha8Rng) -> GrainSet {
-    let (l, h) = (s.domain.width, s.domain.height);
-    let radii = radii(s, n, rng);
-    let dmax = s.max_diameter();
+fn lattice(spec: &BedSpec, n: usize, speed: f64, rng: &mut ChaCha8Rng) -> GrainSet {
+    let (l, h) = (spec.width, spec.height);
+    let radii = radii(spec, n, rng);
+    let dmax = spec.max_diameter;
     let usable = h - dmax;
     let spacing = (l * usable / n as f64).sqrt();
     let nx = ((l / spacing).floor() as usize).max(1);
@@ -166,19 +201,35 @@ mod tests {
         worst
     }
 
+    /// docs/model.md's standard scene: six layers of 62 grains in the 32 × 16 box.
+    fn standard() -> BedSpec {
+        BedSpec {
+            width: 32.0,
+            height: 16.0,
+            d_small: 0.5,
+            d_large: 0.6,
+            large_fraction: 0.2,
+            max_diameter: 0.6,
+            layout: Layout::Deposit {
+                n: 372,
+                speed: 0.01,
+            },
+        }
+    }
+
     #[test]
     fn bed_is_seeded_overlap_free_and_inside_the_box() {
-        let s = Scenario::default();
+        let s = standard();
         let a = initial_grains(&s, &mut ChaCha8Rng::seed_from_u64(7));
         let b = initial_grains(&s, &mut ChaCha8Rng::seed_from_u64(7));
         let c = initial_grains(&s, &mut ChaCha8Rng::seed_from_u64(8));
         assert_eq!(a, b);
         assert_ne!(a, c);
-        assert_eq!(a.len(), bed_size(&s, 6));
-        assert!(min_gap(&a, s.domain.width) > 0.0);
+        assert_eq!(a.len(), 372);
+        assert!(min_gap(&a, s.width) > 0.0);
         for g in &a.grains {
-            assert!(g.y >= g.radius && g.y <= s.domain.height - g.radius);
-            assert!((0.0..s.domain.width).contains(&g.x));
+            assert!(g.y >= g.radius && g.y <= s.height - g.radius);
+            assert!((0.0..s.width).contains(&g.x));
         }
         let n_large = a.grains.iter().filter(|g| g.radius == 0.3).count();
         assert_eq!(n_large, (a.len() as f64 * 0.2).round() as usize);
@@ -189,7 +240,7 @@ mod tests {
 
     #[test]
     fn initial_radii_are_the_fresh_states_radii_for_every_seed() {
-        let mut s = Scenario::default();
+        let mut s = standard();
         for seed in [1, 2] {
             let mut a: Vec<f64> = initial_grains(&s, &mut ChaCha8Rng::seed_from_u64(seed))
                 .grains
@@ -199,7 +250,7 @@ mod tests {
             a.sort_by(f64::total_cmp);
             assert_eq!(a, initial_radii(&s));
         }
-        s.grains.init = InitialState::Lattice { n: 10, speed: 0.0 };
+        s.layout = Layout::Lattice { n: 10, speed: 0.0 };
         assert_eq!(
             initial_radii(&s),
             [[0.25; 8].as_slice(), &[0.3; 2]].concat()
@@ -208,14 +259,17 @@ mod tests {
 
     #[test]
     fn lattice_is_overlap_free() {
-        let mut s = Scenario::default();
-        s.grains.large_fraction = 0.0;
-        s.grains.d_small = 1.0;
-        s.domain.width = 40.0;
-        s.domain.height = 40.0;
-        s.grains.init = InitialState::Lattice {
-            n: 1000,
-            speed: 1.0,
+        let s = BedSpec {
+            width: 40.0,
+            height: 40.0,
+            d_small: 1.0,
+            large_fraction: 0.0,
+            max_diameter: 1.0,
+            layout: Layout::Lattice {
+                n: 1000,
+                speed: 1.0,
+            },
+            ..standard()
         };
         let a = initial_grains(&s, &mut ChaCha8Rng::seed_from_u64(1));
         assert_eq!(a.len(), 1000);

@@ -88,6 +88,12 @@ impl Grains {
 }
 
 impl Scenario {
+    /// Number of grains a bed of `layers` layers holds in the box: layers × round(L / mean
+    /// diameter), one a layer at least.
+    pub fn bed_size(&self, layers: u32) -> usize {
+        layers as usize * (self.domain.width / self.mean_diameter()).round().max(1.0) as usize
+    }
+
     pub(super) fn validate_init(&self) -> Result<(), ScenarioError> {
         match self.grains.init {
             InitialState::Bed { layers, speed } => {

@@ -10,7 +10,7 @@
 //! resumable state of a run ([`super::Checkpoint`]), and any file format (the runner's).
 
 use super::{SimError, Simulation};
-use crate::bed::initial_radii;
+use crate::bed::{initial_radii, BedSpec};
 use crate::collision::surface_gap;
 use crate::grain::{Grain, GrainSet};
 use crate::scenario::Scenario;
@@ -139,7 +139,7 @@ impl BedState {
                 });
             }
         }
-        let want = initial_radii(s);
+        let want = initial_radii(&BedSpec::from_scenario(s));
         if self.len() != want.len() {
             return Err(BedMismatch::GrainCount {
                 bed: self.len(),

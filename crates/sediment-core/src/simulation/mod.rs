@@ -25,7 +25,7 @@ pub use hook::{EventBudget, EventHandler};
 use params::Params;
 use predict::earlier;
 
-use crate::bed::initial_grains;
+use crate::bed::{initial_grains, BedSpec};
 use crate::cells::CellList;
 use crate::collision::{kinetic, pair_mut};
 use crate::drag::Drag;
@@ -177,7 +177,7 @@ impl Simulation {
     pub fn new(scenario: &Scenario) -> Result<Self, SimError> {
         scenario.validate()?;
         let mut rng = Self::rng(scenario);
-        let grains = initial_grains(scenario, &mut rng);
+        let grains = initial_grains(&BedSpec::from_scenario(scenario), &mut rng);
         Ok(Simulation::start_with(scenario, grains, rng))
     }
 

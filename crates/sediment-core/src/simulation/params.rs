@@ -15,10 +15,12 @@
 //! state (the inputs are resolved here, the grains built by [`crate::physics::bed`]) or hold
 //! any state. The observers read their own sections of the scenario.
 
+use crate::physics::bed::{BedSpec, Layout};
 use crate::physics::collision::{Contacts, Restitution};
 use crate::physics::drag::{CdModel, Drag};
 use crate::physics::fluid::FluidProfile;
-use crate::scenario::{CdModelChoice, DragLaw, KickScheme, Profile, Scenario, Sleep};
+use crate::physics::grain::Grain;
+use crate::scenario::{CdModelChoice, DragLaw, InitialState, KickScheme, Profile, Scenario, Sleep};
 
 /// Parameters of the loop resolved once from the scenario.
 #[derive(Debug, Clone, Copy)]
@@ -159,6 +161,39 @@ impl Drag {
     }
 }
 
+impl BedSpec {
+    /// What a validated scenario's initial state is built from: the box, its `grains`
+    /// section, and a bed's grain count ([`Scenario::bed_size`]).
+    pub fn from_scenario(s: &Scenario) -> Self {
+        let g = &s.grains;
+        let layout = match g.init {
+            InitialState::Bed { layers, speed } => Layout::Deposit {
+                n: s.bed_size(layers),
+                speed,
+            },
+            InitialState::Lattice { n, speed } => Layout::Lattice {
+                n: n as usize,
+                speed,
+            },
+            InitialState::Explicit { ref grains } => Layout::Given(
+                grains
+                    .iter()
+                    .map(|e| Grain::new(e.x, e.y, e.vx, e.vy, 0.5 * e.d, 0.0))
+                    .collect(),
+            ),
+        };
+        BedSpec {
+            width: s.domain.width,
+            height: s.domain.height,
+            d_small: g.d_small,
+            d_large: g.d_large,
+            large_fraction: g.large_fraction,
+            max_diameter: s.max_diameter(),
+            layout,
+        }
+    }
+}
+
 /// The formula of the correlation a scenario names.
 fn cd_model(choice: CdModelChoice) -> CdModel {
     match choice {
@@ -177,6 +212,16 @@ mod tests {
         let s: Scenario = serde_json::from_str(r#"{"drag": {"law": "empirical"}}"#).unwrap();
         let back: Scenario = serde_json::from_str(&serde_json::to_string(&s).unwrap()).unwrap();
         assert_eq!(Drag::from_scenario(&back), Drag::from_scenario(&s));
+    }
+
+    #[test]
+    fn the_standard_scene_deposits_six_layers_of_its_mean_diameter() {
+        let s = Scenario::default();
+        let spec = BedSpec::from_scenario(&s);
+        // 6 × round(32 / 0.52): the mean diameter of 20 % grains of 0.6 among 0.5.
+        let n = 6 * 62;
+        assert_eq!((s.bed_size(6), spec.max_diameter), (n, 0.6));
+        assert_eq!(spec.layout, Layout::Deposit { n, speed: 0.01 });
     }
 
     #[test]

@@ -114,7 +114,7 @@ pub fn seconds_per_t0(profile: Profile, u_star: f64) -> f64 {
 /// Grains of a scenario's initial state, as the bed builder counts them.
 pub fn grains(s: &Scenario) -> f64 {
     match &s.grains.init {
-        InitialState::Bed { layers, .. } => sediment_core::bed::bed_size(s, *layers) as f64,
+        InitialState::Bed { layers, .. } => s.bed_size(*layers) as f64,
         InitialState::Lattice { n, .. } => f64::from(*n),
         InitialState::Explicit { grains } => grains.len() as f64,
     }
@@ -324,7 +324,7 @@ mod tests {
         let at_2 = 100.0 * seconds_per_t0(Profile::Log, 2.0);
         assert!((projected_seconds(&s) - at_2).abs() < 1e-9);
         s.domain.width = 64.0;
-        let n = sediment_core::bed::bed_size(&s, 6) as f64;
+        let n = s.bed_size(6) as f64;
         assert!(n > 700.0);
         let factor = n * n.ln() / (STANDARD_GRAINS * STANDARD_GRAINS.ln());
         assert!(factor > n / STANDARD_GRAINS, "superlinear in N");
