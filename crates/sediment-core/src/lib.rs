@@ -189,9 +189,9 @@
 //! the pinned trap below, one layer up. *Amid stillness*: an awake grain resting on a
 //! sleeper is pulled onto it by the whole of g, where on a grain falling with it it was
 //! not, and chatters on it as on the plate near 1/(2 t_c) (measured in docs/notes/sleeping.md,
-//! *Sleeping amid stillness*), so a grain beside a moving one does not sleep. *Bounce floor*
+//! *Sleeping amid stillness*), so a grain beside a moving one does not sleep. *Bounce speed*
 //! (`bounce_speed`, 0.01 l0/t0): a grain leaving a sleeper does so at no less than this
-//! (and never below g·t_c, as off the plate), so one resting on the frozen bed returns
+//! (and never below the TC bounce speed g·t_c, as off the plate), so one resting on the frozen bed returns
 //! every 2v/g and hops v²/2g = 4·10⁻⁶ l0 rather than chattering every 2 t_c; only contacts
 //! with sleepers change (docs/notes/sleeping.md, *Sleeping amid stillness*).
 //!
@@ -202,7 +202,7 @@
 //!   (v = 0), and the collision is the ordinary one. The waker's rest spell restarts too,
 //!   so two still grains that woke each other come to rest together;
 //! - **softer**: the grain bounces off the sleeper as off a wall, with the TC rule on its
-//!   own clock, and leaves at no less than the bounce floor;
+//!   own clock, and leaves at no less than the bounce speed;
 //! - **squeezed**: a softer contact less than t_c after the grain's last collision, while
 //!   it also touches the plate with the sleeper above it, or another sleeper opposite
 //!   (normals more than 143° apart), wakes the sleeper as an impact does. Two immovable
@@ -224,7 +224,7 @@
 //! falls asleep) is booked in [`MomentumLedger::bed_x`], so Σ v_x(t) − Σ v_x(0) equals
 //! drag + plate + bed impulses to round-off (checked in `tests/sleep.rs` and the stress
 //! suite). **No collapse**: sleepers never move, so a sleeping bed cannot shrink; the
-//! floor keeps bounces off sleepers from accumulating at one instant. **Counters**:
+//! bounce speed keeps bounces off sleepers from accumulating at one instant. **Counters**:
 //! [`Counters::falls_asleep`], [`Counters::wakes`], [`Counters::sleeper_bounces`],
 //! [`Counters::sleeper_syncs`] (Σ sleepers over sync points).
 //!
@@ -366,7 +366,7 @@
 //! | `stop` | off; on: `target_rel_err` 0.02, `abs_err` 10⁻³ l0²/t0, `min_steady` 50 t0, `check_interval` 1 t0, `require_stationary` false | off leaves every run as it was. The floor takes over where 2 % of q_sat is below 10⁻³ (q_sat < 0.05: creep at most). Above threshold the steady part, not the 2 % target, sets the stop: a short steady part carries the slow relaxation after the transient into q_sat, and 50 t0 is where that bias fell to about the noise (BENCHMARKS.md, "Adaptive run length"). A check costs microseconds, so 1 t0 keeps the overshoot small |
 //! | `observe.pdf` bins | 80 over −2.125 … 17.875 l0/t0 (a bin centred on 0) | out-of-range samples are counted, not dropped silently; put a bin centre, not an edge, at 0 ([`scenario::PdfConfig`]) |
 //! | `sleep.policy` | `off` (the model); `stillness` in the production preset | see *Sleeping grains* and BENCHMARKS.md, *Fast default* |
-//! | `sleep.policy.stillness` | `window` 100 sync points, `displacement` 0.01 l0, `contact_gap` 0.01 l0, `bounce_speed` 0.01 l0/t0 | 1 t0 of stillness; 2 % of a small diameter, far above TC rattling (≈ g·t_c² a bounce) and far below a creeping grain's travel over the window; the gap ≥ a woken grain's fall over one Δt_d (6·10⁻⁴) so a wake reaches the next layer; the floor makes a resting grain's hops off sleepers 40× rarer at t_c = 10⁻⁵ ([`scenario::Stillness`]) |
+//! | `sleep.policy.stillness` | `window` 100 sync points, `displacement` 0.01 l0, `contact_gap` 0.01 l0, `bounce_speed` 0.01 l0/t0 | 1 t0 of stillness; 2 % of a small diameter, far above TC rattling (≈ g·t_c² a bounce) and far below a creeping grain's travel over the window; the gap ≥ a woken grain's fall over one Δt_d (6·10⁻⁴) so a wake reaches the next layer; the bounce speed makes a resting grain's hops off sleepers 40× rarer at t_c = 10⁻⁵ ([`scenario::Stillness`]) |
 //! | `sleep.wake.speed` | 0.1 l0/t0 | far above what a rattling grain reaches (≈ g·t_c), low enough that a grain rolling over the frozen bed wakes it ([`scenario::WakeRule`]) |
 //! | `collision.elastic_speed` | 0 (off) | off in the model: a floor changes every slow contact, moving grains' included. The production preset's value and what it costs and moves are in *Numerics presets* and BENCHMARKS.md, *Fast default* (its story: docs/notes/sleeping.md, *The velocity floor at the protocol*) |
 //! | `observe.flux_velocity` | `interval_mean` | a flux counts what crosses a line, i.e. the grains' net displacements; the instant's v_x (`instant`) reads half a drag kick on a held bed, a spurious flux where the bed is at rest (*Observables*). |

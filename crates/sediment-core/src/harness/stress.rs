@@ -270,7 +270,7 @@ fn thick_bed(t_end: f64) -> Scenario {
 }
 
 /// The quiescent-bed shortcut under load: 30 layers, most asleep, under mobile top layers;
-/// plastic collisions and a tiny t_c make the floor bounce off sleepers matter, and the
+/// plastic collisions and a tiny t_c make the bounce speed off sleepers matter, and the
 /// wakes also wake the load above the woken grains.
 fn sleeping_thick_bed(t_c: f64, t_end: f64) -> Scenario {
     let mut s = thick_bed(t_end);

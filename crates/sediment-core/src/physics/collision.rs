@@ -88,24 +88,28 @@ pub(crate) fn min_image(dx: f64, l: f64) -> f64 {
 ///
 /// **TC model**: each grain remembers its last contact (walls and sleepers included); a
 /// contact less than t_c after either grain's last one is elastic and smooth
-/// ([`Restitution::ELASTIC`]). **Floor speed**: a grain leaving an immovable surface (the
-/// plate, a sleeper) leaves at no less than g·t_c, or a grain resting on it would be found
-/// in contact again at the same instant forever; the bounce then has period ≈ 2 t_c, the TC
-/// model's own time scale. **Velocity floor** (`collision.elastic_speed`, off by default,
-/// DynamO's ElasticV): a contact closing slower than it is elastic too, so a resting
-/// contact's chatter runs at the floor's speed rather than at g·t_c. Only
-/// [`Outcome::tc_elastic`] counts TC choices; the floor is not counted.
+/// ([`Restitution::ELASTIC`]). **Bounce speed**: a grain leaving an immovable surface
+/// leaves at no less than it. Off the plate it is the TC bounce speed g·t_c, or a grain
+/// resting on it would be found in contact again at the same instant forever (the bounce
+/// then has period ≈ 2 t_c, the TC model's own time scale); off a sleeper it is
+/// [`Self::bounce_speed`], never below g·t_c. **Velocity floor**
+/// ([`Self::elastic_speed`], `collision.elastic_speed`, off by default, DynamO's ElasticV):
+/// a contact closing slower than it is elastic too, so a resting contact's chatter runs at
+/// the floor's speed rather than at g·t_c. Only [`Outcome::tc_elastic`] counts TC choices;
+/// the floor is not counted. "Floor" names the velocity floor alone.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Contacts {
     /// Restitution of an ordinary (non-TC) collision.
     pub restitution: Restitution,
     /// TC time t_c (t0).
     pub t_c: f64,
-    /// Normal closing speed (l0/t0) below which a contact is elastic (0: never).
+    /// The velocity floor: normal closing speed (l0/t0) below which a contact is elastic
+    /// (0: never).
     pub elastic_speed: f64,
-    /// Least speed (l0/t0) at which a grain leaves a sleeper: the larger of
-    /// the stillness policy's `bounce_speed` and the plate's floor g·t_c ([`Contacts::with_sleeper_floor`]).
-    pub sleeper_floor: f64,
+    /// Least speed (l0/t0) at which a grain leaves a sleeper: the stillness policy's
+    /// `bounce_speed`, raised to the TC bounce speed g·t_c where it is below
+    /// ([`Contacts::with_bounce_speed`]).
+    pub bounce_speed: f64,
     /// Gravity g (l0/t0²).
     pub gravity: f64,
     /// Box width L (l0), periodic in x.
@@ -209,18 +213,19 @@ impl Contacts {
         }
     }
 
-    /// Speed (l0/t0) at which a grain leaves an immovable surface at the least: g·t_c.
+    /// The TC bounce speed (l0/t0): the least at which a grain leaves an immovable surface,
+    /// g·t_c. The plate's bounce speed, and the least a sleeper's can be.
     #[inline]
-    pub fn floor_speed(&self) -> f64 {
+    pub fn tc_bounce_speed(&self) -> f64 {
         self.gravity * self.t_c
     }
 
-    /// These contacts with [`Self::sleeper_floor`] set from the stillness policy's `bounce_speed`: never
-    /// below the floor speed, so a bounce off a sleeper needs one `max`, not two.
-    pub fn with_sleeper_floor(self, bounce_speed: f64) -> Self {
-        let sleeper_floor = bounce_speed.max(self.floor_speed());
+    /// These contacts with [`Self::bounce_speed`] set from the stillness policy's: never
+    /// below the TC bounce speed, so a bounce off a sleeper needs one `max`, not two.
+    pub fn with_bounce_speed(self, bounce_speed: f64) -> Self {
+        let bounce_speed = bounce_speed.max(self.tc_bounce_speed());
         Contacts {
-            sleeper_floor,
+            bounce_speed,
             ..self
         }
     }
@@ -268,13 +273,13 @@ impl Contacts {
     }
 
     /// **Rule** of the rough plate: the whole velocity reverses (v → −v), and a grain
-    /// resting exactly on it (v_y = 0) leaves at the floor speed g·t_c.
+    /// resting exactly on it (v_y = 0) leaves at the TC bounce speed g·t_c.
     #[inline]
     pub fn plate_rule(&self, g: &mut Grain) -> Outcome {
         let impulse_x = -2.0 * g.vx;
         let vy0 = g.vy;
         g.vx = -g.vx;
-        g.vy = (-g.vy).max(self.floor_speed());
+        g.vy = (-g.vy).max(self.tc_bounce_speed());
         Outcome {
             impulse_x,
             d_energy: 0.5 * (g.vy * g.vy - vy0 * vy0),
@@ -333,7 +338,7 @@ impl Contacts {
 
     /// **Rule** of a soft contact with a sleeper at `now`: grain `g` bounces off it as off a
     /// wall along the contact's normal, with the contact's TC choice, and leaves at no less
-    /// than `sleeper_floor` (at least the floor speed). Its TC clock is stamped.
+    /// than [`Self::bounce_speed`]. Its TC clock is stamped.
     #[inline]
     pub fn sleeper_rule(&self, now: f64, g: &mut Grain, c: &SleeperContact) -> Outcome {
         let (n, closing, tc) = (c.normal, c.closing, c.recent);
@@ -344,7 +349,7 @@ impl Contacts {
         } else {
             -closing
         };
-        let away = rebound.max(self.sleeper_floor);
+        let away = rebound.max(self.bounce_speed);
         let (tx, ty) = (-ky, kx);
         let tangential = (1.0 + e.tangential) * (g.vx * tx + g.vy * ty);
         let (vx0, e0) = (g.vx, kinetic(g.vx, g.vy));

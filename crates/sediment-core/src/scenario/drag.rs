@@ -2,6 +2,13 @@
 //! parameters with their defaults, the correlations by name, the kick scheme, and their
 //! validation. The laws themselves, and the correlations' formulas, are physics'
 //! (`physics/drag/`), resolved from this section in `simulation/params.rs`.
+//!
+//! One name a concept: [`DragConfig`] is the section as written; [`DragLawChoice`] the law
+//! as written (`auto` among them) and [`DragLaw`] the law in force once `auto` is resolved
+//! ([`Scenario::drag_law`]), a name without coefficients; [`CdModelChoice`] a correlation
+//! by name. Physics' `drag::Drag` (the law in force with its coefficients) and
+//! `drag::CdModel` (a correlation's formula) are what they resolve to. A `…Choice` is what a
+//! scenario writes, a `…Config` a section of it; physics' types have the bare names.
 
 use super::{err, positive, Profile, Scenario, ScenarioError};
 use serde::{Deserialize, Serialize};
@@ -15,7 +22,7 @@ use serde::{Deserialize, Serialize};
 /// implicit and the default spelled out are one job (one identity, docs/sweep.md).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, default)]
-pub struct Drag {
+pub struct DragConfig {
     /// Which law; `auto` picks docs/model.md's default for the profile (log → quadratic,
     /// parabolic → linear).
     pub law: DragLawChoice,
@@ -85,7 +92,7 @@ impl CdModelChoice {
     }
 }
 
-impl Drag {
+impl DragConfig {
     /// ρ_f/ρ_p in force under the empirical law.
     pub fn resolved_density_ratio(&self) -> f64 {
         self.density_ratio.unwrap_or(DEFAULT_DENSITY_RATIO)
@@ -105,7 +112,7 @@ impl Drag {
     }
 }
 
-impl Serialize for Drag {
+impl Serialize for DragConfig {
     fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
         /// The fields in declaration order; the empirical ones only when in use.
         #[derive(Serialize)]
@@ -173,9 +180,9 @@ pub enum KickScheme {
     Strang,
 }
 
-impl Default for Drag {
+impl Default for DragConfig {
     fn default() -> Self {
-        Drag {
+        DragConfig {
             law: DragLawChoice::Auto,
             gamma: 1.0,
             cd_rho: 0.0667,

@@ -30,7 +30,7 @@ mod stop;
 pub use collision::Collision;
 pub use domain::Domain;
 pub use drag::{
-    CdModelChoice, Drag, DragLaw, DragLawChoice, KickScheme, DEFAULT_CD_MODEL,
+    CdModelChoice, DragConfig, DragLaw, DragLawChoice, KickScheme, DEFAULT_CD_MODEL,
     DEFAULT_DENSITY_RATIO, DEFAULT_VISCOSITY,
 };
 pub use fluid::MAX_SURFACE_SPEED;
@@ -74,7 +74,7 @@ pub struct Scenario {
     /// The fluid velocity profile.
     pub fluid: Fluid,
     /// The drag law and its coupling to the event-driven motion.
-    pub drag: Drag,
+    pub drag: DragConfig,
     /// Run length, sampling and seed.
     pub run: Run,
     /// Adaptive run length: stop once q_sat is known well enough (off by default).
@@ -95,7 +95,7 @@ impl Default for Scenario {
             gravity: 12.0,
             collision: Collision::default(),
             fluid: Fluid::default(),
-            drag: Drag::default(),
+            drag: DragConfig::default(),
             run: Run::default(),
             stop: Stop::default(),
             observe: Observe::default(),
@@ -577,7 +577,7 @@ mod tests {
         let text = serde_json::to_string(&s).unwrap();
         let back: Scenario = serde_json::from_str(&text).unwrap();
         assert_eq!(serde_json::to_string(&back).unwrap(), text);
-        let resolved = |d: &Drag| {
+        let resolved = |d: &DragConfig| {
             (
                 d.resolved_cd_model(),
                 d.resolved_density_ratio(),

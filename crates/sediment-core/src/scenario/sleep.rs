@@ -58,8 +58,8 @@ pub struct Stillness {
     /// over one Δt_d (g Δt_d²/2 = 6·10⁻⁴), so a wake reaches the next layer.
     pub contact_gap: f64,
     /// Least speed (l0/t0) at which a grain leaves a sleeper after a soft contact, ≥ 0;
-    /// below g·t_c (0 included) the floor is g·t_c, as off the plate. A grain resting on a
-    /// sleeper bounces on it with period 2·(this)/g: at the TC floor it chatters near
+    /// below the TC bounce speed g·t_c (0 included) it is g·t_c, as off the plate. A grain
+    /// resting on a sleeper bounces on it with period 2·(this)/g: at g·t_c it chatters near
     /// 1/(2 t_c); at 0.01 its hops are 4·10⁻⁶ l0 high and 40× rarer at t_c = 10⁻⁵
     /// (docs/notes/sleeping.md, *Sleeping amid stillness*). It changes only contacts with
     /// sleepers.

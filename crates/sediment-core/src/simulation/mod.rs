@@ -129,7 +129,7 @@ pub struct EnergyLedger {
     pub drag: f64,
     /// Change in grain–grain collisions (≤ 0; round-off only for elastic ones).
     pub collisions: f64,
-    /// Change at the plate: the g·t_c floor of a grain resting on it (≥ 0).
+    /// Change at the plate: the TC bounce speed g·t_c given to a grain resting on it (≥ 0).
     pub plate: f64,
     /// Change at sleepers: bounces off them, and the kinetic energy of grains as they fall
     /// asleep.

@@ -2,18 +2,19 @@
 //! becomes physics.
 //!
 //! Part of [`super`]. Owns [`Params`], the loop's constants resolved once per run (the box,
-//! gravity, the contact model, the fluid, the drag law, the schedule), and the
-//! `from_scenario` constructors of the physics types they hold: [`FluidProfile`], [`Drag`]
-//! and the contact model (`Contacts`). As rapier's `IntegrationParameters` are plain data
-//! the pipeline derives what it needs from, the scenario is plain configuration and the
-//! physics modules know nothing of it: every field that crosses from one to the other
-//! crosses here.
+//! gravity, the cell size, the contact model, the fluid, the drag law, the schedule), and
+//! the `from_scenario` constructors of the physics types: [`FluidProfile`], [`Drag`], the
+//! contact model (`Contacts`) and the initial state's inputs ([`BedSpec`]). As rapier's
+//! `IntegrationParameters` are plain data the pipeline derives what it needs from, the
+//! scenario is plain configuration and the physics modules know nothing of it: every value
+//! that crosses from one to the other crosses here.
 //!
-//! It does not validate (the scenario's checks run before anything here is called, so every
-//! value is in range), resolve the scenario's own choices (`auto` and the empirical law's
-//! defaults are the scenario's: [`Scenario::drag_law`] and the `drag` section's `resolved_*`), build the initial
-//! state (the inputs are resolved here, the grains built by [`crate::physics::bed`]) or hold
-//! any state. The observers read their own sections of the scenario.
+//! It does not validate (the scenario's checks run first, so every value is in range),
+//! make the scenario's own choices (`auto` and the empirical law's defaults are resolved by
+//! [`Scenario::drag_law`] and the `resolved_*` of
+//! [`DragConfig`](crate::scenario::DragConfig)), build the grains ([`crate::physics::bed`]
+//! does, from the spec) or hold any state. The observers read their own sections of the
+//! scenario.
 
 use crate::physics::bed::{BedSpec, Layout};
 use crate::physics::collision::{Contacts, Restitution};
@@ -108,12 +109,12 @@ impl Contacts {
             },
             t_c: s.collision.t_c,
             elastic_speed: s.collision.elastic_speed,
-            sleeper_floor: 0.0,
+            bounce_speed: 0.0,
             gravity: s.gravity,
             width: s.domain.width,
             height: s.domain.height,
         }
-        .with_sleeper_floor(s.sleep.stillness().map_or(0.0, |p| p.bounce_speed))
+        .with_bounce_speed(s.sleep.stillness().map_or(0.0, |p| p.bounce_speed))
     }
 }
 

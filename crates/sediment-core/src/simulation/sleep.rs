@@ -297,7 +297,7 @@ impl Simulation {
     /// asleep.
     /// A fixed disk reflects only the normal component, so only a sleeper opposite traps the
     /// grain; in an ordinary pocket of the sleeping surface (normals about 60° apart) the
-    /// reflections turn the grain out of it, and gravity and the g·t_c floor keep its bounces
+    /// reflections turn the grain out of it, and gravity and the TC bounce speed keep its bounces
     /// about t_c apart.
     fn pinned(&self, i: GrainId, j: GrainId, n: (f64, f64), closing: f64) -> bool {
         let gap = self.contact_gap();
