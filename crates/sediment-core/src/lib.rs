@@ -427,8 +427,11 @@
 
 // The source is grouped as the data flows: physics (one event), the loop (`simulation`),
 // observers (what a run records), configuration (`scenario`, `numerics`), records
-// (`output`), harnesses. Each module is also re-exported at the root, so a path such as
-// `sediment_core::collision` names it wherever it lives.
+// (`output`), harnesses. Configuration and physics know nothing of each other: a scenario
+// becomes physics in one place, `simulation/params.rs`. Each module is also re-exported at
+// the root for users of the crate, so a path such as `sediment_core::collision` names it
+// wherever it lives; inside the crate, imports name the real path
+// (`crate::physics::collision`), so the structure shows in them.
 #[cfg(feature = "harness")]
 pub mod harness;
 pub mod numerics;

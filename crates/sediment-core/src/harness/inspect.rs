@@ -8,9 +8,9 @@
 //! only and changes nothing; to look at the loop's own events, pass an
 //! [`crate::EventHandler`] to [`Simulation::step_with`].
 
-use crate::collision::min_image;
-use crate::event::Contact;
-use crate::flight::vertical_at;
+use crate::physics::collision::min_image;
+use crate::physics::event::Contact;
+use crate::physics::flight::vertical_at;
 use crate::simulation::Simulation;
 
 impl Simulation {
@@ -74,17 +74,17 @@ impl Simulation {
         };
         for (i, &(x, y, vx, vy, r)) in state.iter().enumerate() {
             consider(
-                crate::flight::fall_time(y, vy, gravity, r),
+                crate::physics::flight::fall_time(y, vy, gravity, r),
                 Contact::Plate(i),
             );
             consider(
-                crate::flight::rise_time(y, vy, gravity, h - r),
+                crate::physics::flight::rise_time(y, vy, gravity, h - r),
                 Contact::TopWall(i),
             );
             for (j, &(xj, yj, vxj, vyj, rj)) in state.iter().enumerate().skip(i + 1) {
                 let dx = min_image((xj - x).rem_euclid(l), l);
                 let v_scale = vx.abs() + vy.abs() + vxj.abs() + vyj.abs();
-                let tau = crate::flight::pair_contact_time(
+                let tau = crate::physics::flight::pair_contact_time(
                     dx,
                     yj - y,
                     vxj - vx,

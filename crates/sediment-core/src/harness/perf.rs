@@ -6,8 +6,9 @@
 //! share, returning plain figures. It reads the wall clock but prints nothing and writes no
 //! file; assertions on speed belong nowhere (machines are shared and noisy).
 
-use crate::scenario::{DragLawChoice, InitialState, Scenario};
-use crate::{Profile, RunOutput, SimError, Simulation};
+use crate::output::RunOutput;
+use crate::scenario::{DragLawChoice, InitialState, Profile, Scenario};
+use crate::simulation::{SimError, Simulation};
 use serde::Serialize;
 use std::time::Instant;
 

@@ -11,8 +11,8 @@
 //! past ([`SimError::Numerical`]). It does not time anything but the wall clock of the
 //! whole run, for the report.
 
-use crate::scenario::{DragLawChoice, ExplicitGrain, InitialState};
-use crate::{EnergyLedger, Profile, Scenario, SimError, Simulation};
+use crate::scenario::{DragLawChoice, ExplicitGrain, InitialState, Profile, Scenario};
+use crate::simulation::{EnergyLedger, SimError, Simulation};
 use serde::Serialize;
 use std::time::Instant;
 use thiserror::Error;

@@ -9,7 +9,7 @@
 //! `simulation/params.rs` (a bed's N = layers × round(L / mean diameter) is the scenario's
 //! `Scenario::bed_size`).
 
-use crate::grain::{Grain, GrainSet};
+use crate::physics::grain::{Grain, GrainSet};
 use rand::seq::SliceRandom;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;

@@ -5,8 +5,8 @@
 //! 3 × 3 neighbourhood walk. Cells are at least one largest diameter wide, so any pair in
 //! contact is in neighbouring cells. It does not predict crossings (see [`crate::simulation`]).
 
-use crate::event_queue::Face;
-use crate::grain::{GrainId, GrainSet};
+use crate::physics::event_queue::Face;
+use crate::physics::grain::{GrainId, GrainSet};
 
 const NIL: u32 = u32::MAX;
 

@@ -7,8 +7,8 @@
 //! the impulse and energy each rule hands to the ledgers. It does not schedule events, wake
 //! sleepers or decide which grains sleep (see [`crate::simulation`]).
 
-use crate::flight::{fall_time, pair_contact_time, rise_time, static_contact_time};
-use crate::grain::Grain;
+use crate::physics::flight::{fall_time, pair_contact_time, rise_time, static_contact_time};
+use crate::physics::grain::Grain;
 
 /// Restitution coefficients in force for one collision.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -7,7 +7,7 @@
 //! the observers ([`crate::observers`]) just before the grains' velocities change. All of
 //! them speak this type. The contact rules themselves are in [`crate::collision`].
 
-use crate::grain::GrainId;
+use crate::physics::grain::GrainId;
 
 /// A collision or a wall contact, at the instant it is applied.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

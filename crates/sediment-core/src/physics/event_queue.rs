@@ -7,8 +7,8 @@
 //! order is deterministic. It does not predict events (see [`crate::simulation`]).
 
 #[cfg(doc)]
-use crate::event::Contact;
-use crate::grain::GrainId;
+use crate::physics::event::Contact;
+use crate::physics::grain::GrainId;
 
 /// What a grain's next event is: a [`Contact`] of the grain that owns the entry, in the
 /// compact form an entry keeps (the variants are the contact's, the partner a `u32` with

@@ -10,8 +10,8 @@
 //! 2014): a root is never negative; a pair or a level found already overlapped while still
 //! approaching has its contact *now* (τ = 0); one overlapped but receding has none.
 
-use crate::grain::Grain;
-use crate::roots::Poly;
+use crate::physics::grain::Grain;
+use crate::physics::roots::Poly;
 
 /// Moves a grain along its exact parabola to time `t` (≥ its own time); a sleeper stays put.
 #[inline]

@@ -464,7 +464,7 @@ mod tests {
         s.validate().unwrap();
         // Nor does a disabled rule's check interval bind a gas that syncs every 100 t0
         // (`sweep bench` runs one).
-        let gas = crate::perf::elastic_gas_scenario(100, 0.3, 100.0);
+        let gas = crate::harness::perf::elastic_gas_scenario(100, 0.3, 100.0);
         gas.validate().unwrap();
     }
 

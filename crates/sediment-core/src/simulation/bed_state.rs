@@ -10,9 +10,9 @@
 //! resumable state of a run ([`super::Checkpoint`]), and any file format (the runner's).
 
 use super::{SimError, Simulation};
-use crate::bed::{initial_radii, BedSpec};
-use crate::collision::surface_gap;
-use crate::grain::{Grain, GrainSet};
+use crate::physics::bed::{initial_radii, BedSpec};
+use crate::physics::collision::surface_gap;
+use crate::physics::grain::{Grain, GrainSet};
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;

@@ -14,9 +14,9 @@
 //! events to see what repeats; the run is over anyway.
 
 use super::Simulation;
-use crate::event_queue::EventKind;
-use crate::flight::stream;
-use crate::grain::GrainId;
+use crate::physics::event_queue::EventKind;
+use crate::physics::flight::stream;
+use crate::physics::grain::GrainId;
 use std::collections::BTreeMap;
 use std::fmt;
 
@@ -180,8 +180,8 @@ impl Simulation {
 mod tests {
     use super::super::SimError;
     use super::*;
+    use crate::scenario::Scenario;
     use crate::scenario::{ExplicitGrain, InitialState};
-    use crate::Scenario;
 
     /// Two grains stacked on the plate in still fluid at t_c = 1e-8, settled asleep, the
     /// lower one woken beneath its sleeping load: the trap of `tests/sleep.rs`, here with the
@@ -191,7 +191,7 @@ mod tests {
         s.domain.width = 8.0;
         s.domain.height = 8.0;
         s.fluid.u_star = 0.0;
-        crate::stress::sleep_on(&mut s);
+        crate::harness::stress::sleep_on(&mut s);
         s.collision.t_c = 1e-8;
         // Long enough for the stillness window (0.1 t0) to pass and both to sleep.
         s.run.t_end = 1.0;

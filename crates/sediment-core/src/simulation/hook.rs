@@ -7,9 +7,9 @@
 //! changes it.
 
 use super::Simulation;
-use crate::event::Contact;
-use crate::event_queue::{Event, EventKind};
-use crate::grain::GrainId;
+use crate::physics::event::Contact;
+use crate::physics::event_queue::{Event, EventKind};
+use crate::physics::grain::GrainId;
 use std::ops::ControlFlow;
 
 /// Shown every event of [`Simulation::step_with`] before it is executed. Both methods do

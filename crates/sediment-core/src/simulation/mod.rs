@@ -25,21 +25,21 @@ pub use hook::{EventBudget, EventHandler};
 use params::Params;
 use predict::earlier;
 
-use crate::bed::{initial_grains, BedSpec};
-use crate::cells::CellList;
-use crate::collision::{kinetic, pair_mut};
-use crate::drag::Drag;
-use crate::event::Contact;
-use crate::event_queue::{Event, EventKind, EventQueue, Face};
-use crate::flight::stream;
-use crate::grain::{GrainId, GrainSet};
-use crate::observe::Observers;
+use crate::observers::observe::Observers;
+use crate::observers::regimes::RegimeSnapshot;
+use crate::observers::stationarity;
+use crate::observers::steady;
+use crate::observers::stopping;
 use crate::output::{Counters, RunOutput};
-use crate::regimes::RegimeSnapshot;
+use crate::physics::bed::{initial_grains, BedSpec};
+use crate::physics::cells::CellList;
+use crate::physics::collision::{kinetic, pair_mut};
+use crate::physics::drag::Drag;
+use crate::physics::event::Contact;
+use crate::physics::event_queue::{Event, EventKind, EventQueue, Face};
+use crate::physics::flight::stream;
+use crate::physics::grain::{GrainId, GrainSet};
 use crate::scenario::{KickScheme, Scenario, ScenarioError};
-use crate::stationarity;
-use crate::steady;
-use crate::stopping;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -92,7 +92,7 @@ pub(crate) struct State {
     pub(crate) finished: bool,
     /// The adaptive rule that ended the run, if one did ([`stopping::at_sync`]).
     #[serde(default)]
-    pub(crate) stopped: Option<crate::StopReason>,
+    pub(crate) stopped: Option<crate::output::StopReason>,
     /// Where each grain's current rest spell began (the stillness policy; empty until first
     /// used).
     #[serde(default)]
@@ -445,7 +445,7 @@ impl Simulation {
     }
 
     /// Streams grain `i` to now and stamps its TC clock: it is about to change velocity.
-    fn touch(&mut self, i: GrainId) -> &mut crate::grain::Grain {
+    fn touch(&mut self, i: GrainId) -> &mut crate::physics::grain::Grain {
         let now = self.state.t_now;
         let g = &mut self.state.grains.grains[i];
         stream(g, now, self.params.gravity);

@@ -7,11 +7,11 @@
 //! decides which contacts to ask, up to which horizon, and where their times go.
 
 use super::{Params, Schedule, Simulation};
-use crate::cells::Reach;
-use crate::collision::PairApproach;
-use crate::event_queue::{Event, EventKind, Face};
-use crate::flight::{fall_time, rise_time, stream};
-use crate::grain::{Grain, GrainId, GrainSet};
+use crate::physics::cells::Reach;
+use crate::physics::collision::PairApproach;
+use crate::physics::event_queue::{Event, EventKind, Face};
+use crate::physics::flight::{fall_time, rise_time, stream};
+use crate::physics::grain::{Grain, GrainId, GrainSet};
 
 impl Simulation {
     /// Predicts grain `i`'s next event afresh at the current time.

@@ -9,10 +9,10 @@
 //! [`crate::collision`]; this module decides only whether a contact wakes the sleeper.
 
 use super::Simulation;
-use crate::collision::{kinetic, min_image};
-use crate::event::Contact;
-use crate::flight::stream;
-use crate::grain::GrainId;
+use crate::physics::collision::{kinetic, min_image};
+use crate::physics::event::Contact;
+use crate::physics::flight::stream;
+use crate::physics::grain::GrainId;
 use crate::scenario::Stillness;
 
 /// Cosine below which two contact normals of a grain with sleepers count as opposite
@@ -172,7 +172,7 @@ impl Simulation {
     /// Gap between the surfaces of `i` and `j` at their own clocks' positions (l0).
     fn surface_gap(&self, i: GrainId, j: GrainId) -> f64 {
         let g = &self.state.grains.grains;
-        crate::collision::surface_gap(&g[i], &g[j], self.params.width)
+        crate::physics::collision::surface_gap(&g[i], &g[j], self.params.width)
     }
 
     fn fall_asleep(&mut self, i: GrainId) {
