@@ -104,11 +104,12 @@
 //! √(k² + Re^(2/3)) for Cheng, in Re^0.687 for Schiller–Naumann); the kick solves
 //! Φ(y₁) = Φ(y₀) − aΔt, explicitly for Schiller–Naumann, by Newton's method to round-off for
 //! the other two (started from the exact flow of a log-linear C_D Re, which is exact in both
-//! limits: two iterations on average). Φ is increasing and concave in y, so the iteration
-//! converges monotonically from below and y₁ ≤ y₀: the slip shrinks, keeps its direction and never passes u_f, for
-//! any γΔt (checked from 10⁻³ to 10⁴ against RK4). The scheme orders are unchanged (Lie 1,
-//! Strang 2; observed 1.01 and 2.00 for each correlation). A kick costs a few logarithms and
-//! exponentials per grain instead of one division.
+//! limits, so few iterations are needed). Φ is increasing and concave in y, so the
+//! iteration converges monotonically from below and y₁ ≤ y₀: the slip shrinks, keeps its
+//! direction and never passes u_f, for any γΔt (`tests/empirical_drag.rs` checks it against
+//! RK4). The scheme orders are unchanged (Lie 1, Strang 2, for each correlation). A kick
+//! costs a few logarithms and exponentials per grain instead of one division (the orders,
+//! the iterations and the cost measured: `docs/drag.md`).
 //!
 //! *Unit mass.* docs/model.md gives every grain mass 1, but the drag laws are accelerations: the
 //! empirical law, like the quadratic one, is the drag force on a sphere of diameter d and
@@ -261,7 +262,7 @@
 //! creep and saltation, the PDF's fast flux) is built from each grain's net displacement
 //! over the sample interval divided by the interval, the exact time average of its v_x;
 //! distributions (the PDF's counts, the classes, the energy) read the state at the sample
-//! instant. The instant's v_x (`"instant"`, the engine's reading until 2026-12-15) is biased
+//! instant. The instant's v_x (`"instant"`, the engine's earlier reading) is biased
 //! on a bed its contacts hold: under Strang the samples fall between the two half kicks,
 //! and a held grain carries the half kick (a Δt_d/2, a its drag acceleration at rest) in
 //! the sample and gives it back to its neighbours within the next few collisions, so it
@@ -357,16 +358,16 @@
 //! | `drag.scheme` | `strang` | second order at the same cost as first-order Lie splitting |
 //! | `drag.cd_model` | `dallavalle` | the form grain-scale sediment models use; between the sphere curve (Schiller–Naumann, +2 % to +30 % above it) and Cheng's natural grains; closed-form kick |
 //! | `drag.density_ratio` ρ_f/ρ_p | 0.168 | Dallavalle's fast-slip limit C_D∞ ρ_f/ρ_p = 0.0667 is then the quadratic law's `cd_rho` (to 0.03 %), so the two laws differ only where Re is finite: a grain six times denser than the fluid (a heavy mineral, ρ_p ≈ 6 g/cm³, in water) |
-//! | `drag.viscosity` ν | 0.1 l0²/t0 | water (10⁻⁶ m²/s) for a small grain of 0.25 mm (l0 = 0.5 mm, t0 = √(12 l0/g) = 24.7 ms; 0.108 with g read as the buoyancy-reduced gravity). The slow-slip limit is then γ = 1.16/t0 for a small grain, close to the linear law's γ = 1: the default interpolates between docs/model.md's two laws. A small grain settles at 4.08 l0/t0 (Re = 20), a large one at 5.03 (constant law: 10.95 and 12.0); ν/10 (a 1.15 mm grain in water): 7.92 (Re = 396); 10ν (a 0.05 mm silt grain): 0.875 (Re = 0.44) |
+//! | `drag.viscosity` ν | 0.1 l0²/t0 | water (10⁻⁶ m²/s) for a small grain of 0.25 mm (l0 = 0.5 mm, t0 = √(12 l0/g) = 24.7 ms; 0.108 with g read as the buoyancy-reduced gravity). The slow-slip limit is then γ = 1.16/t0 for a small grain, close to the linear law's γ = 1: the default interpolates between docs/model.md's two laws (the settling speeds at ν/10, ν and 10ν: `docs/drag.md`, *The defaults in numbers*) |
 //! | TC elastic collision | r = 1 and β = −1 | an elastic TC collision conserves energy exactly |
 //! | `grains.init` | `bed`, six layers, speed 0.01 | N = layers × round(L / mean d); seeded deposition, each grain at the lowest of 16 random x positions, 10⁻³ d clearance |
 //! | sizes | exactly round(0.2 N) large grains, shuffled by the seed | fixes the mixture across seeds |
 //! | `steady.mser_batch`, `steady.batches` | 5, 20 | MSER-5 and Schmeiser's 10–30 batches |
-//! | `steady.drift_z` | 3 | the stationarity test's threshold on \|z\| ([`stationarity`]): 0.27 % two-sided for a normal z; measured 1.0 % on AR(1) series of 50 τ and 3–8 % (68 %) on the model's saltating beds, whose q still relaxes after the MSER cut (BENCHMARKS.md, *Stationarity test*) |
+//! | `steady.drift_z` | 3 | the stationarity test's threshold on \|z\| ([`stationarity`]): 0.27 % two-sided for a normal z; more on the model's beds, whose q still relaxes after the MSER cut (the false alarms measured: BENCHMARKS.md, *Stationarity test*) |
 //! | `stop` | off; on: `target_rel_err` 0.02, `abs_err` 10⁻³ l0²/t0, `min_steady` 50 t0, `check_interval` 1 t0, `require_stationary` false | off leaves every run as it was. The floor takes over where 2 % of q_sat is below 10⁻³ (q_sat < 0.05: creep at most). Above threshold the steady part, not the 2 % target, sets the stop: a short steady part carries the slow relaxation after the transient into q_sat, and 50 t0 is where that bias fell to about the noise (BENCHMARKS.md, "Adaptive run length"). A check costs microseconds, so 1 t0 keeps the overshoot small |
 //! | `observe.pdf` bins | 80 over −2.125 … 17.875 l0/t0 (a bin centred on 0) | out-of-range samples are counted, not dropped silently; put a bin centre, not an edge, at 0 ([`scenario::PdfConfig`]) |
 //! | `sleep.policy` | `off` (the model); `stillness` in the production preset | see *Sleeping grains* and BENCHMARKS.md, *Fast default* |
-//! | `sleep.policy.stillness` | `window` 100 sync points, `displacement` 0.01 l0, `contact_gap` 0.01 l0, `bounce_speed` 0.01 l0/t0 | 1 t0 of stillness; 2 % of a small diameter, far above TC rattling (≈ g·t_c² a bounce) and far below a creeping grain's travel over the window; the gap ≥ a woken grain's fall over one Δt_d (6·10⁻⁴) so a wake reaches the next layer; the bounce speed makes a resting grain's hops off sleepers 40× rarer at t_c = 10⁻⁵ ([`scenario::Stillness`]) |
+//! | `sleep.policy.stillness` | `window` 100 sync points, `displacement` 0.01 l0, `contact_gap` 0.01 l0, `bounce_speed` 0.01 l0/t0 | 1 t0 of stillness; 2 % of a small diameter, far above TC rattling (≈ g·t_c² a bounce) and far below a creeping grain's travel over the window; the gap ≥ a woken grain's fall over one Δt_d (6·10⁻⁴) so a wake reaches the next layer; the bounce speed v makes a resting grain's hops off sleepers v/(g·t_c) times rarer ([`scenario::Stillness`], `tests/sleep.rs`) |
 //! | `sleep.wake.speed` | 0.1 l0/t0 | far above what a rattling grain reaches (≈ g·t_c), low enough that a grain rolling over the frozen bed wakes it ([`scenario::WakeRule`]) |
 //! | `collision.elastic_speed` | 0 (off) | off in the model: a floor changes every slow contact, moving grains' included. The production preset's value and what it costs and moves are in *Numerics presets* and BENCHMARKS.md, *Fast default* (its story: docs/notes/sleeping.md, *The velocity floor at the protocol*) |
 //! | `observe.flux_velocity` | `interval_mean` | a flux counts what crosses a line, i.e. the grains' net displacements; the instant's v_x (`instant`) reads half a drag kick on a held bed, a spurious flux where the bed is at rest (*Observables*). |

@@ -29,33 +29,16 @@ pub enum Numerics {
     /// What the shipped sweeps run: t_c = 10⁻⁵, the velocity floor
     /// `collision.elastic_speed` = 0.1 l0/t0 and the quiescent-bed shortcut under the
     /// stillness policy at its defaults ([`crate::scenario::Stillness`], wake 0.1 l0/t0).
-    /// Chosen on a measured front (BENCHMARKS.md, *Fast default*; issue #23) against the
-    /// converged model (the `Model` preset; `results/reference-moving`: 5 seeds at log
-    /// u* = 1.5 and 2, 3 at parabolic 0.1 and 0.2, 60 t0), on the model's own window
-    /// (`sweep compare --until 60`): q_sat within 1.3σ at the four moving points (log
-    /// 1.5: +6 %, z = +0.91; log 2: −2 %, −1.25; parabolic 0.1: +18 %, +0.33 over the
-    /// model's bistable seeds; parabolic 0.2: +0.3 %, +0.08), q_creep, q_saltation and the
-    /// transient length within 1.7σ, the velocity PDF passing the permutation test (p ≥
-    /// 0.175 on equal windows). 26–40× fewer events than the model there. The floor 0.03
-    /// it replaced read q_sat +21 % at log 1.5 (z = +3.47) and failed the PDF test at log
-    /// 1.5 and 2. At the resting points, on the model's own window
-    /// (`results/reference-rest`, one seed × 20 t0 a point), production's mean q is within 1.1–1.9σ of the model's at
-    /// log 1 and parabolic 0.05 and at −1.2σ and −2.3σ (two samples of 5 seeds) at log
-    /// 1.25, where its fresh beds creep as the model's does and then rest; from an aged
-    /// resting bed the model, the bare numerics and production all hold it at rest.
-    /// The two shortcuts need each other there: the floor alone (no sleeping) sets a
-    /// resting bed creeping (q = 0.30 over 10 t0 from an aged bed at log 1.25), because a
-    /// collision below the floor is elastic and a resting bed's contacts keep their
-    /// energy until sleeping stops them. Bursts near threshold are the same from
-    /// t_c = 10⁻⁵ to 10⁻⁶ (docs/results.md, *Are the bursts the model's?*). Where the bed
-    /// saltates (`results/reference-saltating`, log u* = 5, 6, 20, 5 seeds × 100 t0):
-    /// q_sat within 0.9σ (the floor 0.03 read it 0.2–1.2 % high, z up to +3.9), the
-    /// contact-free split's q_saltation 20–25 % high at 5 and 6 (under 1.3 % of q_sat; z = +3.1, +3.7, as under 0.03), the PDF flagged
-    /// at 6 (p = 0.016). At parabolic u* = 0.3, which no model run covers, it reads
-    /// 2.7 % below t_c = 10⁻⁵ without shortcut over 5 seeds (z = −1.6).
+    /// The cheapest setting found within 2σ of the converged model (the `Model` preset) in
+    /// q_sat, its split and the velocity PDF where the bed moves near threshold; where it
+    /// saltates, the contact-free q_saltation and the PDF depart (docs/results.md). The two
+    /// shortcuts need each other: a collision below the floor is elastic, so the floor alone
+    /// sets a resting bed creeping, and sleeping is what stops its contacts. The figures,
+    /// point by point: BENCHMARKS.md, *Fast default*; how the preset was chosen, and the
+    /// figures this comment used to carry: docs/notes/fast-default.md.
     #[default]
     Production,
-    /// t_c = 10⁻⁵ with no shortcut: the production preset until 2026-12-21, kept as the
+    /// t_c = 10⁻⁵ with no shortcut: the production preset before the shortcuts, kept as the
     /// baseline the shortcuts' savings are quoted against and so that the studies measured
     /// with it (`sweeps/bench-*.json`) keep their meaning.
     Bare,

@@ -45,8 +45,8 @@ pub enum RegimeCriterion {
     /// other airborne grains and the top wall do not end it (docs/model.md's reading).
     #[default]
     Hop,
-    /// A flight ends at any contact with a grain or the plate (the reading before
-    /// 2026-12-21, an option only).
+    /// A flight ends at any contact with a grain or the plate (the engine's earlier reading,
+    /// an option only; docs/notes/hops.md).
     FreeFlight,
 }
 
@@ -95,8 +95,8 @@ pub enum FluxVelocity {
     /// time average of v_x, unbiased on a bed that its contacts hold.
     #[default]
     IntervalMean,
-    /// Its v_x at the sample instant: the engine's reading before 2026-12-15, which
-    /// carries half a drag kick on a held bed (q ≈ +0.02 on a resting standard bed).
+    /// Its v_x at the sample instant: the engine's earlier reading, which carries half a drag
+    /// kick on a held bed, a spurious flux where the bed rests (docs/notes/flux-reading.md).
     Instant,
 }
 
@@ -157,8 +157,8 @@ impl RegimesConfig {
 /// width, as in the default): a grain held at rest by its contacts is sampled with a
 /// residual speed of a few 0.01 l0/t0 of either sign (the half drag kick, the rattle), and
 /// a sleeping one at exactly 0, so with an edge at 0 the resting peak splits between two
-/// bins by that sign (measured: 24–35 % below 0 in a rattling bed, none in a sleeping one;
-/// docs/notes/sleeping.md, *Stillness, continued*) and two runs of one resting bed differ in their PDF.
+/// bins by that sign (docs/notes/sleeping.md, *Stillness, continued*, measured it) and two
+/// runs of one resting bed differ in their PDF.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PdfConfig {

@@ -2,12 +2,10 @@
 //! rule). The quiescent-bed shortcut itself lives in `simulation/sleep.rs`; the crate docs,
 //! *Sleeping grains*, say what it does and what it costs.
 //!
-//! One policy survives the study of issue #23 (docs/notes/sleeping.md,
+//! One policy survives the study of the sleeping criteria (docs/notes/sleeping.md,
 //! docs/notes/fast-default.md): **stillness**. The criteria it replaced (slow for a few sync
 //! points; static equilibrium) were measured and rejected there: slowness froze the
-//! sub-threshold creep (log u* = 1.25 at t_c = 10⁻⁴: q_sat 4·10⁻⁶ against 1.04 ± 0.25 with
-//! no sleeping), the equilibrium test cost 1.0–1.7× more CPU per t0 than no sleeping at
-//! the seven near-threshold points.
+//! sub-threshold creep, and the equilibrium test cost more CPU than no sleeping at all.
 
 use super::{err, non_negative, positive, ScenarioError};
 use serde::{Deserialize, Serialize};
@@ -60,7 +58,7 @@ pub struct Stillness {
     /// Least speed (l0/t0) at which a grain leaves a sleeper after a soft contact, ≥ 0;
     /// below the TC bounce speed g·t_c (0 included) it is g·t_c, as off the plate. A grain
     /// resting on a sleeper bounces on it with period 2·(this)/g: at g·t_c it chatters near
-    /// 1/(2 t_c); at 0.01 its hops are 4·10⁻⁶ l0 high and 40× rarer at t_c = 10⁻⁵
+    /// 1/(2 t_c); at v its hops are v²/2g high (4·10⁻⁶ l0 at 0.01) and v/(g·t_c) times rarer
     /// (docs/notes/sleeping.md, *Sleeping amid stillness*). It changes only contacts with
     /// sleepers.
     pub bounce_speed: f64,
@@ -87,8 +85,8 @@ impl Default for Stillness {
 pub struct WakeRule {
     /// Speed (l0/t0) above which an impact or a touching grain wakes a sleeper, > 0: what
     /// a rattling grain never reaches (≈ g·t_c), and low enough that a grain rolling over a
-    /// frozen bed wakes it (0.1 measured against 0.5 at the threshold: docs/notes/sleeping.md,
-    /// *A cheaper sleeper contact*).
+    /// frozen bed wakes it (why 0.1 rather than 0.5: docs/notes/sleeping.md, *A cheaper
+    /// sleeper contact*).
     pub speed: f64,
 }
 
