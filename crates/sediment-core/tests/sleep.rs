@@ -624,18 +624,18 @@ fn resting_on_sleepers(bounce_speed: f64) -> (f64, f64) {
 }
 
 #[test]
-fn a_bounce_floor_off_sleepers_makes_a_resting_grain_chatter_less_and_still_rest() {
+fn a_bounce_speed_off_sleepers_makes_a_resting_grain_chatter_less_and_still_rest() {
     let s = still_bed(1.0);
     let (g, v) = (s.gravity, 0.01);
-    let (tc_floor, _) = resting_on_sleepers(0.0);
-    let (floor, range) = resting_on_sleepers(v);
+    let (at_tc, _) = resting_on_sleepers(0.0);
+    let (at_v, range) = resting_on_sleepers(v);
     // A bounce off a fixed surface returns in 2v/g: the rate falls by v / (g·t_c) (8.3
     // here), whatever the number of sleepers the grain rests on.
     let expected = v / (g * s.collision.t_c);
-    let ratio = tc_floor / floor;
+    let ratio = at_tc / at_v;
     assert!(
         (ratio / expected - 1.0).abs() < 0.3,
-        "{tc_floor:.0} against {floor:.0} bounces per t0: {ratio:.2}x, expected {expected:.2}x"
+        "{at_tc:.0} against {at_v:.0} bounces per t0: {ratio:.2}x, expected {expected:.2}x"
     );
     // It rests: its hops are v²/2g high (4·10⁻⁶ l0), a few contacts' worth at most.
     let hop = v * v / (2.0 * g);
