@@ -14,7 +14,6 @@
 //! Unknown fields are rejected at deserialisation (`deny_unknown_fields`) so a typo is an
 //! error, not a silently ignored setting.
 
-pub use crate::drag::CdModel;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -31,8 +30,8 @@ mod stop;
 pub use collision::Collision;
 pub use domain::Domain;
 pub use drag::{
-    Drag, DragLaw, DragLawChoice, KickScheme, DEFAULT_CD_MODEL, DEFAULT_DENSITY_RATIO,
-    DEFAULT_VISCOSITY,
+    CdModelChoice, DragConfig, DragLaw, DragLawChoice, KickScheme, DEFAULT_CD_MODEL,
+    DEFAULT_DENSITY_RATIO, DEFAULT_VISCOSITY,
 };
 pub use fluid::MAX_SURFACE_SPEED;
 pub use fluid::{Fluid, Profile};
@@ -75,7 +74,7 @@ pub struct Scenario {
     /// The fluid velocity profile.
     pub fluid: Fluid,
     /// The drag law and its coupling to the event-driven motion.
-    pub drag: Drag,
+    pub drag: DragConfig,
     /// Run length, sampling and seed.
     pub run: Run,
     /// Adaptive run length: stop once q_sat is known well enough (off by default).
@@ -96,7 +95,7 @@ impl Default for Scenario {
             gravity: 12.0,
             collision: Collision::default(),
             fluid: Fluid::default(),
-            drag: Drag::default(),
+            drag: DragConfig::default(),
             run: Run::default(),
             stop: Stop::default(),
             observe: Observe::default(),
@@ -465,7 +464,7 @@ mod tests {
         s.validate().unwrap();
         // Nor does a disabled rule's check interval bind a gas that syncs every 100 t0
         // (`sweep bench` runs one).
-        let gas = crate::perf::elastic_gas_scenario(100, 0.3, 100.0);
+        let gas = crate::harness::perf::elastic_gas_scenario(100, 0.3, 100.0);
         gas.validate().unwrap();
     }
 
@@ -578,10 +577,22 @@ mod tests {
         let text = serde_json::to_string(&s).unwrap();
         let back: Scenario = serde_json::from_str(&text).unwrap();
         assert_eq!(serde_json::to_string(&back).unwrap(), text);
-        assert_eq!(
-            crate::drag::Drag::from_scenario(&back),
-            crate::drag::Drag::from_scenario(&s)
-        );
+        let resolved = |d: &DragConfig| {
+            (
+                d.resolved_cd_model(),
+                d.resolved_density_ratio(),
+                d.resolved_viscosity(),
+            )
+        };
+        assert_eq!(resolved(&back.drag), resolved(&s.drag));
+    }
+
+    #[test]
+    fn correlation_names_round_trip() {
+        for m in CdModelChoice::ALL {
+            assert_eq!(CdModelChoice::from_name(m.name()), Some(m));
+        }
+        assert_eq!(CdModelChoice::from_name("stokes"), None);
     }
 
     #[test]

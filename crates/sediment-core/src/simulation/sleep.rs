@@ -9,10 +9,10 @@
 //! [`crate::collision`]; this module decides only whether a contact wakes the sleeper.
 
 use super::Simulation;
-use crate::collision::{kinetic, min_image};
-use crate::event::Contact;
-use crate::flight::stream;
-use crate::grain::GrainId;
+use crate::physics::collision::{kinetic, min_image};
+use crate::physics::event::Contact;
+use crate::physics::flight::stream;
+use crate::physics::grain::GrainId;
 use crate::scenario::Stillness;
 
 /// Cosine below which two contact normals of a grain with sleepers count as opposite
@@ -172,7 +172,7 @@ impl Simulation {
     /// Gap between the surfaces of `i` and `j` at their own clocks' positions (l0).
     fn surface_gap(&self, i: GrainId, j: GrainId) -> f64 {
         let g = &self.state.grains.grains;
-        crate::collision::surface_gap(&g[i], &g[j], self.params.width)
+        crate::physics::collision::surface_gap(&g[i], &g[j], self.params.width)
     }
 
     fn fall_asleep(&mut self, i: GrainId) {
@@ -297,7 +297,7 @@ impl Simulation {
     /// asleep.
     /// A fixed disk reflects only the normal component, so only a sleeper opposite traps the
     /// grain; in an ordinary pocket of the sleeping surface (normals about 60° apart) the
-    /// reflections turn the grain out of it, and gravity and the g·t_c floor keep its bounces
+    /// reflections turn the grain out of it, and gravity and the TC bounce speed keep its bounces
     /// about t_c apart.
     fn pinned(&self, i: GrainId, j: GrainId, n: (f64, f64), closing: f64) -> bool {
         let gap = self.contact_gap();
