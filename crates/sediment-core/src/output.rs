@@ -5,8 +5,8 @@
 //! steady-state analysis in [`crate::steady`], the stop rule in [`crate::stopping`]; this
 //! module only defines the shapes.
 
-use crate::grain_stress::GrainStress;
-use crate::split::{FluxSplit, SplitCriterion};
+use crate::observers::grain_stress::GrainStress;
+use crate::observers::split::{FluxSplit, SplitCriterion};
 use serde::{Deserialize, Serialize};
 
 /// Flux time series q(t) = (1/L) Σ_i ū_x,i (l0²/t0 per unit width, i.e. l0/t0 × grains/l0),
@@ -98,9 +98,9 @@ pub struct RegimeSeries {
 
 /// The common part only: each split is its own record ([`FluxSplit`]), stored in a group of
 /// its own.
-impl crate::record::Record for RegimeSeries {
-    fn fields(&self) -> crate::record::Fields {
-        use crate::record::IntoValue;
+impl crate::observers::record::Record for RegimeSeries {
+    fn fields(&self) -> crate::observers::record::Fields {
+        use crate::observers::record::IntoValue;
         vec![
             ("t", self.t.clone().into_value()),
             ("bed_surface", self.bed_surface.clone().into_value()),
@@ -111,7 +111,9 @@ impl crate::record::Record for RegimeSeries {
     }
 
     /// The common part, with every split empty ([`RegimeSeries::off`]'s).
-    fn from_fields(map: &crate::record::FieldMap) -> Result<Self, crate::record::RecordError> {
+    fn from_fields(
+        map: &crate::observers::record::FieldMap,
+    ) -> Result<Self, crate::observers::record::RecordError> {
         Ok(RegimeSeries {
             t: map.get("t")?,
             bed_surface: map.get("bed_surface")?,
@@ -176,7 +178,7 @@ pub struct MovieFrames {
     pub y: Vec<f32>,
     /// Flux velocity of the sample (l0/t0): what q sums.
     pub u: Vec<f32>,
-    /// Regime class under the lead criterion ([`crate::frames::FrameClass`] as a byte).
+    /// Regime class under the lead criterion ([`crate::observers::frames::FrameClass`] as a byte).
     pub class: Vec<u8>,
     /// Bed surface y_s per frame (l0; NaN without the regimes observer).
     pub bed_surface: Vec<f64>,

@@ -25,7 +25,7 @@
 //! 10⁻¹⁴ l0 whatever the run length. The first sample of a run, and a second sample at the
 //! same instant, have no interval: there ū_i is v_x at the instant.
 
-use crate::grain::GrainSet;
+use crate::physics::grain::GrainSet;
 use crate::scenario::FluxVelocity;
 use serde::{Deserialize, Serialize};
 
@@ -85,7 +85,7 @@ impl Displacements {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grain::Grain;
+    use crate::physics::grain::Grain;
 
     impl Displacements {
         fn sample_mean(&mut self, t: f64, grains: &GrainSet) -> &[f64] {

@@ -8,9 +8,9 @@
 //! checked against the stored series. The classes come from the regimes observer under its
 //! lead criterion ([`crate::regimes`]); it does not draw (the `sweep` crate's `movie`).
 
-use crate::flight::vertical_at;
-use crate::grain::GrainSet;
 use crate::output::MovieFrames;
+use crate::physics::flight::vertical_at;
+use crate::physics::grain::GrainSet;
 use crate::scenario::FramesConfig;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -155,7 +155,7 @@ impl FrameRecorder {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grain::Grain;
+    use crate::physics::grain::Grain;
 
     fn two() -> GrainSet {
         GrainSet {

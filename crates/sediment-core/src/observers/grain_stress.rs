@@ -12,8 +12,8 @@
 
 use super::bins::{bin_of, edges};
 use super::observer::{Kick, Observer, RunEnd, Sample};
+use crate::observers::steady;
 use crate::scenario::Scenario;
-use crate::steady;
 use serde::{Deserialize, Serialize};
 
 /// τ_g(y) over the steady part.
@@ -157,7 +157,7 @@ const DEFINITION: &str = "tau_g(y) = (1/L) sum over the grains with centre heigh
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grain::{Grain, GrainSet};
+    use crate::physics::grain::{Grain, GrainSet};
 
     #[test]
     fn each_height_carries_the_drag_on_the_grains_above_it() {
@@ -193,7 +193,7 @@ mod tests {
         }
         let cfg = crate::scenario::SteadyConfig::default();
         let end = RunEnd {
-            steady: crate::split::SteadyPart {
+            steady: crate::observers::split::SteadyPart {
                 first: Some(0),
                 cfg: &cfg,
             },
@@ -202,7 +202,7 @@ mod tests {
             block: 2,
             dt_sample: 1.0,
             geometry,
-            pdf_split: crate::velocity_pdf::PdfSplit::NONE,
+            pdf_split: crate::observers::velocity_pdf::PdfSplit::NONE,
         };
         let r = o.finish(&end);
         // Forces 0.2 and 0.6 per unit mass over a width of 2.

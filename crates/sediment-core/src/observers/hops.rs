@@ -53,8 +53,8 @@
 //! ago counts that as a bed contact. Hops still open at the end of the run are classified
 //! from the apex reached so far.
 
-use crate::flight::vertical_at;
-use crate::grain::{Grain, GrainId, GrainSet};
+use crate::physics::flight::vertical_at;
+use crate::physics::grain::{Grain, GrainId, GrainSet};
 use crate::scenario::HopReference;
 use serde::{Deserialize, Serialize};
 

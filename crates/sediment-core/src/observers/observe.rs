@@ -20,17 +20,17 @@ use super::observer::{Kick, Observer, RunEnd, Sample};
 use super::profiles::ProfileAccumulator;
 use super::split::SteadyPart;
 use super::velocity_pdf::{PdfAccumulator, PdfSplit};
-use crate::displacement::Displacements;
-use crate::event::Contact;
-use crate::frames::FrameRecorder;
-use crate::grain::GrainSet;
+use crate::observers::displacement::Displacements;
+use crate::observers::frames::FrameRecorder;
+use crate::observers::regimes::{RegimeSnapshot, RegimesAccumulator};
+use crate::observers::segregation::SegregationAccumulator;
 use crate::output::{
     EnergySeries, FluxSeries, HeightProfiles, MovieFrames, RegimeSeries, SegregationSeries,
     VelocityPdf,
 };
-use crate::regimes::{RegimeSnapshot, RegimesAccumulator};
+use crate::physics::event::Contact;
+use crate::physics::grain::GrainSet;
 use crate::scenario::{FluxVelocity, Scenario, SteadyConfig};
-use crate::segregation::SegregationAccumulator;
 use serde::{Deserialize, Serialize};
 
 /// All observers of a run. Serialisable: it is part of a checkpoint.
@@ -239,8 +239,8 @@ impl Observers {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grain::Grain;
-    use crate::velocity_pdf::interior_minimum;
+    use crate::observers::velocity_pdf::interior_minimum;
+    use crate::physics::grain::Grain;
 
     fn still_grains(vx: &[f64]) -> GrainSet {
         GrainSet {

@@ -11,8 +11,8 @@
 use super::bins::BoxGeometry;
 use super::split::SteadyPart;
 use super::velocity_pdf::PdfSplit;
-use crate::event::Contact;
-use crate::grain::GrainSet;
+use crate::physics::event::Contact;
+use crate::physics::grain::GrainSet;
 use crate::scenario::Scenario;
 
 /// A sample instant as an observer sees it.

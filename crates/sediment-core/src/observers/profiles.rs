@@ -4,11 +4,11 @@
 
 use super::bins::{bin_of, edges, BoxGeometry};
 use super::observer::{Observer, RunEnd, Sample};
-use crate::flight::vertical_at;
-use crate::grain::GrainSet;
+use crate::observers::segregation::large_above;
 use crate::output::HeightProfiles;
+use crate::physics::flight::vertical_at;
+use crate::physics::grain::GrainSet;
 use crate::scenario::Scenario;
-use crate::segregation::large_above;
 use serde::{Deserialize, Serialize};
 
 /// Height profiles, one block per `block` samples.

@@ -63,20 +63,20 @@
 //! in the same sense: trajectories several diameters high in a 32-diameter deep box.
 
 use super::observer::{Observer, RunEnd, Sample};
-use crate::event::Contact;
-use crate::flight::vertical_at;
-use crate::frames::FrameClass;
-use crate::grain::{GrainId, GrainSet};
-use crate::hops::{
+use crate::observers::frames::FrameClass;
+use crate::observers::hops::{
     highest_until, BedRule, HeightBins, HopNow, HopTracker, SaltationLevel, DENSITY_CLASSES,
 };
+use crate::observers::segregation::mean_diameter;
+use crate::observers::split::{FluxSplit, SteadyPart};
+use crate::observers::surface::{self, Slabs};
+use crate::observers::velocity_pdf::PdfSplit;
 use crate::output::RegimeSeries;
+use crate::physics::event::Contact;
+use crate::physics::flight::vertical_at;
+use crate::physics::grain::{GrainId, GrainSet};
 use crate::scenario::Scenario;
 use crate::scenario::{RegimeCriterion, RegimesConfig};
-use crate::segregation::mean_diameter;
-use crate::split::{FluxSplit, SteadyPart};
-use crate::surface::{self, Slabs};
-use crate::velocity_pdf::PdfSplit;
 use serde::{Deserialize, Serialize};
 
 /// What is known now of one grain's regime ([`RegimeSnapshot`]).
@@ -662,7 +662,7 @@ fn book(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grain::Grain;
+    use crate::physics::grain::Grain;
     use crate::scenario::SteadyConfig;
 
     const G: f64 = 12.0;

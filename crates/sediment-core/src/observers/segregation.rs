@@ -17,15 +17,15 @@
 //! moves in and does not depend on how thick the bed is. A random mixture does not give
 //! exactly 0: a large grain resting on the plate has its centre 0.05 l0 higher than a small
 //! one, so compare the index with its value at the start (the deposited bed is a random
-//! mixture). Its steady value is [`crate::steady::analyze`] of the index series itself
+//! mixture). Its steady value is [`crate::observers::steady::analyze`] of the index series itself
 //! (its own MSER cut): segregation has its own time scale, unrelated to q's transient.
 
 use super::observer::{Observer, RunEnd, Sample};
-use crate::flight::vertical_at;
-use crate::grain::GrainSet;
+use crate::observers::steady;
 use crate::output::SegregationSeries;
+use crate::physics::flight::vertical_at;
+use crate::physics::grain::GrainSet;
 use crate::scenario::{Scenario, SteadyConfig};
-use crate::steady;
 use serde::{Deserialize, Serialize};
 
 /// The definition in words, as stored with the series.

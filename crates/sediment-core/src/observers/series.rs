@@ -3,8 +3,8 @@
 //! Owns nothing else.
 
 use super::observer::{Observer, RunEnd, Sample};
-use crate::flight::vertical_at;
 use crate::output::{EnergySeries, FluxSeries};
+use crate::physics::flight::vertical_at;
 use crate::scenario::Scenario;
 
 impl Observer for FluxSeries {

@@ -8,8 +8,8 @@
 //! [`crate::regimes`] (contact-free flights), [`crate::observe`] (the PDF's minimum).
 
 use super::record::{FromValue, IntoValue, Value};
+use crate::observers::steady;
 use crate::scenario::SteadyConfig;
-use crate::steady;
 use serde::{Deserialize, Serialize};
 
 /// A criterion that splits the flux, in the order files and tables list them.

@@ -35,9 +35,9 @@
 //! about the whole steady part's mean (`q_sat_err_iat`), beside the batch-means error that
 //! `steady` reports.
 
+use crate::observers::steady;
 use crate::output::Stationarity;
 use crate::scenario::SteadyConfig;
-use crate::steady;
 
 /// Sokal's window constant c: the window is the smallest M with M ≥ c τ_int(M).
 pub const WINDOW_C: f64 = 4.0;

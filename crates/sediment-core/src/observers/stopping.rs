@@ -50,10 +50,10 @@
 //! first check that meets the target also favours moments when the error happens to be
 //! estimated low (optional stopping).
 
+use crate::observers::stationarity;
+use crate::observers::steady;
 use crate::output::{FluxSeries, SteadyState, StopReason, StopRecord};
 use crate::scenario::{Scenario, SteadyConfig};
-use crate::stationarity;
-use crate::steady;
 
 /// The adaptive rule resolved from a scenario.
 #[derive(Debug, Clone, PartialEq)]

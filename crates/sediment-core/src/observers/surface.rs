@@ -21,8 +21,8 @@
 //! grain in flight adds at most d/L (≈ 0.016 in the standard scene) to a slab, far below
 //! φ_int/2 ≈ 0.4. An empty box has y_s = 0.
 
-use crate::flight::vertical_at;
-use crate::grain::GrainSet;
+use crate::physics::flight::vertical_at;
+use crate::physics::grain::GrainSet;
 use std::f64::consts::PI;
 
 /// Slab thickness as a fraction of the smallest diameter (the "≤ d/10").
@@ -146,7 +146,7 @@ pub fn bed_surface(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grain::Grain;
+    use crate::physics::grain::Grain;
 
     #[test]
     fn segment_area_is_the_integral_of_the_chord() {

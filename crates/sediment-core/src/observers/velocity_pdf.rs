@@ -5,12 +5,12 @@
 
 use super::bins::{bin_of, edges, BoxGeometry};
 use super::observer::{Observer, RunEnd, Sample};
-use crate::flight::vertical_at;
-use crate::grain::GrainSet;
+use crate::observers::split::{FluxSplit, SteadyPart};
 use crate::output::VelocityPdf;
+use crate::physics::flight::vertical_at;
+use crate::physics::grain::GrainSet;
 use crate::scenario::PdfConfig;
 use crate::scenario::Scenario;
-use crate::split::{FluxSplit, SteadyPart};
 use serde::{Deserialize, Serialize};
 
 /// Velocity histogram, one block of counts per `block` samples.
