@@ -300,11 +300,16 @@
 //!   airborne grains and top-wall reflections do not end it, and it is saltation if its
 //!   apex rises more than `saltation_height` mean diameters above its take-off height.
 //!   Creep is rest, motion in the bed and low hops. Deferred booking as above, so the
-//!   identity holds for this split too ([`HopSplit`]). Each steady grain sample is also
-//!   booked to a height bin of the profiles, giving the number density of resting,
-//!   creeping and saltating grains against height (`HopSplit::density_*`).
+//!   identity holds for this split too. Each steady grain sample is also booked to a
+//!   height bin of the profiles, giving the number density of resting, creeping and
+//!   saltating grains against height (`FluxSplit::density_*` of the hop split).
 //! - **Velocity-PDF split**: the flux of grains faster than the steady PDF's interior
 //!   minimum (NaN where it has none); **top-wall hits** per t0.
+//! - **One shape for every split** ([`split`]): each criterion's result is a
+//!   [`FluxSplit`] (per-sample q_creep, q_saltation and class fractions, steady means with
+//!   errors, the share by number, flight counts, class densities, the split velocity), and
+//!   [`RegimeSeries`] holds one per [`SplitCriterion`] beside the bed surface and the
+//!   top-wall hits.
 //! - **By number**: each split also reports the steady share of the moving grains that
 //!   saltate (Σ saltating / Σ moving grain samples over q's steady part; for the PDF split
 //!   the grains faster than its minimum): what a movie or the PDF's slow peak shows, where
@@ -324,6 +329,21 @@
 //! flight with its apex so far; and [`HopNow`]: in the bed, hop, saltation), for rendering
 //! a run. What the observers cost is measured
 //! in BENCHMARKS.md ("Regimes and segregation").
+//!
+//! ## The grain-borne shear stress ([`grain_stress`])
+//! With the height profiles on, τ_g(y) = (1/L) Σ over the grains with centre above y of
+//! the drag force the engine applies to them (each kick's impulse over its duration, unit
+//! mass), per profile bin, averaged over q's steady part with batch-means errors
+//! ([`GrainStress`]). At the plate it is the whole drag on the grains per unit width, which
+//! `tests/grain_stress.rs` checks against the momentum ledger. Sleeping grains are not
+//! kicked and add nothing.
+//!
+//! ## Observers ([`observe`], `observers/observer.rs`)
+//! Every observer implements one interface: built from the scenario (absent when not asked
+//! for), told of each sample, contact, sync point and drag kick, and finished into a typed
+//! record; [`observe::Observers`] calls them all. A record leaves the engine as named
+//! fields ([`record`]), which the sweep crate stores through its schema. How to add one:
+//! docs/developing.md, *Adding an observable*.
 //!
 //! ## Adaptive run length ([`stopping`])
 //! Off by default (`stop.enabled = false`): every run lasts `run.t_end`, as before. On,

@@ -1,8 +1,8 @@
 //! The fan-out over every observer of a run: builds the ones the scenario asks for, calls
-//! each through the [`Observer`] interface at the loop's samples, contacts, sync points and
+//! each through the `Observer` interface (`observer.rs`) at the loop's samples, contacts, sync points and
 //! drag kicks, and gathers their typed records at the end ([`Records`]).
 //!
-//! Owns the list of observers (one field each, in [`Observers`]; [`each_observer!`] is the
+//! Owns the list of observers (one field each, in [`Observers`]; `each_observer!` is the
 //! one place that names them all), the flux velocities a sample hands every observer
 //! ([`crate::displacement`]), and the movie frames, which read the regimes observer's
 //! classes at each frame and so are called after it. It does not decide when samples

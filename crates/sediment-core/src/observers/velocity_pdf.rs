@@ -1,6 +1,6 @@
 //! The velocity histogram and its split: counts of v_x per block of samples (so the steady
 //! part is summed exactly once the MSER cut is known), the normalised PDF over the steady
-//! part, and the flux split at its interior minimum ([`PdfSplit`], the cruder of the three
+//! part, and the flux split at its interior minimum (`PdfSplit`, the cruder of the three
 //! criteria of [`crate::split`]). Owns nothing of when samples happen.
 
 use super::bins::{bin_of, edges, BoxGeometry};
