@@ -165,12 +165,12 @@ fn every_grain_sample_is_in_one_class_density_and_the_shares_count_moving_grains
     }
     let share = salt / moving;
     assert!(
-        (h.saltating_share_sat - share).abs() < 1e-9,
+        (h.saltating_share - share).abs() < 1e-9,
         "{} vs {share}",
-        h.saltating_share_sat
+        h.saltating_share
     );
     let free = &r.free_flight;
-    assert!(free.saltating_share_sat >= 0.0 && free.saltating_share_sat <= h.saltating_share_sat);
+    assert!(free.saltating_share >= 0.0 && free.saltating_share <= h.saltating_share);
     assert_eq!(r.lead_criterion, "hop");
 }
 

@@ -17,7 +17,8 @@ pub(crate) struct ProfileAccumulator {
     bins: usize,
     /// Row-major blocks × bins.
     count: Vec<u32>,
-    sum_vx: Vec<f64>,
+    #[serde(rename = "sum_vx")]
+    sum_u: Vec<f64>,
     /// Row-major blocks × bins: count of large grains.
     count_large: Vec<u32>,
     /// Diameter above which a grain is large, fixed at the first sample (`None`: one size).
@@ -30,7 +31,7 @@ impl ProfileAccumulator {
         ProfileAccumulator {
             bins,
             count: Vec::new(),
-            sum_vx: Vec::new(),
+            sum_u: Vec::new(),
             count_large: Vec::new(),
             large_above: None,
         }
@@ -43,7 +44,7 @@ impl ProfileAccumulator {
         }
         if new_block {
             self.count.extend(std::iter::repeat_n(0, self.bins));
-            self.sum_vx.extend(std::iter::repeat_n(0.0, self.bins));
+            self.sum_u.extend(std::iter::repeat_n(0.0, self.bins));
             self.count_large.extend(std::iter::repeat_n(0, self.bins));
         }
         let base = self.count.len() - self.bins;
@@ -56,7 +57,7 @@ impl ProfileAccumulator {
                 self.bins - 1
             });
             self.count[base + b] += 1;
-            self.sum_vx[base + b] += u;
+            self.sum_u[base + b] += u;
             self.count_large[base + b] += (2.0 * g.radius > split) as u32;
         }
     }
@@ -67,7 +68,7 @@ impl ProfileAccumulator {
         for ((c, s), cl) in self
             .count
             .chunks_exact(n)
-            .zip(self.sum_vx.chunks_exact(n))
+            .zip(self.sum_u.chunks_exact(n))
             .zip(self.count_large.chunks_exact(n))
             .skip(first_block)
         {

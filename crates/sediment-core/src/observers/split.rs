@@ -80,7 +80,7 @@ pub struct FluxSplit {
     pub q_saltation_sat_stderr: f64,
     /// Steady share of the moving grains in saltation: Σ saltating / Σ moving grain samples
     /// over q's steady part.
-    pub saltating_share_sat: f64,
+    pub saltating_share: f64,
     /// Flights (hops, contact-free flights) classified as creep over the run, open ones at
     /// the end included (0: the split has no flights).
     pub flights_creep: u64,
@@ -112,7 +112,7 @@ crate::record_fields!(FluxSplit {
     q_creep_sat_stderr,
     q_saltation_sat,
     q_saltation_sat_stderr,
-    saltating_share_sat,
+    saltating_share,
     flights_creep,
     flights_saltation,
     flights_open_at_end,
@@ -136,7 +136,7 @@ impl FluxSplit {
             q_creep_sat_stderr: f64::NAN,
             q_saltation_sat: f64::NAN,
             q_saltation_sat_stderr: f64::NAN,
-            saltating_share_sat: f64::NAN,
+            saltating_share: f64::NAN,
             flights_creep: 0,
             flights_saltation: 0,
             flights_open_at_end: 0,

@@ -21,9 +21,10 @@ pub(crate) struct PdfAccumulator {
     counts: Vec<u32>,
     under: Vec<u64>,
     over: Vec<u64>,
-    /// Row-major blocks × bins: Σ v_x per velocity bin (all heights), for the flux of the
+    /// Row-major blocks × bins: Σ flux velocity u per velocity bin (all heights), for the flux of the
     /// grains above the PDF's interior minimum.
-    sum_vx: Vec<f64>,
+    #[serde(rename = "sum_vx")]
+    sum_u: Vec<f64>,
     /// Per block: Σ v_x of the overflow.
     over_vx: Vec<f64>,
 }
@@ -36,7 +37,7 @@ impl PdfAccumulator {
             counts: Vec::new(),
             under: Vec::new(),
             over: Vec::new(),
-            sum_vx: Vec::new(),
+            sum_u: Vec::new(),
             over_vx: Vec::new(),
         }
     }
@@ -52,11 +53,11 @@ impl PdfAccumulator {
             self.counts.extend(std::iter::repeat_n(0, self.row()));
             self.under.push(0);
             self.over.push(0);
-            self.sum_vx.extend(std::iter::repeat_n(0.0, nb));
+            self.sum_u.extend(std::iter::repeat_n(0.0, nb));
             self.over_vx.push(0.0);
         }
         let base = self.counts.len() - self.row();
-        let vbase = self.sum_vx.len() - nb;
+        let vbase = self.sum_u.len() - nb;
         let last = self.under.len() - 1;
         for (g, &u) in grains.grains.iter().zip(u) {
             let hb = if nh == 1 {
@@ -68,7 +69,7 @@ impl PdfAccumulator {
             match bin_of(g.vx, self.cfg.v_min, self.cfg.v_max, nb) {
                 Some(b) => {
                     self.counts[base + hb * nb + b] += 1;
-                    self.sum_vx[vbase + b] += u;
+                    self.sum_u[vbase + b] += u;
                 }
                 None if g.vx < self.cfg.v_min => self.under[last] += 1,
                 None => {
@@ -165,7 +166,7 @@ impl PdfAccumulator {
         let over: u64 = self.over.iter().skip(first_block).sum();
         let n_fast = counts[m + 1..].iter().sum::<u64>() + over;
         let mut fast = 0.0;
-        for blk in self.sum_vx.chunks_exact(nb).skip(first_block) {
+        for blk in self.sum_u.chunks_exact(nb).skip(first_block) {
             fast += blk[m + 1..].iter().sum::<f64>();
         }
         fast += self.over_vx.iter().skip(first_block).sum::<f64>();
@@ -219,7 +220,7 @@ impl PdfSplit {
         FluxSplit {
             q_creep_sat: q_sat - self.q_fast,
             q_saltation_sat: self.q_fast,
-            saltating_share_sat: share,
+            saltating_share: share,
             split_velocity: self.min_velocity,
             ..FluxSplit::none(PDF_DEFINITION)
         }

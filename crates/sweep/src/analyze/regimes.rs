@@ -202,7 +202,7 @@ fn split(points: &[(f64, Vec<&JobRecord>)], c: SplitCriterion) -> SplitTable {
         let ((c, _), (s, _)) = value(r);
         fraction(c, s) - ALL_SALTATING_FRACTION
     });
-    by_number(points, |r| r.regimes.split(c).saltating_share_sat, &mut t);
+    by_number(points, |r| r.regimes.split(c).saltating_share, &mut t);
     t
 }
 

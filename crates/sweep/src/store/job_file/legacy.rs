@@ -136,7 +136,7 @@ pub(crate) fn read_regimes(file: &File) -> hdf5::Result<RegimeSeries> {
         q_creep_sat_stderr: f64_or_nan(&g, "q_creep_sat_stderr")?,
         q_saltation_sat: f64_or_nan(&g, "q_saltation_sat")?,
         q_saltation_sat_stderr: f64_or_nan(&g, "q_saltation_sat_stderr")?,
-        saltating_share_sat: f64_or_nan(&g, "saltating_share_sat")?,
+        saltating_share: f64_or_nan(&g, "saltating_share_sat")?,
         ..FluxSplit::none("")
     };
     let hop = FluxSplit {
@@ -154,7 +154,7 @@ pub(crate) fn read_regimes(file: &File) -> hdf5::Result<RegimeSeries> {
         q_creep_sat_stderr: f64_or_nan(&g, "hop_q_creep_sat_stderr")?,
         q_saltation_sat: f64_or_nan(&g, "hop_q_saltation_sat")?,
         q_saltation_sat_stderr: f64_or_nan(&g, "hop_q_saltation_sat_stderr")?,
-        saltating_share_sat: f64_or_nan(&g, "hop_saltating_share_sat")?,
+        saltating_share: f64_or_nan(&g, "hop_saltating_share_sat")?,
         flights_creep: u64_or_zero(&g, "hops_low")?,
         flights_saltation: u64_or_zero(&g, "hops_saltation")?,
         density_rest: f64s_or_empty(&g, "hop_density_rest")?,
@@ -166,7 +166,7 @@ pub(crate) fn read_regimes(file: &File) -> hdf5::Result<RegimeSeries> {
     let pdf = FluxSplit {
         q_creep_sat: q_sat - fast,
         q_saltation_sat: fast,
-        saltating_share_sat: f64_or_nan(&g, "pdf_fast_share_sat")?,
+        saltating_share: f64_or_nan(&g, "pdf_fast_share_sat")?,
         split_velocity: f64_or_nan(&g, "pdf_min_velocity")?,
         ..FluxSplit::none("pdf: faster than the steady PDF's interior minimum (older job file)")
     };

@@ -171,7 +171,7 @@ pub const SPLIT_Q_SALTATION_SAT: Object = req("q_saltation_sat", F64);
 /// Its batch-means standard error.
 pub const SPLIT_Q_SALTATION_SAT_STDERR: Object = req("q_saltation_sat_stderr", F64);
 /// Steady share of the moving grains in saltation, by number.
-pub const SPLIT_SALTATING_SHARE_SAT: Object = req("saltating_share_sat", F64);
+pub const SPLIT_SALTATING_SHARE: Object = req("saltating_share", F64);
 /// Flights (hops, contact-free flights) classified as creep over the run.
 pub const SPLIT_FLIGHTS_CREEP: Object = req("flights_creep", U64);
 /// Flights classified as saltation over the run.
@@ -199,7 +199,7 @@ const SPLIT_ATTRS: &[Object] = &[
     SPLIT_Q_CREEP_SAT_STDERR,
     SPLIT_Q_SALTATION_SAT,
     SPLIT_Q_SALTATION_SAT_STDERR,
-    SPLIT_SALTATING_SHARE_SAT,
+    SPLIT_SALTATING_SHARE,
     SPLIT_FLIGHTS_CREEP,
     SPLIT_FLIGHTS_SALTATION,
     SPLIT_FLIGHTS_OPEN_AT_END,
