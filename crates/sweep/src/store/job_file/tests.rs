@@ -5,7 +5,7 @@ use hdf5::File;
 use sediment_core::StopReason;
 use sediment_core::{BedGrain, BedState, FluxSplit, RunOutput};
 use sediment_core::{Counters, FluxSeries, SteadyState, StopRecord, VelocityPdf};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 pub(crate) fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("sweep-store-{name}-{}", std::process::id()));
@@ -345,4 +345,49 @@ fn rewriting_gives_an_identical_dump() {
         .unwrap()
         .iter()
         .any(|l| l.starts_with("/pdf/density [2, 2]")));
+}
+
+/// A job file the binary of commit f22bf12 wrote (`sweep single --u-star 8 --t-end 4 --set
+/// box.width=8 --set grains.init.layers=3 --set observe.frames=null --set
+/// observe.pdf.bins=20`), in the layout before the splits had groups.
+fn legacy_fixture() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/legacy-job-f22bf12.h5")
+}
+
+#[test]
+fn a_job_file_of_the_old_layout_validates_and_reads_as_todays_run_of_it() {
+    let path = legacy_fixture();
+    let old = read_job(&path).unwrap();
+    validate_job(&path, &old.meta.params_hash).unwrap();
+    // The same scenario run now: the engine's physics did not change, so every value the
+    // old layout kept comes back bit for bit, and what it did not keep reads as absent.
+    let scenario: sediment_core::Scenario = serde_json::from_str(&old.meta.scenario_json).unwrap();
+    let mut sim = sediment_core::Simulation::new(&scenario).unwrap();
+    sim.run_to_end().unwrap();
+    let now = sim.finish().regimes.unwrap();
+    let then = read_job_regimes(&path).unwrap();
+    assert_eq!((&then.t, &then.bed_surface), (&now.t, &now.bed_surface));
+    let (a, b) = (&then.free_flight, &now.free_flight);
+    assert_eq!(
+        (&a.q_creep, &a.q_saltation, &a.frac_rest),
+        (&b.q_creep, &b.q_saltation, &b.frac_rest)
+    );
+    assert_eq!(a.q_saltation_sat.to_bits(), b.q_saltation_sat.to_bits());
+    assert_eq!((a.flights_creep, a.definition == b.definition), (0, true));
+    let (a, b) = (&then.hop, &now.hop);
+    assert_eq!(
+        (&a.q_creep, &a.density_creep),
+        (&b.q_creep, &b.density_creep)
+    );
+    assert_eq!(
+        (a.flights_saltation, a.saltating_share.to_bits()),
+        (b.flights_saltation, b.saltating_share.to_bits())
+    );
+    for (x, y) in a.frac_creep.iter().zip(&b.frac_creep) {
+        assert!((x - y).abs() <= 2e-16, "in-bed + low hops {x} vs {y}");
+    }
+    let (a, b) = (&then.pdf, &now.pdf);
+    assert_eq!(a.q_saltation_sat.to_bits(), b.q_saltation_sat.to_bits());
+    assert_eq!(a.split_velocity.to_bits(), b.split_velocity.to_bits());
+    assert!(old.grain_stress.is_none(), "the old layout had no tau_g");
 }
