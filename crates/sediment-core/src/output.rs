@@ -20,6 +20,8 @@ pub struct FluxSeries {
     pub q: Vec<f64>,
 }
 
+crate::record_fields!(FluxSeries { t, q });
+
 /// Kinetic energy per grain over time, split by component (l0²/t0², mass 1).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct EnergySeries {
@@ -30,6 +32,8 @@ pub struct EnergySeries {
     /// (1/N) Σ v_y²/2.
     pub ky: Vec<f64>,
 }
+
+crate::record_fields!(EnergySeries { t, kx, ky });
 
 /// Normalised histogram of horizontal grain velocities over the steady part.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -72,6 +76,16 @@ pub struct HeightProfiles {
     /// Number of samples (instants) that were averaged.
     pub samples: u64,
 }
+
+crate::record_fields!(HeightProfiles {
+    y_edges,
+    density,
+    mean_vx,
+    flux,
+    density_large,
+    density_small,
+    samples,
+});
 
 /// Motion regimes ([`crate::regimes`]): the bed surface, the top-wall hits and the flux
 /// split under each criterion, one value per flux sample.
@@ -233,6 +247,30 @@ pub struct SegregationSeries {
     pub index_transient_length: f64,
     /// The definition in words.
     pub definition: String,
+}
+
+crate::record_fields!(SegregationSeries {
+    t,
+    mean_height_large,
+    mean_height_small,
+    index,
+    index_sat,
+    index_sat_stderr,
+    index_transient_length,
+    definition,
+});
+
+impl SegregationSeries {
+    /// The observer switched off: empty series, NaN values, `off` in words.
+    pub fn off() -> Self {
+        SegregationSeries {
+            index_sat: f64::NAN,
+            index_sat_stderr: f64::NAN,
+            index_transient_length: f64::NAN,
+            definition: "off (observe.segregation = false)".into(),
+            ..SegregationSeries::default()
+        }
+    }
 }
 
 /// The saturated flux and where the transient ends.

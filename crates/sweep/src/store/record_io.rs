@@ -99,7 +99,10 @@ pub(crate) fn read_record<R: Record>(file: &File, g: &GroupSchema) -> hdf5::Resu
 mod tests {
     use super::super::schema::{job, GroupSchema};
     use sediment_core::record::Record;
-    use sediment_core::{FluxSplit, GrainStress, RegimeSeries, SplitCriterion};
+    use sediment_core::{
+        EnergySeries, FluxSeries, FluxSplit, GrainStress, HeightProfiles, RegimeSeries,
+        SegregationSeries, SplitCriterion,
+    };
 
     /// The names a record writes, sorted.
     fn names(r: &impl Record) -> Vec<&'static str> {
@@ -131,5 +134,12 @@ mod tests {
             definition: String::new(),
         };
         assert_eq!(names(&stress), declared(&job::GRAIN_STRESS));
+        assert_eq!(names(&FluxSeries::default()), declared(&job::FLUX));
+        assert_eq!(names(&EnergySeries::default()), declared(&job::ENERGY));
+        assert_eq!(names(&HeightProfiles::default()), declared(&job::PROFILES));
+        assert_eq!(
+            names(&SegregationSeries::off()),
+            declared(&job::SEGREGATION)
+        );
     }
 }

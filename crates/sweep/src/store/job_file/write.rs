@@ -60,19 +60,22 @@ fn write_file(
 
 fn write_contents(file: &File, meta: &JobMeta, out: &RunOutput) -> hdf5::Result<()> {
     write_meta(file, meta)?;
-    let flux = out.flux.clone().unwrap_or_default();
-    let g = schema_group(file, &s::FLUX)?;
-    put_f64s(&g, &s::FLUX_T, &flux.t)?;
-    put_f64s(&g, &s::FLUX_Q, &flux.q)?;
-    let energy = out.energy.clone().unwrap_or_default();
-    let g = schema_group(file, &s::ENERGY)?;
-    put_f64s(&g, &s::ENERGY_T, &energy.t)?;
-    put_f64s(&g, &s::ENERGY_KX, &energy.kx)?;
-    put_f64s(&g, &s::ENERGY_KY, &energy.ky)?;
+    // An observable switched off gives empty series: the layout is always complete.
+    write_record(file, &s::FLUX, &out.flux.clone().unwrap_or_default())?;
+    write_record(file, &s::ENERGY, &out.energy.clone().unwrap_or_default())?;
     write_pdf(file, out)?;
-    write_profiles(file, out)?;
+    write_record(
+        file,
+        &s::PROFILES,
+        &out.profiles.clone().unwrap_or_default(),
+    )?;
     write_regimes(file, out)?;
-    write_segregation(file, out)?;
+    let off = SegregationSeries::off();
+    write_record(
+        file,
+        &s::SEGREGATION,
+        out.segregation.as_ref().unwrap_or(&off),
+    )?;
     write_grain_stress(file, out)?;
     write_steady(file, out)?;
     write_stationarity(file, out)?;
@@ -153,18 +156,6 @@ fn write_pdf(file: &File, out: &RunOutput) -> hdf5::Result<()> {
     put_u64(&g, &s::PDF_SAMPLES, pdf.samples)
 }
 
-fn write_profiles(file: &File, out: &RunOutput) -> hdf5::Result<()> {
-    let p = out.profiles.clone().unwrap_or_default();
-    let g = schema_group(file, &s::PROFILES)?;
-    put_f64s(&g, &s::PROFILES_Y_EDGES, &p.y_edges)?;
-    put_f64s(&g, &s::PROFILES_DENSITY, &p.density)?;
-    put_f64s(&g, &s::PROFILES_MEAN_VX, &p.mean_vx)?;
-    put_f64s(&g, &s::PROFILES_FLUX, &p.flux)?;
-    put_f64s(&g, &s::PROFILES_DENSITY_LARGE, &p.density_large)?;
-    put_f64s(&g, &s::PROFILES_DENSITY_SMALL, &p.density_small)?;
-    put_u64(&g, &s::PROFILES_SAMPLES, p.samples)
-}
-
 /// The regimes' common group and one group per split ([`RegimeSeries::off`]'s empty
 /// series and NaN values when the observer is off).
 fn write_regimes(file: &File, out: &RunOutput) -> hdf5::Result<()> {
@@ -183,30 +174,6 @@ fn write_grain_stress(file: &File, out: &RunOutput) -> hdf5::Result<()> {
         Some(g) => write_record(file, &s::GRAIN_STRESS, g),
         None => Ok(()),
     }
-}
-
-fn write_segregation(file: &File, out: &RunOutput) -> hdf5::Result<()> {
-    let off = SegregationSeries {
-        index_sat: f64::NAN,
-        index_sat_stderr: f64::NAN,
-        index_transient_length: f64::NAN,
-        definition: "off (observe.segregation = false)".into(),
-        ..SegregationSeries::default()
-    };
-    let r = out.segregation.as_ref().unwrap_or(&off);
-    let g = schema_group(file, &s::SEGREGATION)?;
-    put_f64s(&g, &s::SEGREGATION_T, &r.t)?;
-    put_f64s(&g, &s::SEGREGATION_MEAN_HEIGHT_LARGE, &r.mean_height_large)?;
-    put_f64s(&g, &s::SEGREGATION_MEAN_HEIGHT_SMALL, &r.mean_height_small)?;
-    put_f64s(&g, &s::SEGREGATION_INDEX, &r.index)?;
-    put_f64(&g, &s::SEGREGATION_INDEX_SAT, r.index_sat)?;
-    put_f64(&g, &s::SEGREGATION_INDEX_SAT_STDERR, r.index_sat_stderr)?;
-    put_f64(
-        &g,
-        &s::SEGREGATION_INDEX_TRANSIENT_LENGTH,
-        r.index_transient_length,
-    )?;
-    put_str(&g, &s::SEGREGATION_DEFINITION, &r.definition)
 }
 
 fn write_steady(file: &File, out: &RunOutput) -> hdf5::Result<()> {
