@@ -45,8 +45,8 @@
 //! is followed by a higher value, by at least 10 % and 3 √(counts) (a rise noise rarely
 //! makes; samples are correlated in time, so this is not a significance test), reaching at
 //! least 1 % of the peak (a population, not stray counts in the tail). The deepest
-//! such minimum gives `pdf_min_velocity`, and the steady flux of the grains in the bins
-//! above it (and the overflow) `q_pdf_fast_sat`. NaN where there is no interior minimum.
+//! such minimum gives the PDF split's `split_velocity`, and the steady flux of the grains in the bins
+//! above it (and the overflow) its `q_saltation_sat`. NaN where there is no interior minimum.
 //!
 //! **Top wall**: every reflection counts, per t0 and per box (not per width).
 //!

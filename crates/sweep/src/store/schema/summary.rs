@@ -209,7 +209,7 @@ pub const ENS_SALTATION_ONSET_U_STAR_ERR: Object = req("saltation_onset_u_star_e
 pub const ENS_ALL_SALTATING_U_STAR: Object = req("all_saltating_u_star", F64);
 /// Its standard error from the seeds' own crossings (NaN: fewer than two).
 pub const ENS_ALL_SALTATING_U_STAR_ERR: Object = req("all_saltating_u_star_err", F64);
-// The hop split across u* (job files' `regimes/hop_*`), beside the contact-free one.
+// The hop split across u* (job files' `regimes/hop`), beside the contact-free one.
 // Optional: summaries aggregated before it (the committed overnight sweeps) lack it.
 /// Hop split: mean steady creep flux per u*.
 pub const ENS_HOP_Q_CREEP_MEAN: Object = opt("hop_q_creep_mean", F64s);
@@ -255,7 +255,7 @@ pub const ENS_HOP_ALL_BY_NUMBER_U_STAR: Object = opt("hop_all_saltating_by_numbe
 /// Its standard error from the seeds' own crossings.
 pub const ENS_HOP_ALL_BY_NUMBER_U_STAR_ERR: Object =
     opt("hop_all_saltating_by_number_u_star_err", F64);
-// The velocity-PDF split across u* (job files' `regimes/q_pdf_fast_sat`): "saltation"
+// The velocity-PDF split across u* (job files' `regimes/pdf`): "saltation"
 // is the grains faster than the PDF's interior minimum, "creep" the rest of q.
 /// PDF split: mean steady flux of the grains slower than the minimum.
 pub const ENS_PDF_Q_CREEP_MEAN: Object = opt("pdf_q_creep_mean", F64s);
