@@ -6,7 +6,8 @@
 //! Owns which numbers go into the figure and when there is none; the drawing is
 //! [`draw::point_panels`].
 
-use super::draw::{self, ErrorPoints, PointSets};
+use super::draw::{self, PointSets};
+use super::kit::ErrorPoints;
 use crate::store::summary::BurstTables;
 use crate::store::Summary;
 use anyhow::Context;

@@ -7,7 +7,8 @@
 //! Owns which numbers go into the figure; the thresholds are
 //! [`crate::analyze::thresholds`]'s, the drawing [`draw::point_sets`].
 
-use super::draw::{self, ErrorPoints, PointSets};
+use super::draw::{self, PointSets};
+use super::kit::ErrorPoints;
 use crate::define::expand::label_profile;
 use crate::define::Branch;
 use crate::store::Summary;

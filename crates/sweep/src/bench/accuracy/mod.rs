@@ -10,10 +10,11 @@
 //! on stdout; the JSON, the tables and one error-against-cost figure per scene in `--out`.
 //!
 //! Split: [`plan`] (what runs), [`measure`] (running it), [`stats`] (the statistics),
-//! [`report`] (the report and its JSON schema), [`render`] (tables, figures, files). This
-//! module owns the command line.
+//! [`report`] (the report and its JSON schema), [`render`] (tables, figures, files),
+//! [`pareto`] (the error-against-cost figure). This module owns the command line.
 
 pub mod measure;
+pub mod pareto;
 pub mod plan;
 pub mod render;
 pub mod report;

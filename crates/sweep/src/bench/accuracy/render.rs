@@ -4,11 +4,11 @@
 //! Owns the layout of the tables and figures and the file names; computes nothing but
 //! ratios for display.
 
+use super::pareto::{self, TaggedPoints};
 use super::plan::{Knob, Settings};
 use super::report::{
     pareto_error, Report, Row, SceneSummary, BIAS_TARGET, SPEEDUP_TARGET, SPEED_TARGET,
 };
-use crate::figures::draw::{self, TaggedPoints};
 use anyhow::{Context, Result};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -245,7 +245,7 @@ fn figure(r: &Report, scene: &str, stem: &Path) -> Result<()> {
             tags: &d.tags,
         })
         .collect();
-    draw::pareto(
+    pareto::pareto(
         stem,
         &format!("{scene}: q_sat error against cost ({:?})", r.mode).to_lowercase(),
         "CPU seconds (one core per run, summed over seeds)",

@@ -13,7 +13,10 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::draw::{colour, padded_range, tick_label, write_sized, DrawResult, Figure};
+use crate::figures::kit::axes::{padded_range, tick_label};
+use crate::figures::kit::colours::colour;
+use crate::figures::kit::legend;
+use crate::figures::kit::{write_sized, DrawResult, Figure};
 
 /// Pixel width of one panel and of the row-label column, and the height of a panel.
 const PANEL: (u32, u32) = (330, 360);
@@ -188,13 +191,7 @@ fn draw_panel<'a, DB: DrawingBackend>(
         }
     }
     if m > 1 {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 12))
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()?;
+        legend::draw(&mut chart, SeriesLabelPosition::LowerRight, 12)?;
     }
     Ok(chart)
 }
