@@ -1,8 +1,8 @@
 //! The figure kinds of `sweep plot`, one module each: [`lines`] (time series, velocity
 //! PDFs), [`points`] (point sets with error bars and markers, alone or in panels),
-//! [`flux_law`] (the flux against u* with the fitted laws) and [`dot_panels`] (the
-//! sensitivity panels). Each says what goes on its chart; the drawing is the plotting kit's,
-//! [`super::kit`].
+//! [`flux_law`](mod@flux_law) (the flux against u* with the fitted laws) and
+//! [`dot_panels`] (the sensitivity panels). Each says what goes on its chart; the drawing
+//! is the plotting kit's, [`super::kit`].
 //!
 //! Owns: the layout and styling of each kind and its axis ranges. Does not own: the
 //! numbers drawn (ensembles, fits and histograms are computed elsewhere) or file naming.

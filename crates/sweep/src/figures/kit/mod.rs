@@ -1,7 +1,7 @@
 //! The plotting kit: what every figure is drawn with, over plotters, knowing nothing of
 //! sweeps, fluxes or benchmarks.
 //!
-//! Owns: writing a figure as `<stem>.svg` and `<stem>.png` ([`write`]), the axes (scales,
+//! Owns: writing a figure as `<stem>.svg` and `<stem>.png` ([`write`](mod@write)), the axes (scales,
 //! padded ranges, tick labels, the chart frame: [`axes`], [`symlog`]), the colours
 //! ([`colours`]), the legend ([`legend`]), what a figure is drawn from and its reduction
 //! to what an axis can show ([`marks`]), and the one drawing path of a chart of lines,
