@@ -24,4 +24,6 @@ if command -v chromium >/dev/null; then
     export SEDIMENT_REQUIRE_BROWSER=1
 fi
 cargo fmt --all -- --check
-cargo test --workspace
+# With the harness (sweep bench, sweep diagnose and their tests), which the binary a user
+# installs leaves out: one build that tests everything.
+cargo test --workspace --features sweep/harness

@@ -3,7 +3,7 @@
 //! scene with its seed standard error. A few CPU minutes instead of the benchmark's hour,
 //! for checking that an engine change leaves the fluxes of BENCHMARKS.md within noise:
 //!
-//! `cargo run --release -p sweep --example accuracy_defaults`
+//! `cargo run --release -p sweep --features harness --example accuracy_defaults`
 use sediment_core::Simulation;
 use sweep::analyze::stats::mean_sem;
 use sweep::bench::accuracy::plan::{scenario, Budget, Mode, Numerics, SceneRun, SCENES};

@@ -25,6 +25,11 @@ use std::path::{Path, PathBuf};
 /// The built-in quick sweep (`sweep run` without a file).
 pub const QUICK_SWEEP: &str = include_str!("../../../sweeps/quick.json");
 
+/// What `bench` and `diagnose` say in `sweep --help` when the harness is not built in.
+#[cfg(not(feature = "harness"))]
+const NO_HARNESS: &str =
+    "Not in this build: for developers, with `--features harness` (docs/developing.md)";
+
 /// Batch runner for sediment-core: u* sweeps of the grain-transport model, with parallel
 /// jobs, HDF5 results, resume after interruption, ensembles and flux-law fits.
 #[derive(Parser, Debug)]
@@ -78,9 +83,11 @@ pub enum Command {
     /// Replay a job and draw its grains as an animated GIF (and an extended-XYZ file).
     Movie(MovieArgs),
     /// Engine benchmarks.
-    Bench(crate::bench::BenchArgs),
+    #[cfg_attr(not(feature = "harness"), command(about = NO_HARNESS))]
+    Bench(crate::harness::BenchArgs),
     /// Diagnostics of single runs: events by height, sleeping and waking, the stop rule, observers.
-    Diagnose(crate::diagnose::DiagnoseArgs),
+    #[cfg_attr(not(feature = "harness"), command(about = NO_HARNESS))]
+    Diagnose(crate::harness::DiagnoseArgs),
     /// Submit a sweep as a Slurm job array.
     Slurm(crate::slurm::SlurmArgs),
 }
@@ -316,8 +323,8 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Single(a) => cmd_single(&a),
         Command::Movie(a) => cmd_movie(&a),
-        Command::Bench(a) => crate::bench::run(&a),
-        Command::Diagnose(a) => crate::diagnose::run(&a),
+        Command::Bench(a) => crate::harness::bench(&a),
+        Command::Diagnose(a) => crate::harness::diagnose(&a),
         Command::Slurm(a) => crate::slurm::run(&a),
     }
 }

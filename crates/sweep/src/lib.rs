@@ -14,9 +14,11 @@
 //! - [`figures`]: `sweep plot`, drawn from `summary.h5` alone;
 //! - [`movie`]: `sweep movie`, a job replayed from its scenario and drawn as a GIF / XYZ;
 //! - [`report`]: `sweep report`, one self-contained HTML page of the summary and figures;
-//! - [`slurm`], [`bench`], [`cli`]: the Slurm glue, the engine benchmarks, the command line
-//!   ([`scene_args`]: the flags that build one scene, for `single` and `diagnose`);
-//! - [`diagnose`]: `sweep diagnose`, diagnostics of single runs (events by height, sleeping);
+//! - [`slurm`], [`cli`]: the Slurm glue, the command line ([`scene_args`]: the flags that
+//!   build one scene, for `single` and `diagnose`);
+//! - [`harness`]: the developers' commands, behind the `harness` cargo feature: `bench`
+//!   (`sweep bench`, the engine benchmarks) and `diagnose` (`sweep diagnose`, diagnostics
+//!   of single runs: events by height, sleeping); without it, one line saying how to get them;
 //! - [`output`]: the one stdout sink of every command (text or JSON; quiet on a closed pipe).
 //! - [`atomic`]: how every file is created (temporary name, fsync, rename).
 //!
@@ -25,12 +27,15 @@
 
 pub mod analyze;
 pub mod atomic;
+#[cfg(feature = "harness")]
 pub mod bench;
 pub mod cli;
 pub mod define;
+#[cfg(feature = "harness")]
 pub mod diagnose;
 pub mod execute;
 pub mod figures;
+pub mod harness;
 pub mod laws;
 pub mod movie;
 pub mod one_line;
