@@ -1,4 +1,5 @@
-//! Text on the movie's frames: DejaVu Sans (embedded by the `dejavu` crate) rasterised by
+//! Text on the movie's frames: DejaVu Sans (embedded by the `dejavu` crate, handed out by
+//! [`crate::figures::kit::write::dejavu_sans`] as to the figures) rasterised by
 //! `ab_glyph`, its coverage mapped to three palette inks, so no system font is needed.
 //!
 //! Owns glyph layout along one line and the coverage → ink thresholds; knows nothing of
@@ -15,7 +16,7 @@ pub struct TextRenderer {
 impl TextRenderer {
     /// A renderer of text `px` pixels high.
     pub fn new(px: f32) -> Self {
-        let font = FontRef::try_from_slice(dejavu::sans::regular())
+        let font = FontRef::try_from_slice(crate::figures::kit::write::dejavu_sans())
             .expect("the embedded DejaVu Sans parses");
         TextRenderer {
             font,

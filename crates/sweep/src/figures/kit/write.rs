@@ -65,12 +65,21 @@ pub fn with_extension(stem: &Path, ext: &str) -> PathBuf {
     PathBuf::from(name)
 }
 
+/// DejaVu Sans, the TTF the figures and the movie frames draw their text with. One
+/// function that is never inlined, so the binary holds the font's 757 kB once: the
+/// `dejavu` crate's accessor is small enough to be inlined, and each codegen unit that
+/// inlines it gets its own copy of the bytes.
+#[inline(never)]
+pub fn dejavu_sans() -> &'static [u8] {
+    dejavu::sans::regular()
+}
+
 /// plotters looks fonts up by family name; registering DejaVu Sans as "sans-serif" makes
 /// every label use the embedded font. Done once per process.
 fn register_font() -> anyhow::Result<()> {
     static REGISTERED: OnceLock<bool> = OnceLock::new();
     let ok = *REGISTERED.get_or_init(|| {
-        let bytes = dejavu::sans::regular();
+        let bytes = dejavu_sans();
         plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).is_ok()
     });
     // The bytes are a TTF compiled into the binary, so this would be a packaging defect.
