@@ -3,7 +3,10 @@
 //! bed approaches the fluid's stress, the fixed profile gives the grains all the momentum
 //! the fluid has (docs/model.md, *Observables*).
 
-use super::{draw, slug, spread};
+use super::draw::{self, PointSets};
+use super::kit::ErrorPoints;
+use super::regimes::spread;
+use super::slug;
 use crate::store::EnsembleTable;
 use anyhow::Context;
 use std::path::{Path, PathBuf};
@@ -21,7 +24,7 @@ pub(super) fn figure(out: &Path, e: &EnsembleTable) -> anyhow::Result<Option<Pat
         .map(|i| {
             (
                 format!("u* = {}", e.u_star[i]),
-                draw::ErrorPoints {
+                ErrorPoints {
                     x: y,
                     y: &r.grain_stress_tau[i * bins..(i + 1) * bins],
                     err: &r.grain_stress_tau_sem[i * bins..(i + 1) * bins],
@@ -36,7 +39,7 @@ pub(super) fn figure(out: &Path, e: &EnsembleTable) -> anyhow::Result<Option<Pat
             "grain-borne shear stress: drag on the grains above each height per unit width, {}",
             e.label
         ),
-        &draw::PointSets {
+        &PointSets {
             x_label: "height y (l0)",
             y_label: "tau_g (l0/t0^2, unit grain mass)",
             sets,
