@@ -75,20 +75,20 @@ fn replayed_q_at_the_frame_instants_equals_the_stored_q_bit_for_bit() {
         let i = 5 + 2 * k;
         assert_eq!(
             f.t.to_bits(),
-            stored.flux_t[i].to_bits(),
+            stored.flux.t[i].to_bits(),
             "frame {k} instant"
         );
         assert_eq!(
             q[k].to_bits(),
-            stored.flux_q[i].to_bits(),
+            stored.flux.q[i].to_bits(),
             "frame {k} (t = {}): replayed q {} against stored {}",
             f.t,
             q[k],
-            stored.flux_q[i]
+            stored.flux.q[i]
         );
     }
     // Grains move: the check is not of a bed at rest, whose q would match trivially.
-    assert!(stored.flux_q[25].abs() > 1e-3, "q = {}", stored.flux_q[25]);
+    assert!(stored.flux.q[25].abs() > 1e-3, "q = {}", stored.flux.q[25]);
     // The regimes observer is on by default: every frame has classes and a bed surface.
     assert!(frames
         .iter()

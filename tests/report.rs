@@ -324,9 +324,9 @@ fn bursts_are_found_stored_and_drawn_under_the_definitions_rule() {
         // after t = 0.5, from the first at or below the job's threshold on.
         let r = sweep::store::read_job(&out.join("jobs").join(format!("{}.h5", s.jobs.job_id[k])))
             .unwrap();
-        let after: Vec<f64> = (0..r.flux_t.len())
-            .filter(|&i| r.flux_t[i] > 0.5)
-            .map(|i| r.flux_q[i])
+        let after: Vec<f64> = (0..r.flux.t.len())
+            .filter(|&i| r.flux.t[i] > 0.5)
+            .map(|i| r.flux.q[i])
             .collect();
         assert_eq!(after.len(), 25);
         let rest = after.iter().position(|&q| q <= j.threshold[k]).unwrap();

@@ -83,7 +83,7 @@ fn a_single_run_started_from_a_job_file_starts_on_its_final_bed() {
     let bed_a = bed_of(&a);
     let (engine_bed, engine_q) = engine_run(&scenario_of(&a), None);
     assert_eq!(bed_bits(&bed_a), bed_bits(&engine_bed));
-    assert_eq!(q_bits(&record_of(&a).flux_q), q_bits(&engine_q));
+    assert_eq!(q_bits(&record_of(&a).flux.q), q_bits(&engine_q));
     assert_eq!(bed_a.t, 0.5);
 
     // B at another u*, from A's bed: what the engine does from that bed, bit for bit.
@@ -95,8 +95,8 @@ fn a_single_run_started_from_a_job_file_starts_on_its_final_bed() {
     let (engine_bed, engine_q) = engine_run(&s_b, Some(&bed_a));
     assert_eq!(bed_bits(&bed_of(&b)), bed_bits(&engine_bed));
     let record = record_of(&b);
-    assert_eq!(q_bits(&record.flux_q), q_bits(&engine_q));
-    assert_eq!(record.flux_q.len(), 4, "samples at t = 0, 0.1, 0.2, 0.3");
+    assert_eq!(q_bits(&record.flux.q), q_bits(&engine_q));
+    assert_eq!(record.flux.q.len(), 4, "samples at t = 0, 0.1, 0.2, 0.3");
     // ... and not what it does from the fresh bed.
     let (_, fresh_q) = engine_run(&s_b, None);
     assert_ne!(q_bits(&fresh_q), q_bits(&engine_q));

@@ -29,7 +29,7 @@ pub fn fill(records: &mut [(SweepJob, JobRecord)]) {
         let Ok(s) = serde_json::from_str::<Scenario>(&r.meta.scenario_json) else {
             continue;
         };
-        r.stationarity = stationarity::analyze(&r.flux_q, s.run.sample_interval, &s.steady);
+        r.stationarity = stationarity::analyze(&r.flux.q, s.run.sample_interval, &s.steady);
     }
 }
 

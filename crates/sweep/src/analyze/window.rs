@@ -25,11 +25,11 @@ pub fn until(job: &SweepJob, record: &JobRecord, path: &Path, until: f64) -> Res
         until.is_finite() && until > 0.0,
         "--until must be > 0 (got {until})"
     );
-    let n = samples_up_to(&record.flux_t, until);
+    let n = samples_up_to(&record.flux.t, until);
     let cfg = &job.scenario.steady;
     let dt = job.scenario.run.sample_interval;
     let mut out = record.clone();
-    let Some(st) = steady::analyze(&record.flux_q[..n], dt, cfg) else {
+    let Some(st) = steady::analyze(&record.flux.q[..n], dt, cfg) else {
         let nan = f64::NAN;
         (out.q_sat, out.q_sat_stderr, out.transient_length) = (nan, nan, nan);
         for c in WINDOWED {

@@ -82,7 +82,7 @@ pub fn load(path: &Path) -> Result<StoredJob, MovieError> {
     scenario
         .validate()
         .map_err(|e| older(format!("its scenario_json is refused by this build ({e})")))?;
-    if rec.flux_q.is_empty() {
+    if rec.flux.q.is_empty() {
         return Err(MovieError::Input(format!(
             "JOB.h5 {}: the job stored no q(t) (observe.flux off): the replay cannot be checked",
             path.display()
@@ -103,8 +103,8 @@ pub fn load(path: &Path) -> Result<StoredJob, MovieError> {
     Ok(StoredJob {
         path: path.to_path_buf(),
         scenario,
-        t: rec.flux_t,
-        q: rec.flux_q,
+        t: rec.flux.t,
+        q: rec.flux.q,
         git_commit: rec.meta.git_commit,
         start,
     })

@@ -92,7 +92,7 @@ fn ensemble(label: String, points: &[(f64, Vec<&JobRecord>)]) -> anyhow::Result<
 fn flux_series(points: &[(f64, Vec<&JobRecord>)]) -> FluxSeriesTable {
     let cols = points
         .iter()
-        .map(|(_, rs)| rs[0].flux_t.len())
+        .map(|(_, rs)| rs[0].flux.t.len())
         .max()
         .unwrap_or(0);
     let mut f = FluxSeriesTable {
@@ -106,14 +106,14 @@ fn flux_series(points: &[(f64, Vec<&JobRecord>)]) -> FluxSeriesTable {
     };
     for (_, rs) in points {
         let first = rs[0];
-        let n = rs.iter().map(|r| r.flux_q.len()).min().unwrap_or(0);
+        let n = rs.iter().map(|r| r.flux.q.len()).min().unwrap_or(0);
         let mean: Vec<f64> = (0..n)
-            .map(|i| stats::mean(&rs.iter().map(|r| r.flux_q[i]).collect::<Vec<_>>()))
+            .map(|i| stats::mean(&rs.iter().map(|r| r.flux.q[i]).collect::<Vec<_>>()))
             .collect();
         f.first_seed.push(u64::from(first.meta.seed_index));
-        f.t.extend(padded(&first.flux_t));
-        f.q_first.extend(padded(&first.flux_q));
-        f.n_first.push(first.flux_q.len() as u64);
+        f.t.extend(padded(&first.flux.t));
+        f.q_first.extend(padded(&first.flux.q));
+        f.n_first.push(first.flux.q.len() as u64);
         f.q_mean.extend(padded(&mean));
         f.n_mean.push(n as u64);
     }

@@ -98,7 +98,7 @@ pub fn tables(
 ) -> BurstTables {
     let found: Vec<JobBursts> = records
         .iter()
-        .map(|(j, r)| detect(&r.flux_t, &r.flux_q, j.scenario.run.sample_interval, rule))
+        .map(|(j, r)| detect(&r.flux.t, &r.flux.q, j.scenario.run.sample_interval, rule))
         .collect();
     let edges = waiting_edges();
     let ensembles = ensembles

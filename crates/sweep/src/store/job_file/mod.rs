@@ -22,7 +22,7 @@ pub use read::{
 pub(crate) use write::put_frames;
 pub use write::{write_job, write_job_with_bed};
 
-use sediment_core::{GrainStress, RegimeSeries, Stationarity, StopRecord};
+use sediment_core::{FluxSeries, GrainStress, RegimeSeries, Stationarity, StopRecord};
 
 /// Identity and bookkeeping of a job, stored as root attributes.
 #[derive(Debug, Clone, PartialEq)]
@@ -74,10 +74,8 @@ pub struct JobRecord {
     /// in job files written before it: [`crate::analyze::aggregate`] then recomputes it
     /// from `flux/q`).
     pub stationarity: Option<Stationarity>,
-    /// q(t) sample times.
-    pub flux_t: Vec<f64>,
-    /// q(t).
-    pub flux_q: Vec<f64>,
+    /// q(t) (group `flux`).
+    pub flux: FluxSeries,
     /// Velocity bin edges.
     pub pdf_edges: Vec<f64>,
     /// PDF over velocity, summed over height bins.

@@ -289,7 +289,6 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
     let file = open_verified(path)?;
     let read = || -> hdf5::Result<JobRecord> {
         let steady = file.group(s::STEADY.path)?;
-        let flux = file.group(s::FLUX.path)?;
         let pdf = file.group(s::PDF.path)?;
         let pdf_edges = get_f64s(&pdf, &s::PDF_EDGES)?;
         let (pdf_by_height, _) = get_f64_matrix(&pdf, &s::PDF_DENSITY)?;
@@ -315,8 +314,7 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
             transient_length: get_f64(&steady, &s::STEADY_TRANSIENT_LENGTH)?,
             stop: read_stop(&file)?,
             stationarity: read_stationarity(&file)?,
-            flux_t: get_f64s(&flux, &s::FLUX_T)?,
-            flux_q: get_f64s(&flux, &s::FLUX_Q)?,
+            flux: read_record(&file, &s::FLUX)?,
             pdf: sum_rows(&pdf_by_height, pdf_edges.len().saturating_sub(1)),
             pdf_by_height,
             pdf_edges,

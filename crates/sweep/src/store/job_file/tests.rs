@@ -268,7 +268,7 @@ fn job_file_round_trips_and_validates() {
     validate_job(&p, "abc").unwrap();
     let r = read_job(&p).unwrap();
     assert_eq!(r.meta, meta());
-    assert_eq!(r.flux_q, vec![0.1, 0.2, 0.3]);
+    assert_eq!(r.flux.q, vec![0.1, 0.2, 0.3]);
     assert_eq!(r.q_sat, 0.25);
     assert_eq!(r.pdf, vec![0.375, 0.625]);
     // One overflow in 3 samples of 60 grains.
