@@ -472,12 +472,13 @@ pub use physics::{bed, cells, collision, drag, event, event_queue, flight, fluid
 
 pub use event::Contact;
 pub use frames::FrameClass;
-pub use grain_stress::GrainStress;
+
 pub use hops::HopNow;
 pub use numerics::Numerics;
 pub use output::{
-    Counters, EnergySeries, FluxSeries, HeightProfiles, MovieFrames, RegimeSeries, RunOutput,
-    SegregationSeries, Stationarity, SteadyState, StopReason, StopRecord, VelocityPdf,
+    Counters, EnergySeries, FluxSeries, FluxSplit, GrainStress, HeightProfiles, MovieFrames,
+    RegimeSeries, RunOutput, SegregationSeries, SplitCriterion, Stationarity, SteadyState,
+    StopReason, StopRecord, VelocityPdf,
 };
 pub use regimes::{RegimeNow, RegimeSnapshot};
 pub use scenario::{Profile, Scenario, ScenarioError};
@@ -485,7 +486,6 @@ pub use simulation::{
     BedGrain, BedMismatch, BedState, Checkpoint, EnergyLedger, EventBudget, EventHandler,
     MomentumLedger, SimError, Simulation, BED_MAX_OVERLAP,
 };
-pub use split::{FluxSplit, SplitCriterion};
 
 /// Version of the engine, stored in every job file.
 pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -5,8 +5,7 @@
 //! steady-state analysis in [`crate::steady`], the stop rule in [`crate::stopping`]; this
 //! module only defines the shapes.
 
-use crate::observers::grain_stress::GrainStress;
-use crate::observers::split::{FluxSplit, SplitCriterion};
+use crate::observers::record::{FromValue, IntoValue, Value};
 use serde::{Deserialize, Serialize};
 
 /// Flux time series q(t) = (1/L) Σ_i ū_x,i (l0²/t0 per unit width, i.e. l0/t0 × grains/l0),
@@ -173,6 +172,183 @@ impl RegimeSeries {
         }
     }
 }
+
+/// A criterion that splits the flux, in the order files and tables list them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SplitCriterion {
+    /// Hops from the bed ([`crate::hops`]): docs/model.md's reading.
+    Hop,
+    /// Contact-free flights, between any two contacts ([`crate::regimes`]).
+    FreeFlight,
+    /// Faster than the steady velocity PDF's interior minimum ([`crate::observe`]).
+    Pdf,
+}
+
+impl SplitCriterion {
+    /// Every criterion, in file order.
+    pub const ALL: [SplitCriterion; 3] = [
+        SplitCriterion::Hop,
+        SplitCriterion::FreeFlight,
+        SplitCriterion::Pdf,
+    ];
+
+    /// The name in files and scenarios (`hop`, `free_flight`, `pdf`).
+    pub fn name(self) -> &'static str {
+        match self {
+            SplitCriterion::Hop => "hop",
+            SplitCriterion::FreeFlight => "free_flight",
+            SplitCriterion::Pdf => "pdf",
+        }
+    }
+
+    /// Its place in [`SplitCriterion::ALL`]: the index of per-criterion arrays.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The criterion named `name`, if any.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|c| c.name() == name)
+    }
+}
+
+/// The flux split under one criterion. Per-sample series are empty for a split that has
+/// none (the PDF split is made from the steady histogram only); steady values are NaN
+/// without a steady part. q_creep + q_saltation = q at every sample, and the steady means
+/// add up to q_sat.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FluxSplit {
+    /// The criterion in words, with its parameters.
+    pub definition: String,
+    /// Flux carried by resting and creeping grains, per sample (l0²/t0).
+    pub q_creep: Vec<f64>,
+    /// Flux carried by saltating grains, per sample (l0²/t0).
+    pub q_saltation: Vec<f64>,
+    /// Fraction of the grains at rest, per sample.
+    pub frac_rest: Vec<f64>,
+    /// Fraction of the grains creeping, per sample.
+    pub frac_creep: Vec<f64>,
+    /// Fraction of the grains saltating, per sample.
+    pub frac_saltation: Vec<f64>,
+    /// Mean of q_creep over q's steady part (l0²/t0).
+    pub q_creep_sat: f64,
+    /// Its batch-means standard error (NaN where the split has no per-sample series).
+    pub q_creep_sat_stderr: f64,
+    /// Mean of q_saltation over q's steady part (l0²/t0).
+    pub q_saltation_sat: f64,
+    /// Its batch-means standard error.
+    pub q_saltation_sat_stderr: f64,
+    /// Steady share of the moving grains in saltation: Σ saltating / Σ moving grain samples
+    /// over q's steady part.
+    pub saltating_share: f64,
+    /// Flights (hops, contact-free flights) classified as creep over the run, open ones at
+    /// the end included (0: the split has no flights).
+    pub flights_creep: u64,
+    /// Flights classified as saltation.
+    pub flights_saltation: u64,
+    /// Of both, flights still open at the end, classified from the apex reached so far.
+    pub flights_open_at_end: u64,
+    /// Steady number density (grains per l0²) of resting grains per height bin of the
+    /// height profiles; empty where the split does not keep it.
+    pub density_rest: Vec<f64>,
+    /// The same for creeping grains.
+    pub density_creep: Vec<f64>,
+    /// The same for saltating grains.
+    pub density_saltation: Vec<f64>,
+    /// The velocity (l0/t0) that separates creep from saltation, where the split is by
+    /// velocity (the PDF's interior minimum, bin centre); NaN otherwise, or where the PDF
+    /// has no minimum.
+    pub split_velocity: f64,
+}
+
+crate::record_fields!(FluxSplit {
+    definition,
+    q_creep,
+    q_saltation,
+    frac_rest,
+    frac_creep,
+    frac_saltation,
+    q_creep_sat,
+    q_creep_sat_stderr,
+    q_saltation_sat,
+    q_saltation_sat_stderr,
+    saltating_share,
+    flights_creep,
+    flights_saltation,
+    flights_open_at_end,
+    density_rest,
+    density_creep,
+    density_saltation,
+    split_velocity,
+});
+
+impl FluxSplit {
+    /// No split: empty series, NaN values, `definition` in words.
+    pub fn none(definition: &str) -> Self {
+        FluxSplit {
+            definition: definition.to_string(),
+            q_creep: Vec::new(),
+            q_saltation: Vec::new(),
+            frac_rest: Vec::new(),
+            frac_creep: Vec::new(),
+            frac_saltation: Vec::new(),
+            q_creep_sat: f64::NAN,
+            q_creep_sat_stderr: f64::NAN,
+            q_saltation_sat: f64::NAN,
+            q_saltation_sat_stderr: f64::NAN,
+            saltating_share: f64::NAN,
+            flights_creep: 0,
+            flights_saltation: 0,
+            flights_open_at_end: 0,
+            density_rest: Vec::new(),
+            density_creep: Vec::new(),
+            density_saltation: Vec::new(),
+            split_velocity: f64::NAN,
+        }
+    }
+}
+
+impl IntoValue for SplitCriterion {
+    fn into_value(self) -> Value {
+        Value::Str(self.name().to_string())
+    }
+}
+
+impl FromValue for SplitCriterion {
+    const KIND: &'static str = "str";
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Str(s) => SplitCriterion::from_name(s),
+            _ => None,
+        }
+    }
+}
+
+/// τ_g(y) over the steady part.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GrainStress {
+    /// Height bin edges (l0), `bins + 1` values over [0, h] (the height profiles' bins).
+    pub y_edges: Vec<f64>,
+    /// τ_g at each bin's lower edge (l0/t0², force per unit width with unit mass): Σ over
+    /// the grains with centre at or above `y_edges[b]` of their drag force, / L. `tau[0]`
+    /// is the drag on every grain per unit width.
+    pub tau: Vec<f64>,
+    /// Its batch-means standard error per bin (NaN with fewer than two batches).
+    pub tau_stderr: Vec<f64>,
+    /// Simulated time the average covers (t0).
+    pub duration: f64,
+    /// The definition in words.
+    pub definition: String,
+}
+
+crate::record_fields!(GrainStress {
+    y_edges,
+    tau,
+    tau_stderr,
+    duration,
+    definition,
+});
 
 /// Movie frames of the run's last samples ([`crate::frames`]). Per-grain arrays are
 /// frames × grains, row-major, grains by id.

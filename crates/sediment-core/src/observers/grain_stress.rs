@@ -13,33 +13,9 @@
 use super::bins::{bin_of, edges};
 use super::observer::{Kick, Observer, RunEnd, Sample};
 use crate::observers::steady;
+use crate::output::GrainStress;
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
-
-/// τ_g(y) over the steady part.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct GrainStress {
-    /// Height bin edges (l0), `bins + 1` values over [0, h] (the height profiles' bins).
-    pub y_edges: Vec<f64>,
-    /// τ_g at each bin's lower edge (l0/t0², force per unit width with unit mass): Σ over
-    /// the grains with centre at or above `y_edges[b]` of their drag force, / L. `tau[0]`
-    /// is the drag on every grain per unit width.
-    pub tau: Vec<f64>,
-    /// Its batch-means standard error per bin (NaN with fewer than two batches).
-    pub tau_stderr: Vec<f64>,
-    /// Simulated time the average covers (t0).
-    pub duration: f64,
-    /// The definition in words.
-    pub definition: String,
-}
-
-crate::record_fields!(GrainStress {
-    y_edges,
-    tau,
-    tau_stderr,
-    duration,
-    definition,
-});
 
 /// The τ_g observer. Serialisable: part of a checkpoint.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -202,7 +178,7 @@ mod tests {
             block: 2,
             dt_sample: 1.0,
             geometry,
-            pdf_split: crate::observers::velocity_pdf::PdfSplit::NONE,
+            pdf_split: crate::observers::split::PdfSplit::NONE,
         };
         let r = o.finish(&end);
         // Forces 0.2 and 0.6 per unit mass over a width of 2.

@@ -15,18 +15,19 @@
 //! crate's schema and its rows in docs/layout.md (see docs/developing.md).
 
 use super::bins::BoxGeometry;
-use super::grain_stress::{GrainStress, GrainStressAccumulator};
+use super::grain_stress::GrainStressAccumulator;
 use super::observer::{Kick, Observer, RunEnd, Sample};
 use super::profiles::ProfileAccumulator;
+use super::split::PdfSplit;
 use super::split::SteadyPart;
-use super::velocity_pdf::{PdfAccumulator, PdfSplit};
+use super::velocity_pdf::PdfAccumulator;
 use crate::observers::displacement::Displacements;
 use crate::observers::frames::FrameRecorder;
 use crate::observers::regimes::{RegimeSnapshot, RegimesAccumulator};
 use crate::observers::segregation::SegregationAccumulator;
 use crate::output::{
-    EnergySeries, FluxSeries, HeightProfiles, MovieFrames, RegimeSeries, SegregationSeries,
-    VelocityPdf,
+    EnergySeries, FluxSeries, GrainStress, HeightProfiles, MovieFrames, RegimeSeries,
+    SegregationSeries, VelocityPdf,
 };
 use crate::physics::event::Contact;
 use crate::physics::grain::GrainSet;

@@ -9,8 +9,8 @@
 //! its physics. The fan-out over all of them is [`crate::observe`]'s.
 
 use super::bins::BoxGeometry;
+use super::split::PdfSplit;
 use super::split::SteadyPart;
-use super::velocity_pdf::PdfSplit;
 use crate::physics::event::Contact;
 use crate::physics::grain::GrainSet;
 use crate::scenario::Scenario;

@@ -30,7 +30,7 @@
 //! real apex, so a moving grain's samples are held per grain and booked to the flight's
 //! class when its next contact comes (y_s of the latest sample then). Flights still open at
 //! the end of the run are classified from the apex reached so far (counted in
-//! [`FluxSplit::flights_open_at_end`](crate::split::FluxSplit::flights_open_at_end)); this can only book a rising saltation flight as
+//! [`FluxSplit::flights_open_at_end`](crate::output::FluxSplit::flights_open_at_end)); this can only book a rising saltation flight as
 //! creep, for at most its last flight time. Every grain sample is booked exactly once, to
 //! one class, so q = q_creep + q_saltation at every sample up to round-off; the tiny v_x of
 //! resting grains is booked to creep. The apex is exact: each piece of a flight between two
@@ -68,9 +68,10 @@ use crate::observers::hops::{
     highest_until, BedRule, HeightBins, HopNow, HopTracker, SaltationLevel, DENSITY_CLASSES,
 };
 use crate::observers::segregation::mean_diameter;
-use crate::observers::split::{FluxSplit, SteadyPart};
+use crate::observers::split::{PdfSplit, SteadyPart};
 use crate::observers::surface::{self, Slabs};
-use crate::observers::velocity_pdf::PdfSplit;
+use crate::output::FluxSplit;
+
 use crate::output::RegimeSeries;
 use crate::physics::event::Contact;
 use crate::physics::flight::vertical_at;

@@ -5,7 +5,7 @@
 
 use super::bins::{bin_of, edges, BoxGeometry};
 use super::observer::{Observer, RunEnd, Sample};
-use crate::observers::split::{FluxSplit, SteadyPart};
+use crate::observers::split::PdfSplit;
 use crate::output::VelocityPdf;
 use crate::physics::flight::vertical_at;
 use crate::physics::grain::GrainSet;
@@ -179,60 +179,6 @@ impl PdfAccumulator {
         }
     }
 }
-
-/// The velocity-PDF split of a run's steady part, as [`crate::observe`] computes it from
-/// the histogram (NaN and 0 where the PDF has no interior minimum or was not collected).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct PdfSplit {
-    /// Velocity of the interior minimum (l0/t0).
-    pub min_velocity: f64,
-    /// Steady flux of the grains faster than it (l0²/t0).
-    pub q_fast: f64,
-    /// Grain samples faster than it over the steady part.
-    pub n_fast: u64,
-}
-
-impl PdfSplit {
-    /// No split: no minimum, or no PDF.
-    pub(crate) const NONE: PdfSplit = PdfSplit {
-        min_velocity: f64::NAN,
-        q_fast: f64::NAN,
-        n_fast: 0,
-    };
-}
-
-impl PdfSplit {
-    /// The split as a [`FluxSplit`]: the fast grains' steady flux is saltation, the rest of
-    /// `q_sat` creep; the share by number over the moving grains `n_moving` per sample. No
-    /// per-sample series and no per-run errors (the seeds give them).
-    pub(crate) fn flux_split(&self, q_sat: f64, n_moving: &[u32], steady: SteadyPart) -> FluxSplit {
-        let share = match steady.first {
-            Some(k) if self.min_velocity.is_finite() => {
-                let d: u64 = n_moving.iter().skip(k).map(|&x| x as u64).sum();
-                if d == 0 {
-                    f64::NAN
-                } else {
-                    self.n_fast as f64 / d as f64
-                }
-            }
-            _ => f64::NAN,
-        };
-        FluxSplit {
-            q_creep_sat: q_sat - self.q_fast,
-            q_saltation_sat: self.q_fast,
-            saltating_share: share,
-            split_velocity: self.min_velocity,
-            ..FluxSplit::none(PDF_DEFINITION)
-        }
-    }
-}
-
-/// The velocity-PDF split in words.
-const PDF_DEFINITION: &str = "pdf: over q's steady part, the grain samples faster than the \
-    steady v_x PDF's interior minimum (the deepest local minimum above the main peak of its \
-    5-bin running sum followed by a rise of at least 10 % and 3 sqrt(counts), reaching 1 % \
-    of the peak; bin centre) and the overflow are saltation, the rest of q_sat creep; none \
-    where the PDF has no such minimum";
 
 impl Observer for PdfAccumulator {
     type Record = VelocityPdf;

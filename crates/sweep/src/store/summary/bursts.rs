@@ -2,7 +2,7 @@
 //! `ensemble/<e>`): its tables and their objects' writing and reading. The bursts are
 //! found in [`crate::analyze::bursts`].
 
-use super::read::{opt_f64s, opt_u64s};
+use super::optional::{opt_f64s, opt_u64s};
 use crate::store::schema::summary as s;
 use crate::store::{
     get_attr_f64s, get_f64, get_f64_matrix, get_f64s, get_u64s, put_attr_f64s, put_f64,

@@ -14,6 +14,7 @@
 
 mod bursts;
 mod headline;
+mod optional;
 mod read;
 mod stationarity;
 #[cfg(test)]

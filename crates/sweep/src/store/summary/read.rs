@@ -3,6 +3,7 @@
 
 use super::bursts::read_bursts;
 use super::headline::read_headline;
+use super::optional::{opt_f64, opt_f64s, opt_matrix};
 use super::stationarity::read_stationarity;
 use super::thresholds::read_thresholds;
 use super::{
@@ -157,37 +158,6 @@ fn read_fit(g: &Group, ensemble: &str, law: &str) -> hdf5::Result<FitRecord> {
             Err(_) => None,
         },
     })
-}
-/// An optional dataset: empty where the summary predates it.
-pub(super) fn opt_f64s(g: &Group, o: &schema::Object) -> hdf5::Result<Vec<f64>> {
-    if g.dataset(o.name).is_err() {
-        return Ok(Vec::new());
-    }
-    get_f64s(g, o)
-}
-
-/// An optional u64 dataset: empty where the summary predates it.
-pub(super) fn opt_u64s(g: &Group, o: &schema::Object) -> hdf5::Result<Vec<u64>> {
-    if g.dataset(o.name).is_err() {
-        return Ok(Vec::new());
-    }
-    get_u64s(g, o)
-}
-
-/// An optional matrix: empty where the summary predates it.
-fn opt_matrix(g: &Group, o: &schema::Object) -> hdf5::Result<Vec<f64>> {
-    if g.dataset(o.name).is_err() {
-        return Ok(Vec::new());
-    }
-    Ok(get_f64_matrix(g, o)?.0)
-}
-
-/// An optional attribute: NaN where the summary predates it.
-fn opt_f64(g: &Group, o: &schema::Object) -> hdf5::Result<f64> {
-    if g.attr(o.name).is_err() {
-        return Ok(f64::NAN);
-    }
-    get_f64(g, o)
 }
 
 /// One split of an ensemble group; the default (empty, NaN) where it is optional and the
