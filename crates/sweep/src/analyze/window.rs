@@ -8,7 +8,9 @@
 //! ([`sediment_core::steady::analyze`], MSER then batch means, with the job's own
 //! `steady` settings), applied to the samples at t ≤ `until`; q_creep and q_saltation are
 //! batch means of their series over the same steady samples, as the engine takes them,
-//! for each split that has series (hops, contact-free flights).
+//! for each split that has series (hops, contact-free flights). A hop still open at
+//! `until` is booked by its real end here and from its apex so far in a run that ended at
+//! `until`, so the hop split of a window can differ from the shorter run's by those hops.
 //! The velocity PDF is not windowed (job files keep only the whole run's).
 
 use crate::define::SweepJob;
