@@ -15,7 +15,8 @@ use sweep::store;
 
 /// The sweeps whose results are committed. A sweep joins this list when its full run is
 /// committed (the `.gitignore` lets exactly these files through).
-const COMMITTED: [&str; 8] = [
+const COMMITTED: [&str; 9] = [
+    "bed-age-500",
     "hysteresis-log",
     "hysteresis-parabolic",
     "log",
@@ -29,7 +30,7 @@ const COMMITTED: [&str; 8] = [
 /// Sweeps in progress across sessions: only their `sweep.json`, finished job files and
 /// checkpoints are let through, so the next session resumes them (they join COMMITTED,
 /// without their job files, when their summary is committed).
-const IN_PROGRESS: [&str; 1] = ["bed-age-500"];
+const IN_PROGRESS: [&str; 0] = [];
 
 /// The converged references of issue #23 (docs/model.md's numerics, no shortcut), which
 /// `sweep bench sleep` and `sweep compare` judge the shortcuts against: their summary,
