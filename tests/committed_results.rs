@@ -328,6 +328,14 @@ const NOT_COST_SWEEPS: [(&str, &str); 6] = [
     ),
 ];
 
+/// Committed sweeps of the standard scene under the preset whose wall times do not measure
+/// the job: they ran at low priority beside builds and tests, so their seconds are the
+/// machine's load (each checked below to be the standard scene, or it would say why not).
+const TIMED_UNDER_LOAD: [(&str, &str); 1] = [(
+    "bed-age-500",
+    "ran at nice 19 beside two sessions' builds and tests: 4.5x the projected job time",
+)];
+
 /// The scenarios of `results/NAME/sweep.json` by job id.
 fn stored_scenarios(name: &str) -> std::collections::BTreeMap<String, sediment_core::Scenario> {
     let text = std::fs::read_to_string(root().join("results").join(name).join("sweep.json"))
@@ -386,6 +394,7 @@ fn every_committed_sweep_is_in_the_cost_table_or_says_why_not() {
         .iter()
         .copied()
         .chain(NOT_COST_SWEEPS.iter().map(|(n, _)| *n))
+        .chain(TIMED_UNDER_LOAD.iter().map(|(n, _)| *n))
         .collect();
     all.sort();
     classified.sort();
@@ -399,6 +408,12 @@ fn every_committed_sweep_is_in_the_cost_table_or_says_why_not() {
         assert!(
             stored_scenarios(name).values().any(|s| !standard_production(s)),
             "results/{name} ran the standard scene under the preset: it belongs in the cost table (left out for {why})"
+        );
+    }
+    for (name, why) in TIMED_UNDER_LOAD {
+        assert!(
+            stored_scenarios(name).values().all(standard_production),
+            "results/{name} is not the standard scene under the preset: say so in NOT_COST_SWEEPS ({why})"
         );
     }
 }
