@@ -111,11 +111,7 @@ fn read_ensemble(g: &Group, label: &str) -> hdf5::Result<EnsembleTable> {
             n_mean: get_u64s(g, &s::ENS_FLUX_N_MEAN)?,
         },
         regimes: RegimesTable {
-            splits: [
-                read_split(g, s::split_names(SplitCriterion::ALL[0]))?,
-                read_split(g, s::split_names(SplitCriterion::ALL[1]))?,
-                read_split(g, s::split_names(SplitCriterion::ALL[2]))?,
-            ],
+            splits: read_splits(g)?,
             lead_criterion: match g.attr(s::ENS_REGIME_CRITERION.name) {
                 Ok(_) => get_str(g, &s::ENS_REGIME_CRITERION)?,
                 Err(_) => String::new(),
@@ -183,4 +179,13 @@ fn read_split(g: &Group, n: &s::SplitNames) -> hdf5::Result<SplitTable> {
         all_by_number_u_star: opt_f64(g, &n.all_by_number)?,
         all_by_number_u_star_err: opt_f64(g, &n.all_by_number_err)?,
     })
+}
+
+/// Every split's table, in [`SplitCriterion::ALL`]'s order.
+fn read_splits(g: &Group) -> hdf5::Result<[SplitTable; 3]> {
+    let mut out: [SplitTable; 3] = Default::default();
+    for (t, c) in out.iter_mut().zip(SplitCriterion::ALL) {
+        *t = read_split(g, s::split_names(c))?;
+    }
+    Ok(out)
 }
