@@ -47,3 +47,38 @@ fn tau_g_is_absent_without_the_height_profiles_and_changes_no_physics() {
     assert!(with.grain_stress.is_some() && without.grain_stress.is_none());
     assert_eq!(with.flux, without.flux, "observing changes nothing");
 }
+
+#[test]
+fn a_resting_bed_carries_the_same_tau_g_asleep_or_awake() {
+    use sediment_core::scenario::{Sleep, SleepPolicy};
+    // Far below threshold: the bed settles and rests under the flow. With the stillness
+    // policy it falls asleep (no kicks), without it every grain is kicked and held.
+    let mut s = common::small_bed(8.0);
+    s.fluid.u_star = 0.5;
+    s.steady.mser_batch = 10_000;
+    s.sleep = Sleep::stillness_default();
+    if let SleepPolicy::Stillness(p) = &mut s.sleep.policy {
+        p.window = 50;
+    }
+    let run = |s: &sediment_core::Scenario| {
+        let mut sim = Simulation::new(s).unwrap();
+        sim.run_to_end().unwrap();
+        let asleep = sim.grains().grains.iter().filter(|g| g.asleep).count();
+        (asleep, sim.n_grains(), sim.finish().grain_stress.unwrap())
+    };
+    let (asleep, n, sleeping) = run(&s);
+    assert!(
+        asleep * 10 >= n * 9,
+        "the test needs a sleeping bed: {asleep}/{n}"
+    );
+    s.sleep.policy = SleepPolicy::Off;
+    let (_, _, awake) = run(&s);
+    assert!(awake.tau[0] > 0.0);
+    for (b, (a, w)) in sleeping.tau.iter().zip(&awake.tau).enumerate() {
+        assert!(
+            (a - w).abs() <= 0.02 * awake.tau[0],
+            "bin {b}: asleep {a} against awake {w} (plate {})",
+            awake.tau[0]
+        );
+    }
+}

@@ -6,9 +6,11 @@
 //!
 //! Owns the accumulation from the loop's drag kicks (each grain's impulse, binned by its
 //! centre height at the kick, per block of samples so the steady part is summed exactly)
-//! and the [`GrainStress`] record. The drag it counts is the drag the engine applies: a
-//! sleeping grain is not kicked and adds nothing. Kicks between two samples belong to the
-//! later sample's block; kicks after the last sample are not counted.
+//! and the [`GrainStress`] record. It counts every grain the fluid acts on, asleep or not:
+//! an awake grain adds the drag the engine applies, a sleeping one (not kicked) the drag
+//! the kick would give it at rest, which its contacts hold. So a resting bed carries the
+//! same τ_g with sleeping on and off. Kicks between two samples belong to the later
+//! sample's block; kicks after the last sample are not counted.
 
 use super::bins::{bin_of, edges};
 use super::observer::{Kick, Observer, RunEnd, Sample};
@@ -126,9 +128,9 @@ fn above(per_bin: &[f64]) -> Vec<f64> {
 }
 
 const DEFINITION: &str = "tau_g(y) = (1/L) sum over the grains with centre height >= y of \
-    the drag force the engine applies to them (impulse of each drag kick / its duration, \
-    mass 1; sleeping grains are not kicked), averaged over q's steady part; at y = 0 the \
-    whole drag on the grains per unit width";
+    the drag force on them (impulse of each drag kick / its duration, mass 1; a sleeping \
+    grain, not kicked, counts the kick it would get at rest), averaged over q's steady \
+    part; at y = 0 the whole drag on the grains per unit width";
 
 #[cfg(test)]
 mod tests {

@@ -201,7 +201,7 @@ impl Default for RegimesConfig {
         RegimesConfig {
             rest_speed: 0.05,
             surface_fraction: 0.5,
-            saltation_height: 1.0,
+            saltation_height: 2.0,
             bed_contact_time: RegimesConfig::DEFAULT_BED_CONTACT_TIME,
             bed_speed: RegimesConfig::DEFAULT_BED_SPEED,
             criterion: RegimeCriterion::Hop,

@@ -602,6 +602,13 @@ impl Simulation {
                 impulse += dp;
                 work += kinetic(g.vx, g.vy) - e0;
                 kicked += 1;
+            } else if record && p.fluid.acts_at(g.y) {
+                // A sleeper is not kicked, but the fluid still pushes it and its contacts
+                // hold it: τ_g counts that held drag, the kick a grain at rest would get.
+                let (mut vx, mut vy) = (0.0, 0.0);
+                p.drag
+                    .kick(&mut vx, &mut vy, p.fluid.velocity(g.y), 2.0 * g.radius, dt);
+                dp = vx;
             }
             if record {
                 per_grain.push(dp);

@@ -4,14 +4,17 @@
 //! Owns the identity scheme's version and its frozen defaults (`identity_defaults.json`).
 //! A job id and a params hash hash the scenario's **difference against the frozen
 //! defaults**, so a knob added later at a default that reproduces the old behaviour leaves
-//! every id and every hash as it was, without a serde predicate per field. The frozen
-//! defaults are held equal to the engine's by a test (`the_frozen_defaults_are_the_engines`):
-//! an added field asks for them to be regenerated (no id changes), a changed or removed
-//! default for the version to be bumped as well (every id changes). The definition's
+//! every id and every hash as it was, without a serde predicate per field. A default that
+//! moves keeps its old value in the frozen file ([`MOVED_DEFAULTS`]): a job that leaves it
+//! unspelled then hashes the new value (a new id: it runs or observes otherwise), and one
+//! that spells the old value keeps its old id. The frozen defaults are held to the engine's
+//! by a test (`the_frozen_defaults_are_the_engines`): an added field asks for them to be
+//! regenerated (no id changes), a default that moved without being listed, or a removed
+//! field, for the version to be bumped (every id changes). The definition's
 //! fingerprint is here too (the identity of a whole sweep); what a definition holds is
 //! [`super::format`]'s.
 
-use super::canonical::{remove_path, sha256, sha256_hex, to_canonical};
+use super::canonical::{get_path, remove_path, sha256, sha256_hex, to_canonical};
 use super::format::{effective_base, SweepDef};
 use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha20Rng;
@@ -26,6 +29,16 @@ use std::sync::OnceLock;
 /// other physics. A field added at a default that keeps the old physics only regenerates
 /// the file: no id changes.
 pub const IDENTITY_VERSION: &str = "identity-v2";
+
+/// Defaults of the engine's scenario that moved since [`IDENTITY_VERSION`] was fixed, as
+/// dotted paths. The frozen file keeps their old values; a definition that spells one at
+/// its old value expands to the jobs, ids and fingerprint it had before the move
+/// ([`fingerprint`]), so a committed sweep run under the old default stays itself.
+///
+/// - `observe.regimes.saltation_height`: 1 → 2 mean diameters (2026-12-24, issue #37):
+///   hops of about a diameter are creep and trajectories several diameters high saltation
+///   (docs/model.md, *Regime splits*).
+pub const MOVED_DEFAULTS: [&str; 1] = ["observe.regimes.saltation_height"];
 
 /// The default scenario's JSON as of [`IDENTITY_VERSION`].
 const FROZEN_DEFAULTS: &str = include_str!("identity_defaults.json");
@@ -113,7 +126,9 @@ pub fn scenario_canonical(scenario: &Scenario) -> String {
 /// The preset enters through what it sets: `base` is fingerprinted as the jobs see it, the
 /// preset's fields with `base` merged over them ([`effective_base`]). So a value spelled out
 /// in `base` or left to the preset that holds it gives the same fingerprint, and a preset
-/// whose values change changes every fingerprint that uses it.
+/// whose values change changes every fingerprint that uses it. A [`MOVED_DEFAULTS`] field
+/// spelled in `base` at its frozen (old) value is left out, so spelling it keeps the
+/// fingerprint the definition had before the move, when the value went without saying.
 pub fn fingerprint(def: &SweepDef) -> String {
     sha256_hex(&to_canonical(&fingerprinted(def)))
 }
@@ -136,8 +151,27 @@ fn fingerprinted(def: &SweepDef) -> Value {
     let mut v = serde_json::to_value(def).expect("a definition always serialises");
     remove_path(&mut v, "checkpoint_seconds");
     remove_path(&mut v, "numerics");
-    v["base"] = Value::Object(effective_base(def));
+    let mut base = Value::Object(effective_base(def));
+    for path in MOVED_DEFAULTS {
+        if get_path(&base, path) == get_path(frozen_defaults(), path) {
+            remove_path_pruning(&mut base, path);
+        }
+    }
+    v["base"] = base;
     v
+}
+
+/// [`remove_path`], then every object on the path left empty by it.
+fn remove_path_pruning(target: &mut Value, path: &str) {
+    remove_path(target, path);
+    let parts: Vec<&str> = path.split('.').collect();
+    for depth in (1..parts.len()).rev() {
+        let parent = parts[..depth].join(".");
+        match get_path(target, &parent) {
+            Some(Value::Object(m)) if m.is_empty() => remove_path(target, &parent),
+            _ => break,
+        }
+    }
 }
 
 /// Every float with an integral value below 2^53 (where f64 holds integers exactly) as that
@@ -188,9 +222,21 @@ mod tests {
         }
     }
 
+    /// The engine's default scenario with every [`MOVED_DEFAULTS`] field at its frozen
+    /// value: what the frozen file must hold.
+    fn frozen_view_of_current() -> Value {
+        let mut current = serde_json::to_value(Scenario::default()).unwrap();
+        for path in MOVED_DEFAULTS {
+            let old = get_path(frozen_defaults(), path)
+                .unwrap_or_else(|| panic!("moved default {path} is not in the frozen file"));
+            crate::define::canonical::set_path(&mut current, path, old.clone()).unwrap();
+        }
+        current
+    }
+
     #[test]
     fn the_frozen_defaults_are_the_engines() {
-        let current = serde_json::to_value(Scenario::default()).unwrap();
+        let current = frozen_view_of_current();
         if std::env::var_os("SEDIMENT_WRITE_IDENTITY_DEFAULTS").is_some() {
             let path = concat!(
                 env!("CARGO_MANIFEST_DIR"),
@@ -205,7 +251,8 @@ mod tests {
         assert!(
             changed.is_empty(),
             "the engine's defaults moved since {IDENTITY_VERSION} was fixed: {changed:?}; \
-             bump IDENTITY_VERSION and regenerate identity_defaults.json (see its doc)"
+             list each in MOVED_DEFAULTS (or bump IDENTITY_VERSION and regenerate \
+             identity_defaults.json, see its doc)"
         );
         // Read the other way round, the frozen file's leaves are all still there: what
         // is left is a field added since, which changes no id but must be frozen now, so
@@ -217,14 +264,61 @@ mod tests {
             "fields added since identity_defaults.json was written: {added:?}; regenerate \
              it (see IDENTITY_VERSION's doc; no id changes, no version bump)"
         );
+        // A listed default really moved: otherwise the list says something false.
+        let engine = serde_json::to_value(Scenario::default()).unwrap();
+        for path in MOVED_DEFAULTS {
+            assert_ne!(
+                get_path(&engine, path),
+                get_path(frozen_defaults(), path),
+                "{path}"
+            );
+        }
     }
 
     #[test]
-    fn the_default_scenario_hashes_the_empty_difference() {
-        assert_eq!(identity_text(&Scenario::default()), "{}");
+    fn a_moved_default_spelled_at_its_old_value_keeps_ids_and_fingerprint() {
+        let def = |base: &str| {
+            crate::define::format::from_json(&format!(
+                r#"{{"name": "m", "seed": 1, "seeds": 1, "base": {base},
+                    "profiles": {{"log": {{"u_star": [2]}}}}}}"#
+            ))
+            .unwrap()
+        };
+        let old = serde_json::to_value(frozen_defaults()).unwrap();
+        let path = MOVED_DEFAULTS[0];
+        let old_value = get_path(&old, path).unwrap();
+        let spelled = def(&format!(
+            r#"{{"run": {{"t_end": 5}}, "observe": {{"regimes": {{"saltation_height": {old_value}}}}}}}"#
+        ));
+        let unspelled = def(r#"{"run": {"t_end": 5}}"#);
+        assert_eq!(fingerprint(&spelled), fingerprint(&unspelled));
+        // The old value hashes as the frozen file, so the job's id is the one it had when
+        // that value was the default; the new default is a difference, so a new id.
+        let mut s = Scenario::default();
+        s.run.t_end = 5.0;
+        let new_id = job_id(&s, 0);
+        s.observe.regimes.as_mut().unwrap().saltation_height = old_value.as_f64().unwrap();
+        assert_eq!(identity_text(&s), r#"{"run":{"t_end":5.0}}"#);
+        assert_ne!(job_id(&s, 0), new_id);
+        // Any other value is a difference in the fingerprint too.
+        let other =
+            def(r#"{"run": {"t_end": 5}, "observe": {"regimes": {"saltation_height": 3}}}"#);
+        assert_ne!(fingerprint(&other), fingerprint(&unspelled));
+    }
+
+    #[test]
+    fn the_default_scenario_hashes_only_its_moved_defaults() {
+        let moved = r#"{"observe":{"regimes":{"saltation_height":2.0}}}"#;
+        assert_eq!(identity_text(&Scenario::default()), moved);
         let mut s = Scenario::default();
         s.run.seed = 99;
-        assert_eq!(identity_text(&s), "{}", "the seed is not identity");
+        assert_eq!(identity_text(&s), moved, "the seed is not identity");
+        s.observe.regimes.as_mut().unwrap().saltation_height = 1.0;
+        assert_eq!(
+            identity_text(&s),
+            "{}",
+            "the frozen defaults hash as nothing"
+        );
         s.fluid.u_star = 2.5;
         assert_eq!(identity_text(&s), r#"{"fluid":{"u_star":2.5}}"#);
     }
