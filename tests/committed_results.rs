@@ -366,8 +366,10 @@ fn standard_production(s: &sediment_core::Scenario) -> bool {
         && (s.fluid.kappa, s.fluid.y0) == (p.fluid.kappa, p.fluid.y0)
 }
 
-/// (profile, u*, t_end, grain factor, wall seconds, projected seconds) of every job of a
-/// committed sweep.
+/// (profile, u*, simulated t0, grain factor, wall seconds, projected seconds) of every job of a
+/// committed sweep. The simulated time is the job's `t_stop`: `run.t_end` unless the adaptive
+/// stop ended it earlier, and the projection is the table's for that time (before a run, an
+/// adaptive job is projected at its maximum, which the ETA's correction then scales).
 fn job_costs(name: &str) -> Vec<(String, f64, f64, f64, f64, f64)> {
     let (_, summary, _) = committed(name);
     let scenarios = stored_scenarios(name);
@@ -378,10 +380,10 @@ fn job_costs(name: &str) -> Vec<(String, f64, f64, f64, f64, f64)> {
             (
                 j.profile[k].clone(),
                 j.u_star[k],
-                s.run.t_end,
+                j.t_stop[k],
                 sweep::define::cost::grain_factor(s),
                 j.wall_seconds[k],
-                sweep::define::cost::projected_seconds(s),
+                sweep::define::cost::projected_seconds(s) * j.t_stop[k] / s.run.t_end,
             )
         })
         .collect()

@@ -82,6 +82,13 @@ fn the_report_holds_every_figure_and_fit_and_nothing_from_outside() {
     let doc = Html::parse_document(&page);
     assert!(doc.errors.is_empty(), "HTML parse errors: {:?}", doc.errors);
 
+    // The Regimes section names the saltation height its onsets were read at: the jobs'
+    // own `observe.regimes.saltation_height` (the tiny sweep spells 1, not the default 2).
+    assert!(
+        page.contains("<code>observe.regimes.saltation_height</code> = 1."),
+        "the Regimes section does not name the saltation height"
+    );
+
     // Every figure `sweep plot` writes is inlined as SVG, each in its own <figure>.
     let svgs: Vec<String> = files(&out.join("plots"))
         .into_iter()

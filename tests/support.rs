@@ -34,6 +34,9 @@ pub fn scratch(name: &str) -> PathBuf {
 /// the `bare` numerics (no shortcut): these tests check the runner, the store and the
 /// report on beds that rattle and move as the assertions expect; the production preset's
 /// shortcuts are exercised by the sleep tests, `sweep bench sleep`'s test and the committed sweeps.
+/// The saltation height is spelled at its value before the default moved (1 → 2 d), which
+/// keeps these sweeps' job ids and so their engine seeds: the tests' expectations of one
+/// seed's 2 t0 (a law that fits, a figure that draws) were written against those beds.
 pub fn tiny_def(name: &str, t_end: f64, log_u: &[f64], parabolic_u: &[f64], seeds: u32) -> String {
     let mut profiles = Vec::new();
     if !log_u.is_empty() {
@@ -48,7 +51,8 @@ pub fn tiny_def(name: &str, t_end: f64, log_u: &[f64], parabolic_u: &[f64], seed
            "grains": {{"init": {{"kind": "bed", "layers": 2, "speed": 0.01}}}},
            "run": {{"t_end": {t_end}}},
            "collision": {{"t_c": 1e-4}},
-           "observe": {{"pdf": {{"bins": 20, "v_min": -2, "v_max": 18, "height_bins": 1}}, "profiles": {{"bins": 8}}}},
+           "observe": {{"pdf": {{"bins": 20, "v_min": -2, "v_max": 18, "height_bins": 1}}, "profiles": {{"bins": 8}},
+                       "regimes": {{"saltation_height": 1}}}},
            "steady": {{"mser_batch": 2, "batches": 4}}}},
   "profiles": {{{}}}}}"#,
         profiles.join(", ")

@@ -15,7 +15,7 @@
 //!   one small diameter, while a hop of one diameter starts at √(2 g d) ≈ 3.5 l0/t0; TC
 //!   rattling in a resting bed is ≈ g·t_c ≈ 10⁻⁵–10⁻⁴ l0/t0, far below);
 //! - **saltation** if the sample lies in a *contact-free flight* whose apex (highest centre
-//!   height) is more than `saltation_height` (default 1) mean diameters above the bed
+//!   height) is more than `saltation_height` (default 2) mean diameters above the bed
 //!   surface y_s;
 //! - **creep** otherwise: rolling, sliding and low hops (reptation).
 //!
@@ -57,7 +57,8 @@
 //! Durán, Claudin & Andreotti (2011, Aeolian Res. 3:243) and Durán, Andreotti & Claudin
 //! (2012, Phys. Fluids 24:103306) define them at the grain scale by the hop height between
 //! two contacts with the bed, reptation being hops of the order of a grain diameter, which is
-//! the criterion here with the threshold at one mean diameter. Ho et al. (2011, Phys. Rev.
+//! the criterion here, with the threshold at two mean diameters (a hop of about one is
+//! creep). Ho et al. (2011, Phys. Rev.
 //! Lett. 106:094501) show the split in experiments, with the velocity distribution's
 //! two populations — the second, cruder split above. docs/model.md's "saltation" is restricted
 //! in the same sense: trajectories several diameters high in a 32-diameter deep box.

@@ -153,12 +153,21 @@ fn fingerprinted(def: &SweepDef) -> Value {
     remove_path(&mut v, "numerics");
     let mut base = Value::Object(effective_base(def));
     for path in MOVED_DEFAULTS {
-        if get_path(&base, path) == get_path(frozen_defaults(), path) {
+        if same_number_or_value(get_path(&base, path), get_path(frozen_defaults(), path)) {
             remove_path_pruning(&mut base, path);
         }
     }
     v["base"] = base;
     v
+}
+
+/// Whether two optional JSON values are equal, numbers as numbers (`1` and `1.0` alike: a
+/// definition spells an old default as it likes).
+fn same_number_or_value(a: Option<&Value>, b: Option<&Value>) -> bool {
+    match (a.and_then(Value::as_f64), b.and_then(Value::as_f64)) {
+        (Some(x), Some(y)) => x == y,
+        _ => a == b,
+    }
 }
 
 /// [`remove_path`], then every object on the path left empty by it.
@@ -287,11 +296,17 @@ mod tests {
         let old = serde_json::to_value(frozen_defaults()).unwrap();
         let path = MOVED_DEFAULTS[0];
         let old_value = get_path(&old, path).unwrap();
+        // Spelled as a float and as an integer (`1`, as the committed definitions do).
         let spelled = def(&format!(
             r#"{{"run": {{"t_end": 5}}, "observe": {{"regimes": {{"saltation_height": {old_value}}}}}}}"#
         ));
+        let as_integer = def(&format!(
+            r#"{{"run": {{"t_end": 5}}, "observe": {{"regimes": {{"saltation_height": {}}}}}}}"#,
+            old_value.as_f64().unwrap() as i64
+        ));
         let unspelled = def(r#"{"run": {"t_end": 5}}"#);
         assert_eq!(fingerprint(&spelled), fingerprint(&unspelled));
+        assert_eq!(fingerprint(&as_integer), fingerprint(&unspelled));
         // The old value hashes as the frozen file, so the job's id is the one it had when
         // that value was the default; the new default is a difference, so a new id.
         let mut s = Scenario::default();

@@ -4,6 +4,8 @@
 use super::html::{self, esc, pm, Cell};
 use super::Page;
 use crate::analyze::regimes;
+use crate::define::continuation::Branch;
+use crate::define::expand::ensemble_label;
 use std::fmt::Write;
 
 impl Page<'_> {
@@ -19,9 +21,10 @@ impl Page<'_> {
             let lead = &e.regimes.lead_criterion;
             let _ = writeln!(
                 b,
-                "<h3>{}</h3>\n<p>Lead criterion: <code>{}</code> (<code>observe.regimes.criterion</code>), first row.</p>",
+                "<h3>{}</h3>\n<p>Lead criterion: <code>{}</code> (<code>observe.regimes.criterion</code>), first row. {}</p>",
                 esc(&e.label),
-                esc(if lead.is_empty() { "hop" } else { lead })
+                esc(if lead.is_empty() { "hop" } else { lead }),
+                self.saltation_height_note(&e.label)
             );
             let at = |u: f64, err: f64, share: &[f64], level: f64| {
                 if u.is_finite() {
@@ -66,6 +69,26 @@ impl Page<'_> {
                 "90 %, by number",
             ];
             b.push_str(&html::table("regimes", &header, &rows));
+        }
+    }
+
+    /// The height the ensemble's hops and flights had to rise to count as saltation, read
+    /// from its jobs' scenarios (a quoted onset needs it: docs/notes/onset-saltation-height.md).
+    fn saltation_height_note(&self, label: &str) -> String {
+        let label = Branch::strip(label);
+        let heights: Vec<f64> = self
+            .expanded
+            .jobs
+            .iter()
+            .filter(|j| ensemble_label(j.profile, &j.vary) == label)
+            .filter_map(|j| j.scenario.observe.regimes.map(|r| r.saltation_height))
+            .collect();
+        match heights.first() {
+            Some(&h) if heights.iter().all(|&x| x == h) => format!(
+                "Saltation: a hop (flight) rising more than <b>{h} mean diameters</b> above its take-off (the bed surface): <code>observe.regimes.saltation_height</code> = {h}."
+            ),
+            Some(_) => "Saltation height: varies between the ensemble's jobs (<code>observe.regimes.saltation_height</code>).".into(),
+            None => String::new(),
         }
     }
 }
