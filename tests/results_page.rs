@@ -43,77 +43,102 @@ const QUOTES: &[Quote] = &[
     Quote {
         sweep: "log",
         source: Source::Fit("log", "quadratic_shifted", "u_t"),
-        text: "1.2684 ± 0.0137",
+        text: "1.3268 ± 0.0150",
     },
     Quote {
         sweep: "log",
         source: Source::Fit("log", "power", "n"),
-        text: "1.329 ± 0.008",
+        text: "1.3187 ± 0.0075",
     },
     Quote {
         sweep: "log",
         source: Source::Fit("log", "power", "u_t"),
-        text: "1.246 ± 0.003",
+        text: "1.2483 ± 0.0033",
     },
     Quote {
         sweep: "parabolic",
         source: Source::Fit("parabolic", "cubic", "u_t"),
-        text: "0.0872 ± 0.0018",
+        text: "0.0940 ± 0.0015",
     },
     Quote {
         sweep: "log",
         source: Source::Flux("log", 3.0),
-        text: "33.11 ± 0.39",
+        text: "33.35 ± 0.26",
     },
     Quote {
         sweep: "log",
         source: Source::Flux("log", 5.0),
-        text: "91.74 ± 0.11",
+        text: "91.545 ± 0.099",
     },
     Quote {
         sweep: "log",
         source: Source::Flux("log", 20.0),
-        text: "1041.8 ± 0.7",
+        text: "1042.2 ± 0.5",
     },
     Quote {
         sweep: "log",
         source: Source::Hop("log", "onset"),
-        text: "2.599 ± 0.011",
+        text: "3.372 ± 0.090",
     },
     Quote {
         sweep: "log",
         source: Source::Hop("log", "all"),
-        text: "5.93 ± 0.04",
+        text: "7.996 ± 0.095",
     },
     Quote {
         sweep: "log",
         source: Source::Hop("log", "onset_n"),
-        text: "4.22 ± 0.09",
+        text: "5.16 ± 0.13",
     },
     Quote {
         sweep: "log",
         source: Source::Hop("log", "all_n"),
-        text: "13.24 ± 0.02",
+        text: "14.645 ± 0.021",
     },
     Quote {
         sweep: "parabolic",
         source: Source::Hop("parabolic", "onset"),
-        text: "0.279 ± 0.002",
+        text: "0.3456 ± 0.0063",
     },
     Quote {
         sweep: "parabolic",
         source: Source::Hop("parabolic", "all"),
-        text: "0.767 ± 0.005",
+        text: "0.8681 ± 0.0054",
     },
     Quote {
         sweep: "parabolic",
         source: Source::Hop("parabolic", "onset_n"),
-        text: "0.556 ± 0.009",
+        text: "0.6656 ± 0.0061",
     },
     Quote {
         sweep: "parabolic",
         source: Source::Hop("parabolic", "all_n"),
-        text: "1.777 ± 0.004",
+        text: "1.9056 ± 0.0034",
+    },
+    Quote {
+        sweep: "log",
+        source: Source::Fit("log", "quadratic_shifted", "u_t"),
+        text: "1.327 ± 0.015",
+    },
+    Quote {
+        sweep: "log",
+        source: Source::Flux("log", 1.5),
+        text: "2.89 ± 0.23",
+    },
+    Quote {
+        sweep: "log",
+        source: Source::Hop("log", "onset"),
+        text: "3.37 ± 0.09",
+    },
+    Quote {
+        sweep: "parabolic",
+        source: Source::Hop("parabolic", "onset"),
+        text: "0.346 ± 0.006",
+    },
+    Quote {
+        sweep: "parabolic",
+        source: Source::Hop("parabolic", "onset_n"),
+        text: "0.666 ± 0.006",
     },
     Quote {
         sweep: "log-base10",
@@ -287,17 +312,22 @@ const README_QUOTES: &[Quote] = &[
     Quote {
         sweep: "log",
         source: Source::Fit("log", "quadratic_shifted", "u_t"),
-        text: "1.268 ± 0.014",
+        text: "1.327 ± 0.015",
     },
     Quote {
         sweep: "log",
         source: Source::Hop("log", "onset"),
-        text: "2.60 ± 0.01",
+        text: "3.37 ± 0.09",
     },
     Quote {
         sweep: "parabolic",
         source: Source::Fit("parabolic", "cubic", "u_t"),
-        text: "0.087 ± 0.002",
+        text: "0.0940 ± 0.0015",
+    },
+    Quote {
+        sweep: "parabolic",
+        source: Source::Hop("parabolic", "onset"),
+        text: "0.346 ± 0.006",
     },
     Quote {
         sweep: "threshold",
