@@ -3,10 +3,11 @@
 //! file into an expanded definition.
 //!
 //! Owns what a definition may say. What it means is [`super::expand`]'s (jobs), whether
-//! it is consistent is [`super::validate`]'s, [`super::fit_ranges`]'s and
-//! [`super::bursts`]'s, and what identifies it is [`super::identity`]'s. Touches no file
+//! it is consistent is [`super::validate`]'s, [`super::fit_ranges`]'s,
+//! [`super::bursts`]'s and [`super::bed_age`]'s, and what identifies it is [`super::identity`]'s. Touches no file
 //! but the definition it is asked to read.
 
+use super::bed_age::BedAge;
 use super::bursts::BurstRule;
 use super::canonical::deep_merge;
 use super::continuation::Continuation;
@@ -78,6 +79,11 @@ pub struct SweepDef {
     /// it keep their fingerprint.
     #[serde(default, skip_serializing_if = "BurstRule::is_default")]
     pub bursts: BurstRule,
+    /// Optional windows of bed age q, segregation and packing are read over at
+    /// aggregation ([`super::bed_age`]; analysis only, no job parameter). Left out of the
+    /// serialised form when absent, so definitions without it keep their fingerprint.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bed_age: Option<BedAge>,
     /// Optional continuation: each seed's jobs form a chain over u*, each link starting
     /// from its predecessor's final bed ([`super::continuation`]). Left out of the
     /// serialised form when absent, so definitions without it keep their fingerprint.

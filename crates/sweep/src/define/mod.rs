@@ -7,6 +7,7 @@
 //! → [`crate::analyze`] (summary) → [`crate::figures`]. Nothing here touches a results
 //! directory or HDF5.
 
+pub mod bed_age;
 pub mod bursts;
 pub mod canonical;
 pub mod continuation;
@@ -18,6 +19,7 @@ pub mod identity;
 pub mod scenario;
 pub mod validate;
 
+pub use bed_age::BedAge;
 pub use bursts::BurstRule;
 pub use continuation::{Branch, Continuation};
 pub use expand::{ensemble_label, expand, parse, read_definition, Expanded, SweepJob};

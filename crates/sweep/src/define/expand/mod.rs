@@ -5,7 +5,7 @@
 //!
 //! Owns the order and the making of the job list; what a job is, the definition with its
 //! jobs and the ensemble labels are in `jobs.rs` (re-exported here). The checks it calls are
-//! [`super::validate`]'s and [`super::fit_ranges`]'s; ids, seeds and hashes are
+//! [`super::validate`]'s, [`super::fit_ranges`]'s and [`super::bed_age`]'s; ids, seeds and hashes are
 //! [`super::identity`]'s.
 
 mod jobs;
@@ -64,6 +64,7 @@ pub fn expand(def: SweepDef) -> Result<Expanded, DefError> {
     }
     check_unique(&jobs)?;
     check_fits(&def)?;
+    check_bed_age(&def, &jobs)?;
     let fingerprint = fingerprint(&def);
     Ok(Expanded {
         def,
@@ -267,6 +268,20 @@ pub fn read_definition(path: &std::path::Path) -> Result<Expanded, DefError> {
         path: path.to_path_buf(),
         error: Box::new(e),
     })
+}
+
+/// The `bed_age` windows, against the shortest job's run length (a window past a job's
+/// end would average nothing).
+fn check_bed_age(def: &SweepDef, jobs: &[SweepJob]) -> Result<(), DefError> {
+    let Some(b) = &def.bed_age else {
+        return Ok(());
+    };
+    let t_end = jobs
+        .iter()
+        .map(|j| j.scenario.run.t_end)
+        .fold(f64::INFINITY, f64::min);
+    b.check(t_end)
+        .map_err(|e| field_err(format!("bed_age.{}", e.field), e.reason))
 }
 
 /// Two jobs of one definition with the same id would share a job file.

@@ -327,6 +327,31 @@ fn a_burst_rule_enters_the_fingerprint_and_no_job_id() {
     assert!(err_of(&with(r#"{"q_flor": 1}"#)).contains("q_flor"));
 }
 
+#[test]
+fn bed_age_windows_enter_the_fingerprint_no_job_id_and_fit_the_run() {
+    let plain = parse(DEF).unwrap();
+    let with = |w: &str| DEF.replacen('{', &format!(r#"{{"bed_age": {{"windows": {w}}}, "#), 1);
+    let aged = parse(&with("[0, 40, 100]")).unwrap();
+    assert_ne!(aged.fingerprint, plain.fingerprint);
+    let ids = |e: &Expanded| e.jobs.iter().map(|j| j.id.clone()).collect::<Vec<_>>();
+    assert_eq!(
+        ids(&aged),
+        ids(&plain),
+        "bed-age windows are no job parameter"
+    );
+    // Absent, the section serialises to nothing: the fingerprint of before it existed.
+    let v = serde_json::to_value(&plain.def).unwrap();
+    assert!(v.get("bed_age").is_none(), "{v}");
+    // DEF runs the default 100 t0.
+    let msg = err_of(&with("[0, 40, 101]"));
+    assert!(
+        msg.contains("`bed_age.windows[2]`: 101: the last edge must be <= run.t_end (100, the shortest job's)"),
+        "{msg}"
+    );
+    assert!(err_of(&with("[0, 40]")).contains("`bed_age.windows`: 2 edges"));
+    assert!(err_of(&with("[0, -40, 100]")).contains("`bed_age.windows[1]`"));
+}
+
 const RANGED: &str = r#"{"name": "t", "seed": 7, "seeds": 1,
         "base": {"box": {"width": 6}},
         "fits": {"quadratic": {"u_star_max": 4}, "cubic": {"u_star_min": 1, "u_star_max": 5}},
