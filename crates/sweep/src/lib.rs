@@ -30,6 +30,7 @@ pub mod atomic;
 #[cfg(feature = "harness")]
 pub mod bench;
 pub mod cli;
+pub mod decay;
 pub mod define;
 #[cfg(feature = "harness")]
 pub mod diagnose;

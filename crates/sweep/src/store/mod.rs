@@ -43,11 +43,12 @@ pub(crate) use typed::{
 pub use validate::{object_path, objects, validate_layout};
 
 pub use job_file::{
-    read_job, read_job_bed, read_job_frames, read_job_regimes, read_job_seconds,
-    read_job_split_series, read_job_stop, validate_job, write_job, write_job_with_bed, JobMeta,
-    JobRecord, SplitSeries,
+    read_job, read_job_age_series, read_job_bed, read_job_frames, read_job_regimes,
+    read_job_seconds, read_job_split_series, read_job_stop, validate_job, write_job,
+    write_job_with_bed, AgeSeries, JobMeta, JobRecord, SplitSeries,
 };
 pub use summary::{
-    group_name, headline_col, read_summary, write_summary, EnsembleTable, FitRecord, HeadlineRow,
-    RegimesTable, SplitTable, StationarityTables, Summary, SummaryJobs,
+    group_name, headline_col, read_summary, write_summary, BedAgeFit, BedAgeTables, BedAgeWindow,
+    EnsembleTable, FitRecord, HeadlineRow, RegimesTable, SplitTable, StationarityTables, Summary,
+    SummaryJobs,
 };

@@ -267,6 +267,48 @@ pub(crate) fn summary() -> Summary {
         bursts: None,
         stationarity: None,
         thresholds: Vec::new(),
+        bed_age: Some(bed_age()),
+    }
+}
+
+/// Two windows of one u* and its three forms: fitted, fitted with an undetermined error,
+/// not fitted.
+fn bed_age() -> BedAgeTables {
+    let window = |lo: f64, hi: f64, q: f64| BedAgeWindow {
+        ensemble: "log;box.width=16".into(),
+        u_star: 2.0,
+        age_lo: lo,
+        age_hi: hi,
+        age_mean: 0.5 * (lo + hi),
+        n_seeds: 5,
+        n_moving: 4,
+        q_mean: q,
+        q_sem: 0.1,
+        segregation_mean: 0.7,
+        segregation_sem: f64::NAN,
+        phi_mean: 0.83,
+        phi_sem: 0.002,
+    };
+    let fit = |form: &str, values: Vec<f64>, stderr: Vec<f64>, note: &str| BedAgeFit {
+        ensemble: "log;box.width=16".into(),
+        u_star: 2.0,
+        form: form.into(),
+        chi2: if values.is_empty() { f64::NAN } else { 0.4 },
+        values,
+        stderr,
+        dof: 3,
+        n_points: 6,
+        preferred: form == "power",
+        note: note.into(),
+    };
+    BedAgeTables {
+        moving_q: 0.01,
+        windows: vec![window(0.0, 40.0, 12.0), window(40.0, 100.0, 11.6)],
+        fits: vec![
+            fit("exponential", Vec::new(), Vec::new(), "bed at rest"),
+            fit("power", vec![6.7, 0.15], vec![0.1, f64::NAN], ""),
+            fit("logarithmic", vec![5.8, 0.5], vec![0.3, 0.07], "a caveat"),
+        ],
     }
 }
 

@@ -3,7 +3,8 @@
 //!
 //! Owns the statistics (mean, standard error of the mean, transient mean, mean PDF) and
 //! which points go to the fitter. The least-squares fitting itself is [`crate::analyze::fit`],
-//! the bursts in q(t) [`crate::analyze::bursts`]; the file format is [`crate::store`].
+//! the bursts in q(t) [`crate::analyze::bursts`], the windows of bed age
+//! [`crate::analyze::bed_age`]; the file format is [`crate::store`].
 //!
 //! Standard error per u*: with n ≥ 2 seeds, the sample standard deviation of the seeds'
 //! saturated fluxes over √n (it includes the seed-to-seed spread, which the per-run batch
@@ -26,7 +27,7 @@ pub use fits::{fit_points, range_text};
 pub use table::{pdf_range_warning, table, PDF_OUTSIDE_WARN};
 
 use crate::analyze::fit::FitResult;
-use crate::analyze::{bursts, headline, movies, stationarity, thresholds};
+use crate::analyze::{bed_age, bursts, headline, movies, stationarity, thresholds};
 use crate::define::cost;
 use crate::define::{Expanded, FitRange, SweepJob};
 use crate::laws::Law;
@@ -78,6 +79,10 @@ pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
     let bursts = bursts::tables(&expanded.def.bursts, &records, &ensembles);
     let jobs = job_columns(&records);
     let stationarity = stationarity::tables(&records, &ensembles);
+    let bed_age = match &expanded.def.bed_age {
+        Some(def) => Some(bed_age::tables(dir, def, &records)?),
+        None => None,
+    };
     let summary = Summary {
         stationarity: Some(stationarity),
         thresholds: thresholds::rows(&jobs, expanded.def.bursts.q_floor),
@@ -89,6 +94,7 @@ pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
         ensembles,
         fits: fit_records,
         bursts: Some(bursts),
+        bed_age,
     };
     Ok(Aggregate {
         summary,

@@ -1,9 +1,10 @@
 //! The table `sweep aggregate` prints: per ensemble and u*, the statistics and the
-//! stationarity test, the regime splits, bursts and threshold lines, the fits; then the
+//! stationarity test, the regime splits, bursts and threshold lines, the windows of bed
+//! age, the fits; then the
 //! headline figures. It computes nothing: every number comes from the [`Aggregate`].
 
 use super::{range_text, Aggregate, FitAttempt};
-use crate::analyze::{bursts, regimes, stationarity};
+use crate::analyze::{bed_age, bursts, regimes, stationarity};
 use crate::define::Branch;
 use crate::store::{self, EnsembleTable, Summary};
 
@@ -81,6 +82,10 @@ pub fn table(agg: &Aggregate) -> String {
         out.push_str(&regimes_lines(e));
         out.push_str(&burst_line(&agg.summary, e));
         out.push_str(&threshold_line(&agg.summary, e));
+        out.push_str(&bed_age::table::lines(
+            agg.summary.bed_age.as_ref(),
+            &e.label,
+        ));
         out.push_str("fits (weighted by q_sem):\n");
         for a in agg.fits.iter().filter(|a| a.ensemble == e.label) {
             out.push_str(&fit_line(a));

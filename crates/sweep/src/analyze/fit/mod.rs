@@ -29,6 +29,7 @@ use crate::laws::Law;
 use problem::solve;
 use start::{starting_values, with_largest_root_as_threshold};
 use uncertainty::summarise;
+pub(crate) use uncertainty::unscaled_stderr;
 
 /// σ below this fraction of the largest |q| is raised to it (see the module doc).
 pub const SIGMA_FLOOR_REL: f64 = 1e-4;

@@ -42,33 +42,40 @@ pub(super) fn summarise(law: Law, data: &Data, values: Vec<f64>) -> Result<FitRe
     })
 }
 
-/// sqrt(diag((JᵀJ)⁻¹)) for the weighted Jacobian J, via the SVD of J with its columns
-/// scaled to unit norm: forming JᵀJ would square the condition number, and without the
-/// scaling parameters of very different sizes (a ~ 1e-3, n ~ 2) would look degenerate.
+/// [`unscaled_stderr`] for a law's fit, or why the data do not determine it.
 fn standard_errors(law: Law, jac: &DMatrix<f64>) -> Result<Vec<f64>, FitError> {
-    let scale: Vec<f64> = jac.column_iter().map(|c| c.norm()).collect();
-    let undetermined = || {
+    unscaled_stderr(jac).ok_or_else(|| {
         FitError::NoConvergence(format!(
             "{} law: the data do not determine all of {:?} at the optimum (singular JᵀWJ)",
             law.name(),
             law.param_names()
         ))
-    };
+    })
+}
+
+/// sqrt(diag((JᵀJ)⁻¹)) for the weighted Jacobian J (rows: points, columns: parameters),
+/// via the SVD of J with its columns scaled to unit norm: forming JᵀJ would square the
+/// condition number, and without the scaling parameters of very different sizes (a ~ 1e-3,
+/// n ~ 2) would look degenerate. `None`: the data do not determine every parameter (a
+/// column of zeros, or a singular value below [`RANK_TOL`] of the largest). Also the
+/// errors of the bed-age decay fits.
+pub(crate) fn unscaled_stderr(jac: &DMatrix<f64>) -> Option<Vec<f64>> {
+    let scale: Vec<f64> = jac.column_iter().map(|c| c.norm()).collect();
     if scale.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
-        return Err(undetermined());
+        return None;
     }
     let mut scaled = jac.clone();
     for (k, mut col) in scaled.column_iter_mut().enumerate() {
         col /= scale[k];
     }
     if !scaled.iter().all(|v| v.is_finite()) {
-        return Err(undetermined());
+        return None;
     }
     let svd = scaled.svd(false, true);
     let s = &svd.singular_values;
     let s_max = s.max();
-    if s.iter().any(|&v| v <= RANK_TOL * s_max) {
-        return Err(undetermined());
+    if s.len() < scale.len() || s.iter().any(|&v| v <= RANK_TOL * s_max) {
+        return None;
     }
     let v_t = svd.v_t.as_ref().expect("SVD was asked for V^T");
     // (JᵀJ)⁻¹ = D⁻¹ V S⁻² Vᵀ D⁻¹, and only its diagonal is needed.
@@ -78,5 +85,5 @@ fn standard_errors(law: Law, jac: &DMatrix<f64>) -> Result<Vec<f64>, FitError> {
             var.sqrt() / scale[k]
         })
         .collect();
-    Ok(stderr)
+    Some(stderr)
 }

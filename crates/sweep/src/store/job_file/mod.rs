@@ -16,8 +16,8 @@ pub mod write;
 
 pub(crate) use read::get_frames;
 pub use read::{
-    read_job, read_job_bed, read_job_frames, read_job_regimes, read_job_seconds,
-    read_job_split_series, read_job_stop, validate_job, SplitSeries,
+    read_job, read_job_age_series, read_job_bed, read_job_frames, read_job_regimes,
+    read_job_seconds, read_job_split_series, read_job_stop, validate_job, AgeSeries, SplitSeries,
 };
 pub(crate) use write::put_frames;
 pub use write::{write_job, write_job_with_bed};

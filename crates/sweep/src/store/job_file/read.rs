@@ -1,6 +1,7 @@
 //! Reading a job file: validation against the schema (or the legacy layout), what
 //! aggregation needs ([`read_job`]), and the single groups other commands read (the final
-//! bed, movie frames, a split's series, the stop record). Owns nothing of writing.
+//! bed, movie frames, a split's series, the stop record, the series the windows of bed age
+//! read). Owns nothing of writing.
 
 use super::{legacy, JobMeta, JobRecord};
 use crate::store::record_io::read_record;
@@ -155,6 +156,66 @@ fn steady_only(mut r: RegimeSeries) -> RegimeSeries {
         }
     }
     r
+}
+
+/// A job file's series by sample time that the windows of bed age read
+/// ([`crate::analyze::bed_age`]): q, the segregation index and the bed surface, each with
+/// its own sample instants, and the grains' area and the box width from the final bed.
+/// What a file lacks (an observer off, a file older than `final_state`) is empty or NaN.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct AgeSeries {
+    /// Sample instants of q (`flux/t`, t0).
+    pub t: Vec<f64>,
+    /// q per sample (`flux/q`).
+    pub q: Vec<f64>,
+    /// Sample instants of the segregation index (`segregation/t`).
+    pub segregation_t: Vec<f64>,
+    /// The segregation index per sample (`segregation/index`).
+    pub segregation: Vec<f64>,
+    /// Sample instants of the regimes (`regimes/t`).
+    pub bed_t: Vec<f64>,
+    /// The bed surface per sample (`regimes/bed_surface`, l0).
+    pub bed_surface: Vec<f64>,
+    /// Σ π r² over the grains of `final_state/radius` (NaN: no final bed).
+    pub grain_area: f64,
+    /// `final_state/width` (NaN: no final bed).
+    pub width: f64,
+}
+
+/// Reads what the windows of bed age need from a job file ([`AgeSeries`]), whichever
+/// layout it has.
+pub fn read_job_age_series(path: &Path) -> Result<AgeSeries, StoreError> {
+    let file = open_verified(path)?;
+    let read = || -> hdf5::Result<AgeSeries> {
+        let flux = file.group(s::FLUX.path)?;
+        let (segregation_t, segregation) = match file.group(s::SEGREGATION.path) {
+            Ok(g) => (
+                get_f64s(&g, &s::SEGREGATION_T)?,
+                get_f64s(&g, &s::SEGREGATION_INDEX)?,
+            ),
+            Err(_) => (Vec::new(), Vec::new()),
+        };
+        let regimes = read_regimes(&file)?;
+        let (grain_area, width) = match file.group(s::FINAL_STATE.path) {
+            Ok(g) if g.dataset(s::FINAL_STATE_RADIUS.name).is_ok() => {
+                let r = get_f64s(&g, &s::FINAL_STATE_RADIUS)?;
+                let area = std::f64::consts::PI * r.iter().map(|r| r * r).sum::<f64>();
+                (area, get_f64(&g, &s::FINAL_STATE_WIDTH)?)
+            }
+            _ => (f64::NAN, f64::NAN),
+        };
+        Ok(AgeSeries {
+            t: get_f64s(&flux, &s::FLUX_T)?,
+            q: get_f64s(&flux, &s::FLUX_Q)?,
+            segregation_t,
+            segregation,
+            bed_t: regimes.t,
+            bed_surface: regimes.bed_surface,
+            grain_area,
+            width,
+        })
+    };
+    read().map_err(h5(path))
 }
 
 /// Reads a job file's movie frames (`None`: the file has none, or they are empty).

@@ -138,6 +138,7 @@ pub const JOB_FILE: &[GroupSchema] = &[
     job::FINAL_STATE,
 ];
 
+pub mod bed_age;
 pub mod summary;
 
 /// Every group of `summary.h5`.
@@ -148,6 +149,8 @@ pub const SUMMARY_FILE: &[GroupSchema] = &[
     summary::FIT,
     summary::HEADLINE,
     summary::THRESHOLDS,
+    bed_age::BED_AGE,
+    bed_age::BED_AGE_FITS,
 ];
 
 /// Objects of `movies.h5`: the movie clips a report shows, copied from the job files

@@ -8,10 +8,11 @@
 //! tables); writing it is `write.rs`, reading it back (older layouts included) `read.rs`.
 //! The parts a summary may lack, each with its tables and their objects' writing and
 //! reading: the headline figures (`headline.rs`), the bursts (`bursts.rs`), the
-//! stationarity test (`stationarity.rs`) and a continuation sweep's thresholds
-//! (`thresholds.rs`). Every type is re-exported here, so `crate::store::summary::X` names
+//! stationarity test (`stationarity.rs`), a continuation sweep's thresholds
+//! (`thresholds.rs`) and the windows of bed age with their decay fits (`bed_age.rs`). Every type is re-exported here, so `crate::store::summary::X` names
 //! it wherever it lives.
 
+mod bed_age;
 mod bursts;
 mod headline;
 mod optional;
@@ -22,6 +23,7 @@ mod tests;
 mod thresholds;
 mod write;
 
+pub use bed_age::{BedAgeFit, BedAgeTables, BedAgeWindow};
 pub use bursts::{BurstJobs, BurstPoints, BurstTables};
 pub use headline::{headline_col, HeadlineRow};
 pub use read::read_summary;
@@ -293,6 +295,10 @@ pub struct Summary {
     /// The stationarity test of the jobs' steady parts ([`crate::analyze::stationarity`];
     /// `None`: aggregated before the test).
     pub stationarity: Option<StationarityTables>,
+    /// q, segregation and packing per window of bed age, and the decay forms fitted to
+    /// them ([`crate::analyze::bed_age`]; `None`: the definition has no `bed_age`, or
+    /// aggregated before it).
+    pub bed_age: Option<BedAgeTables>,
 }
 /// HDF5 group names may not contain `/`.
 pub fn group_name(label: &str) -> String {

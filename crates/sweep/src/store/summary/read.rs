@@ -1,6 +1,7 @@
 //! Reading summary.h5 back whole, after validating it against the schema; an object added
 //! after a summary was written reads as empty or NaN (the `opt_*` helpers).
 
+use super::bed_age::read_bed_age;
 use super::bursts::read_bursts;
 use super::headline::read_headline;
 use super::optional::{opt_f64, opt_f64s, opt_matrix};
@@ -82,6 +83,7 @@ fn read_contents(file: &File) -> hdf5::Result<Summary> {
         bursts: read_bursts(file, &groups)?,
         thresholds: read_thresholds(file)?,
         stationarity: read_stationarity(file, &groups)?,
+        bed_age: read_bed_age(file)?,
     })
 }
 

@@ -100,3 +100,31 @@ fn bursts_read_back_equal_and_a_summary_without_them_reads_as_none() {
     );
     assert_eq!(read_summary(&p).unwrap().bursts, None);
 }
+
+#[test]
+fn bed_age_tables_read_back_equal_and_a_summary_without_them_reads_as_none() {
+    let d = scratch("summary-bed-age");
+    let p = d.join("summary.h5");
+    let mut sm = summary();
+    let tables = sm
+        .bed_age
+        .clone()
+        .expect("the test summary has windows of bed age");
+    write_summary(&p, &sm).unwrap();
+    let back = read_summary(&p).unwrap().bed_age.unwrap();
+    // NaN is not equal to itself: compare through the dump.
+    assert_eq!(format!("{back:?}"), format!("{tables:?}"));
+    assert!(!back.fits[0].fitted() && back.fits[1].fitted());
+    assert_eq!(
+        back.fits[1].stderr.len(),
+        2,
+        "a NaN error is kept, the padding dropped"
+    );
+    // A definition without `bed_age` (and every summary aggregated before it): no groups.
+    sm.bed_age = None;
+    write_summary(&p, &sm).unwrap();
+    let f = hdf5::File::open(&p).unwrap();
+    assert!(f.group("bed_age").is_err() && f.group("bed_age_fits").is_err());
+    drop(f);
+    assert!(read_summary(&p).unwrap().bed_age.is_none());
+}

@@ -1,6 +1,7 @@
 //! Writing summary.h5: the root, the per-job columns, each ensemble, each fit, then the
 //! optional parts through their own modules, in one atomic write.
 
+use super::bed_age::write_bed_age;
 use super::bursts::{write_burst_jobs, write_burst_points, write_burst_rule};
 use super::headline::write_headline;
 use super::stationarity::{write_stationarity, write_stationarity_points};
@@ -75,6 +76,9 @@ fn write_contents(file: &File, sm: &Summary) -> hdf5::Result<()> {
         write_fit(&parent, f)?;
     }
     write_headline(file, &sm.headline)?;
+    if let Some(b) = &sm.bed_age {
+        write_bed_age(file, b)?;
+    }
     write_thresholds(file, &sm.thresholds)
 }
 fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<Group> {
