@@ -3,7 +3,7 @@
 //!
 //! Three layers: this module and its siblings say which figures there are and what goes
 //! into each (here the per-ensemble q(t), flux-law and PDF figures; [`regimes`],
-//! [`sensitivity`], [`bursts`], [`hysteresis`]); [`draw`] has the figure kinds (lines,
+//! [`sensitivity`], [`bursts`], [`hysteresis`], [`bed_age`]); [`draw`] has the figure kinds (lines,
 //! points, the flux law, dot panels), one module each; [`kit`] is the plotting kit they
 //! are drawn with (axes, scales, colours, legend, the one drawing path, SVG and PNG).
 //!
@@ -22,7 +22,9 @@
 //! [`sensitivity`]); and `bursts` (the burst rate and the burst flux, l0²/t0, against u*, every ensemble
 //! on one pair of panels; none where the summary has no burst tables or no intermittent
 //! job, [`bursts`]); and, for a continuation sweep, `hysteresis_<profile>` (both branches on one
-//! q(u*) axis with the two thresholds marked, [`hysteresis`]). `<ensemble>` is the
+//! q(u*) axis with the two thresholds marked, [`hysteresis`]); and, for a definition with
+//! `bed_age`, `bed_age_<ensemble>` (the window means of q by bed age per u*, with each
+//! u*'s preferred decay form, [`bed_age`]). `<ensemble>` is the
 //! label's file-name form, [`slug`] (`log`, `log_branch-up`, `log_fluid.kappa-0.921`).
 //!
 //! A summary that is missing, of an older layout, or stale (another definition, or not
@@ -30,6 +32,7 @@
 //! `sweep aggregate`. A directory without job files at all (the committed
 //! `results/NAME/`) is read from its summary alone, if that holds every job.
 
+pub mod bed_age;
 pub mod bursts;
 pub mod draw;
 mod grain_stress;
@@ -74,6 +77,7 @@ pub fn run(dir: &SweepDir) -> anyhow::Result<Vec<PathBuf>> {
     stems.extend(sensitivity::figures(&out, &summary.headline)?);
     stems.extend(bursts::figure(&out, &summary)?);
     stems.extend(hysteresis::figures(&out, &summary)?);
+    stems.extend(bed_age::figures(&out, &summary)?);
     Ok(stems)
 }
 

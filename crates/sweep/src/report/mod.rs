@@ -1,7 +1,8 @@
 //! `sweep report DIR`: one self-contained page, `DIR/report.html`, with everything a
 //! reader needs about a finished (or partly finished) sweep: the definition and its
 //! fingerprint, provenance (engine version, git commit), every job's state and wall time,
-//! the ensemble table, the regime splits' onsets, the bursts in q(t), every fitted law, every figure of
+//! the ensemble table, the regime splits' onsets, the bursts in q(t), the aging bed (where
+//! asked for), every fitted law, every figure of
 //! `sweep plot` inlined as SVG, and the movie clips of `movies.h5` as looping GIFs.
 //!
 //! Owns what the page says and in which order. Reads what the pipeline stored and
@@ -15,7 +16,8 @@
 //! Each section of the page is a module of its own, a method of `Page` in
 //! it: the overview and the reading of the model (`overview.rs`), the headline figures
 //! (`headline.rs`), the regime splits (`regimes.rs`), the bursts (`bursts.rs`), a
-//! continuation's thresholds (`continuation.rs`), the ensemble tables (`ensembles.rs`),
+//! continuation's thresholds (`continuation.rs`), the windows of bed age where the
+//! definition asks for them (`bed_age.rs`), the ensemble tables (`ensembles.rs`),
 //! the fitted laws (`fits.rs`), the movie clips (`movies.rs`), the figures (`plots.rs`),
 //! the jobs (`jobs.rs`) and the definition (`definition.rs`). This file gathers what the
 //! page shows, puts the sections in order and writes the page.
@@ -26,6 +28,7 @@
 
 pub mod html;
 
+mod bed_age;
 mod bursts;
 mod continuation;
 mod definition;
@@ -142,19 +145,26 @@ impl Page<'_> {
         if let Some(d) = &self.expanded.def.description {
             let _ = writeln!(b, "<p class=\"lead\">{}</p>", esc(d));
         }
-        b.push_str(
+        let bed_age = if self.summary.bed_age.is_some() {
+            "<a href=\"#bed-age\">Bed age</a>"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            b,
             "<nav><a href=\"#overview\">Overview</a><a href=\"#headline\">Headline</a>\
              <a href=\"#regimes\">Regimes</a><a href=\"#bursts\">Bursts</a>\
-             <a href=\"#continuation\">Continuation</a>\
+             <a href=\"#continuation\">Continuation</a>{bed_age}\
              <a href=\"#ensembles\">Ensembles</a><a href=\"#fits\">Fitted laws</a>\
              <a href=\"#movies\">Movies</a><a href=\"#figures\">Figures</a>\
-             <a href=\"#jobs\">Jobs</a><a href=\"#definition\">Definition</a></nav>\n",
+             <a href=\"#jobs\">Jobs</a><a href=\"#definition\">Definition</a></nav>"
         );
         self.overview(&mut b);
         self.headline(&mut b);
         self.regimes(&mut b);
         self.bursts(&mut b);
         self.continuation(&mut b);
+        self.bed_age(&mut b);
         self.ensembles(&mut b);
         self.fits(&mut b);
         self.movies(&mut b);

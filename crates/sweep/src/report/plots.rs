@@ -67,6 +67,7 @@ impl Page<'_> {
             .filter(|(stem, _)| !stem.starts_with(SENSITIVITY))
             .filter(|(stem, _)| stem != figures::bursts::STEM)
             .filter(|(stem, _)| !stem.starts_with(figures::hysteresis::PREFIX))
+            .filter(|(stem, _)| !stem.starts_with(figures::bed_age::PREFIX))
             .filter(|(stem, _)| {
                 !known.iter().any(|k| stem.starts_with(k))
                     || !self.summary.ensembles.iter().any(|e| {
