@@ -17,7 +17,9 @@ seeds move (mean q in the window above 0.01 l0^2/t0). Then the
 window means of q, at each window's mean age, are fitted by weighted least squares
 (weights 1/sem^2) with exponential q_inf + A exp(-t/T), power A t^-p and logarithmic
 a - b ln t (nonlinear parameters by a scan), with chi2 and dof. Reads only; needs python3
-with h5py and numpy. Used by docs/notes/bed-age.md.
+with h5py and numpy. Used by docs/notes/bed-age.md. For fresh runs alone, a definition's
+`bed_age` section makes `sweep aggregate` compute the same windows (docs/definitions.md);
+this script remains for continuations (CONT_DIR).
 """
 import glob
 import sys
