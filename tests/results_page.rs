@@ -29,6 +29,13 @@ enum Source {
     /// grid points that bracket one half, with the binomial errors of both shares carried
     /// through (docs/results.md, *The threshold*).
     HalfFlowing(&'static str, f64),
+    /// The window of bed age of `ensemble` at u* starting at the age given (`bed_age` of
+    /// summary.h5): the mean over the seeds of their window means of q, and its standard
+    /// error (docs/results.md, *The aging bed*).
+    BedAge(&'static str, f64, f64),
+    /// Parameter `param` of the decay form `form` fitted to the windows of `ensemble` at u*
+    /// (`bed_age_fits`).
+    BedAgeFit(&'static str, f64, &'static str, &'static str),
 }
 
 /// One figure of a page: the sweep, where it comes from, and the text quoted: `a ± b`, or
@@ -155,6 +162,76 @@ const QUOTES: &[Quote] = &[
         source: Source::Hop("log;fluid.y0=0.25", "onset"),
         text: "1.910 ± 0.052",
     },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAge("log", 1.35, 400.0),
+        text: "0.0032 ± 0.0032",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAge("log", 2.0, 0.0),
+        text: "12.01 ± 0.18",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAge("log", 2.0, 400.0),
+        text: "10.60 ± 0.70",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAge("parabolic", 0.15, 0.0),
+        text: "7.22 ± 0.28",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAge("parabolic", 0.15, 400.0),
+        text: "5.42 ± 0.11",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAge("parabolic", 0.2, 0.0),
+        text: "13.42 ± 0.24",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAge("parabolic", 0.2, 400.0),
+        text: "11.29 ± 0.74",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAgeFit("log", 1.35, "exponential", "q_inf"),
+        text: "-0.44 ± 0.67",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAgeFit("log", 2.0, "exponential", "q_inf"),
+        text: "10.56 ± 0.59",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAgeFit("log", 2.0, "exponential", "T"),
+        text: "113 ± 112",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAgeFit("parabolic", 0.1, "exponential", "q_inf"),
+        text: "-0.095 ± 0.052",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAgeFit("parabolic", 0.15, "exponential", "q_inf"),
+        text: "5.32 ± 0.17",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAgeFit("parabolic", 0.2, "exponential", "q_inf"),
+        text: "11.23 ± 0.63",
+    },
+    Quote {
+        sweep: "bed-age-500",
+        source: Source::BedAgeFit("parabolic", 0.2, "exponential", "T"),
+        text: "103 ± 79",
+    },
 ];
 
 fn value(s: &Summary, source: &Source) -> (f64, f64) {
@@ -200,6 +277,28 @@ fn value(s: &Summary, source: &Source) -> (f64, f64) {
             (t.u_star, t.u_star_err)
         }
         Source::HalfFlowing(label, level) => half_flowing(s, label, level),
+        Source::BedAge(label, u, lo) => {
+            let w = s
+                .bed_age
+                .iter()
+                .flat_map(|t| &t.windows)
+                .find(|w| w.ensemble == label && w.u_star == u && w.age_lo == lo)
+                .unwrap_or_else(|| panic!("{}: no window from {lo} of {label} {u}", s.sweep_name));
+            (w.q_mean, w.q_sem)
+        }
+        Source::BedAgeFit(label, u, form, param) => {
+            let f = s
+                .bed_age
+                .iter()
+                .flat_map(|t| &t.fits)
+                .find(|f| f.ensemble == label && f.u_star == u && f.form == form)
+                .unwrap_or_else(|| panic!("{}: no {form} fit of {label} {u}", s.sweep_name));
+            let names = sweep::decay::DecayForm::from_name(form)
+                .unwrap()
+                .param_names();
+            let k = names.iter().position(|p| *p == param).unwrap();
+            (f.values[k], f.stderr[k])
+        }
     }
 }
 
