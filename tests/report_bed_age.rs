@@ -1,7 +1,7 @@
 //! `sweep report DIR` for a definition with `bed_age`: `sweep aggregate` prints and stores
 //! the windows of bed age, `sweep plot` draws `bed_age_<e>`, and the report has a Bed age
-//! section with the figure, a row per window and a row per decay form (its absence without
-//! `bed_age` is checked in `tests/report.rs`).
+//! section with the figure, a row per window and a row per decay form; without `bed_age`,
+//! none of them.
 
 #[path = "support.rs"]
 mod support;
@@ -60,4 +60,35 @@ fn windows_of_bed_age_are_stored_drawn_and_reported_in_their_section() {
     }
     let fits = doc.select(&sel("table.bed-age-fits tbody tr")).count();
     assert_eq!(fits, t.fits.len());
+
+    // The section dropped from the definition (analysis only: `--extend` takes it, no job
+    // added): no tables in the summary, no section, link or figure in the report.
+    let plain = write(
+        &d,
+        "plain.json",
+        &tiny_def("aged", 3.0, &[1.0, 8.0], &[], 2),
+    );
+    ok(sweep()
+        .arg("prepare")
+        .arg(&plain)
+        .arg("--out")
+        .arg(&out)
+        .arg("--extend"));
+    ok(sweep().arg("aggregate").arg(&out));
+    let summary = sweep::store::read_summary(&out.join("summary.h5")).unwrap();
+    assert!(summary.bed_age.is_none());
+    std::fs::remove_dir_all(out.join("plots")).unwrap();
+    ok(sweep().arg("report").arg(&out));
+    let page = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let doc = Html::parse_document(&page);
+    assert_eq!(
+        doc.select(&sel("#bed-age, a[href=\"#bed-age\"]")).count(),
+        0
+    );
+    assert_eq!(
+        doc.select(&sel("table.bed-age, table.bed-age-fits"))
+            .count(),
+        0
+    );
+    assert!(!out.join("plots/bed_age_log.svg").exists());
 }
