@@ -280,6 +280,14 @@ fn the_report_holds_every_figure_and_fit_and_nothing_from_outside() {
     );
     assert!(!out.join("plots/bursts.svg").exists());
 
+    // A definition without `bed_age`: no Bed age section, link or figure.
+    assert_eq!(
+        doc.select(&sel("#bed-age, a[href=\"#bed-age\"]")).count(),
+        0
+    );
+    assert!(!svgs.iter().any(|s| s.starts_with("bed_age_")), "{svgs:?}");
+    assert!(summary.bed_age.is_none());
+
     browser_renders(&path, &d);
 }
 
