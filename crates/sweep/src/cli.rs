@@ -485,12 +485,20 @@ fn cmd_upgrade(a: &DirArgs) -> anyhow::Result<()> {
     let dir = SweepDir::new(&a.dir);
     let _held = lock::writer(&dir)?;
     let u = upgrade::run(&dir)?;
+    if let Some(old) = &u.fingerprint {
+        output::line(&format!(
+            "fingerprint {} -> {} (today's rule, same jobs)",
+            &old[..12.min(old.len())],
+            &sweep_dir::load(&dir)?.fingerprint[..12]
+        ));
+    }
     output::line(&format!(
-        "upgraded {}: {} checked against their laws' domains, {} flagged as no result; burst flux rederived for {} from their stored q(t); {} rewritten with their checksum",
+        "upgraded {}: {} checked against their laws' domains, {} flagged as no result; burst flux rederived for {} from their stored q(t); stress budget added to {}; {} rewritten with their checksum",
         dir.summary().display(),
         cost::count(u.fits.0, "fit"),
         u.fits.1,
         cost::count(u.burst_jobs, "job"),
+        cost::count(u.budgets, "ensemble"),
         cost::count(u.clips, "movie clip")
     ));
     Ok(())

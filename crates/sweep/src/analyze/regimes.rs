@@ -82,6 +82,9 @@ pub fn table(points: &[(f64, Vec<&JobRecord>)]) -> RegimesTable {
         t.top_hits_mean.push(stats::mean_finite(
             rs.iter().map(|r| r.regimes.top_hits_per_t0),
         ));
+        let (m, s) = mean_sem(rs, |r| (r.bed_surface_steady, f64::NAN));
+        t.bed_surface_mean.push(m);
+        t.bed_surface_sem.push(s);
     }
     t
 }

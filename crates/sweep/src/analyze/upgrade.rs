@@ -24,16 +24,25 @@
 //!   how many seeds the mean holds (at most one). The old `burst_flux_share*` columns are
 //!   not carried over.
 //!
+//! - **Stress budget** (`ensemble/<e>/stress_budget_*`), where the summary has none: from
+//!   the ensembles' stored τ_g and density profiles and the scenarios of `DIR/sweep.json`
+//!   ([`stress_budget::all`], as aggregation computes it).
+//!
+//! - **Fingerprint**, where only the fingerprint rule changed since the sweep ran: its
+//!   `sweep.json`'s definition, unedited, expands to the same jobs under another fingerprint
+//!   ([`sweep_dir::refingerprint`]), and the summary has the fingerprint `sweep.json` had.
+//!   Both files take the new one.
+//!
 //! - **Checksums**: the summary is rewritten, so it gains its `content_sha256`; so does
 //!   `DIR/movies.h5`, read and written back unchanged. A file written before checksums
 //!   cannot be verified, so its stamp vouches for what it holds now, not for its past.
 //!
 //! Upgrading an upgraded (or freshly aggregated) summary changes nothing.
 
-use crate::analyze::{aggregate, bursts, fit, headline};
+use crate::analyze::{aggregate, bursts, fit, headline, stress_budget};
 use crate::define::{BurstRule, FitRange};
 use crate::laws::Law;
-use crate::results::sweep_dir::SweepDir;
+use crate::results::sweep_dir::{self, SweepDir};
 use crate::store::summary::BurstTables;
 use crate::store::{self, EnsembleTable, FitRecord, Summary};
 use anyhow::{bail, Context};
@@ -48,13 +57,30 @@ pub struct Upgraded {
     pub burst_jobs: usize,
     /// Movie clips rewritten with their file's checksum (0: no `movies.h5`).
     pub clips: usize,
+    /// The fingerprint the summary and `sweep.json` had, where today's rule gives the
+    /// unedited definition another one with the same jobs ([`sweep_dir::refingerprint`]).
+    pub fingerprint: Option<String>,
+    /// Ensembles given the fixed profile's stress budget (0: the summary had it, or no
+    /// ensemble measured τ_g).
+    pub budgets: usize,
 }
 
 /// Upgrades `DIR/summary.h5` in place (atomically) and says what changed.
 pub fn run(dir: &SweepDir) -> anyhow::Result<Upgraded> {
     let path = dir.summary();
     let mut sm = store::read_summary(&path)?;
-    let mut done = upgrade(&mut sm).with_context(|| format!("upgrading {}", path.display()))?;
+    let mut done = Upgraded::default();
+    if let Some(new) = sweep_dir::refingerprint(dir, &sm.fingerprint)? {
+        done.fingerprint = Some(std::mem::replace(&mut sm.fingerprint, new));
+    }
+    let mut upgraded = upgrade(&mut sm).with_context(|| format!("upgrading {}", path.display()))?;
+    upgraded.fingerprint = done.fingerprint.take();
+    let mut done = upgraded;
+    if sm.stress_budget.is_empty() {
+        let expanded = sweep_dir::load(dir)?;
+        sm.stress_budget = stress_budget::all(&sm.ensembles, &expanded.jobs);
+        done.budgets = sm.stress_budget.iter().flatten().count();
+    }
     store::write_summary(&path, &sm).with_context(|| format!("writing {}", path.display()))?;
     let movies = dir.movies();
     if movies.exists() {

@@ -3,7 +3,7 @@
 //!
 //! Three layers: this module and its siblings say which figures there are and what goes
 //! into each (here the per-ensemble q(t), flux-law and PDF figures; [`regimes`],
-//! [`sensitivity`], [`bursts`], [`hysteresis`], [`bed_age`]); [`draw`] has the figure kinds (lines,
+//! [`sensitivity`], [`bursts`], [`stress_budget`], [`hysteresis`], [`bed_age`]); [`draw`] has the figure kinds (lines,
 //! points, the flux law, dot panels), one module each; [`kit`] is the plotting kit they
 //! are drawn with (axes, scales, colours, legend, the one drawing path, SVG and PNG).
 //!
@@ -21,7 +21,9 @@
 //! figure: threshold, b, n, q at the two reference u*, their ratio, the hop onsets,
 //! [`sensitivity`]); and `bursts` (the burst rate and the burst flux, l0²/t0, against u*, every ensemble
 //! on one pair of panels; none where the summary has no burst tables or no intermittent
-//! job, [`bursts`]); and, for a continuation sweep, `hysteresis_<profile>` (both branches on one
+//! job, [`bursts`]); `stress_budget` (the density ratio the fixed profile needs for the fluid
+//! to have the stress the grains above the bed take, against u*, beside each ensemble's own
+//! ratio; none where no ensemble measured τ_g and the densities, [`stress_budget`]); and, for a continuation sweep, `hysteresis_<profile>` (both branches on one
 //! q(u*) axis with the two thresholds marked, [`hysteresis`]); and, for a definition with
 //! `bed_age`, `bed_age_<ensemble>` (the window means of q by bed age per u*, with each
 //! u*'s preferred decay form, [`bed_age`]). `<ensemble>` is the
@@ -40,6 +42,7 @@ pub mod hysteresis;
 pub mod kit;
 pub mod regimes;
 pub mod sensitivity;
+pub mod stress_budget;
 
 use crate::analyze::aggregate;
 use crate::laws::Law;
@@ -76,6 +79,7 @@ pub fn run(dir: &SweepDir) -> anyhow::Result<Vec<PathBuf>> {
     }
     stems.extend(sensitivity::figures(&out, &summary.headline)?);
     stems.extend(bursts::figure(&out, &summary)?);
+    stems.extend(stress_budget::figure(&out, &summary)?);
     stems.extend(hysteresis::figures(&out, &summary)?);
     stems.extend(bed_age::figures(&out, &summary)?);
     Ok(stems)

@@ -1,7 +1,7 @@
 //! `sweep report DIR`: one self-contained page, `DIR/report.html`, with everything a
 //! reader needs about a finished (or partly finished) sweep: the definition and its
 //! fingerprint, provenance (engine version, git commit), every job's state and wall time,
-//! the ensemble table, the regime splits' onsets, the bursts in q(t), the aging bed (where
+//! the ensemble table, the regime splits' onsets, the fixed profile's stress budget, the bursts in q(t), the aging bed (where
 //! asked for), every fitted law, every figure of
 //! `sweep plot` inlined as SVG, and the movie clips of `movies.h5` as looping GIFs.
 //!
@@ -15,7 +15,7 @@
 //!
 //! Each section of the page is a module of its own, a method of `Page` in
 //! it: the overview and the reading of the model (`overview.rs`), the headline figures
-//! (`headline.rs`), the regime splits (`regimes.rs`), the bursts (`bursts.rs`), a
+//! (`headline.rs`), the regime splits (`regimes.rs`), the fixed profile's stress budget (`stress_budget.rs`), the bursts (`bursts.rs`), a
 //! continuation's thresholds (`continuation.rs`), the windows of bed age where the
 //! definition asks for them (`bed_age.rs`), the ensemble tables (`ensembles.rs`),
 //! the fitted laws (`fits.rs`), the movie clips (`movies.rs`), the figures (`plots.rs`),
@@ -40,6 +40,7 @@ mod movies;
 mod overview;
 mod plots;
 mod regimes;
+mod stress_budget;
 #[cfg(test)]
 mod tests;
 
@@ -153,7 +154,7 @@ impl Page<'_> {
         let _ = writeln!(
             b,
             "<nav><a href=\"#overview\">Overview</a><a href=\"#headline\">Headline</a>\
-             <a href=\"#regimes\">Regimes</a><a href=\"#bursts\">Bursts</a>\
+             <a href=\"#regimes\">Regimes</a><a href=\"#stress-budget\">Stress budget</a><a href=\"#bursts\">Bursts</a>\
              <a href=\"#continuation\">Continuation</a>{bed_age}\
              <a href=\"#ensembles\">Ensembles</a><a href=\"#fits\">Fitted laws</a>\
              <a href=\"#movies\">Movies</a><a href=\"#figures\">Figures</a>\
@@ -162,6 +163,7 @@ impl Page<'_> {
         self.overview(&mut b);
         self.headline(&mut b);
         self.regimes(&mut b);
+        self.stress_budget(&mut b);
         self.bursts(&mut b);
         self.continuation(&mut b);
         self.bed_age(&mut b);

@@ -315,6 +315,33 @@ pub fn load(dir: &SweepDir) -> Result<Expanded, SweepDirError> {
     Ok(expanded)
 }
 
+/// Brings `DIR/sweep.json` to today's fingerprint rule where only the rule changed: its
+/// stored definition, unedited, expands to exactly its stored jobs (ids and parameter
+/// hashes) but to another fingerprint (a canonical form fixed since, such as a moved
+/// default spelled `1` against `1.0`), and the stored fingerprint is `expected` (that of
+/// the results that describe it). Rewrites the file with the new fingerprint and returns
+/// it; `None` where nothing differs or the stored fingerprint is not `expected`. Any other
+/// mismatch is [`load`]'s error: the jobs themselves are stale.
+pub fn refingerprint(dir: &SweepDir, expected: &str) -> Result<Option<String>, SweepDirError> {
+    let Some(stored) = read_stored(dir)? else {
+        return load(dir).map(|_| None);
+    };
+    let path = dir.sweep_json();
+    let expanded = define::expand(stored.definition.clone())
+        .map_err(|e| SweepDirError::Definition(e, path.clone()))?;
+    let same_jobs = expanded.jobs.len() == stored.jobs.len()
+        && expanded
+            .jobs
+            .iter()
+            .zip(&stored.jobs)
+            .all(|(a, b)| a.id == b.id && a.params_hash == b.params_hash);
+    if !same_jobs || expanded.fingerprint == stored.fingerprint || stored.fingerprint != expected {
+        return load(dir).map(|_| None);
+    }
+    write_stored(dir, &expanded)?;
+    Ok(Some(expanded.fingerprint))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -242,6 +242,8 @@ pub(crate) fn summary() -> Summary {
                 segregation_mean: vec![0.3, 0.9],
                 segregation_sem: vec![0.05, 0.07],
                 top_hits_mean: vec![0.0, 0.25],
+                bed_surface_mean: vec![3.1, 3.3],
+                bed_surface_sem: vec![0.01, 0.02],
             },
         }],
         fits: vec![FitRecord {
@@ -268,6 +270,14 @@ pub(crate) fn summary() -> Summary {
         stationarity: None,
         thresholds: Vec::new(),
         bed_age: Some(bed_age()),
+        stress_budget: vec![Some(summary::StressBudgetPoints {
+            density_ratio: 0.168,
+            tau_g_bed: vec![1.5, 9.0],
+            tau_g_bed_sem: vec![0.1, 0.4],
+            ratio_needed: vec![0.37, 0.11],
+            share: vec![2.2, 0.65],
+            y_spent: vec![3.5, f64::NAN],
+        })],
     }
 }
 

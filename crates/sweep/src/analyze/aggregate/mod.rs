@@ -27,7 +27,7 @@ pub use fits::{fit_points, range_text};
 pub use table::{pdf_range_warning, table, PDF_OUTSIDE_WARN};
 
 use crate::analyze::fit::FitResult;
-use crate::analyze::{bed_age, bursts, headline, movies, stationarity, thresholds};
+use crate::analyze::{bed_age, bursts, headline, movies, stationarity, stress_budget, thresholds};
 use crate::define::cost;
 use crate::define::{Expanded, FitRange, SweepJob};
 use crate::laws::Law;
@@ -83,7 +83,9 @@ pub fn compute(dir: &SweepDir) -> anyhow::Result<Aggregate> {
         Some(def) => Some(bed_age::tables(dir, def, &records)?),
         None => None,
     };
+    let stress_budget = stress_budget::all(&ensembles, &expanded.jobs);
     let summary = Summary {
+        stress_budget,
         stationarity: Some(stationarity),
         thresholds: thresholds::rows(&jobs, expanded.def.bursts.q_floor),
         headline: headline::rows(&ensembles, &fit_records),

@@ -98,4 +98,7 @@ pub struct JobRecord {
     pub segregation_index_sat_stderr: f64,
     /// The grain-borne shear stress profile (group `grain_stress`; `None`: not measured).
     pub grain_stress: Option<GrainStress>,
+    /// Mean bed surface y_s over the steady part's samples (`regimes/bed_surface` at
+    /// t ≥ the transient length, l0; NaN: regimes off or no steady sample).
+    pub bed_surface_steady: f64,
 }

@@ -138,6 +138,20 @@ fn read_regimes(file: &File) -> hdf5::Result<RegimeSeries> {
     Ok(r)
 }
 
+/// Mean of the samples `v` taken at `t` ≥ `start` (NaN: none, or `start` NaN).
+fn steady_mean(t: &[f64], v: &[f64], start: f64) -> f64 {
+    let kept: Vec<f64> = t
+        .iter()
+        .zip(v)
+        .filter(|(t, _)| **t >= start)
+        .map(|(_, v)| *v)
+        .collect();
+    if kept.is_empty() {
+        return f64::NAN;
+    }
+    kept.iter().sum::<f64>() / kept.len() as f64
+}
+
 /// `r` without its per-sample series: what aggregation keeps of every job.
 fn steady_only(mut r: RegimeSeries) -> RegimeSeries {
     r.t = Vec::new();
@@ -362,8 +376,11 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
             Ok(_) => Some(read_record(&file, &s::GRAIN_STRESS)?),
             Err(_) => None,
         };
+        let regimes = read_regimes(&file)?;
+        let transient_length = get_f64(&steady, &s::STEADY_TRANSIENT_LENGTH)?;
         Ok(JobRecord {
-            regimes: steady_only(read_regimes(&file)?),
+            bed_surface_steady: steady_mean(&regimes.t, &regimes.bed_surface, transient_length),
+            regimes: steady_only(regimes),
             profile_y_edges: get_f64s(&profiles, &s::PROFILES_Y_EDGES)?,
             pdf_height_edges: get_f64s(&pdf, &s::PDF_HEIGHT_EDGES)?,
             segregation_index_sat: get_f64(&segregation, &s::SEGREGATION_INDEX_SAT)?,
@@ -372,7 +389,7 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
             meta,
             q_sat: get_f64(&steady, &s::STEADY_Q_SAT)?,
             q_sat_stderr: get_f64(&steady, &s::STEADY_Q_SAT_STDERR)?,
-            transient_length: get_f64(&steady, &s::STEADY_TRANSIENT_LENGTH)?,
+            transient_length,
             stop: read_stop(&file)?,
             stationarity: read_stationarity(&file)?,
             flux: read_record(&file, &s::FLUX)?,

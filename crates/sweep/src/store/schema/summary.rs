@@ -201,6 +201,10 @@ pub const ENS_SEGREGATION_MEAN: Object = req("segregation_mean", F64s);
 pub const ENS_SEGREGATION_SEM: Object = req("segregation_sem", F64s);
 /// Mean steady top-wall hits per t0 over seeds.
 pub const ENS_TOP_HITS_MEAN: Object = req("top_hits_mean", F64s);
+/// Mean over seeds of the steady bed surface y_s (l0; empty: aggregated before it).
+pub const ENS_BED_SURFACE_MEAN: Object = opt("bed_surface_mean", F64s);
+/// Its standard error over seeds.
+pub const ENS_BED_SURFACE_SEM: Object = opt("bed_surface_sem", F64s);
 /// u* where q_saltation first equals q_creep (interpolated; NaN: not reached).
 pub const ENS_SALTATION_ONSET_U_STAR: Object = req("saltation_onset_u_star", F64);
 /// Its standard error from the seeds' own crossings (NaN: fewer than two).
@@ -339,6 +343,21 @@ pub const ENS_N_STEADY: Object = opt("n_steady", U64s);
 pub const ENS_STATIONARITY_Z_COMBINED: Object = opt("stationarity_z_combined", F64s);
 /// Mean over the seeds of the per-run error of q_sat from τ_int (`jobs/q_sat_err_iat`).
 pub const ENS_Q_ERR_IAT_MEAN: Object = opt("q_err_iat_mean", F64s);
+// The fixed profile's stress budget at the bed (crate::analyze::stress_budget), per u*.
+/// ρ_f/ρ_p of the ensemble's scenario, the ratio `stress_budget_share` is at.
+pub const ENS_STRESS_BUDGET_DENSITY_RATIO: Object = opt("stress_budget_density_ratio", F64);
+/// τ_g(y_s), the grain-borne stress at the mean steady bed surface `bed_surface_mean`
+/// (l0/t0², unit mass).
+pub const ENS_STRESS_BUDGET_TAU_G: Object = opt("stress_budget_tau_g", F64s);
+/// Its standard error over the seeds.
+pub const ENS_STRESS_BUDGET_TAU_G_SEM: Object = opt("stress_budget_tau_g_sem", F64s);
+/// τ_g(y_s) / (ρ_p τ̂(y_s)): the least ρ_f/ρ_p at which the fluid has that stress.
+pub const ENS_STRESS_BUDGET_RATIO_NEEDED: Object = opt("stress_budget_ratio_needed", F64s);
+/// τ_g(y_s) / τ(y_s) at `stress_budget_density_ratio`.
+pub const ENS_STRESS_BUDGET_SHARE: Object = opt("stress_budget_share", F64s);
+/// The highest height where τ_g reaches τ at that ratio (l0; NaN: nowhere): below it the
+/// fixed profile hands the grains more than the fluid has.
+pub const ENS_STRESS_BUDGET_Y_SPENT: Object = opt("stress_budget_y_spent", F64s);
 /// The objects of one flux split in `ensemble/<e>` (datasets, then attributes).
 #[derive(Debug, Clone, Copy)]
 pub struct SplitNames {
@@ -460,6 +479,8 @@ pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         ENS_SEGREGATION_MEAN,
         ENS_SEGREGATION_SEM,
         ENS_TOP_HITS_MEAN,
+        ENS_BED_SURFACE_MEAN,
+        ENS_BED_SURFACE_SEM,
         ENS_HOP_Q_CREEP_MEAN,
         ENS_HOP_Q_CREEP_SEM,
         ENS_HOP_Q_SALTATION_MEAN,
@@ -498,6 +519,11 @@ pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         ENS_N_STEADY,
         ENS_STATIONARITY_Z_COMBINED,
         ENS_Q_ERR_IAT_MEAN,
+        ENS_STRESS_BUDGET_TAU_G,
+        ENS_STRESS_BUDGET_TAU_G_SEM,
+        ENS_STRESS_BUDGET_RATIO_NEEDED,
+        ENS_STRESS_BUDGET_SHARE,
+        ENS_STRESS_BUDGET_Y_SPENT,
     ],
     attrs: &[
         ENS_SALTATION_ONSET_U_STAR,
@@ -525,6 +551,7 @@ pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         ENS_PDF_ALL_BY_NUMBER_U_STAR,
         ENS_PDF_ALL_BY_NUMBER_U_STAR_ERR,
         ENS_REGIME_CRITERION,
+        ENS_STRESS_BUDGET_DENSITY_RATIO,
     ],
 };
 

@@ -18,6 +18,7 @@ mod headline;
 mod optional;
 mod read;
 mod stationarity;
+mod stress_budget;
 #[cfg(test)]
 mod tests;
 mod thresholds;
@@ -28,6 +29,7 @@ pub use bursts::{BurstJobs, BurstPoints, BurstTables};
 pub use headline::{headline_col, HeadlineRow};
 pub use read::read_summary;
 pub use stationarity::{StationarityJobs, StationarityPoints, StationarityTables};
+pub use stress_budget::StressBudgetPoints;
 pub use thresholds::ThresholdRow;
 pub use write::write_summary;
 
@@ -101,7 +103,7 @@ impl FluxSeriesTable {
 }
 
 /// One ensemble (`ensemble/<e>`): per u*, statistics over seeds.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct EnsembleTable {
     /// Group name: the profile, plus `vary` values if any.
     pub label: String,
@@ -164,6 +166,10 @@ pub struct RegimesTable {
     pub segregation_sem: Vec<f64>,
     /// Mean steady top-wall hits per t0.
     pub top_hits_mean: Vec<f64>,
+    /// Mean over seeds of the steady bed surface y_s (l0; empty: aggregated before it).
+    pub bed_surface_mean: Vec<f64>,
+    /// Its standard error over seeds.
+    pub bed_surface_sem: Vec<f64>,
 }
 
 impl RegimesTable {
@@ -299,6 +305,10 @@ pub struct Summary {
     /// them ([`crate::analyze::bed_age`]; `None`: the definition has no `bed_age`, or
     /// aggregated before it).
     pub bed_age: Option<BedAgeTables>,
+    /// The fixed profile's stress budget at the bed, per ensemble in the order of
+    /// [`Self::ensembles`] ([`crate::analyze::stress_budget`]; `None` for an ensemble without
+    /// τ_g or densities; empty: aggregated before the budget).
+    pub stress_budget: Vec<Option<StressBudgetPoints>>,
 }
 /// HDF5 group names may not contain `/`.
 pub fn group_name(label: &str) -> String {

@@ -6,10 +6,11 @@ use super::bursts::read_bursts;
 use super::headline::read_headline;
 use super::optional::{opt_f64, opt_f64s, opt_matrix};
 use super::stationarity::read_stationarity;
+use super::stress_budget::read_stress_budget;
 use super::thresholds::read_thresholds;
 use super::{
-    group_name, EnsembleTable, FitRecord, FluxSeriesTable, RegimesTable, SplitTable, Summary,
-    SummaryJobs,
+    group_name, EnsembleTable, FitRecord, FluxSeriesTable, RegimesTable, SplitTable,
+    StressBudgetPoints, Summary, SummaryJobs,
 };
 use crate::store::schema::{self, summary as s};
 use crate::store::{
@@ -84,6 +85,7 @@ fn read_contents(file: &File) -> hdf5::Result<Summary> {
         thresholds: read_thresholds(file)?,
         stationarity: read_stationarity(file, &groups)?,
         bed_age: read_bed_age(file)?,
+        stress_budget: read_budgets(&groups)?,
     })
 }
 
@@ -132,6 +134,8 @@ fn read_ensemble(g: &Group, label: &str) -> hdf5::Result<EnsembleTable> {
             segregation_mean: get_f64s(g, &s::ENS_SEGREGATION_MEAN)?,
             segregation_sem: get_f64s(g, &s::ENS_SEGREGATION_SEM)?,
             top_hits_mean: get_f64s(g, &s::ENS_TOP_HITS_MEAN)?,
+            bed_surface_mean: opt_f64s(g, &s::ENS_BED_SURFACE_MEAN)?,
+            bed_surface_sem: opt_f64s(g, &s::ENS_BED_SURFACE_SEM)?,
         },
     })
 }
@@ -190,4 +194,17 @@ fn read_splits(g: &Group) -> hdf5::Result<[SplitTable; 3]> {
         *t = read_split(g, s::split_names(c))?;
     }
     Ok(out)
+}
+
+/// Every ensemble's stress budget; empty where the summary predates the budget (no
+/// ensemble has one).
+fn read_budgets(groups: &[Group]) -> hdf5::Result<Vec<Option<StressBudgetPoints>>> {
+    let budgets = groups
+        .iter()
+        .map(read_stress_budget)
+        .collect::<hdf5::Result<Vec<_>>>()?;
+    if budgets.iter().all(Option::is_none) {
+        return Ok(Vec::new());
+    }
+    Ok(budgets)
 }

@@ -5,6 +5,7 @@ use super::bed_age::write_bed_age;
 use super::bursts::{write_burst_jobs, write_burst_points, write_burst_rule};
 use super::headline::write_headline;
 use super::stationarity::{write_stationarity, write_stationarity_points};
+use super::stress_budget::write_stress_budget;
 use super::thresholds::write_thresholds;
 use super::{group_name, EnsembleTable, FitRecord, SplitTable, Summary};
 use crate::atomic;
@@ -66,6 +67,9 @@ fn write_contents(file: &File, sm: &Summary) -> hdf5::Result<()> {
         if let Some(st) = stationarity {
             write_stationarity_points(&g, &st.ensembles[i])?;
         }
+        if let Some(Some(p)) = sm.stress_budget.get(i) {
+            write_stress_budget(&g, p)?;
+        }
     }
     let fits = new_group(file, s::FITS_PARENT)?;
     for f in &sm.fits {
@@ -107,6 +111,10 @@ fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<Group> {
     put_f64s(&g, &s::ENS_SEGREGATION_MEAN, &r.segregation_mean)?;
     put_f64s(&g, &s::ENS_SEGREGATION_SEM, &r.segregation_sem)?;
     put_f64s(&g, &s::ENS_TOP_HITS_MEAN, &r.top_hits_mean)?;
+    if !r.bed_surface_mean.is_empty() {
+        put_f64s(&g, &s::ENS_BED_SURFACE_MEAN, &r.bed_surface_mean)?;
+        put_f64s(&g, &s::ENS_BED_SURFACE_SEM, &r.bed_surface_sem)?;
+    }
     for c in SplitCriterion::ALL {
         write_split(&g, r.split(c), s::split_names(c))?;
     }
