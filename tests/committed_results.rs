@@ -15,12 +15,14 @@ use sweep::store;
 
 /// The sweeps whose results are committed. A sweep joins this list when its full run is
 /// committed (the `.gitignore` lets exactly these files through).
-const COMMITTED: [&str; 9] = [
+const COMMITTED: [&str; 11] = [
     "bed-age-500",
     "hysteresis-log",
     "hysteresis-parabolic",
     "log",
     "log-base10",
+    "onset-saltation-height",
+    "onset-saltation-height-base10",
     "parabolic",
     "sensitivity-log",
     "threshold",
@@ -301,7 +303,11 @@ const COST_TABLE_SWEEPS: [&str; 5] = [
 
 /// The other committed sweeps and why the forecast is not held to them (each checked
 /// below against their jobs: none ran the standard scene under the preset as it is now).
-const NOT_COST_SWEEPS: [(&str, &str); 6] = [
+const NOT_COST_SWEEPS: [(&str, &str); 7] = [
+    (
+        "onset-saltation-height-base10",
+        "the base-10 reading (κ, C_D ρ_f/ρ_p)",
+    ),
     (
         "wide",
         "the velocity floor 0.03 of the preset before 2026-12-23 (and a 128-wide box)",
@@ -331,10 +337,16 @@ const NOT_COST_SWEEPS: [(&str, &str); 6] = [
 /// Committed sweeps of the standard scene under the preset whose wall times do not measure
 /// the job: they ran at low priority beside builds and tests, so their seconds are the
 /// machine's load (each checked below to be the standard scene, or it would say why not).
-const TIMED_UNDER_LOAD: [(&str, &str); 1] = [(
-    "bed-age-500",
-    "ran at nice 19 beside two sessions' builds and tests: 4.5x the projected job time",
-)];
+const TIMED_UNDER_LOAD: [(&str, &str); 2] = [
+    (
+        "bed-age-500",
+        "ran at nice 19 beside two sessions' builds and tests: 4.5x the projected job time",
+    ),
+    (
+        "onset-saltation-height",
+        "ran beside two helpers' builds on the same 2 cores: 16 min 58 s wall and 33 min 50 s of job time for 11 min 9 s of CPU",
+    ),
+];
 
 /// The scenarios of `results/NAME/sweep.json` by job id.
 fn stored_scenarios(name: &str) -> std::collections::BTreeMap<String, sediment_core::Scenario> {
