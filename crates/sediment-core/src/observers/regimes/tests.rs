@@ -25,8 +25,15 @@ fn instant_vx(grains: &GrainSet) -> Vec<f64> {
     grains.grains.iter().map(|g| g.vx).collect()
 }
 
+/// The observer at a saltation height of 1 mean diameter, the geometry these trajectories
+/// were made for (the default moved to 2 d; the level is a parameter, its value not what is
+/// tested here).
 fn observer() -> RegimesAccumulator {
-    RegimesAccumulator::new(RegimesConfig::default(), 4.0, 4.0, G, 0.01, None)
+    let cfg = RegimesConfig {
+        saltation_height: 1.0,
+        ..RegimesConfig::default()
+    };
+    RegimesAccumulator::new(cfg, 4.0, 4.0, G, 0.01, None)
 }
 
 /// Runs the made trajectory of the last grain: samples every 0.1 t0 up to `t_end` with
