@@ -468,7 +468,9 @@ pub use observers::{
     displacement, frames, grain_stress, hops, observe, record, regimes, segregation, split,
     stationarity, steady, stopping, surface, velocity_pdf,
 };
-pub use physics::{bed, cells, collision, drag, event, event_queue, flight, fluid, grain, roots};
+pub use physics::{
+    bed, cells, collision, drag, event, event_queue, flight, fluid, fluid_column, grain, roots,
+};
 
 pub use event::Contact;
 pub use frames::FrameClass;

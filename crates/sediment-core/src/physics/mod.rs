@@ -14,5 +14,6 @@ pub mod event;
 pub mod event_queue;
 pub mod flight;
 pub mod fluid;
+pub mod fluid_column;
 pub mod grain;
 pub mod roots;

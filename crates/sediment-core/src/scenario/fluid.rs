@@ -1,6 +1,9 @@
 //! The `fluid` section: the velocity profile, u*, y0 and κ, their defaults and ranges. The
-//! profile's formula is [`crate::fluid`]'s; the drag it exerts is the `drag` section's.
+//! profile's formula is [`crate::fluid`]'s; the drag it exerts is the `drag` section's. The
+//! optional feedback of the grains on the fluid is its subsection `fluid.feedback`
+//! (`feedback.rs`).
 
+use super::feedback::Feedback;
 use super::{err, non_negative, positive, ScenarioError};
 use serde::{Deserialize, Serialize};
 
@@ -16,6 +19,11 @@ pub struct Fluid {
     pub y0: f64,
     /// von Kármán constant κ > 0 (log profile only).
     pub kappa: f64,
+    /// Fluid feedback (two-way coupling): absent, the profile is fixed (the source's model);
+    /// present, the grains' drag slows it ([`Feedback`]). Absent serialises as absent, so a
+    /// scenario without it reads and hashes as before the section existed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feedback: Option<Feedback>,
 }
 
 /// Velocity profiles of docs/model.md.
@@ -53,6 +61,7 @@ impl Default for Fluid {
             u_star: 10.0,
             y0: 0.5,
             kappa: 0.4,
+            feedback: None,
         }
     }
 }
@@ -60,7 +69,8 @@ impl Default for Fluid {
 /// The fastest fluid a scenario may ask for: the profile's speed at the surface, in l0/t0.
 /// Far beyond any studied scene (log u* = 30 gives 260, parabolic u* = 5 gives 600 in the
 /// standard box), it keeps every grain speed, energy and event time finite: u* = 1e308
-/// would otherwise run until a grain's velocity overflows.
+/// would otherwise run until a grain's velocity overflows. With fluid feedback on the profile
+/// never exceeds the fixed one (the fluid's stress stays within [0, τ]), so the bound holds.
 pub const MAX_SURFACE_SPEED: f64 = 1e4;
 
 impl Fluid {

@@ -5,8 +5,8 @@
 //! build the initial state (see [`crate::bed`]) nor interpret the parameters.
 //!
 //! One file per section with its types, defaults and validation: `domain.rs` (the `box`
-//! section), `grains.rs`, `collision.rs`, `fluid.rs`, `drag.rs`, `run.rs`, `stop.rs`,
-//! `observe.rs`, `steady.rs`, `sleep.rs`. Here: the scenario itself, the error type, the
+//! section), `grains.rs`, `collision.rs`, `fluid.rs`, `feedback.rs` (`fluid.feedback`),
+//! `drag.rs`, `run.rs`, `stop.rs`, `observe.rs`, `steady.rs`, `sleep.rs`. Here: the scenario itself, the error type, the
 //! checks that relate two sections (the box holds the grains, y0 lies in the box) and the
 //! range checks every section shares.
 //!
@@ -20,6 +20,7 @@ use thiserror::Error;
 mod collision;
 mod domain;
 mod drag;
+mod feedback;
 mod fluid;
 mod grains;
 mod observe;
@@ -32,6 +33,9 @@ pub use domain::Domain;
 pub use drag::{
     CdModelChoice, DragConfig, DragLaw, DragLawChoice, KickScheme, DEFAULT_CD_MODEL,
     DEFAULT_DENSITY_RATIO, DEFAULT_VISCOSITY,
+};
+pub use feedback::{
+    Feedback, CD_RANGE, DEFAULT_RESOLUTION, DEFAULT_RESPONSE_TIME, MAX_CELLS, MIN_RESPONSE_KICKS,
 };
 pub use fluid::MAX_SURFACE_SPEED;
 pub use fluid::{Fluid, Profile};
@@ -152,6 +156,7 @@ impl Scenario {
         self.collision.validate()?;
         self.fluid.validate(d.height)?;
         self.validate_drag()?;
+        self.validate_feedback()?;
         self.run.validate()?;
         self.validate_work()?;
         self.validate_stop()?;

@@ -1,11 +1,15 @@
 //! Checkpoints: the whole state at a sync point, and restoring it.
 //!
 //! Part of [`super`]. A checkpoint is the `State` alone (grains with their clocks and TC
-//! stamps, RNG, schedule indices, observers, counters, momentum ledger); the scratch (queue,
-//! cells, event counters) is rebuilt on restore exactly as every sync point rebuilds it, so
-//! a resumed run is bit-identical to one that never stopped.
+//! stamps, RNG, schedule indices, observers, counters, momentum ledger, and with fluid
+//! feedback on the fluid column's averaged τ_g); the scratch (queue, cells, event counters,
+//! the column's profile table, a function of its τ_g) is rebuilt on restore exactly as
+//! every sync point rebuilds it, so a resumed run is bit-identical to one that never
+//! stopped. A checkpoint of a run without feedback is written as before the feedback
+//! existed (format 3 either way).
 
-use super::{SimError, Simulation, State};
+use super::{column_cells, SimError, Simulation, State};
+use crate::physics::fluid_column::ColumnStress;
 use serde::{Deserialize, Serialize};
 
 /// The whole resumable state at a sync point. Restoring it with [`Simulation::restore`]
@@ -50,6 +54,12 @@ impl Simulation {
         }
         if n == 0 {
             return Err(SimError::Checkpoint("no grains".into()));
+        }
+        let cells = cp.state.fluid.as_ref().map(ColumnStress::cells);
+        if cells != column_cells(&cp.state.scenario) {
+            return Err(SimError::Checkpoint(
+                "the fluid column does not match fluid.feedback".into(),
+            ));
         }
         Ok(Simulation::from_state(cp.state))
     }

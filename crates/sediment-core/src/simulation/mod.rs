@@ -38,6 +38,7 @@ use crate::physics::drag::Drag;
 use crate::physics::event::Contact;
 use crate::physics::event_queue::{Event, EventKind, EventQueue, Face};
 use crate::physics::flight::stream;
+use crate::physics::fluid_column::{ColumnStress, FeedbackParams, FluidColumn};
 use crate::physics::grain::{GrainId, GrainSet};
 use crate::scenario::{KickScheme, Scenario, ScenarioError};
 use rand::SeedableRng;
@@ -97,6 +98,10 @@ pub(crate) struct State {
     /// used).
     #[serde(default)]
     pub(crate) rest_anchors: Vec<(f64, f64)>,
+    /// With fluid feedback on, the fluid's memory of the grains (the averaged τ_g per cell
+    /// and its momentum ledger); absent, and not written, with it off.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) fluid: Option<ColumnStress>,
 }
 
 /// Where horizontal momentum came from: grain–grain collisions conserve it, so
@@ -150,6 +155,11 @@ struct Scratch {
     sched: Schedule,
     /// Each grain's impulse of the latest drag kick, kept only for observers that read it.
     kick_impulse: Vec<f64>,
+    /// With fluid feedback on, the column's grid and profile table: a function of
+    /// `State::fluid`, rebuilt from it on restore.
+    column: Option<FluidColumn>,
+    /// With fluid feedback on, the latest kick's impulse per cell of the column.
+    column_impulse: Vec<f64>,
 }
 
 /// The queue and the per-grain bookkeeping that invalidates its entries.
@@ -190,6 +200,8 @@ impl Simulation {
 
     /// A run of the (validated) `scenario` from `grains` at t = 0, its t = 0 sample taken.
     fn start_with(scenario: &Scenario, grains: GrainSet, rng: ChaCha8Rng) -> Self {
+        // With feedback on, the fluid starts undisturbed: the grains slow it within T_f.
+        let fluid = column_cells(scenario).map(ColumnStress::undisturbed);
         let state = State {
             scenario: scenario.clone(),
             grains,
@@ -204,6 +216,7 @@ impl Simulation {
             finished: false,
             stopped: None,
             rest_anchors: Vec::new(),
+            fluid,
         };
         let mut sim = Simulation::from_state(state);
         sim.start();
@@ -214,12 +227,21 @@ impl Simulation {
         let params = Params::new(&state.scenario);
         let n = state.grains.len();
         let cells = CellList::new(params.width, params.height, params.cell_size, n);
+        let column = params.feedback.map(|f| {
+            let mut column = FluidColumn::new(params.fluid, f, params.height);
+            if let Some(stress) = &state.fluid {
+                column.update(stress);
+            }
+            column
+        });
         let mut sim = Simulation {
             state,
             params,
             scratch: Scratch {
                 cells,
                 kick_impulse: Vec::new(),
+                column,
+                column_impulse: Vec::new(),
                 sched: Schedule {
                     queue: EventQueue::new(n),
                     count: vec![0; n],
@@ -279,6 +301,29 @@ impl Simulation {
         self.state
             .observers
             .regimes_now(&self.state.grains, self.state.t_now)
+    }
+
+    /// The fluid's velocity u_f(y) now (l0/t0): with fluid feedback on the profile the grains
+    /// have slowed, otherwise the fixed one; 0 where the fluid does nothing (y ≤ y0).
+    pub fn fluid_velocity(&self, y: f64) -> f64 {
+        if !self.params.fluid.acts_at(y) {
+            return 0.0;
+        }
+        match &self.scratch.column {
+            Some(column) => column.velocity(y),
+            None => self.params.fluid.velocity(y),
+        }
+    }
+
+    /// With fluid feedback on, the fluid column: its grid and the profile in force.
+    pub fn fluid_column(&self) -> Option<&FluidColumn> {
+        self.scratch.column.as_ref()
+    }
+
+    /// With fluid feedback on, the fluid's memory of the grains: τ_g per cell averaged over
+    /// T_f, and the momentum the fluid has handed to them.
+    pub fn column_stress(&self) -> Option<&ColumnStress> {
+        self.state.fluid.as_ref()
     }
 
     /// Horizontal impulses from drag, plate and sleeping bed so far.
@@ -588,6 +633,9 @@ impl Simulation {
         if p.drag == Drag::None {
             return;
         }
+        if self.scratch.column.is_some() {
+            return self.kick_fed_back(dt);
+        }
         let (mut kicked, mut impulse, mut work) = (0, 0.0, 0.0);
         // Each grain's impulse, only where an observer reads it (τ_g).
         let per_grain = &mut self.scratch.kick_impulse;
@@ -619,6 +667,59 @@ impl Simulation {
                 .observers
                 .kick(dt, &self.state.grains, &self.scratch.kick_impulse);
         }
+        self.state.counters.grains_kicked += kicked;
+        self.state.ledger.drag_x += impulse;
+        self.state.energy.drag += work;
+    }
+
+    /// [`Self::kick`] with fluid feedback on. Each grain the fluid acts on meets the column's
+    /// profile; its horizontal impulse, or a sleeper's held drag (the kick it would get at
+    /// rest, which its contacts hold, counted whether or not an observer listens), goes to
+    /// the column's cell of its centre height. After the kick the column's average folds the
+    /// kick in and its profile follows, for the next kick.
+    fn kick_fed_back(&mut self, dt: f64) {
+        let p = self.params;
+        let feedback = p.feedback.expect("a column exists only with feedback on");
+        let (mut kicked, mut impulse, mut work) = (0, 0.0, 0.0);
+        let Scratch {
+            column,
+            column_impulse,
+            kick_impulse,
+            ..
+        } = &mut self.scratch;
+        let column = column.as_mut().expect("feedback is on");
+        column_impulse.clear();
+        column_impulse.resize(column.cells(), 0.0);
+        kick_impulse.clear();
+        let record = self.state.observers.hears_kicks();
+        for g in &mut self.state.grains.grains {
+            let mut dp = 0.0;
+            if p.fluid.acts_at(g.y) {
+                let u = column.velocity(g.y);
+                if !g.asleep {
+                    let (vx0, e0) = (g.vx, kinetic(g.vx, g.vy));
+                    p.drag.kick(&mut g.vx, &mut g.vy, u, 2.0 * g.radius, dt);
+                    dp = g.vx - vx0;
+                    impulse += dp;
+                    work += kinetic(g.vx, g.vy) - e0;
+                    kicked += 1;
+                } else {
+                    let (mut vx, mut vy) = (0.0, 0.0);
+                    p.drag.kick(&mut vx, &mut vy, u, 2.0 * g.radius, dt);
+                    dp = vx;
+                }
+                column_impulse[column.cell_of(g.y)] += dp;
+            }
+            if record {
+                kick_impulse.push(dp);
+            }
+        }
+        if record {
+            self.state.observers.kick(dt, &self.state.grains, kick_impulse);
+        }
+        let stress = self.state.fluid.as_mut().expect("feedback on: the state holds it");
+        stress.fold_kick(column_impulse, dt, p.width, &feedback);
+        column.update(stress);
         self.state.counters.grains_kicked += kicked;
         self.state.ledger.drag_x += impulse;
         self.state.energy.drag += work;
@@ -659,4 +760,9 @@ impl Simulation {
         }
         Ok(())
     }
+}
+
+/// The number of cells of a scenario's fluid column with feedback on; `None` with it off.
+fn column_cells(s: &Scenario) -> Option<usize> {
+    FeedbackParams::from_scenario(s).map(|f| f.cells(s.fluid.y0, s.domain.height))
 }

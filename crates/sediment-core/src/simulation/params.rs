@@ -3,8 +3,9 @@
 //!
 //! Part of [`super`]. Owns [`Params`], the loop's constants resolved once per run (the box,
 //! gravity, the cell size, the contact model, the fluid, the drag law, the schedule), and
-//! the `from_scenario` constructors of the physics types: [`FluidProfile`], [`Drag`], the
-//! contact model (`Contacts`) and the initial state's inputs ([`BedSpec`]). As rapier's
+//! the `from_scenario` constructors of the physics types: [`FluidProfile`],
+//! [`FeedbackParams`] (fluid feedback), [`Drag`], the contact model (`Contacts`) and the
+//! initial state's inputs ([`BedSpec`]). As rapier's
 //! `IntegrationParameters` are plain data the pipeline derives what it needs from, the
 //! scenario is plain configuration and the physics modules know nothing of it: every value
 //! that crosses from one to the other crosses here.
@@ -20,6 +21,7 @@ use crate::physics::bed::{BedSpec, Layout};
 use crate::physics::collision::{Contacts, Restitution};
 use crate::physics::drag::{CdModel, Drag};
 use crate::physics::fluid::FluidProfile;
+use crate::physics::fluid_column::FeedbackParams;
 use crate::physics::grain::Grain;
 use crate::scenario::{CdModelChoice, DragLaw, InitialState, KickScheme, Profile, Scenario, Sleep};
 
@@ -35,6 +37,8 @@ pub(super) struct Params {
     /// Every contact's prediction and rule, and the TC choice.
     pub(super) contacts: Contacts,
     pub(super) fluid: FluidProfile,
+    /// Fluid feedback's constants; `None` (the default) keeps the profile fixed.
+    pub(super) feedback: Option<FeedbackParams>,
     pub(super) drag: Drag,
     pub(super) dt_drag: f64,
     pub(super) scheme: KickScheme,
@@ -58,6 +62,7 @@ impl Params {
             cell_size: s.max_diameter() + reach,
             contacts: Contacts::from_scenario(s),
             fluid: FluidProfile::from_scenario(s),
+            feedback: FeedbackParams::from_scenario(s),
             drag: Drag::from_scenario(s),
             dt_drag: s.drag.interval,
             scheme: s.drag.scheme,
@@ -135,6 +140,21 @@ impl FluidProfile {
                 h: s.domain.height,
             },
         }
+    }
+}
+
+impl FeedbackParams {
+    /// Fluid feedback's constants from a validated scenario's `fluid.feedback`, with ρ_f/ρ_p
+    /// and ν_f as [`Scenario::feedback_density_ratio`] and [`Scenario::feedback_viscosity`]
+    /// resolve them; `None` when the section is absent.
+    pub fn from_scenario(s: &Scenario) -> Option<Self> {
+        let f = s.fluid.feedback.as_ref()?;
+        Some(FeedbackParams {
+            fluid_density: s.feedback_fluid_density()?,
+            viscosity: s.feedback_viscosity()?,
+            dt_response: f.response_time,
+            dy: f.resolution,
+        })
     }
 }
 
