@@ -69,6 +69,11 @@ pub struct ColumnStress {
     /// included (their contacts pass it to the plate), so without sleepers it equals the
     /// momentum ledger's drag impulse to round-off.
     handed_x: f64,
+    /// The sleepers' share of [`Self::handed_x`]: the held drag, which their contacts pass
+    /// to the plate rather than to their own momentum. `handed_x − held_x` is what the
+    /// momentum ledger books as drag.
+    #[serde(default)]
+    held_x: f64,
 }
 
 impl ColumnStress {
@@ -77,6 +82,7 @@ impl ColumnStress {
         ColumnStress {
             tau_g_cells: vec![0.0; cells],
             handed_x: 0.0,
+            held_x: 0.0,
         }
     }
 
@@ -107,11 +113,24 @@ impl ColumnStress {
         self.handed_x
     }
 
+    /// The part of [`Self::handed_x`] held by sleepers (l0/t0, grain mass 1).
+    pub fn held_x(&self) -> f64 {
+        self.held_x
+    }
+
     /// Folds in one kick of duration `dt` (t0): `kick_impulse` holds, per cell, the
     /// horizontal impulse the kick gave the grains in it (held drag of sleepers included),
-    /// `width` is the box's (l0). Moves the average towards the kick's force per unit width
-    /// by [`FeedbackParams::weight`] and books the kick in [`Self::handed_x`].
-    pub fn fold_kick(&mut self, kick_impulse: &[f64], dt: f64, width: f64, p: &FeedbackParams) {
+    /// `held` the sleepers' part of its sum, `width` is the box's (l0). Moves the average
+    /// towards the kick's force per unit width by [`FeedbackParams::weight`] and books the
+    /// kick in [`Self::handed_x`] and [`Self::held_x`].
+    pub fn fold_kick(
+        &mut self,
+        kick_impulse: &[f64],
+        held: f64,
+        dt: f64,
+        width: f64,
+        p: &FeedbackParams,
+    ) {
         debug_assert_eq!(kick_impulse.len(), self.tau_g_cells.len());
         let w = p.weight(dt);
         let per_force = 1.0 / (dt * width);
@@ -122,6 +141,7 @@ impl ColumnStress {
             *avg += w * (tau - *avg);
         }
         self.handed_x += width * total * dt;
+        self.held_x += held;
     }
 }
 
@@ -331,7 +351,7 @@ mod tests {
             impulse[c.cell_of(2.0)] = 500.0;
             impulse[c.cell_of(8.0)] = -50.0;
             for _ in 0..2000 {
-                stress.fold_kick(&impulse, 0.01, 32.0, &P);
+                stress.fold_kick(&impulse, 0.0, 0.01, 32.0, &P);
                 c.update(&stress);
             }
             let mut last = 0.0;
@@ -350,10 +370,10 @@ mod tests {
         let mut full = ColumnStress::undisturbed(3);
         let mut halves = ColumnStress::undisturbed(3);
         let impulse = [0.32, 0.0, -0.032];
-        full.fold_kick(&impulse, 0.01, 32.0, &P);
+        full.fold_kick(&impulse, 0.0, 0.01, 32.0, &P);
         let half = impulse.map(|p| 0.5 * p);
-        halves.fold_kick(&half, 0.005, 32.0, &P);
-        halves.fold_kick(&half, 0.005, 32.0, &P);
+        halves.fold_kick(&half, 0.0, 0.005, 32.0, &P);
+        halves.fold_kick(&half, 0.0, 0.005, 32.0, &P);
         let w = 1.0 - (-0.01f64).exp();
         for (a, b) in full.tau_g_cells().iter().zip(halves.tau_g_cells()) {
             assert!((a - b).abs() < 1e-15);

@@ -688,6 +688,7 @@ impl Simulation {
             ..
         } = &mut self.scratch;
         let column = column.as_mut().expect("feedback is on");
+        let mut held = 0.0;
         column_impulse.clear();
         column_impulse.resize(column.cells(), 0.0);
         kick_impulse.clear();
@@ -707,6 +708,7 @@ impl Simulation {
                     let (mut vx, mut vy) = (0.0, 0.0);
                     p.drag.kick(&mut vx, &mut vy, u, 2.0 * g.radius, dt);
                     dp = vx;
+                    held += dp;
                 }
                 column_impulse[column.cell_of(g.y)] += dp;
             }
@@ -715,10 +717,16 @@ impl Simulation {
             }
         }
         if record {
-            self.state.observers.kick(dt, &self.state.grains, kick_impulse);
+            self.state
+                .observers
+                .kick(dt, &self.state.grains, kick_impulse);
         }
-        let stress = self.state.fluid.as_mut().expect("feedback on: the state holds it");
-        stress.fold_kick(column_impulse, dt, p.width, &feedback);
+        let stress = self
+            .state
+            .fluid
+            .as_mut()
+            .expect("feedback on: the state holds it");
+        stress.fold_kick(column_impulse, held, dt, p.width, &feedback);
         column.update(stress);
         self.state.counters.grains_kicked += kicked;
         self.state.ledger.drag_x += impulse;
