@@ -14,6 +14,7 @@
 
 pub mod accuracy;
 pub mod checksum;
+pub mod feedback;
 mod points;
 pub mod reference;
 pub mod sleep;
@@ -58,6 +59,8 @@ pub enum BenchCommand {
     Sleep(sleep::SleepArgs),
     /// What the content checksums of a results directory's files cost to verify.
     Checksum(checksum::ChecksumArgs),
+    /// Fluid feedback: cost per t0 off and on, and run time against error of its knobs.
+    Feedback(feedback::FeedbackArgs),
 }
 
 /// Runs the chosen benchmark.
@@ -69,5 +72,6 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         Some(BenchCommand::Stress(a)) => stress::run(a),
         Some(BenchCommand::Sleep(a)) => sleep::run(a),
         Some(BenchCommand::Checksum(a)) => checksum::run(a),
+        Some(BenchCommand::Feedback(a)) => feedback::run(a),
     }
 }
