@@ -379,6 +379,10 @@
 //! | `drag.cd_model` | `dallavalle` | the form grain-scale sediment models use; between the sphere curve (Schiller–Naumann, +2 % to +30 % above it) and Cheng's natural grains; closed-form kick |
 //! | `drag.density_ratio` ρ_f/ρ_p | 0.168 | Dallavalle's fast-slip limit C_D∞ ρ_f/ρ_p = 0.0667 is then the quadratic law's `cd_rho` (to 0.03 %), so the two laws differ only where Re is finite: a grain six times denser than the fluid (a heavy mineral, ρ_p ≈ 6 g/cm³, in water) |
 //! | `drag.viscosity` ν | 0.1 l0²/t0 | water (10⁻⁶ m²/s) for a small grain of 0.25 mm (l0 = 0.5 mm, t0 = √(12 l0/g) = 24.7 ms; 0.108 with g read as the buoyancy-reduced gravity). The slow-slip limit is then γ = 1.16/t0 for a small grain, close to the linear law's γ = 1: the default interpolates between docs/model.md's two laws (the settling speeds at ν/10, ν and 10ν: `docs/drag.md`, *The defaults in numbers*) |
+//! | `fluid.feedback` | absent (off: the fixed profile) | the source's model; present, the grains slow the fluid (docs/model.md, *Fluid feedback*) |
+//! | `fluid.feedback.density_ratio`, `.viscosity` | the empirical law's (0.168, 0.1 l0²/t0) | one fluid for the drag and the column; ρ_p is the small grain's 2-D density 16/π, so ρ_f ≈ 0.856; under the quadratic law C_D = `cd_rho`/ratio = 0.397 must lie in [0.3, 100] |
+//! | `fluid.feedback.response_time` T_f | 1 t0 | about a saltation hop's flight time, ≥ 10 Δt_d; q and the bed-surface fluid speed stay within 1.3 σ of T_f = 0.1 across 0.1–4 t0 at log u* = 10 (BENCHMARKS.md, *Fluid feedback*) |
+//! | `fluid.feedback.resolution` Δy | 0.05 l0 | a tenth of a small diameter, the bed surface's slab; no measurable effect from 0.0125 to 0.4 l0 at log u* = 10, nor on the cost (BENCHMARKS.md, *Fluid feedback*) |
 //! | TC elastic collision | r = 1 and β = −1 | an elastic TC collision conserves energy exactly |
 //! | `grains.init` | `bed`, six layers, speed 0.01 | N = layers × round(L / mean d); seeded deposition, each grain at the lowest of 16 random x positions, 10⁻³ d clearance |
 //! | sizes | exactly round(0.2 N) large grains, shuffled by the seed | fixes the mixture across seeds |
