@@ -79,22 +79,28 @@ impl Scenario {
     /// grain's.
     pub fn feedback_density_ratio(&self) -> Option<f64> {
         let f = self.fluid.feedback.as_ref()?;
-        Some(f.density_ratio.unwrap_or(if self.drag_law() == DragLaw::Empirical {
-            self.drag.resolved_density_ratio()
-        } else {
-            DEFAULT_DENSITY_RATIO
-        }))
+        Some(
+            f.density_ratio
+                .unwrap_or(if self.drag_law() == DragLaw::Empirical {
+                    self.drag.resolved_density_ratio()
+                } else {
+                    DEFAULT_DENSITY_RATIO
+                }),
+        )
     }
 
     /// ν_f (l0²/t0) in force with feedback on: the section's, else the empirical law's
     /// (given or default), else [`DEFAULT_VISCOSITY`]. `None` with feedback off.
     pub fn feedback_viscosity(&self) -> Option<f64> {
         let f = self.fluid.feedback.as_ref()?;
-        Some(f.viscosity.unwrap_or(if self.drag_law() == DragLaw::Empirical {
-            self.drag.resolved_viscosity()
-        } else {
-            DEFAULT_VISCOSITY
-        }))
+        Some(
+            f.viscosity
+                .unwrap_or(if self.drag_law() == DragLaw::Empirical {
+                    self.drag.resolved_viscosity()
+                } else {
+                    DEFAULT_VISCOSITY
+                }),
+        )
     }
 
     /// ρ_f, the fluid's mass per unit area (grain masses per l0²) with feedback on:
@@ -269,7 +275,10 @@ mod tests {
             (r#"{"viscosity": 0.1}"#, "fluid.feedback.viscosity"),
             // C_D = 0.0667 / 0.001 = 67 is accepted, 0.0667 / 0.0005 = 133 is not; nor is
             // 0.0667 / 0.5 = 0.13.
-            (r#"{"density_ratio": 0.0005}"#, "fluid.feedback.density_ratio"),
+            (
+                r#"{"density_ratio": 0.0005}"#,
+                "fluid.feedback.density_ratio",
+            ),
             (r#"{"density_ratio": 0.5}"#, "fluid.feedback.density_ratio"),
         ];
         for (section, want) in cases {
@@ -277,8 +286,10 @@ mod tests {
             assert_eq!(field, want, "{section}: {msg}");
             assert!(!msg.contains('\n'), "{msg}");
         }
-        on(r#"{"fluid": {"feedback": {"density_ratio": 0.001, "response_time": 0.1,
-                                       "resolution": 15.5}}}"#)
+        on(
+            r#"{"fluid": {"feedback": {"density_ratio": 0.001, "response_time": 0.1,
+                                       "resolution": 15.5}}}"#,
+        )
         .validate()
         .unwrap();
         let (_, msg) = field_of(r#"{"fluid": {"feedback": {"response_time": 0.05}}}"#);
