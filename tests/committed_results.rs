@@ -580,3 +580,43 @@ fn every_committed_fit_outside_its_domain_carries_its_flag() {
         "no committed fit is flagged: the check is not reached"
     );
 }
+
+/// The engine still computes what the committed sweeps hold: the log sweep's cheapest job
+/// that is its ensemble's first seed (so its whole q(t) is in the summary), rerun now from
+/// its stored scenario, gives the stored q(t), q_sat and t_stop bit for bit. An engine change
+/// meant to leave a scenario's physics alone (fluid feedback, off unless asked for) fails here
+/// if it moves one bit of a job that ran before it.
+#[test]
+fn a_committed_job_rerun_now_gives_its_stored_flux_bit_for_bit() {
+    let (_, summary, _) = committed("log");
+    let scenarios = stored_scenarios("log");
+    let j = &summary.jobs;
+    let first_of = |k: usize| {
+        let e = summary
+            .ensembles
+            .iter()
+            .find(|e| e.label == j.ensemble[k])?;
+        let i = e.u_star.iter().position(|&u| u == j.u_star[k])?;
+        (e.flux.first_seed[i] == j.seed_index[k]).then_some((e, i))
+    };
+    let k = (0..j.job_id.len())
+        .filter(|&k| first_of(k).is_some())
+        .min_by(|&a, &b| j.wall_seconds[a].total_cmp(&j.wall_seconds[b]))
+        .expect("a first-seed job");
+    let (e, i) = first_of(k).unwrap();
+    let s = &scenarios[&j.job_id[k]];
+    assert!(s.fluid.feedback.is_none(), "a job of before the feedback");
+    let mut sim = sediment_core::Simulation::new(s).unwrap();
+    sim.run_to_end().unwrap();
+    let out = sim.finish();
+    let (t, q, _) = e.flux.row(i);
+    let flux = out.flux.expect("the sweep records q(t)");
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let what = format!("results/log job {} (u* = {})", j.job_id[k], j.u_star[k]);
+    assert_eq!(bits(&flux.t), bits(t), "{what}: t");
+    assert_eq!(bits(&flux.q), bits(q), "{what}: q(t)");
+    assert_eq!(out.t_end.to_bits(), j.t_stop[k].to_bits(), "{what}: t_stop");
+    let q_sat = out.steady.map_or(f64::NAN, |st| st.q_sat);
+    let same = q_sat.to_bits() == j.q_sat[k].to_bits() || (q_sat.is_nan() && j.q_sat[k].is_nan());
+    assert!(same, "{what}: q_sat {q_sat}, stored {}", j.q_sat[k]);
+}
