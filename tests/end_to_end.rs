@@ -137,9 +137,14 @@ fn check_job_layout(path: &std::path::Path) {
     for g in sweep::store::schema::JOB_FILE {
         let group = if g.path.is_empty() {
             f.as_group().unwrap()
+        } else if let Ok(group) = f.group(g.path) {
+            group
         } else {
-            f.group(g.path)
-                .unwrap_or_else(|_| panic!("{}: group {} missing", path.display(), g.path))
+            // Only a group of optional objects may be absent (`fluid` with feedback off).
+            let optional = g.attrs.iter().chain(g.datasets).all(|o| !o.required);
+            assert!(optional, "{}: group {} missing", path.display(), g.path);
+            assert_eq!(g.path, "fluid", "{}: group {} missing", path.display(), g.path);
+            continue;
         };
         for a in g.attrs.iter().filter(|o| o.required) {
             assert!(
@@ -418,6 +423,7 @@ fn synthetic_output(q: f64, sigma: f64) -> RunOutput {
         regimes: None,
         segregation: None,
         grain_stress: None,
+        fluid: None,
         frames: None,
         stationarity: None,
         steady: Some(SteadyState {

@@ -465,8 +465,8 @@ pub mod simulation;
 #[cfg(feature = "harness")]
 pub use harness::{inspect, perf, stress};
 pub use observers::{
-    displacement, frames, grain_stress, hops, observe, record, regimes, segregation, split,
-    stationarity, steady, stopping, surface, velocity_pdf,
+    displacement, fluid as fluid_observer, frames, grain_stress, hops, observe, record, regimes,
+    segregation, split, stationarity, steady, stopping, surface, velocity_pdf,
 };
 pub use physics::{
     bed, cells, collision, drag, event, event_queue, flight, fluid, fluid_column, grain, roots,
@@ -478,9 +478,9 @@ pub use frames::FrameClass;
 pub use hops::HopNow;
 pub use numerics::Numerics;
 pub use output::{
-    Counters, EnergySeries, FluxSeries, FluxSplit, GrainStress, HeightProfiles, MovieFrames,
-    RegimeSeries, RunOutput, SegregationSeries, SplitCriterion, Stationarity, SteadyState,
-    StopReason, StopRecord, VelocityPdf,
+    Counters, EnergySeries, FluidFeedback, FluxSeries, FluxSplit, GrainStress, HeightProfiles,
+    MovieFrames, RegimeSeries, RunOutput, SegregationSeries, SplitCriterion, Stationarity,
+    SteadyState, StopReason, StopRecord, VelocityPdf,
 };
 pub use regimes::{RegimeNow, RegimeSnapshot};
 pub use scenario::{Profile, Scenario, ScenarioError};

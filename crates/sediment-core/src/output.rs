@@ -350,6 +350,81 @@ crate::record_fields!(GrainStress {
     definition,
 });
 
+/// The fluid under feedback over the steady part ([`crate::observers::fluid`]): its
+/// profile and stress at the height profiles' bin edges above y0, and what it does at the
+/// bed surface. Absent with feedback off.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct FluidFeedback {
+    /// Heights (l0): the height profiles' bin edges above y0.
+    pub y: Vec<f64>,
+    /// Mean fed-back fluid speed u_f at each height (l0/t0).
+    pub u: Vec<f64>,
+    /// Its batch-means standard error (NaN with fewer than two batches).
+    pub u_stderr: Vec<f64>,
+    /// The fixed (source's) profile at each height (l0/t0).
+    pub u_fixed: Vec<f64>,
+    /// The stress that drives the fluid, τ(y) (grain masses / t0²; log: ρ_f u*², parabolic:
+    /// ρ_f ν_f u* (h − y)).
+    pub tau: Vec<f64>,
+    /// Mean stress the fluid carries, τ_f = τ − τ_g within [0, τ] (as `tau`).
+    pub tau_f: Vec<f64>,
+    /// Its batch-means standard error.
+    pub tau_f_stderr: Vec<f64>,
+    /// Mean bed surface y_s (l0).
+    pub surface_height: f64,
+    /// Its batch-means standard error.
+    pub surface_height_stderr: f64,
+    /// Mean fluid speed at the bed surface, u_f(y_s) (l0/t0).
+    pub surface_u: f64,
+    /// Its batch-means standard error.
+    pub surface_u_stderr: f64,
+    /// Mean speed of the fixed profile at the same surface heights (l0/t0).
+    pub surface_u_fixed: f64,
+    /// Mean share of the driving stress the grains carry at the surface,
+    /// 1 − τ_f(y_s)/τ(y_s), in [0, 1].
+    pub grain_share: f64,
+    /// Its batch-means standard error.
+    pub grain_share_stderr: f64,
+    /// ρ_f/ρ_p in force (ρ_p: the small grain's 2-D density).
+    pub density_ratio: f64,
+    /// ρ_f, grain masses per l0².
+    pub fluid_density: f64,
+    /// The quadratic drag law's C_D = `drag.cd_rho` / (ρ_f/ρ_p); NaN under the other laws.
+    pub drag_coefficient: f64,
+    /// T_f, the fluid's response time (t0).
+    pub response_time: f64,
+    /// Δy, the column's height resolution (l0).
+    pub resolution: f64,
+    /// Simulated time the averages cover (t0).
+    pub duration: f64,
+    /// The definition in words.
+    pub definition: String,
+}
+
+crate::record_fields!(FluidFeedback {
+    y,
+    u,
+    u_stderr,
+    u_fixed,
+    tau,
+    tau_f,
+    tau_f_stderr,
+    surface_height,
+    surface_height_stderr,
+    surface_u,
+    surface_u_stderr,
+    surface_u_fixed,
+    grain_share,
+    grain_share_stderr,
+    density_ratio,
+    fluid_density,
+    drag_coefficient,
+    response_time,
+    resolution,
+    duration,
+    definition,
+});
+
 /// Movie frames of the run's last samples ([`crate::frames`]). Per-grain arrays are
 /// frames × grains, row-major, grains by id.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -654,6 +729,9 @@ pub struct RunOutput {
     /// The grain-borne shear stress profile τ_g(y), if `observe.profiles`.
     #[serde(default)]
     pub grain_stress: Option<GrainStress>,
+    /// The fluid under feedback, with `fluid.feedback` and `observe.profiles`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fluid: Option<FluidFeedback>,
     /// Movie frames of the last samples, if `observe.frames`.
     #[serde(default)]
     pub frames: Option<MovieFrames>,

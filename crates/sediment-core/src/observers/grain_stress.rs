@@ -167,6 +167,7 @@ mod tests {
                 grains: &grains,
                 u: &[0.0, 0.0],
                 geometry,
+                fluid: None,
             });
         }
         let cfg = crate::scenario::SteadyConfig::default();

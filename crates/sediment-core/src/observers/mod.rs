@@ -10,6 +10,7 @@
 
 pub(crate) mod bins;
 pub mod displacement;
+pub mod fluid;
 pub mod frames;
 pub mod grain_stress;
 pub mod hops;

@@ -15,8 +15,9 @@
 //! crate's schema and its rows in docs/layout.md (see docs/developing.md).
 
 use super::bins::BoxGeometry;
+use super::fluid::FluidAccumulator;
 use super::grain_stress::GrainStressAccumulator;
-use super::observer::{Kick, Observer, RunEnd, Sample};
+use super::observer::{FluidNow, Kick, Observer, RunEnd, Sample};
 use super::profiles::ProfileAccumulator;
 use super::split::PdfSplit;
 use super::split::SteadyPart;
@@ -26,8 +27,8 @@ use crate::observers::frames::FrameRecorder;
 use crate::observers::regimes::{RegimeSnapshot, RegimesAccumulator};
 use crate::observers::segregation::SegregationAccumulator;
 use crate::output::{
-    EnergySeries, FluxSeries, GrainStress, HeightProfiles, MovieFrames, RegimeSeries,
-    SegregationSeries, VelocityPdf,
+    EnergySeries, FluidFeedback, FluxSeries, GrainStress, HeightProfiles, MovieFrames,
+    RegimeSeries, SegregationSeries, VelocityPdf,
 };
 use crate::physics::event::Contact;
 use crate::physics::grain::GrainSet;
@@ -53,6 +54,9 @@ pub struct Observers {
     /// Absent in checkpoints written before τ_g existed: such a run keeps none.
     #[serde(default)]
     grain_stress: Option<GrainStressAccumulator>,
+    /// With fluid feedback on; absent (and not written) with it off.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    fluid: Option<FluidAccumulator>,
     /// Absent in checkpoints written before frames existed: such a run keeps none.
     #[serde(default)]
     frames: Option<FrameRecorder>,
@@ -75,6 +79,8 @@ pub struct Records {
     pub segregation: Option<SegregationSeries>,
     /// The steady grain-borne shear stress profile.
     pub grain_stress: Option<GrainStress>,
+    /// The fluid under feedback.
+    pub fluid: Option<FluidFeedback>,
     /// Movie frames.
     pub frames: Option<MovieFrames>,
 }
@@ -103,6 +109,9 @@ macro_rules! each_observer {
         if let Some($o) = &mut $self.grain_stress {
             $body;
         }
+        if let Some($o) = &mut $self.fluid {
+            $body;
+        }
     }};
 }
 
@@ -127,6 +136,7 @@ impl Observers {
             regimes: Observer::init(s),
             segregation: Observer::init(s),
             grain_stress: Observer::init(s),
+            fluid: Observer::init(s),
             frames: s
                 .observe
                 .frames
@@ -185,8 +195,9 @@ impl Observers {
     /// Records every requested observable at instant `t`. Fluxes (q, its height profile,
     /// its split) are built from each grain's velocity of `observe.flux_velocity`
     /// ([`crate::displacement`]); distributions (the PDF's counts, the classes, the energy)
-    /// from the instant's state.
-    pub fn sample(&mut self, t: f64, grains: &GrainSet) {
+    /// from the instant's state; the fluid observer reads `fluid`, the column with
+    /// feedback on.
+    pub(crate) fn sample(&mut self, t: f64, grains: &GrainSet, fluid: Option<FluidNow<'_>>) {
         let u = self.displacements.sample(t, grains, self.flux_velocity);
         let s = Sample {
             t,
@@ -194,6 +205,7 @@ impl Observers {
             grains,
             u,
             geometry: self.geometry,
+            fluid,
         };
         each_observer!(self, o => o.on_sample(&s));
         if let Some(fr) = self.frames.as_mut().filter(|fr| fr.wants(self.samples)) {
@@ -232,6 +244,7 @@ impl Observers {
             regimes: self.regimes.as_ref().map(|o| o.finish(&end)),
             segregation: self.segregation.as_ref().map(|o| o.finish(&end)),
             grain_stress: self.grain_stress.as_ref().map(|o| o.finish(&end)),
+            fluid: self.fluid.as_ref().map(|o| o.finish(&end)),
             frames: self.frames.as_ref().map(|f| f.finish(criterion)),
         }
     }
@@ -257,7 +270,7 @@ mod tests {
     fn flux_is_total_horizontal_momentum_over_width() {
         let s = Scenario::default();
         let mut o = Observers::new(&s);
-        o.sample(0.0, &still_grains(&[1.0, 2.0, 5.0]));
+        o.sample(0.0, &still_grains(&[1.0, 2.0, 5.0]), None);
         assert!((o.flux().unwrap().q[0] - 8.0 / 32.0).abs() < 1e-15);
     }
 
@@ -267,7 +280,7 @@ mod tests {
         let mut o = Observers::new(&s);
         let grains = still_grains(&[0.5, 1.5, 2.5, 3.5]);
         for k in 0..10 {
-            o.sample(0.1 * k as f64, &grains);
+            o.sample(0.1 * k as f64, &grains, None);
         }
         let r = o.finish(Some(0), f64::NAN, &SteadyConfig::default());
         let (pdf, prof) = (r.pdf, r.profiles);
@@ -289,7 +302,7 @@ mod tests {
         s.observe.profiles = None;
         s.observe.energy = false;
         let mut o = Observers::new(&s);
-        o.sample(0.0, &still_grains(&[1.0]));
+        o.sample(0.0, &still_grains(&[1.0]), None);
         let r = o.finish(Some(0), f64::NAN, &SteadyConfig::default());
         let (flux, energy, pdf, prof) = (r.flux, r.energy, r.pdf, r.profiles);
         assert!(flux.is_some() && energy.is_none() && pdf.is_none() && prof.is_none());
@@ -321,7 +334,7 @@ mod tests {
         let mut o = Observers::new(&s);
         for k in 0..10 {
             let v = if k < 5 { -1.5 } else { 2.5 };
-            o.sample(0.1 * k as f64, &still_grains(&[v]));
+            o.sample(0.1 * k as f64, &still_grains(&[v]), None);
         }
         let pdf = o.finish(Some(5), f64::NAN, &SteadyConfig::default()).pdf;
         let pdf = pdf.unwrap();

@@ -12,6 +12,7 @@ use super::bins::BoxGeometry;
 use super::split::PdfSplit;
 use super::split::SteadyPart;
 use crate::physics::event::Contact;
+use crate::physics::fluid_column::{ColumnStress, FluidColumn};
 use crate::physics::grain::GrainSet;
 use crate::scenario::Scenario;
 
@@ -28,6 +29,17 @@ pub(crate) struct Sample<'a> {
     pub u: &'a [f64],
     /// The box.
     pub geometry: BoxGeometry,
+    /// With fluid feedback on, the fluid column as it is at the instant.
+    pub fluid: Option<FluidNow<'a>>,
+}
+
+/// The fluid column with feedback on, as a sample sees it.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct FluidNow<'a> {
+    /// The grid and the profile in force.
+    pub column: &'a FluidColumn,
+    /// The averaged τ_g the profile follows from.
+    pub stress: &'a ColumnStress,
 }
 
 /// A drag kick as an observer sees it: every grain at the common instant `t`.

@@ -26,6 +26,7 @@ use params::Params;
 use predict::earlier;
 
 use crate::observers::observe::Observers;
+use crate::observers::observer::FluidNow;
 use crate::observers::regimes::RegimeSnapshot;
 use crate::observers::stationarity;
 use crate::observers::steady;
@@ -393,6 +394,7 @@ impl Simulation {
             regimes: r.regimes,
             segregation: r.segregation,
             grain_stress: r.grain_stress,
+            fluid: r.fluid,
             frames: r.frames,
             stop: stopping::record(s, self.state.t_now, self.state.stopped),
             counters: self.state.counters,
@@ -412,7 +414,8 @@ impl Simulation {
             let (i, ev) = self.scratch.sched.queue.peek();
             let ts = self.params.sample_time(self.state.next_sample);
             if ts <= ev.t && ts < t_sync && !self.params.at_sync(ts, t_sync) {
-                self.state.observers.sample(ts, &self.state.grains);
+                let fluid = fluid_now(&self.scratch.column, &self.state.fluid);
+                self.state.observers.sample(ts, &self.state.grains, fluid);
                 self.state.counters.samples += 1;
                 self.state.next_sample += 1;
                 continue;
@@ -621,7 +624,10 @@ impl Simulation {
             && self.params.sample_time(self.state.next_sample)
                 <= self.params.t_end + 1e-9 * self.params.dt_drag
         {
-            self.state.observers.sample(t_sync, &self.state.grains);
+            let fluid = fluid_now(&self.scratch.column, &self.state.fluid);
+            self.state
+                .observers
+                .sample(t_sync, &self.state.grains, fluid);
             self.state.counters.samples += 1;
             self.state.next_sample += 1;
         }
@@ -715,9 +721,15 @@ impl Simulation {
             }
         }
         if record {
-            self.state.observers.kick(dt, &self.state.grains, kick_impulse);
+            self.state
+                .observers
+                .kick(dt, &self.state.grains, kick_impulse);
         }
-        let stress = self.state.fluid.as_mut().expect("feedback on: the state holds it");
+        let stress = self
+            .state
+            .fluid
+            .as_mut()
+            .expect("feedback on: the state holds it");
         stress.fold_kick(column_impulse, dt, p.width, &feedback);
         column.update(stress);
         self.state.counters.grains_kicked += kicked;
@@ -765,4 +777,15 @@ impl Simulation {
 /// The number of cells of a scenario's fluid column with feedback on; `None` with it off.
 fn column_cells(s: &Scenario) -> Option<usize> {
     FeedbackParams::from_scenario(s).map(|f| f.cells(s.fluid.y0, s.domain.height))
+}
+
+/// What a sample shows the fluid observer: the column and its stress, with feedback on.
+fn fluid_now<'a>(
+    column: &'a Option<FluidColumn>,
+    stress: &'a Option<ColumnStress>,
+) -> Option<FluidNow<'a>> {
+    Some(FluidNow {
+        column: column.as_ref()?,
+        stress: stress.as_ref()?,
+    })
 }

@@ -100,8 +100,8 @@ mod tests {
     use super::super::schema::{job, GroupSchema};
     use sediment_core::record::Record;
     use sediment_core::{
-        EnergySeries, FluxSeries, FluxSplit, GrainStress, HeightProfiles, RegimeSeries,
-        SegregationSeries, SplitCriterion,
+        EnergySeries, FluidFeedback, FluxSeries, FluxSplit, GrainStress, HeightProfiles,
+        RegimeSeries, SegregationSeries, SplitCriterion,
     };
 
     /// The names a record writes, sorted.
@@ -134,6 +134,7 @@ mod tests {
             definition: String::new(),
         };
         assert_eq!(names(&stress), declared(&job::GRAIN_STRESS));
+        assert_eq!(names(&FluidFeedback::default()), declared(&job::FLUID));
         assert_eq!(names(&FluxSeries::default()), declared(&job::FLUX));
         assert_eq!(names(&EnergySeries::default()), declared(&job::ENERGY));
         assert_eq!(names(&HeightProfiles::default()), declared(&job::PROFILES));

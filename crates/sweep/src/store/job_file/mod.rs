@@ -22,7 +22,9 @@ pub use read::{
 pub(crate) use write::put_frames;
 pub use write::{write_job, write_job_with_bed};
 
-use sediment_core::{FluxSeries, GrainStress, RegimeSeries, Stationarity, StopRecord};
+use sediment_core::{
+    FluidFeedback, FluxSeries, GrainStress, RegimeSeries, Stationarity, StopRecord,
+};
 
 /// Identity and bookkeeping of a job, stored as root attributes.
 #[derive(Debug, Clone, PartialEq)]
@@ -98,4 +100,6 @@ pub struct JobRecord {
     pub segregation_index_sat_stderr: f64,
     /// The grain-borne shear stress profile (group `grain_stress`; `None`: not measured).
     pub grain_stress: Option<GrainStress>,
+    /// The fluid under feedback (group `fluid`; `None`: feedback off, or not measured).
+    pub fluid: Option<FluidFeedback>,
 }

@@ -362,7 +362,12 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
             Ok(_) => Some(read_record(&file, &s::GRAIN_STRESS)?),
             Err(_) => None,
         };
+        let fluid = match file.group(s::FLUID.path) {
+            Ok(_) => Some(read_record(&file, &s::FLUID)?),
+            Err(_) => None,
+        };
         Ok(JobRecord {
+            fluid,
             regimes: steady_only(read_regimes(&file)?),
             profile_y_edges: get_f64s(&profiles, &s::PROFILES_Y_EDGES)?,
             pdf_height_edges: get_f64s(&pdf, &s::PDF_HEIGHT_EDGES)?,

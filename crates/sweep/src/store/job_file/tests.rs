@@ -54,6 +54,7 @@ pub(crate) fn output() -> RunOutput {
         regimes: None,
         segregation: None,
         grain_stress: None,
+        fluid: None,
         frames: Some(sediment_core::MovieFrames {
             t: vec![0.5, 1.0],
             sample: vec![1, 2],

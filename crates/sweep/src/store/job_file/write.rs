@@ -77,6 +77,7 @@ fn write_contents(file: &File, meta: &JobMeta, out: &RunOutput) -> hdf5::Result<
         out.segregation.as_ref().unwrap_or(&off),
     )?;
     write_grain_stress(file, out)?;
+    write_fluid(file, out)?;
     write_steady(file, out)?;
     write_stationarity(file, out)?;
     write_stop(file, out)?;
@@ -172,6 +173,15 @@ fn write_regimes(file: &File, out: &RunOutput) -> hdf5::Result<()> {
 fn write_grain_stress(file: &File, out: &RunOutput) -> hdf5::Result<()> {
     match &out.grain_stress {
         Some(g) => write_record(file, &s::GRAIN_STRESS, g),
+        None => Ok(()),
+    }
+}
+
+/// The fluid under feedback, when the run measured it (the group is absent otherwise, so a
+/// run with feedback off writes the file it wrote before the group existed).
+fn write_fluid(file: &File, out: &RunOutput) -> hdf5::Result<()> {
+    match &out.fluid {
+        Some(f) => write_record(file, &s::FLUID, f),
         None => Ok(()),
     }
 }

@@ -258,6 +258,81 @@ pub const GRAIN_STRESS: GroupSchema = GroupSchema {
     attrs: &[GRAIN_STRESS_DURATION, GRAIN_STRESS_DEFINITION],
 };
 
+// The fluid under feedback (sediment_core::observers::fluid). Optional, so the group may
+// be absent: runs with feedback off (or without height profiles), and job files written
+// before it.
+/// Heights (l0): the height profiles' bin edges above y0.
+pub const FLUID_Y: Object = opt("y", F64s);
+/// Mean fed-back fluid speed u_f at each height over the steady part.
+pub const FLUID_U: Object = opt("u", F64s);
+/// Its batch-means standard error.
+pub const FLUID_U_STDERR: Object = opt("u_stderr", F64s);
+/// The fixed profile at the same heights.
+pub const FLUID_U_FIXED: Object = opt("u_fixed", F64s);
+/// The stress driving the fluid, tau(y).
+pub const FLUID_TAU: Object = opt("tau", F64s);
+/// Mean stress the fluid carries, tau_f = tau - tau_g within [0, tau].
+pub const FLUID_TAU_F: Object = opt("tau_f", F64s);
+/// Its batch-means standard error.
+pub const FLUID_TAU_F_STDERR: Object = opt("tau_f_stderr", F64s);
+/// Mean bed surface y_s (l0).
+pub const FLUID_SURFACE_HEIGHT: Object = opt("surface_height", F64);
+/// Its batch-means standard error.
+pub const FLUID_SURFACE_HEIGHT_STDERR: Object = opt("surface_height_stderr", F64);
+/// Mean fluid speed at the bed surface, u_f(y_s).
+pub const FLUID_SURFACE_U: Object = opt("surface_u", F64);
+/// Its batch-means standard error.
+pub const FLUID_SURFACE_U_STDERR: Object = opt("surface_u_stderr", F64);
+/// Mean speed of the fixed profile at the same surface heights.
+pub const FLUID_SURFACE_U_FIXED: Object = opt("surface_u_fixed", F64);
+/// Mean share of tau the grains carry at the surface, 1 - tau_f(y_s)/tau(y_s).
+pub const FLUID_GRAIN_SHARE: Object = opt("grain_share", F64);
+/// Its batch-means standard error.
+pub const FLUID_GRAIN_SHARE_STDERR: Object = opt("grain_share_stderr", F64);
+/// rho_f/rho_p in force.
+pub const FLUID_DENSITY_RATIO: Object = opt("density_ratio", F64);
+/// rho_f (grain masses per l0^2).
+pub const FLUID_FLUID_DENSITY: Object = opt("fluid_density", F64);
+/// The quadratic drag law's C_D (NaN under the other laws).
+pub const FLUID_DRAG_COEFFICIENT: Object = opt("drag_coefficient", F64);
+/// T_f (t0).
+pub const FLUID_RESPONSE_TIME: Object = opt("response_time", F64);
+/// Delta y (l0).
+pub const FLUID_RESOLUTION: Object = opt("resolution", F64);
+/// Simulated time the averages cover (t0).
+pub const FLUID_DURATION: Object = opt("duration", F64);
+/// The definition in words.
+pub const FLUID_DEFINITION: Object = opt("definition", Str);
+/// `fluid`: the fluid under feedback over the steady part.
+pub const FLUID: GroupSchema = GroupSchema {
+    path: "fluid",
+    datasets: &[
+        FLUID_Y,
+        FLUID_U,
+        FLUID_U_STDERR,
+        FLUID_U_FIXED,
+        FLUID_TAU,
+        FLUID_TAU_F,
+        FLUID_TAU_F_STDERR,
+    ],
+    attrs: &[
+        FLUID_SURFACE_HEIGHT,
+        FLUID_SURFACE_HEIGHT_STDERR,
+        FLUID_SURFACE_U,
+        FLUID_SURFACE_U_STDERR,
+        FLUID_SURFACE_U_FIXED,
+        FLUID_GRAIN_SHARE,
+        FLUID_GRAIN_SHARE_STDERR,
+        FLUID_DENSITY_RATIO,
+        FLUID_FLUID_DENSITY,
+        FLUID_DRAG_COEFFICIENT,
+        FLUID_RESPONSE_TIME,
+        FLUID_RESOLUTION,
+        FLUID_DURATION,
+        FLUID_DEFINITION,
+    ],
+};
+
 // Movie frames (sediment_core::frames). All optional, so the group may be absent:
 // job files written before frames existed still validate.
 /// Frame instants (sample instants of the run).

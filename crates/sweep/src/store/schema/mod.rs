@@ -131,6 +131,7 @@ pub const JOB_FILE: &[GroupSchema] = &[
     job::SPLIT_PDF,
     job::SEGREGATION,
     job::GRAIN_STRESS,
+    job::FLUID,
     job::STEADY,
     job::STATIONARITY,
     job::STOP,
