@@ -14,6 +14,7 @@ pub mod bed_age;
 pub mod bursts;
 pub mod compare;
 pub mod fit;
+pub mod fluid;
 pub mod headline;
 pub mod movies;
 pub mod regimes;

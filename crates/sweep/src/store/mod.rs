@@ -49,6 +49,6 @@ pub use job_file::{
 };
 pub use summary::{
     group_name, headline_col, read_summary, write_summary, BedAgeFit, BedAgeTables, BedAgeWindow,
-    EnsembleTable, FitRecord, HeadlineRow, RegimesTable, SplitTable, StationarityTables, Summary,
-    SummaryJobs,
+    EnsembleTable, FitRecord, FluidTable, HeadlineRow, RegimesTable, SplitTable,
+    StationarityTables, Summary, SummaryJobs,
 };

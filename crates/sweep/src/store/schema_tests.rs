@@ -36,7 +36,23 @@ fn a_job_file_holds_exactly_the_declared_objects_and_reads_back() {
     let mut quiet = output();
     quiet.steady = None;
     quiet.flux = None;
-    for (i, out) in [output(), quiet].iter().enumerate() {
+    // With fluid feedback on: the optional `fluid` group, every object of it.
+    let mut fed = output();
+    fed.fluid = Some(sediment_core::FluidFeedback {
+        y: vec![1.0, 2.0],
+        u: vec![0.5, 2.0],
+        u_stderr: vec![0.1, 0.1],
+        u_fixed: vec![1.0, 3.0],
+        tau: vec![4.0, 4.0],
+        tau_f: vec![1.0, 4.0],
+        tau_f_stderr: vec![0.2, 0.0],
+        surface_u: 0.7,
+        grain_share: 0.75,
+        drag_coefficient: f64::NAN,
+        definition: "d".into(),
+        ..Default::default()
+    });
+    for (i, out) in [output(), quiet, fed].iter().enumerate() {
         let p = d.join(format!("j{i}.h5"));
         write_job_with_bed(&p, &meta(), out, &bed()).unwrap();
         assert_all_declared(&p, schema::JOB_FILE);
@@ -53,8 +69,10 @@ fn a_job_file_holds_exactly_the_declared_objects_and_reads_back() {
             }
         }
         validate_job(&p, "abc").unwrap();
-        read_job(&p).unwrap();
+        let back = read_job(&p).unwrap();
         read_job_stop(&p).unwrap();
+        let has = |f: &sediment_core::FluidFeedback| format!("{f:?}");
+        assert_eq!(back.fluid.as_ref().map(has), out.fluid.as_ref().map(has));
     }
 }
 
@@ -242,6 +260,26 @@ pub(crate) fn summary() -> Summary {
                 segregation_mean: vec![0.3, 0.9],
                 segregation_sem: vec![0.05, 0.07],
                 top_hits_mean: vec![0.0, 0.25],
+            },
+            fluid: FluidTable {
+                y: vec![1.0, 2.0],
+                u: vec![0.5, 2.0, 0.2, 1.0],
+                u_sem: vec![0.1, 0.1, 0.05, 0.1],
+                u_fixed: vec![1.0, 3.0, 2.0, 6.0],
+                tau: vec![1.0, 1.0, 4.0, 4.0],
+                tau_f: vec![0.5, 1.0, 1.0, 3.0],
+                tau_f_sem: vec![0.1, 0.0, 0.2, 0.3],
+                surface_height: vec![3.0, 2.9],
+                surface_height_sem: vec![0.01, 0.02],
+                surface_u: vec![0.8, 0.7],
+                surface_u_sem: vec![0.05, nan],
+                surface_u_fixed: vec![1.6, 3.1],
+                grain_share: vec![0.4, 0.8],
+                grain_share_sem: vec![0.02, 0.03],
+                density_ratio: 0.168,
+                drag_coefficient: 0.397,
+                response_time: 1.0,
+                resolution: 0.05,
             },
         }],
         fits: vec![FitRecord {

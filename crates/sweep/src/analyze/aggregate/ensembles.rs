@@ -3,7 +3,7 @@
 //! PDF means, and the q(t) series kept for the figures. The regime split's statistics are
 //! [`crate::analyze::regimes`].
 
-use crate::analyze::{regimes, stats};
+use crate::analyze::{fluid, regimes, stats};
 use crate::define::SweepJob;
 use crate::store::summary::FluxSeriesTable;
 use crate::store::{EnsembleTable, JobRecord};
@@ -56,6 +56,7 @@ fn ensemble(label: String, points: &[(f64, Vec<&JobRecord>)]) -> anyhow::Result<
         pdf_outside: Vec::new(),
         flux: flux_series(points),
         regimes: regimes::table(points),
+        fluid: fluid::table(points),
     };
     for (u, rs) in points {
         if rs.iter().any(|r| r.pdf_edges != t.pdf_edges) {

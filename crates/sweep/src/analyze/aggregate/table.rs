@@ -4,7 +4,7 @@
 //! headline figures. It computes nothing: every number comes from the [`Aggregate`].
 
 use super::{range_text, Aggregate, FitAttempt};
-use crate::analyze::{bed_age, bursts, regimes, stationarity};
+use crate::analyze::{bed_age, bursts, fluid, regimes, stationarity};
 use crate::define::Branch;
 use crate::store::{self, EnsembleTable, Summary};
 
@@ -80,6 +80,7 @@ pub fn table(agg: &Aggregate) -> String {
         }
         out.push_str(&pdf_range_warning(e));
         out.push_str(&regimes_lines(e));
+        out.push_str(&fluid::lines(e));
         out.push_str(&burst_line(&agg.summary, e));
         out.push_str(&threshold_line(&agg.summary, e));
         out.push_str(&bed_age::table::lines(

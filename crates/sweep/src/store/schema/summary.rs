@@ -310,6 +310,44 @@ pub const ENS_GRAIN_STRESS_Y_EDGES: Object = opt("grain_stress_y_edges", F64s);
 pub const ENS_GRAIN_STRESS_TAU: Object = opt("grain_stress_tau", F64Matrix);
 /// Its standard error over seeds (one seed: its batch-means error), u* × bins.
 pub const ENS_GRAIN_STRESS_TAU_SEM: Object = opt("grain_stress_tau_sem", F64Matrix);
+// The fluid under feedback per u*, over the seeds (`fluid` of the job files); absent where
+// no job measured it (feedback off), so a summary of feedback-off jobs is unchanged.
+/// Heights of the fluid profile (l0): the jobs' `fluid/y`.
+pub const ENS_FLUID_Y: Object = opt("fluid_y", F64s);
+/// Mean over seeds of the fed-back fluid speed u_f, u* × heights.
+pub const ENS_FLUID_U: Object = opt("fluid_u", F64Matrix);
+/// Its standard error over seeds (one seed: its batch-means error), u* × heights.
+pub const ENS_FLUID_U_SEM: Object = opt("fluid_u_sem", F64Matrix);
+/// The fixed profile at the same heights, u* × heights.
+pub const ENS_FLUID_U_FIXED: Object = opt("fluid_u_fixed", F64Matrix);
+/// The stress driving the fluid, tau(y), u* × heights.
+pub const ENS_FLUID_TAU: Object = opt("fluid_tau", F64Matrix);
+/// Mean over seeds of the stress the fluid carries, tau_f, u* × heights.
+pub const ENS_FLUID_TAU_F: Object = opt("fluid_tau_f", F64Matrix);
+/// Its standard error, u* × heights.
+pub const ENS_FLUID_TAU_F_SEM: Object = opt("fluid_tau_f_sem", F64Matrix);
+/// Mean bed surface y_s per u* (l0).
+pub const ENS_FLUID_SURFACE_HEIGHT: Object = opt("fluid_surface_height", F64s);
+/// Its standard error.
+pub const ENS_FLUID_SURFACE_HEIGHT_SEM: Object = opt("fluid_surface_height_sem", F64s);
+/// Mean fluid speed at the bed surface, u_f(y_s), per u*.
+pub const ENS_FLUID_SURFACE_U: Object = opt("fluid_surface_u", F64s);
+/// Its standard error.
+pub const ENS_FLUID_SURFACE_U_SEM: Object = opt("fluid_surface_u_sem", F64s);
+/// Mean speed of the fixed profile at the same surface heights, per u*.
+pub const ENS_FLUID_SURFACE_U_FIXED: Object = opt("fluid_surface_u_fixed", F64s);
+/// Mean share of tau the grains carry at the surface, per u*.
+pub const ENS_FLUID_GRAIN_SHARE: Object = opt("fluid_grain_share", F64s);
+/// Its standard error.
+pub const ENS_FLUID_GRAIN_SHARE_SEM: Object = opt("fluid_grain_share_sem", F64s);
+/// rho_f/rho_p of the ensemble's jobs.
+pub const ENS_FLUID_DENSITY_RATIO: Object = opt("fluid_density_ratio", F64);
+/// The quadratic drag law's C_D (NaN under the other laws).
+pub const ENS_FLUID_DRAG_COEFFICIENT: Object = opt("fluid_drag_coefficient", F64);
+/// T_f (t0).
+pub const ENS_FLUID_RESPONSE_TIME: Object = opt("fluid_response_time", F64);
+/// Delta y (l0).
+pub const ENS_FLUID_RESOLUTION: Object = opt("fluid_resolution", F64);
 // Bursts per u*, over the seeds whose job is intermittent (`jobs/burst_intermittent`).
 /// Intermittent seeds per u* (those in the burst statistics).
 pub const ENS_BURST_N_INTERMITTENT: Object = opt("burst_n_intermittent", U64s);
@@ -485,6 +523,20 @@ pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         ENS_GRAIN_STRESS_Y_EDGES,
         ENS_GRAIN_STRESS_TAU,
         ENS_GRAIN_STRESS_TAU_SEM,
+        ENS_FLUID_Y,
+        ENS_FLUID_U,
+        ENS_FLUID_U_SEM,
+        ENS_FLUID_U_FIXED,
+        ENS_FLUID_TAU,
+        ENS_FLUID_TAU_F,
+        ENS_FLUID_TAU_F_SEM,
+        ENS_FLUID_SURFACE_HEIGHT,
+        ENS_FLUID_SURFACE_HEIGHT_SEM,
+        ENS_FLUID_SURFACE_U,
+        ENS_FLUID_SURFACE_U_SEM,
+        ENS_FLUID_SURFACE_U_FIXED,
+        ENS_FLUID_GRAIN_SHARE,
+        ENS_FLUID_GRAIN_SHARE_SEM,
         ENS_BURST_N_INTERMITTENT,
         ENS_BURST_COUNT,
         ENS_BURST_TIME,
@@ -500,6 +552,10 @@ pub const ENSEMBLE_GROUP: GroupSchema = GroupSchema {
         ENS_Q_ERR_IAT_MEAN,
     ],
     attrs: &[
+        ENS_FLUID_DENSITY_RATIO,
+        ENS_FLUID_DRAG_COEFFICIENT,
+        ENS_FLUID_RESPONSE_TIME,
+        ENS_FLUID_RESOLUTION,
         ENS_SALTATION_ONSET_U_STAR,
         ENS_SALTATION_ONSET_U_STAR_ERR,
         ENS_ALL_SALTATING_U_STAR,

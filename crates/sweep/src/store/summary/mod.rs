@@ -7,13 +7,15 @@
 //! This file holds what the summary is ([`Summary`] and its per-job, ensemble and fit
 //! tables); writing it is `write.rs`, reading it back (older layouts included) `read.rs`.
 //! The parts a summary may lack, each with its tables and their objects' writing and
-//! reading: the headline figures (`headline.rs`), the bursts (`bursts.rs`), the
+//! reading: the headline figures (`headline.rs`), the bursts (`bursts.rs`), the fluid under
+//! feedback (`fluid.rs`), the
 //! stationarity test (`stationarity.rs`), a continuation sweep's thresholds
 //! (`thresholds.rs`) and the windows of bed age with their decay fits (`bed_age.rs`). Every type is re-exported here, so `crate::store::summary::X` names
 //! it wherever it lives.
 
 mod bed_age;
 mod bursts;
+mod fluid;
 mod headline;
 mod optional;
 mod read;
@@ -25,6 +27,7 @@ mod write;
 
 pub use bed_age::{BedAgeFit, BedAgeTables, BedAgeWindow};
 pub use bursts::{BurstJobs, BurstPoints, BurstTables};
+pub use fluid::FluidTable;
 pub use headline::{headline_col, HeadlineRow};
 pub use read::read_summary;
 pub use stationarity::{StationarityJobs, StationarityPoints, StationarityTables};
@@ -132,6 +135,8 @@ pub struct EnsembleTable {
     pub flux: FluxSeriesTable,
     /// The flux split and segregation over u*.
     pub regimes: RegimesTable,
+    /// The fluid under feedback over u* (empty: not measured).
+    pub fluid: FluidTable,
 }
 
 /// Motion regimes and segregation of one ensemble: per u*, statistics over seeds (as for

@@ -3,6 +3,7 @@
 
 use super::bed_age::read_bed_age;
 use super::bursts::read_bursts;
+use super::fluid::read_fluid;
 use super::headline::read_headline;
 use super::optional::{opt_f64, opt_f64s, opt_matrix};
 use super::stationarity::read_stationarity;
@@ -133,6 +134,7 @@ fn read_ensemble(g: &Group, label: &str) -> hdf5::Result<EnsembleTable> {
             segregation_sem: get_f64s(g, &s::ENS_SEGREGATION_SEM)?,
             top_hits_mean: get_f64s(g, &s::ENS_TOP_HITS_MEAN)?,
         },
+        fluid: read_fluid(g)?,
     })
 }
 

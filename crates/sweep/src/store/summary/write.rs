@@ -3,6 +3,7 @@
 
 use super::bed_age::write_bed_age;
 use super::bursts::{write_burst_jobs, write_burst_points, write_burst_rule};
+use super::fluid::write_fluid;
 use super::headline::write_headline;
 use super::stationarity::{write_stationarity, write_stationarity_points};
 use super::thresholds::write_thresholds;
@@ -135,6 +136,7 @@ fn write_ensemble(parent: &Group, e: &EnsembleTable) -> hdf5::Result<Group> {
         gb,
         &r.grain_stress_tau_sem,
     )?;
+    write_fluid(&g, &e.fluid, rows)?;
     Ok(g)
 }
 
