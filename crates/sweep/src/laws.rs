@@ -33,6 +33,17 @@ pub enum Law {
     /// Domain: a > 0, u_t ≥ 0, q0 ≥ 0 (a flux that jumps up at onset, not down to a
     /// negative one).
     Carneiro,
+    /// q = a (u*² − u_t²) above u_t: Owen's (1964) law as Ungar & Haff (1987) derived it
+    /// from the fluid's momentum balance, the saturated flux of a transport that slows the
+    /// fluid at the bed to its threshold speed. Domain: a > 0, u_t ≥ 0. Opt-in
+    /// ([`Law::opt_in`]).
+    Owen,
+    /// q = a (u* − u_t)(u* + u_t)²: Kawamura's (1951) law, Owen's with the excess momentum
+    /// flux carried at the speed u* + u_t. Domain: a > 0, u_t ≥ 0. Opt-in.
+    Kawamura,
+    /// q = a (u* − u_t) u*²: Lettau & Lettau's (1978) law, Bagnold's u*³ shifted by the
+    /// threshold. Domain: a > 0, u_t ≥ 0. Opt-in.
+    Lettau,
 }
 
 /// The free exponent's physical range, from docs/model.md's laws themselves: they rise from
@@ -45,18 +56,30 @@ pub const POWER_N_MIN: f64 = 1.0;
 pub const POWER_N_MAX: f64 = 3.0;
 
 impl Law {
-    /// Every law: docs/model.md's five in its order, then Carneiro's.
-    pub const ALL: [Law; 6] = [
+    /// Every law: docs/model.md's five in its order, then Carneiro's, then the three
+    /// opt-in laws of the fluid-feedback sweeps (Owen's and its shifted forms).
+    pub const ALL: [Law; 9] = [
         Law::Quadratic,
         Law::QuadraticShifted,
         Law::Cubic,
         Law::Bagnold,
         Law::Power,
         Law::Carneiro,
+        Law::Owen,
+        Law::Kawamura,
+        Law::Lettau,
     ];
 
+    /// Whether the law is fitted only where a sweep definition's `fits` (or a profile's)
+    /// names it; the others are fitted on every ensemble. The laws added with fluid
+    /// feedback are, so that `sweep aggregate` of every sweep defined before them writes
+    /// the fits its committed summary holds.
+    pub fn opt_in(self) -> bool {
+        matches!(self, Law::Owen | Law::Kawamura | Law::Lettau)
+    }
+
     /// Name used in files: "quadratic" "quadratic_shifted" "cubic" "bagnold" "power"
-    /// "carneiro".
+    /// "carneiro" "owen" "kawamura" "lettau".
     pub fn name(self) -> &'static str {
         match self {
             Law::Quadratic => "quadratic",
@@ -65,6 +88,9 @@ impl Law {
             Law::Bagnold => "bagnold",
             Law::Power => "power",
             Law::Carneiro => "carneiro",
+            Law::Owen => "owen",
+            Law::Kawamura => "kawamura",
+            Law::Lettau => "lettau",
         }
     }
 
@@ -77,6 +103,9 @@ impl Law {
             Law::Bagnold => "q = a u*^3",
             Law::Power => "q = a (u* - u_t)^n",
             Law::Carneiro => "q = a (u* - u_t) (u*^2 + u_t^2) + q0",
+            Law::Owen => "q = a (u*^2 - u_t^2)",
+            Law::Kawamura => "q = a (u* - u_t) (u* + u_t)^2",
+            Law::Lettau => "q = a (u* - u_t) u*^2",
         }
     }
 
@@ -89,6 +118,7 @@ impl Law {
             Law::Bagnold => &["a"],
             Law::Power => &["a", "u_t", "n"],
             Law::Carneiro => &["a", "u_t", "q0"],
+            Law::Owen | Law::Kawamura | Law::Lettau => &["a", "u_t"],
         }
     }
 
@@ -135,7 +165,7 @@ impl Law {
                 format!("n = {} outside [{POWER_N_MIN}, {POWER_N_MAX}]", short(p[2])),
             ),
             Law::Carneiro => need(p[2] >= 0.0, format!("q0 = {} < 0", short(p[2]))),
-            Law::Quadratic | Law::Bagnold => {}
+            Law::Quadratic | Law::Bagnold | Law::Owen | Law::Kawamura | Law::Lettau => {}
         }
         out
     }
@@ -162,6 +192,9 @@ impl Law {
             Law::Cubic => p[0] * x * (u_star * u_star + p[2] * u_star + p[3]),
             Law::Power => p[0] * x.powf(p[2]),
             Law::Carneiro => p[0] * x * (u_star * u_star + p[1] * p[1]) + p[2],
+            Law::Owen => p[0] * x * (u_star + p[1]),
+            Law::Kawamura => p[0] * x * (u_star + p[1]) * (u_star + p[1]),
+            Law::Lettau => p[0] * x * u_star * u_star,
             Law::Bagnold => unreachable!("handled above"),
         }
     }
@@ -207,6 +240,20 @@ impl Law {
                 out[0] = x * w;
                 out[1] = p[0] * (2.0 * p[1] * x - w);
                 out[2] = 1.0;
+            }
+            Law::Owen => {
+                out[0] = x * (u + p[1]);
+                out[1] = -2.0 * p[0] * p[1];
+            }
+            Law::Kawamura => {
+                let s = u + p[1];
+                out[0] = x * s * s;
+                // ∂/∂u_t of (u − u_t)(u + u_t)² = (u + u_t)(2 (u − u_t) − (u + u_t)).
+                out[1] = p[0] * s * (2.0 * x - s);
+            }
+            Law::Lettau => {
+                out[0] = x * u * u;
+                out[1] = -p[0] * u * u;
             }
             Law::Bagnold => unreachable!("handled above"),
         }

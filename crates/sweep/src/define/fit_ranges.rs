@@ -14,6 +14,17 @@ pub(super) fn fit_range_of(def: &SweepDef, profile: &str, law: Law) -> FitRange 
         .unwrap_or_default()
 }
 
+/// Whether `law` is fitted on `profile`'s ensembles: every law that is not
+/// [`Law::opt_in`], and an opt-in one where the profile's `fits` or the sweep's names it.
+pub(super) fn fits_law(def: &SweepDef, profile: &str, law: Law) -> bool {
+    !law.opt_in()
+        || def.fits.contains_key(law.name())
+        || def
+            .profiles
+            .get(profile)
+            .is_some_and(|g| g.fits.contains_key(law.name()))
+}
+
 /// Law names known, ranges well formed, and enough grid points in each range of each
 /// profile for the law's parameters plus one (the fitter needs a degree of freedom).
 pub(super) fn check_fits(def: &SweepDef) -> Result<(), DefError> {

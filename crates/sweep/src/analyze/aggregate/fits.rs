@@ -9,7 +9,8 @@ use crate::laws::Law;
 use crate::store::{EnsembleTable, FitRecord, JobRecord};
 
 /// Every law on every ensemble, each over the u* range the definition gives it for the
-/// ensemble's profile (the whole grid by default).
+/// ensemble's profile (the whole grid by default); an opt-in law ([`Law::opt_in`]) only
+/// where the definition's `fits` names it.
 pub(super) fn fit_all(
     ensembles: &[EnsembleTable],
     expanded: &Expanded,
@@ -22,7 +23,10 @@ pub(super) fn fit_all(
             .find(|(j, _)| j.ensemble() == e.label)
             .map(|(j, _)| j.profile.name())
             .expect("every ensemble comes from at least one record");
-        for law in Law::ALL {
+        for law in Law::ALL
+            .into_iter()
+            .filter(|&l| expanded.fits_law(profile, l))
+        {
             let range = expanded.fit_range(profile, law);
             let keep = fit_points(e, &range);
             let u: Vec<f64> = keep.iter().map(|&i| e.u_star[i]).collect();

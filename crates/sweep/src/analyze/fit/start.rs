@@ -109,7 +109,13 @@ fn factor_roots(law: Law, p: &[f64]) -> Vec<f64> {
             let root = disc.sqrt();
             vec![(-p[2] - root) / 2.0, (-p[2] + root) / 2.0]
         }
-        Law::Quadratic | Law::Bagnold | Law::Power | Law::Carneiro => Vec::new(),
+        Law::Quadratic
+        | Law::Bagnold
+        | Law::Power
+        | Law::Carneiro
+        | Law::Owen
+        | Law::Kawamura
+        | Law::Lettau => Vec::new(),
     }
 }
 
@@ -173,6 +179,9 @@ fn linear_basis(law: Law, u: f64, u_t: f64, n: f64) -> Vec<f64> {
             let above = if x > 0.0 { 1.0 } else { 0.0 };
             vec![x * (u * u + u_t * u_t), above]
         }
+        Law::Owen => vec![x * (u + u_t)],
+        Law::Kawamura => vec![x * (u + u_t) * (u + u_t)],
+        Law::Lettau => vec![x * u * u],
     }
 }
 
@@ -207,6 +216,7 @@ fn solver_start(law: Law, coeffs: &[f64], u_t: f64, n: f64) -> Vec<f64> {
         Law::Bagnold => vec![coeffs[0]],
         Law::Power => vec![coeffs[0], u_t, n],
         Law::Carneiro => vec![coeffs[0], u_t, coeffs[1]],
+        Law::Owen | Law::Kawamura | Law::Lettau => vec![coeffs[0], u_t],
     }
 }
 
@@ -220,5 +230,6 @@ fn neutral_params(law: Law, data: &Data) -> Vec<f64> {
         Law::Bagnold => vec![1.0],
         Law::Power => vec![1.0, u_t, 2.0],
         Law::Carneiro => vec![1.0, u_t, 0.0],
+        Law::Owen | Law::Kawamura | Law::Lettau => vec![1.0, u_t],
     }
 }

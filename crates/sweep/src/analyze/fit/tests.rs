@@ -63,6 +63,9 @@ fn truth(law: Law) -> Vec<f64> {
         Law::Bagnold => vec![1.2],
         Law::Power => vec![2.0, 0.3, 1.5],
         Law::Carneiro => vec![1.2, 0.3, 0.1],
+        Law::Owen => vec![2.0, 0.3],
+        Law::Kawamura => vec![0.8, 0.3],
+        Law::Lettau => vec![1.0, 0.3],
     }
 }
 
@@ -444,7 +447,7 @@ fn carneiro_locates_the_jump_between_the_points_that_bracket_it() {
 
 #[test]
 fn names_formulas_and_parameter_lists_agree() {
-    let counts = [2, 3, 4, 1, 3, 3];
+    let counts = [2, 3, 4, 1, 3, 3, 2, 2, 2];
     for (law, n) in Law::ALL.into_iter().zip(counts) {
         assert_eq!(law.param_names().len(), n, "{}", law.name());
         assert!(law.formula().starts_with("q = a"));

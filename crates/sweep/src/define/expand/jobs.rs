@@ -4,7 +4,7 @@
 //! parts). Does not expand anything ([`super::expand`] does).
 
 use crate::define::continuation::Branch;
-use crate::define::fit_ranges::fit_range_of;
+use crate::define::fit_ranges::{fit_range_of, fits_law};
 use crate::define::format::{FitRange, SweepDef, DEFAULT_CHECKPOINT_SECONDS};
 use crate::define::identity::scenario_canonical;
 use crate::laws::Law;
@@ -147,5 +147,11 @@ impl Expanded {
     /// sweep's, else the whole grid (both ends open).
     pub fn fit_range(&self, profile: &str, law: Law) -> FitRange {
         fit_range_of(&self.def, profile, law)
+    }
+
+    /// Whether `law` is fitted on `profile`'s ensembles at all: every law but the opt-in
+    /// ones ([`Law::opt_in`]), which only where the definition's `fits` names them.
+    pub fn fits_law(&self, profile: &str, law: Law) -> bool {
+        fits_law(&self.def, profile, law)
     }
 }
