@@ -24,7 +24,10 @@
 //! job, [`bursts`]); and, for a continuation sweep, `hysteresis_<profile>` (both branches on one
 //! q(u*) axis with the two thresholds marked, [`hysteresis`]); and, for a definition with
 //! `bed_age`, `bed_age_<ensemble>` (the window means of q by bed age per u*, with each
-//! u*'s preferred decay form, [`bed_age`]). `<ensemble>` is the
+//! u*'s preferred decay form, [`bed_age`]); and, with fluid feedback on,
+//! `fluid_profile_<ensemble>` and `fluid_surface_<ensemble>` (u_f(y) beside the fixed
+//! profile per u*; the fluid speed and the grains' share of τ at the bed surface against
+//! u*, [`fluid`]). `<ensemble>` is the
 //! label's file-name form, [`slug`] (`log`, `log_branch-up`, `log_fluid.kappa-0.921`).
 //!
 //! A summary that is missing, of an older layout, or stale (another definition, or not
@@ -35,6 +38,7 @@
 pub mod bed_age;
 pub mod bursts;
 pub mod draw;
+pub mod fluid;
 mod grain_stress;
 pub mod hysteresis;
 pub mod kit;
@@ -73,6 +77,7 @@ pub fn run(dir: &SweepDir) -> anyhow::Result<Vec<PathBuf>> {
         stems.push(flux_time_all(&out, e)?);
         stems.extend(regimes::figures(&out, e)?);
         stems.extend(grain_stress::figure(&out, e)?);
+        stems.extend(fluid::figures(&out, e)?);
     }
     stems.extend(sensitivity::figures(&out, &summary.headline)?);
     stems.extend(bursts::figure(&out, &summary)?);

@@ -15,7 +15,8 @@
 //!
 //! Each section of the page is a module of its own, a method of `Page` in
 //! it: the overview and the reading of the model (`overview.rs`), the headline figures
-//! (`headline.rs`), the regime splits (`regimes.rs`), the bursts (`bursts.rs`), a
+//! (`headline.rs`), the regime splits (`regimes.rs`), the fluid under feedback where the
+//! jobs measured it (`fluid.rs`), the bursts (`bursts.rs`), a
 //! continuation's thresholds (`continuation.rs`), the windows of bed age where the
 //! definition asks for them (`bed_age.rs`), the ensemble tables (`ensembles.rs`),
 //! the fitted laws (`fits.rs`), the movie clips (`movies.rs`), the figures (`plots.rs`),
@@ -34,6 +35,7 @@ mod continuation;
 mod definition;
 mod ensembles;
 mod fits;
+mod fluid;
 mod headline;
 mod jobs;
 mod movies;
@@ -150,10 +152,15 @@ impl Page<'_> {
         } else {
             ""
         };
+        let fluid = if self.has_fluid() {
+            "<a href=\"#fluid\">Fluid feedback</a>"
+        } else {
+            ""
+        };
         let _ = writeln!(
             b,
             "<nav><a href=\"#overview\">Overview</a><a href=\"#headline\">Headline</a>\
-             <a href=\"#regimes\">Regimes</a><a href=\"#bursts\">Bursts</a>\
+             <a href=\"#regimes\">Regimes</a>{fluid}<a href=\"#bursts\">Bursts</a>\
              <a href=\"#continuation\">Continuation</a>{bed_age}\
              <a href=\"#ensembles\">Ensembles</a><a href=\"#fits\">Fitted laws</a>\
              <a href=\"#movies\">Movies</a><a href=\"#figures\">Figures</a>\
@@ -162,6 +169,7 @@ impl Page<'_> {
         self.overview(&mut b);
         self.headline(&mut b);
         self.regimes(&mut b);
+        self.fluid(&mut b);
         self.bursts(&mut b);
         self.continuation(&mut b);
         self.bed_age(&mut b);

@@ -1,4 +1,5 @@
-//! The Overview section: the sweep's reading of the model, its jobs and their states,
+//! The Overview section: the sweep's reading of the model, whether fluid feedback was on
+//! (and with what parameters), its jobs and their states,
 //! wall time and provenance (fingerprint, engine version, the commits that ran the jobs
 //! and wrote the page).
 
@@ -43,6 +44,20 @@ impl Page<'_> {
         fact(
             "reading",
             readings
+                .iter()
+                .map(|r| esc(r))
+                .collect::<Vec<_>>()
+                .join("<br>"),
+        );
+        let feedback: BTreeSet<String> = self
+            .expanded
+            .jobs
+            .iter()
+            .map(|j| super::fluid::feedback_fact(&j.scenario))
+            .collect();
+        fact(
+            "fluid feedback",
+            feedback
                 .iter()
                 .map(|r| esc(r))
                 .collect::<Vec<_>>()

@@ -68,6 +68,8 @@ impl Page<'_> {
             .filter(|(stem, _)| stem != figures::bursts::STEM)
             .filter(|(stem, _)| !stem.starts_with(figures::hysteresis::PREFIX))
             .filter(|(stem, _)| !stem.starts_with(figures::bed_age::PREFIX))
+            .filter(|(stem, _)| !stem.starts_with(figures::fluid::PROFILE_PREFIX))
+            .filter(|(stem, _)| !stem.starts_with(figures::fluid::SURFACE_PREFIX))
             .filter(|(stem, _)| {
                 !known.iter().any(|k| stem.starts_with(k))
                     || !self.summary.ensembles.iter().any(|e| {
