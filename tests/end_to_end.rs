@@ -143,7 +143,13 @@ fn check_job_layout(path: &std::path::Path) {
             // Only a group of optional objects may be absent (`fluid` with feedback off).
             let optional = g.attrs.iter().chain(g.datasets).all(|o| !o.required);
             assert!(optional, "{}: group {} missing", path.display(), g.path);
-            assert_eq!(g.path, "fluid", "{}: group {} missing", path.display(), g.path);
+            assert_eq!(
+                g.path,
+                "fluid",
+                "{}: group {} missing",
+                path.display(),
+                g.path
+            );
             continue;
         };
         for a in g.attrs.iter().filter(|o| o.required) {
