@@ -22,7 +22,9 @@ pub use read::{
 pub(crate) use write::put_frames;
 pub use write::{write_job, write_job_with_bed};
 
-use sediment_core::{FluxSeries, GrainStress, RegimeSeries, Stationarity, StopRecord};
+use sediment_core::{
+    FluidFeedback, FluxSeries, GrainStress, RegimeSeries, Stationarity, StopRecord,
+};
 
 /// Identity and bookkeeping of a job, stored as root attributes.
 #[derive(Debug, Clone, PartialEq)]
@@ -101,4 +103,6 @@ pub struct JobRecord {
     /// Mean bed surface y_s over the steady part's samples (`regimes/bed_surface` at
     /// t ≥ the transient length, l0; NaN: regimes off or no steady sample).
     pub bed_surface_steady: f64,
+    /// The fluid under feedback (group `fluid`; `None`: feedback off, or not measured).
+    pub fluid: Option<FluidFeedback>,
 }

@@ -376,9 +376,14 @@ pub fn read_job(path: &Path) -> Result<JobRecord, StoreError> {
             Ok(_) => Some(read_record(&file, &s::GRAIN_STRESS)?),
             Err(_) => None,
         };
+        let fluid = match file.group(s::FLUID.path) {
+            Ok(_) => Some(read_record(&file, &s::FLUID)?),
+            Err(_) => None,
+        };
         let regimes = read_regimes(&file)?;
         let transient_length = get_f64(&steady, &s::STEADY_TRANSIENT_LENGTH)?;
         Ok(JobRecord {
+            fluid,
             bed_surface_steady: steady_mean(&regimes.t, &regimes.bed_surface, transient_length),
             regimes: steady_only(regimes),
             profile_y_edges: get_f64s(&profiles, &s::PROFILES_Y_EDGES)?,

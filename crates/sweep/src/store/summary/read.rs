@@ -3,6 +3,7 @@
 
 use super::bed_age::read_bed_age;
 use super::bursts::read_bursts;
+use super::fluid::read_fluid;
 use super::headline::read_headline;
 use super::optional::{opt_f64, opt_f64s, opt_matrix};
 use super::stationarity::read_stationarity;
@@ -137,6 +138,7 @@ fn read_ensemble(g: &Group, label: &str) -> hdf5::Result<EnsembleTable> {
             bed_surface_mean: opt_f64s(g, &s::ENS_BED_SURFACE_MEAN)?,
             bed_surface_sem: opt_f64s(g, &s::ENS_BED_SURFACE_SEM)?,
         },
+        fluid: read_fluid(g)?,
     })
 }
 
