@@ -15,8 +15,10 @@ use sweep::store;
 
 /// The sweeps whose results are committed. A sweep joins this list when its full run is
 /// committed (the `.gitignore` lets exactly these files through).
-const COMMITTED: [&str; 11] = [
+const COMMITTED: [&str; 14] = [
     "bed-age-500",
+    "feedback-log",
+    "feedback-parabolic",
     "hysteresis-log",
     "hysteresis-parabolic",
     "log",
@@ -25,6 +27,7 @@ const COMMITTED: [&str; 11] = [
     "onset-saltation-height-base10",
     "parabolic",
     "sensitivity-log",
+    "stress-budget",
     "threshold",
     "wide",
 ];
@@ -303,7 +306,9 @@ const COST_TABLE_SWEEPS: [&str; 5] = [
 
 /// The other committed sweeps and why the forecast is not held to them (each checked
 /// below against their jobs: none ran the standard scene under the preset as it is now).
-const NOT_COST_SWEEPS: [(&str, &str); 7] = [
+const NOT_COST_SWEEPS: [(&str, &str); 9] = [
+    ("feedback-log", "fluid feedback on"),
+    ("feedback-parabolic", "fluid feedback on"),
     (
         "onset-saltation-height-base10",
         "the base-10 reading (κ, C_D ρ_f/ρ_p)",
@@ -337,7 +342,7 @@ const NOT_COST_SWEEPS: [(&str, &str); 7] = [
 /// Committed sweeps of the standard scene under the preset whose wall times do not measure
 /// the job: they ran at low priority beside builds and tests, so their seconds are the
 /// machine's load (each checked below to be the standard scene, or it would say why not).
-const TIMED_UNDER_LOAD: [(&str, &str); 2] = [
+const TIMED_UNDER_LOAD: [(&str, &str); 3] = [
     (
         "bed-age-500",
         "ran at nice 19 beside two sessions' builds and tests: 4.5x the projected job time",
@@ -345,6 +350,10 @@ const TIMED_UNDER_LOAD: [(&str, &str); 2] = [
     (
         "onset-saltation-height",
         "ran beside two helpers' builds on the same 2 cores: 16 min 58 s wall and 33 min 50 s of job time for 11 min 9 s of CPU",
+    ),
+    (
+        "stress-budget",
+        "ran beside builds on the same 2 cores: 11 min 26 s wall and 22 min 45 s of job time for 9 min 47 s of CPU",
     ),
 ];
 
@@ -376,6 +385,7 @@ fn standard_production(s: &sediment_core::Scenario) -> bool {
         && s.sleep == p.sleep
         && s.drag == p.drag
         && (s.fluid.kappa, s.fluid.y0) == (p.fluid.kappa, p.fluid.y0)
+        && s.fluid.feedback == p.fluid.feedback
 }
 
 /// (profile, u*, simulated t0, grain factor, wall seconds, projected seconds) of every job of a
@@ -510,8 +520,18 @@ fn no_committed_burst_share_lies_outside_0_1_and_the_undefined_ratio_is_gone() {
             summary.jobs.job_id.len(),
             "results/{name}: no burst flux (run `sweep upgrade`)"
         );
+        // A burst keeps the dips between its runs above threshold, so its net flux is negative
+        // where the bed slides back within it. Under the fixed profile no committed burst does;
+        // under feedback, where the slowed fluid lets a bed relax after a burst, a few do
+        // (feedback-log at rho_f/rho_p = 0.0168, u* 3-6: -1.1e-3 to -1e-5 l0^2/t0).
+        let fed_back = stored_scenarios(name)
+            .values()
+            .any(|s| s.fluid.feedback.is_some());
         assert!(
-            b.jobs.burst_flux.iter().all(|q| q.is_nan() || *q >= 0.0),
+            b.jobs
+                .burst_flux
+                .iter()
+                .all(|q| q.is_nan() || (q.is_finite() && (fed_back || *q >= 0.0))),
             "results/{name}: {:?}",
             b.jobs.burst_flux
         );

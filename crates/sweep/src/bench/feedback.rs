@@ -100,9 +100,14 @@ fn cost(quick: bool) -> Result<()> {
     output::line(
         "profile    u*   s/t0 off  s/t0 on  on/off   events/t0 off  events/t0 on   us/event off  us/event on",
     );
+    // Saltating with feedback on (log 10, parabolic 10), creeping with it on (log 5: 99 % of
+    // q creeps at rho_f/rho_p = 0.168, docs/results.md, Fluid feedback), and two points where
+    // the fed-back bed rests (log 2, parabolic 0.5): what the coupling costs over a sleeping bed.
     for (profile, u_star) in [
         (Profile::Log, 10.0),
+        (Profile::Log, 5.0),
         (Profile::Log, 2.0),
+        (Profile::Parabolic, 10.0),
         (Profile::Parabolic, 0.5),
     ] {
         let (mut off_s, mut on_s, mut off_e, mut on_e) = (vec![], vec![], vec![], vec![]);
