@@ -66,6 +66,7 @@ impl Page<'_> {
             .iter()
             .filter(|(stem, _)| !stem.starts_with(SENSITIVITY))
             .filter(|(stem, _)| stem != figures::bursts::STEM)
+            .filter(|(stem, _)| stem != figures::stress_budget::STEM)
             .filter(|(stem, _)| !stem.starts_with(figures::hysteresis::PREFIX))
             .filter(|(stem, _)| !stem.starts_with(figures::bed_age::PREFIX))
             .filter(|(stem, _)| !stem.starts_with(figures::fluid::PROFILE_PREFIX))
