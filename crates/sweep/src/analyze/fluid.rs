@@ -116,15 +116,7 @@ pub fn parameters(f: &FluidTable) -> String {
 
 /// Mean and standard error over the seeds' finite values (one seed: its own error).
 fn mean_sem(fs: &[FluidFeedback], value: impl Fn(&FluidFeedback) -> (f64, f64)) -> (f64, f64) {
-    let v: Vec<(f64, f64)> = fs.iter().map(value).filter(|v| v.0.is_finite()).collect();
-    match v.len() {
-        0 => (f64::NAN, f64::NAN),
-        1 => v[0],
-        _ => {
-            let m = stats::mean_sem(&v.iter().map(|x| x.0).collect::<Vec<_>>());
-            (m.mean, m.sem)
-        }
-    }
+    stats::over_seeds(fs.iter().map(value))
 }
 
 #[cfg(test)]

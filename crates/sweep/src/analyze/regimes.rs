@@ -252,19 +252,7 @@ fn fraction(creep: f64, saltation: f64) -> f64 {
 }
 
 fn mean_sem(rs: &[&JobRecord], value: impl Fn(&JobRecord) -> (f64, f64)) -> (f64, f64) {
-    let v: Vec<(f64, f64)> = rs
-        .iter()
-        .map(|r| value(r))
-        .filter(|v| v.0.is_finite())
-        .collect();
-    match v.len() {
-        0 => (f64::NAN, f64::NAN),
-        1 => v[0],
-        _ => {
-            let m = stats::mean_sem(&v.iter().map(|x| x.0).collect::<Vec<_>>());
-            (m.mean, m.sem)
-        }
-    }
+    stats::over_seeds(rs.iter().map(|r| value(r)))
 }
 
 /// Why a crossing of `level` by `share` (per u*, ascending) is NaN, in words: no value

@@ -1,9 +1,11 @@
 //! The few statistics every part of the crate shares: the mean, the sample variance and
-//! the standard error of the mean over independent values (seeds), and the element-wise
-//! mean of equally long vectors (histograms).
+//! the standard error of the mean over independent values (seeds), the element-wise mean
+//! of equally long vectors (histograms), the median, and the per-u* rule over seeds
+//! ([`over_seeds`]).
 //!
 //! Pure functions of numbers. What counts as a value (finite fluxes only, one per seed)
-//! is the caller's choice; these functions do not filter, so a NaN in is a NaN out.
+//! is the caller's choice; these functions do not filter, so a NaN in is a NaN out, except
+//! [`over_seeds`], which is that choice: it leaves non-finite values out.
 //! The order of the floating-point operations is fixed (sum in order, then divide), so
 //! every caller gets the same bits for the same values.
 
@@ -64,6 +66,32 @@ pub fn mean_vectors(vs: &[&[f64]], len: usize) -> Vec<f64> {
         }
     }
     out
+}
+
+/// Mean and standard error over seeds of per-seed (value, own error) pairs, the non-finite
+/// values left out: with n ≥ 2 the seeds' scatter over √n, with one seed its own error,
+/// with none NaN. The rule every per-u* table over seeds follows.
+pub fn over_seeds(values: impl IntoIterator<Item = (f64, f64)>) -> (f64, f64) {
+    let v: Vec<(f64, f64)> = values.into_iter().filter(|v| v.0.is_finite()).collect();
+    match v.len() {
+        0 => (f64::NAN, f64::NAN),
+        1 => v[0],
+        _ => {
+            let m = mean_sem(&v.iter().map(|x| x.0).collect::<Vec<_>>());
+            (m.mean, m.sem)
+        }
+    }
+}
+
+/// The median of `v` (NaN for none).
+pub fn median(v: &[f64]) -> f64 {
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    match s.len() {
+        0 => f64::NAN,
+        n if n % 2 == 1 => s[n / 2],
+        n => 0.5 * (s[n / 2 - 1] + s[n / 2]),
+    }
 }
 
 #[cfg(test)]

@@ -69,13 +69,7 @@ fn advance(sim: &mut Simulation, t0: f64) -> Result<()> {
 }
 
 fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
+    crate::analyze::stats::median(v)
 }
 
 /// One window of `t0`: wall seconds per t0 and events per t0.

@@ -206,14 +206,7 @@ fn window(sim: &mut Simulation, plan: Plan, w: &mut Windows) -> Result<()> {
 }
 
 fn median(v: &[f64]) -> f64 {
-    let mut s = v.to_vec();
-    s.sort_by(f64::total_cmp);
-    let n = s.len();
-    if n % 2 == 1 {
-        s[n / 2]
-    } else {
-        0.5 * (s[n / 2 - 1] + s[n / 2])
-    }
+    crate::analyze::stats::median(v)
 }
 
 /// Prints the table and the verdict against the 5 % bound.

@@ -159,13 +159,7 @@ impl JobBursts {
 
 /// The median of `v` (NaN for none).
 fn median(v: &[f64]) -> f64 {
-    let mut s = v.to_vec();
-    s.sort_by(f64::total_cmp);
-    match s.len() {
-        0 => f64::NAN,
-        n if n % 2 == 1 => s[n / 2],
-        n => 0.5 * (s[n / 2 - 1] + s[n / 2]),
-    }
+    stats::median(v)
 }
 
 /// The bursts of the series `t`, `q` (instants and interval means, `dt` the sample
