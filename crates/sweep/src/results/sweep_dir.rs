@@ -379,4 +379,47 @@ mod tests {
         let reseeded = define::parse(&DEF.replace(r#""seed": 7"#, r#""seed": 8"#)).unwrap();
         assert!(prepare(&dir, &reseeded, true).is_err());
     }
+
+    /// `sweep.json` as an older fingerprint rule wrote it: the same definition and jobs,
+    /// another fingerprint.
+    fn with_old_fingerprint(dir: &SweepDir, old: &str) -> String {
+        let path = dir.sweep_json();
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let new = v["fingerprint"].as_str().unwrap().to_string();
+        v["fingerprint"] = serde_json::Value::String(old.into());
+        std::fs::write(&path, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+        new
+    }
+
+    #[test]
+    fn a_fingerprint_rule_change_alone_is_brought_up_to_date_and_nothing_else() {
+        let dir = scratch("refingerprint");
+        prepare(&dir, &define::parse(DEF).unwrap(), false).unwrap();
+        let new = with_old_fingerprint(&dir, "old-rule");
+        assert!(load(&dir).is_err(), "a stale fingerprint does not load");
+        // Results that describe another stored fingerprint: left as they are.
+        assert_eq!(
+            refingerprint(&dir, "something-else").map_err(|_| ()),
+            Err(())
+        );
+        assert!(load(&dir).is_err());
+        // Results of exactly that file: the file takes today's fingerprint, jobs unchanged.
+        assert_eq!(refingerprint(&dir, "old-rule").unwrap(), Some(new.clone()));
+        let e = load(&dir).unwrap();
+        assert_eq!(e.fingerprint, new);
+        assert_eq!(
+            refingerprint(&dir, &new).unwrap(),
+            None,
+            "nothing left to do"
+        );
+        // Jobs that no longer match (another seed) are stale, not a rule change.
+        let dir = scratch("refingerprint-stale");
+        let reseeded = define::parse(&DEF.replace(r#""seed": 7"#, r#""seed": 8"#)).unwrap();
+        prepare(&dir, &reseeded, false).unwrap();
+        let path = dir.sweep_json();
+        let text = std::fs::read_to_string(&path).unwrap();
+        std::fs::write(&path, text.replace(r#""seed": 8"#, r#""seed": 7"#)).unwrap();
+        assert!(refingerprint(&dir, "anything").is_err());
+    }
 }

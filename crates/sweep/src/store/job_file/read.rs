@@ -419,3 +419,18 @@ fn sum_rows(v: &[f64], bins: usize) -> Vec<f64> {
     }
     out
 }
+
+#[cfg(test)]
+mod steady_mean_tests {
+    use super::steady_mean;
+
+    #[test]
+    fn the_steady_mean_keeps_the_samples_from_the_transients_end() {
+        let t = [0.0, 1.0, 2.0, 3.0];
+        let v = [10.0, 1.0, 2.0, 3.0];
+        assert_eq!(steady_mean(&t, &v, 1.0), 2.0);
+        assert_eq!(steady_mean(&t, &v, 0.0), 4.0);
+        assert!(steady_mean(&t, &v, 3.5).is_nan(), "no steady sample");
+        assert!(steady_mean(&t, &v, f64::NAN).is_nan(), "no steady part");
+    }
+}
