@@ -67,10 +67,10 @@ pub fn figure(out: &Path, sm: &Summary) -> anyhow::Result<Option<PathBuf>> {
     let stem = out.join(STEM);
     draw::point_sets(
         &stem,
-        "the fixed profile's stress budget: the rho_f/rho_p at which the fluid has the stress the grains above the bed take",
+        "stress budget: the rho_f/rho_p the fluid needs for the grains above the bed",
         &PointSets {
             x_label: "u*",
-            y_label: "tau_g(y_b) / (rho_p tau_hat(y_b))",
+            y_label: "tau_g(y_s) / (rho_p tau_hat(y_s))",
             sets,
             markers: Vec::new(),
             log_x: drawn.iter().all(|(e, _)| e.u_star.iter().all(|&u| u > 0.0)),
