@@ -15,16 +15,8 @@ fn checkpoint_and_restore_continue_bit_identically() {
     let reference = output_json(uninterrupted);
 
     for stop_after in [1usize, 37, 150] {
-        let mut sim = Simulation::new(&s).unwrap();
-        for _ in 0..stop_after {
-            sim.step().unwrap();
-        }
-        let (text, cp) = common::checkpoint_through_json(&sim);
-        drop(sim);
-        // Re-serialising the restored checkpoint gives the same bytes.
-        assert_eq!(serde_json::to_string(&cp).unwrap(), text);
-        let mut resumed = Simulation::restore(cp).unwrap();
-        resumed.run_to_end().unwrap();
+        // Re-serialising the restored checkpoint gives the same bytes (checked inside).
+        let resumed = common::resumed_after(&s, stop_after);
         assert_eq!(
             output_json(resumed),
             reference,

@@ -181,13 +181,7 @@ fn the_momentum_the_fluid_hands_over_is_what_the_grains_gain_sleeping_or_not() {
         for sleeping in [false, true] {
             // Production numerics (its sleeping on or off), the first-order kick so that
             // every kick lasts Δt_d and the average's identity below is exact.
-            let mut s = fed_back_within(Numerics::Production.scenario(), 0.2);
-            s.domain.width = 8.0;
-            s.domain.height = 8.0;
-            s.grains.init = sediment_core::scenario::InitialState::Bed {
-                layers: 3,
-                speed: 0.1,
-            };
+            let mut s = small_fed_back_bed();
             s.fluid.profile = profile;
             // Moving, but slowly enough that part of the bed falls asleep.
             s.fluid.u_star = if profile == Profile::Log { 3.0 } else { 0.3 };
@@ -332,9 +326,8 @@ fn a_resting_bed_slows_the_fluid_alike_with_sleeping_on_and_off() {
     assert!(awake.fluid_velocity(y) < 0.5 * fixed.velocity(y));
 }
 
-#[test]
-fn a_fed_back_run_is_deterministic_and_resumes_bit_identically_from_json() {
-    // Production numerics (sleeping, Strang's half kicks around samples), a moving bed.
+/// Production numerics in an 8 × 8 box of three layers, fed back within 0.2 t0.
+fn small_fed_back_bed() -> Scenario {
     let mut s = fed_back_within(Numerics::Production.scenario(), 0.2);
     s.domain.width = 8.0;
     s.domain.height = 8.0;
@@ -342,6 +335,13 @@ fn a_fed_back_run_is_deterministic_and_resumes_bit_identically_from_json() {
         layers: 3,
         speed: 0.1,
     };
+    s
+}
+
+#[test]
+fn a_fed_back_run_is_deterministic_and_resumes_bit_identically_from_json() {
+    // Production numerics (sleeping, Strang's half kicks around samples), a moving bed.
+    let mut s = small_fed_back_bed();
     s.fluid.u_star = 4.0;
     s.run.t_end = 2.0;
     let full = |s: &Scenario| {
@@ -362,15 +362,7 @@ fn a_fed_back_run_is_deterministic_and_resumes_bit_identically_from_json() {
     // Stopped mid-run at a sync point with a sample (after 10 intervals) and without one
     // (after 57), through JSON text, and continued.
     for stop_after in [10usize, 57, 143] {
-        let mut sim = Simulation::new(&s).unwrap();
-        for _ in 0..stop_after {
-            sim.step().unwrap();
-        }
-        let (text, cp) = common::checkpoint_through_json(&sim);
-        drop(sim);
-        assert_eq!(serde_json::to_string(&cp).unwrap(), text);
-        let mut resumed = Simulation::restore(cp).unwrap();
-        resumed.run_to_end().unwrap();
+        let resumed = common::resumed_after(&s, stop_after);
         let cp = serde_json::to_string(&resumed.checkpoint()).unwrap();
         let out = serde_json::to_string(&resumed.finish()).unwrap();
         assert!(

@@ -49,3 +49,19 @@ pub fn checkpoint_through_json(
     let cp = serde_json::from_str(&text).unwrap();
     (text, cp)
 }
+
+/// `s` run for `stop_after` steps, checkpointed through JSON (the restored checkpoint
+/// re-serialising to the same bytes), restored and run to its end: what a job resumed
+/// after an interruption finishes as.
+pub fn resumed_after(s: &sediment_core::Scenario, stop_after: usize) -> sediment_core::Simulation {
+    let mut sim = sediment_core::Simulation::new(s).unwrap();
+    for _ in 0..stop_after {
+        sim.step().unwrap();
+    }
+    let (text, cp) = checkpoint_through_json(&sim);
+    drop(sim);
+    assert_eq!(serde_json::to_string(&cp).unwrap(), text);
+    let mut resumed = sediment_core::Simulation::restore(cp).unwrap();
+    resumed.run_to_end().unwrap();
+    resumed
+}
